@@ -1,0 +1,106 @@
+/*
+ * rac_controller.h - the on-line RAC controller (report Figure 1.5, blocks 6-9):
+ * modal parameter estimation (MPE, eqs 2.30-2.34), modified model-following
+ * reconfigurable control (MMFR, eqs 2.16-2.29), switch-on (block 8) and log-off (block 9).
+ *
+ * Caller-owned state, no heap, no globals: the caller allocates rac_controller and
+ * calls rac_step() once per 80 Hz sample. Every function returns a rac_status.
+ * Complexity of rac_step: O(p*nphi*s) for the MPE update plus O(nphi^3) for its solve
+ * (nphi = (p+m)q <= RAC_NPHI_MAX), bounded at compile time.
+ */
+#ifndef RAC_CONTROLLER_H
+#define RAC_CONTROLLER_H
+
+#include "rac/rac_types.h"
+
+/* Offline design data of one database case (generated table, see rac_design_table.h). */
+typedef struct {
+    uint8_t case_id;
+    const char *name;
+    uint8_t p;                                 /* outputs used */
+    uint8_t q;                                 /* I/O history length */
+    rac_real theta0[RAC_P_MAX][RAC_NPHI_MAX];  /* [alpha0, CB0, -alpha0 P0] (eq 2.30) */
+    rac_real L0[RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX]; /* estimator gain (eq 2.21) */
+    rac_real K1[RAC_M][RAC_P_MAX * RAC_Q_MAX]; /* LQR on eq 2.17: u* = -K1 Y - K2 W */
+    rac_real K2[RAC_M][RAC_M * (RAC_Q_MAX - 1u)];
+    rac_real y_scale[RAC_P_MAX];               /* engineering units per normalised unit */
+    rac_real u_scale[RAC_M];                   /* degrees per normalised unit */
+} rac_design;
+
+/* Tunable parameters (the MAVLink parameter table maps onto these). */
+typedef struct {
+    rac_real kappa;            /* MPE step size, 0 < kappa < 1 (eq 2.34) */
+    uint16_t window;           /* MPE data window s, <= RAC_S_MAX */
+    rac_real mpe_lambda;       /* guard: Tikhonov regularisation of Phi Phi^T (0 = report's plain form) */
+    rac_real q_weight;         /* Q = q_weight * I (eq 2.27) */
+    rac_real r_weight;         /* R = r_weight * I (eq 2.27) */
+    rac_real switch_on_g;      /* block 8: |tip accel| threshold, g */
+    rac_real logoff_g;         /* block 9: envelope below which the plant counts as stable, g */
+    rac_real logoff_time_s;    /* block 9: time the envelope must stay below logoff_g */
+    rac_real u_limit_deg[RAC_M]; /* command saturation, degrees about trim */
+    rac_real dt;               /* sample time, s (1/80) */
+    bool guard_regularise;     /* use mpe_lambda */
+    bool guard_bound_adaptation; /* clip theta to a trust region around theta0 */
+    rac_real theta_trust;      /* relative trust radius for the bounded adaptation */
+    bool guard_input_reference; /* weight u - u* instead of u in eq 2.27 (see rac_mmfr.h) */
+    rac_real fade_time_s;      /* commands fade to neutral in this time on a fault */
+} rac_params;
+
+typedef struct {
+    rac_mode mode;
+    rac_id_state id_state;
+    uint8_t case_id;
+    rac_real id_error;         /* relative one-step prediction error over the window */
+    uint32_t samples;          /* samples processed */
+    uint32_t switch_on_sample; /* samples count at switch-on (0 if never) */
+} rac_report;
+
+/* The whole controller state, owned by the caller. */
+typedef struct {
+    const rac_design *design;
+    rac_params prm;
+    rac_mode mode;
+    rac_id_state id_state;
+    bool engaged;                    /* pilot engage (MAVLink) */
+    uint8_t p, q;
+    uint16_t nphi;
+    rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
+    rac_real Y[RAC_P_MAX * RAC_Q_MAX];      /* output history, newest first */
+    rac_real W[RAC_M * (RAC_Q_MAX - 1u)];   /* input history u_{k-1}..u_{k-q+1} */
+    rac_real Yhat[RAC_P_MAX * RAC_Q_MAX];   /* estimator state (eq 2.19) */
+    /* MPE window: regressors and targets, ring buffer of s columns. */
+    rac_real win_phi[RAC_S_MAX][RAC_NPHI_MAX];
+    rac_real win_y[RAC_S_MAX][RAC_P_MAX];
+    uint16_t win_head, win_count;
+    rac_real phi_prev[RAC_NPHI_MAX];        /* phi_{k-1}, pairs with y_k */
+    bool have_phi_prev;
+    rac_real env_now;                       /* decaying peak of |wing-tip accel| (block 9) */
+    uint32_t stable_samples;                /* consecutive samples with env_now < logoff_g */
+    rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
+    bool fault;
+    rac_real u_last[RAC_M];                 /* last command sent (faded from on a fault) */
+    /* Work buffers (no stack arrays, no heap). */
+    rac_real work_g[RAC_NPHI_MAX][RAC_NPHI_MAX];
+    rac_real work_x[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
+    rac_report rep;
+} rac_controller;
+
+/* Default parameters for the report's form with the standard guards on. */
+void rac_params_default(rac_params *prm);
+/* Validate params: every value in range; RAC_E_RANGE names nothing, caller logs field. */
+rac_status rac_params_check(const rac_params *prm);
+
+rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm);
+/* Pilot engage (true: arm, switch-on logic active) or disengage (false: commands neutral). */
+void rac_engage(rac_controller *c, bool engage);
+/*
+ * One control step. y: p sensor values in engineering units (g for the wing tips, deg for
+ * the fuselage). u_deg: m surface commands in degrees about trim (neutral 0 when not active).
+ */
+rac_status rac_step(rac_controller *c, const rac_real *y, rac_real *u_deg);
+/* Freeze adaptation and fade to neutral (input fault); cleared by rac_fault(c, false). */
+void rac_fault(rac_controller *c, bool active);
+const rac_report *rac_get_report(const rac_controller *c);
+
+#endif

@@ -1,0 +1,51 @@
+/*
+ * rac_types.h - fixed sizes, status codes and modes shared by every module of the
+ * reconfigurable adaptive controller (RAC) core. No heap: every buffer is sized here,
+ * at compile time, for the largest case of the model database.
+ */
+#ifndef RAC_TYPES_H
+#define RAC_TYPES_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#ifdef RAC_USE_FLOAT
+typedef float rac_real;
+#else
+typedef double rac_real;
+#endif
+
+/* Largest dimensions over all cases (report: p = 2 flutter/LCO, p = 4 LCO + rigid body). */
+#define RAC_P_MAX 4u   /* outputs (sensors) */
+#define RAC_M 4u       /* inputs: AIL, TEF, ILEF, OLEF */
+#define RAC_Q_MAX 4u   /* I/O history length (pq >= n for every case) */
+/* Regressor phi_k = [Y_k; u_k; W_k]: p*q + m + m*(q-1) = (p+m)*q. */
+#define RAC_NPHI_MAX ((RAC_P_MAX + RAC_M) * RAC_Q_MAX)
+#define RAC_S_MAX 32u  /* MPE data window (samples) */
+
+typedef enum {
+    RAC_OK = 0,
+    RAC_E_ARG = -1,        /* null pointer or dimension out of range */
+    RAC_E_SINGULAR = -2,   /* matrix not positive definite / ill-conditioned beyond guard */
+    RAC_E_NONFINITE = -3,  /* NaN or Inf in input or result */
+    RAC_E_RANGE = -4       /* value outside its physical range */
+} rac_status;
+
+typedef enum {
+    RAC_MODE_OFF = 0,
+    RAC_MODE_ARMED = 1,
+    RAC_MODE_IDENTIFYING = 2,
+    RAC_MODE_ACTIVE = 3,
+    RAC_MODE_LOGGED_OFF = 4,
+    RAC_MODE_FAULT = 5
+} rac_mode;
+
+typedef enum {
+    RAC_ID_NONE = 0,
+    RAC_ID_INITIAL_MODEL = 1,
+    RAC_ID_CONVERGING = 2,
+    RAC_ID_CONVERGED = 3,
+    RAC_ID_DIVERGED = 4
+} rac_id_state;
+
+#endif

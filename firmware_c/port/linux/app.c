@@ -1,0 +1,334 @@
+/* app.c - see app.h. */
+#include "app.h"
+
+#include <string.h>
+
+#define HEARTBEAT_NS RT_NS_PER_S
+#define CAN_FRAMES_PER_DRAIN 64u /* bound one drain; the rest is read on the next wake-up */
+
+static void set_fault(app *a, bool on)
+{
+    if (on != a->fault) {
+        a->fault = on;
+        rac_fault(a->c, on);
+        if (on) {
+            a->n.faults_raised++;
+        }
+    }
+}
+
+static void offer(app *a, fg_result r, const link_sample *s)
+{
+    switch (r) {
+    case FG_SAMPLE:
+    case FG_FAULTED:
+        if (a->have_ready) {
+            a->n.overwritten++;
+        }
+        a->ready = *s;
+        a->ready_kind = r;
+        a->have_ready = true;
+        break;
+    case FG_DROPPED:
+        /* Counted by the guard, but no fault: a stale, repeated or lone corrupt frame
+           leaves the stepped data stream intact, and rac_fault(false) restarts the core's
+           histories, so one replayed frame must not be able to interrupt suppression.
+           If fresh data stops, the realtime timeout raises the fault. */
+        break;
+    case FG_NONE:
+    default:
+        break;
+    }
+}
+
+static void on_mav_sensor(void *user, const link_sample *raw)
+{
+    app *a = user;
+    link_sample s;
+    offer(a, fg_mav_sample(&a->guard, raw, &s), &s);
+}
+
+static uint8_t on_engage(void *user, bool engage)
+{
+    app *a = user;
+    rac_engage(a->c, engage);
+    (void)fprintf(stderr, "ase_rac: %s by ground station\n", engage ? "engaged" : "disengaged");
+    return MAV_RESULT_ACCEPTED;
+}
+
+static bool hook_drain(void *ctx)
+{
+    app *a = ctx;
+    if (a->use_can) {
+        for (unsigned k = 0; k < CAN_FRAMES_PER_DRAIN; ++k) {
+            link_can_frame f;
+            link_sample s;
+            if (can_socket_read(&a->can, &f) <= 0) {
+                break;
+            }
+            offer(a, fg_can_frame(&a->guard, &f, &s), &s);
+        }
+    }
+    (void)mav_udp_drain(&a->mav, &a->mav_h);
+    return a->have_ready;
+}
+
+static unsigned mav_dest(const app *a)
+{
+    return a->use_can ? MAV_TO_GCS : (MAV_TO_GCS | MAV_TO_PLANT);
+}
+
+static void send_command(app *a, const rac_real u[RAC_M])
+{
+    double ud[CMD_NSURF];
+    for (unsigned i = 0; i < CMD_NSURF; ++i) {
+        ud[i] = (double)u[i];
+    }
+    if (a->use_can) {
+        link_can_frame f;
+        if (cmd_surface(&f, ud, a->echo) != 0u) {
+            a->n.clipped++;
+        }
+        if (can_socket_write(&a->can, &f) != 0) {
+            a->n.tx_errors++;
+        }
+        return;
+    }
+    float uf[CMD_NSURF];
+    bool any = false;
+    for (unsigned i = 0; i < CMD_NSURF; ++i) {
+        bool clipped;
+        uf[i] = (float)cmd_clip_deg(ud[i], &clipped); /* same range on both lanes */
+        any = any || clipped;
+    }
+    if (any) {
+        a->n.clipped++;
+    }
+    a->n.tx_errors += mav_udp_send_command(&a->mav, a->echo, uf);
+}
+
+static void send_status(app *a)
+{
+    const rac_report *r = rac_get_report(a->c);
+    mavlink_ase_ctrl_status_t s;
+    memset(&s, 0, sizeof s);
+    s.sample = a->echo;
+    s.mode = (uint8_t)r->mode;
+    s.id_state = (uint8_t)r->id_state;
+    s.case_id = r->case_id;
+    s.id_error = (float)r->id_error;
+    s.step_time_us = (float)((double)a->step_time.last_ns / 1000.0);
+    s.step_time_max_us = (float)((double)(a->step_time.count ? a->step_time.max_ns : 0) / 1000.0);
+    s.wakeup_error_us = (float)((double)a->rt.wake_err_last_ns / 1000.0);
+    s.deadline_misses = a->rt.deadline_misses;
+    s.crc_errors = a->guard.n.crc_errors + a->mav.n.parse_errors;
+    s.counter_errors = a->guard.n.counter_errors;
+    s.rx_errors = a->guard.n.rx_errors + a->mav.n.truncated + a->mav.n.socket_errors +
+                  a->can.rx_errors;
+    s.sensor_timeouts = a->guard.n.sensor_timeouts;
+
+    if (a->use_can) {
+        link_can_frame f;
+        const cmd_status_in in = {s.mode, s.id_state, s.case_id, s.deadline_misses,
+                                  (double)s.step_time_us};
+        cmd_status(&a->enc, &f, &in);
+        if (can_socket_write(&a->can, &f) != 0) {
+            a->n.tx_errors++;
+        }
+    }
+    a->n.tx_errors += mav_udp_send_status(&a->mav, mav_dest(a), &s);
+}
+
+static void hook_step(void *ctx, bool fresh)
+{
+    app *a = ctx;
+    rac_real u[RAC_M] = {0};
+
+    if (fresh) {
+        a->have_ready = false;
+        a->have_sample = true;
+        a->in_timeout = false;
+        a->echo = a->ready.counter;
+        if (a->ready_kind == FG_SAMPLE) {
+            set_fault(a, false);
+            for (unsigned i = 0; i < RAC_P_MAX && i < LINK_NY; ++i) {
+                a->y_hold[i] = (rac_real)a->ready.y[i];
+            }
+        } else {
+            set_fault(a, true); /* step on held data so the core's fade proceeds */
+            a->n.fault_steps++;
+        }
+    } else {
+        a->n.held_steps++;
+    }
+
+    const int64_t t0 = rt_now_ns();
+    const rac_status st = rac_step(a->c, a->y_hold, u);
+    hist_add(&a->step_time, rt_now_ns() - t0);
+    a->n.steps++;
+    if (st != RAC_OK) {
+        a->n.step_errors++;
+        memset(u, 0, sizeof u); /* outputs are undefined on error: command neutral */
+    }
+    /* Status first: a lockstep plant that has the command then also has the status of
+     * the same sample queued before it (frames and datagrams keep their order on one
+     * link), so the recorded controller mode is deterministic. */
+    send_status(a);
+    send_command(a, u);
+}
+
+static bool hook_timeout(void *ctx, unsigned consecutive)
+{
+    app *a = ctx;
+    if (!a->have_sample) {
+        return false; /* plant not started yet: nothing has timed out */
+    }
+    fg_sensor_timeout(&a->guard);
+    a->in_timeout = true;
+    if (consecutive >= a->cfg->timeout_fault_periods) {
+        set_fault(a, true);
+        return true; /* keep stepping (and commanding) while faulted */
+    }
+    return false;
+}
+
+static uint8_t health_bits(const app *a)
+{
+    uint8_t h = 0;
+    if (a->fault) {
+        h |= CMD_HEALTH_FAULT;
+    }
+    if (a->in_timeout) {
+        h |= CMD_HEALTH_SENSOR_TIMEOUT;
+    }
+    if (a->guard.n.crc_errors != 0u) {
+        h |= CMD_HEALTH_CRC_SEEN;
+    }
+    if (a->guard.n.counter_errors != 0u) {
+        h |= CMD_HEALTH_COUNTER_SEEN;
+    }
+    return h;
+}
+
+static void hook_service(void *ctx, int64_t now_ns)
+{
+    app *a = ctx;
+    if (now_ns < a->next_hb_ns) {
+        return;
+    }
+    a->next_hb_ns += HEARTBEAT_NS;
+    if (a->next_hb_ns <= now_ns) {
+        a->next_hb_ns = now_ns + HEARTBEAT_NS; /* after a stall: no burst of heartbeats */
+    }
+
+    const rac_report *r = rac_get_report(a->c);
+    const bool armed = r->mode != RAC_MODE_OFF;
+    const uint8_t base = (uint8_t)(MAV_MODE_FLAG_CUSTOM_MODE_ENABLED |
+                                   (armed ? MAV_MODE_FLAG_SAFETY_ARMED : 0));
+    uint8_t state = armed ? MAV_STATE_ACTIVE : MAV_STATE_STANDBY;
+    if (r->mode == RAC_MODE_FAULT || a->fault) {
+        state = MAV_STATE_CRITICAL;
+    }
+    a->n.tx_errors += mav_udp_send_heartbeat(&a->mav, mav_dest(a), base, (uint32_t)r->mode, state);
+
+    if (a->use_can) {
+        link_can_frame f;
+        const int64_t up_ms = (now_ns - a->t_start_ns) / 1000000;
+        cmd_heartbeat(&a->enc, &f, (uint32_t)up_ms, APP_CAN_NODE_ID, health_bits(a));
+        if (can_socket_write(&a->can, &f) != 0) {
+            a->n.tx_errors++;
+        }
+    }
+}
+
+int app_open(app *a, const args_config *cfg, rac_controller *c, char *err, size_t errlen)
+{
+    mav_udp_config mc;
+
+    memset(a, 0, sizeof *a);
+    a->cfg = cfg;
+    a->c = c;
+    a->can.fd = -1;
+    a->mav.fd = -1;
+    a->use_can = (cfg->link == ARGS_LINK_CAN);
+    fg_init(&a->guard, fg_used_mask(c->design != NULL ? c->design->p : RAC_P_MAX));
+    cmd_init(&a->enc);
+    rt_stats_init(&a->rt);
+    hist_init(&a->step_time, 100);
+
+    memset(&mc, 0, sizeof mc);
+    mc.bind = cfg->mav_bind;
+    mc.gcs = cfg->gcs_peer;
+    mc.plant = cfg->plant_peer;
+    mc.has_plant = cfg->has_plant_peer && !a->use_can;
+    mc.sysid = APP_MAV_SYSID;
+    mc.compid = APP_MAV_COMPID;
+    mc.chan = (uint8_t)MAVLINK_COMM_0;
+    if (mav_udp_open(&a->mav, &mc, err, errlen) != 0) {
+        return -1;
+    }
+    if (a->use_can && can_socket_open(&a->can, cfg->iface, err, errlen) != 0) {
+        mav_udp_close(&a->mav);
+        return -1;
+    }
+    a->mav_h.user = a;
+    a->mav_h.on_sensor = a->use_can ? NULL : on_mav_sensor;
+    a->mav_h.on_engage = on_engage;
+    a->t_start_ns = rt_now_ns();
+    a->next_hb_ns = a->t_start_ns; /* first heartbeat at once */
+    return 0;
+}
+
+void app_hooks(app *a, rt_hooks *h)
+{
+    memset(h, 0, sizeof *h);
+    h->ctx = a;
+    h->fds[h->nfds++] = a->mav.fd;
+    if (a->use_can) {
+        h->fds[h->nfds++] = a->can.fd;
+    }
+    h->drain = hook_drain;
+    h->step = hook_step;
+    h->timeout = hook_timeout;
+    h->service = hook_service;
+}
+
+void app_close(app *a)
+{
+    if (a->use_can) {
+        can_socket_close(&a->can);
+    }
+    mav_udp_close(&a->mav);
+}
+
+static double us(int64_t ns)
+{
+    return (double)ns / 1000.0;
+}
+
+void app_print_summary(const app *a, FILE *f, const char *reason)
+{
+    const fg_counters *g = &a->guard.n;
+    (void)fprintf(f,
+                  "ase_rac: stop reason=%s steps=%llu fault_steps=%llu held_steps=%llu "
+                  "step_errors=%llu overwritten=%llu clipped=%llu faults_raised=%llu "
+                  "crc_errors=%u counter_errors=%u rx_errors=%u sensor_timeouts=%u "
+                  "repeated=%u stale=%u skipped=%u bad_length=%u unknown_id=%u error_frames=%u "
+                  "bad_value=%u sensor_invalid=%u mav_parse_errors=%u tx_errors=%llu "
+                  "deadline_misses=%u ticks_skipped=%u "
+                  "wake_err_us_p50=%.1f wake_err_us_p99=%.1f wake_err_us_max=%.1f "
+                  "step_us_p50=%.2f step_us_p99=%.2f step_us_max=%.2f\n",
+                  reason, (unsigned long long)a->n.steps, (unsigned long long)a->n.fault_steps,
+                  (unsigned long long)a->n.held_steps, (unsigned long long)a->n.step_errors,
+                  (unsigned long long)a->n.overwritten, (unsigned long long)a->n.clipped,
+                  (unsigned long long)a->n.faults_raised, g->crc_errors, g->counter_errors,
+                  g->rx_errors, g->sensor_timeouts, g->repeated, g->stale, g->skipped,
+                  g->bad_length, g->unknown_id, g->error_frames, g->bad_value, g->sensor_invalid,
+                  a->mav.n.parse_errors, (unsigned long long)a->n.tx_errors,
+                  a->rt.deadline_misses, a->rt.ticks_skipped,
+                  us(hist_quantile_ns(&a->rt.wake, 0.5)), us(hist_quantile_ns(&a->rt.wake, 0.99)),
+                  us(a->rt.wake.count ? a->rt.wake.max_ns : 0),
+                  us(hist_quantile_ns(&a->step_time, 0.5)),
+                  us(hist_quantile_ns(&a->step_time, 0.99)),
+                  us(a->step_time.count ? a->step_time.max_ns : 0));
+}

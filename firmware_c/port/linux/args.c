@@ -1,0 +1,273 @@
+/* args.c - see args.h. Accepts "--opt value" and "--opt=value". */
+#include "args.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "param_table.h"
+
+#define DEFAULT_IFACE "vcan0"
+#define DEFAULT_IDLE_TIMEOUT_S 30.0
+#define DEFAULT_RX_WINDOW_MS 10.0 /* 80 % of the 12.5 ms period: leaves time to step */
+#define DEFAULT_TIMEOUT_FAULT_PERIODS 2u
+
+void args_usage(FILE *f)
+{
+    (void)fputs(
+        "usage: ase_rac --case NAME --link can|mavlink [--iface vcan0]\n"
+        "               --mode lockstep|realtime --mav-bind 127.0.0.1:PORT\n"
+        "               --gcs-peer 127.0.0.1:PORT [--plant-peer 127.0.0.1:PORT]\n"
+        "               [--engage] [--param NAME=VALUE ...] [--duration-s N]\n"
+        "               [--idle-timeout-s N] [--rx-window-ms N] [--timeout-fault-periods N]\n"
+        "  --case NAME        design case of the generated table\n"
+        "  --link             sensor/command lane: SocketCAN or MAVLink/UDP\n"
+        "  --iface IF         CAN interface (default vcan0)\n"
+        "  --mode             lockstep: step on each sample; realtime: own 80 Hz clock\n"
+        "  --mav-bind         our MAVLink UDP address (PORT 0 = any free port, printed)\n"
+        "  --gcs-peer         ground station: HEARTBEAT, ASE_CTRL_STATUS\n"
+        "  --plant-peer       plant (required with --link mavlink): ASE_HIL_COMMAND\n"
+        "  --engage           engage at start, as MAV_CMD_ASE_ENGAGE param1=1\n"
+        "  --param NAME=VALUE set a controller parameter (repeatable)\n"
+        "  --duration-s N     exit 0 after N s of wall time (default: until SIGINT/SIGTERM)\n"
+        "  --idle-timeout-s N lockstep: exit 3 after N s without a sample (default 30, 0=never)\n"
+        "  --rx-window-ms N   realtime: wait up to N ms after a tick for the sample (default 10)\n"
+        "  --timeout-fault-periods N  realtime: fault after N periods without a sample "
+        "(default 2)\n"
+        "exit: 0 clean stop, 1 runtime/system failure, 2 bad arguments, 3 lockstep idle timeout\n",
+        f);
+}
+
+static int parse_double(const char *s, double *out)
+{
+    char *end = NULL;
+    errno = 0;
+    const double v = strtod(s, &end);
+    if (s[0] == '\0' || *end != '\0' || errno != 0 || !isfinite(v)) {
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+/* Format the one-line reason into err; always returns ARGS_ERROR. */
+static args_status bad(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static args_status bad(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    (void)vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+    return ARGS_ERROR;
+}
+
+static args_status apply_param(const char *nv, rac_params *prm, char *err, size_t errlen)
+{
+    char name[64];
+    const char *eq = strchr(nv, '=');
+    double v;
+
+    if (eq == NULL || eq == nv || (size_t)(eq - nv) >= sizeof name) {
+        return bad(err, errlen, "--param '%s': expected NAME=VALUE", nv);
+    }
+    memcpy(name, nv, (size_t)(eq - nv));
+    name[eq - nv] = '\0';
+    if (parse_double(eq + 1, &v) != 0) {
+        return bad(err, errlen, "--param %s: '%s' is not a number", name, eq + 1);
+    }
+    switch (prm_set(prm, name, v)) {
+    case PRM_OK:
+        return ARGS_OK;
+    case PRM_E_NAME: {
+        char known[512];
+        size_t used = 0;
+        known[0] = '\0';
+        for (unsigned i = 0; i < prm_count() && used + 1u < sizeof known; ++i) {
+            const int w = snprintf(known + used, sizeof known - used, "%s%s", i ? " " : "",
+                                   prm_name(i));
+            if (w < 0) {
+                break;
+            }
+            used += (size_t)w;
+        }
+        return bad(err, errlen, "--param: unknown parameter '%s' (known: %s)", name, known);
+    }
+    case PRM_E_VALUE:
+    default:
+        return bad(err, errlen, "--param %s: bad value '%s' for its type", name, eq + 1);
+    }
+}
+
+static void defaults(args_config *cfg)
+{
+    memset(cfg, 0, sizeof *cfg);
+    cfg->iface = DEFAULT_IFACE;
+    cfg->mode = RT_LOCKSTEP;
+    cfg->idle_timeout_s = DEFAULT_IDLE_TIMEOUT_S;
+    cfg->rx_window_ms = DEFAULT_RX_WINDOW_MS;
+    cfg->timeout_fault_periods = DEFAULT_TIMEOUT_FAULT_PERIODS;
+}
+
+/* Options seen, to check the required ones at the end. */
+typedef struct {
+    bool link, mode, bind, gcs;
+} seen_set;
+
+static args_status one_option(const char *opt, const char *val, args_config *cfg,
+                              rac_params *prm, seen_set *seen, char *err, size_t errlen)
+{
+    char epmsg[160];
+    double d;
+
+    if (strcmp(opt, "--case") == 0) {
+        if (val[0] == '\0') {
+            return bad(err, errlen, "--case: empty name");
+        }
+        cfg->case_name = val;
+    } else if (strcmp(opt, "--link") == 0) {
+        if (strcmp(val, "can") == 0) {
+            cfg->link = ARGS_LINK_CAN;
+        } else if (strcmp(val, "mavlink") == 0) {
+            cfg->link = ARGS_LINK_MAVLINK;
+        } else {
+            return bad(err, errlen, "--link: '%s' is not can or mavlink", val);
+        }
+        seen->link = true;
+    } else if (strcmp(opt, "--iface") == 0) {
+        if (val[0] == '\0') {
+            return bad(err, errlen, "--iface: empty name");
+        }
+        cfg->iface = val;
+    } else if (strcmp(opt, "--mode") == 0) {
+        if (strcmp(val, "lockstep") == 0) {
+            cfg->mode = RT_LOCKSTEP;
+        } else if (strcmp(val, "realtime") == 0) {
+            cfg->mode = RT_REALTIME;
+        } else {
+            return bad(err, errlen, "--mode: '%s' is not lockstep or realtime", val);
+        }
+        seen->mode = true;
+    } else if (strcmp(opt, "--mav-bind") == 0 || strcmp(opt, "--gcs-peer") == 0 ||
+               strcmp(opt, "--plant-peer") == 0) {
+        mav_endpoint ep;
+        if (mav_parse_endpoint(val, &ep, epmsg, sizeof epmsg) != 0) {
+            return bad(err, errlen, "%s: %s", opt, epmsg);
+        }
+        if (strcmp(opt, "--mav-bind") == 0) {
+            cfg->mav_bind = ep;
+            seen->bind = true;
+        } else {
+            if (ep.port == 0u) {
+                return bad(err, errlen, "%s: port 0 is not a peer address", opt);
+            }
+            if (strcmp(opt, "--gcs-peer") == 0) {
+                cfg->gcs_peer = ep;
+                seen->gcs = true;
+            } else {
+                cfg->plant_peer = ep;
+                cfg->has_plant_peer = true;
+            }
+        }
+    } else if (strcmp(opt, "--param") == 0) {
+        return apply_param(val, prm, err, errlen);
+    } else if (strcmp(opt, "--duration-s") == 0 || strcmp(opt, "--idle-timeout-s") == 0 ||
+               strcmp(opt, "--rx-window-ms") == 0) {
+        if (parse_double(val, &d) != 0 || d < 0.0) {
+            return bad(err, errlen, "%s: '%s' is not a number >= 0", opt, val);
+        }
+        if (strcmp(opt, "--duration-s") == 0) {
+            cfg->duration_s = d;
+        } else if (strcmp(opt, "--idle-timeout-s") == 0) {
+            cfg->idle_timeout_s = d;
+        } else {
+            if (d <= 0.0 || d >= 12.5) {
+                return bad(err, errlen, "%s: '%s' must be > 0 and < 12.5 (the period)", opt, val);
+            }
+            cfg->rx_window_ms = d;
+        }
+    } else if (strcmp(opt, "--timeout-fault-periods") == 0) {
+        if (parse_double(val, &d) != 0 || d < 1.0 || d > 10000.0 || floor(d) != d) {
+            return bad(err, errlen, "%s: '%s' is not an integer 1..10000", opt, val);
+        }
+        cfg->timeout_fault_periods = (unsigned)d;
+    } else {
+        return bad(err, errlen, "unknown option '%s'", opt);
+    }
+    return ARGS_OK;
+}
+
+static bool takes_value(const char *opt)
+{
+    return strcmp(opt, "--engage") != 0 && strcmp(opt, "--help") != 0 && strcmp(opt, "-h") != 0;
+}
+
+args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_params *prm,
+                       char *err, size_t errlen)
+{
+    seen_set seen = {false, false, false, false};
+    defaults(cfg);
+    err[0] = '\0';
+
+    for (int i = 1; i < argc; ++i) {
+        char opt[48];
+        const char *arg = argv[i];
+        const char *val = NULL;
+        const char *eq = strchr(arg, '=');
+
+        if (strncmp(arg, "--", 2) != 0 && strcmp(arg, "-h") != 0) {
+            return bad(err, errlen, "unexpected argument '%s'", arg);
+        }
+        if (eq != NULL && (size_t)(eq - arg) < sizeof opt) {
+            memcpy(opt, arg, (size_t)(eq - arg));
+            opt[eq - arg] = '\0';
+            val = eq + 1;
+        } else if (strlen(arg) < sizeof opt) {
+            memcpy(opt, arg, strlen(arg) + 1u);
+        } else {
+            return bad(err, errlen, "unknown option '%s'", arg);
+        }
+        if (!takes_value(opt)) {
+            if (val != NULL) {
+                return bad(err, errlen, "%s takes no value", opt);
+            }
+            if (strcmp(opt, "--engage") != 0) { /* --help or -h */
+                cfg->help = true;
+                return ARGS_OK;
+            }
+            cfg->engage = true;
+            continue;
+        }
+        if (val == NULL) {
+            if (i + 1 >= argc) {
+                return bad(err, errlen, "%s needs a value", opt);
+            }
+            val = argv[++i];
+        }
+        if (one_option(opt, val, cfg, prm, &seen, err, errlen) != ARGS_OK) {
+            return ARGS_ERROR;
+        }
+    }
+
+    if (cfg->case_name == NULL) {
+        return bad(err, errlen, "--case is required");
+    }
+    if (!seen.link) {
+        return bad(err, errlen, "--link is required (can or mavlink)");
+    }
+    if (!seen.mode) {
+        return bad(err, errlen, "--mode is required (lockstep or realtime)");
+    }
+    if (!seen.bind) {
+        return bad(err, errlen, "--mav-bind is required");
+    }
+    if (!seen.gcs) {
+        return bad(err, errlen, "--gcs-peer is required");
+    }
+    if (cfg->link == ARGS_LINK_MAVLINK && !cfg->has_plant_peer) {
+        return bad(err, errlen, "--plant-peer is required with --link mavlink");
+    }
+    return ARGS_OK;
+}

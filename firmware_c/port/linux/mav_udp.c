@@ -1,0 +1,309 @@
+/* mav_udp.c - see mav_udp.h. Linux only. */
+#include "mav_udp.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#define MAV_RX_BUF 2048u       /* several MAVLink 2 packets (<= 280 B each) per datagram */
+#define MAV_MAX_DGRAMS_PER_DRAIN 64u /* bound the time one drain can take */
+
+int mav_parse_endpoint(const char *text, mav_endpoint *ep, char *err, size_t errlen)
+{
+    char host[64];
+    const char *colon = (text != NULL) ? strrchr(text, ':') : NULL;
+    struct in_addr a;
+
+    if (colon == NULL || colon == text || (size_t)(colon - text) >= sizeof host) {
+        (void)snprintf(err, errlen, "'%s' is not HOST:PORT", text ? text : "");
+        return -1;
+    }
+    memcpy(host, text, (size_t)(colon - text));
+    host[colon - text] = '\0';
+    if (inet_pton(AF_INET, host, &a) != 1) {
+        (void)snprintf(err, errlen, "'%s': '%s' is not an IPv4 address", text, host);
+        return -1;
+    }
+    char *end = NULL;
+    errno = 0;
+    const unsigned long port = strtoul(colon + 1, &end, 10);
+    if (colon[1] == '\0' || *end != '\0' || errno != 0 || port > 65535ul) {
+        (void)snprintf(err, errlen, "'%s': bad port '%s'", text, colon + 1);
+        return -1;
+    }
+    ep->addr = ntohl(a.s_addr);
+    ep->port = (uint16_t)port;
+    if ((ep->addr >> 24) != 127u) {
+        (void)snprintf(err, errlen, "'%s': only loopback (127.0.0.0/8) addresses are allowed",
+                       text);
+        return -1;
+    }
+    return 0;
+}
+
+static struct sockaddr_in to_sockaddr(const mav_endpoint *ep)
+{
+    struct sockaddr_in sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sin_family = AF_INET;
+    sa.sin_addr.s_addr = htonl(ep->addr);
+    sa.sin_port = htons(ep->port);
+    return sa;
+}
+
+int mav_udp_open(mav_udp *m, const mav_udp_config *cfg, char *err, size_t errlen)
+{
+    memset(m, 0, sizeof *m);
+    m->cfg = *cfg;
+    m->fd = socket(AF_INET, SOCK_DGRAM, 0);
+    if (m->fd < 0) {
+        (void)snprintf(err, errlen, "MAVLink socket: %s", strerror(errno));
+        return -1;
+    }
+    const int flags = fcntl(m->fd, F_GETFL, 0);
+    struct sockaddr_in sa = to_sockaddr(&cfg->bind);
+    if (flags < 0 || fcntl(m->fd, F_SETFL, flags | O_NONBLOCK) != 0 ||
+        bind(m->fd, (const struct sockaddr *)&sa, sizeof sa) != 0) {
+        (void)snprintf(err, errlen, "MAVLink bind %u.%u.%u.%u:%u: %s", cfg->bind.addr >> 24,
+                       (cfg->bind.addr >> 16) & 0xFFu, (cfg->bind.addr >> 8) & 0xFFu,
+                       cfg->bind.addr & 0xFFu, cfg->bind.port, strerror(errno));
+        (void)close(m->fd);
+        m->fd = -1;
+        return -1;
+    }
+    socklen_t len = sizeof sa;
+    if (getsockname(m->fd, (struct sockaddr *)&sa, &len) == 0) {
+        m->bound_port = ntohs(sa.sin_port);
+    }
+    mavlink_reset_channel_status(cfg->chan);
+    return 0;
+}
+
+void mav_udp_close(mav_udp *m)
+{
+    if (m->fd >= 0) {
+        (void)close(m->fd);
+    }
+    m->fd = -1;
+}
+
+static unsigned send_msg(mav_udp *m, const struct sockaddr_in *to, const mavlink_message_t *msg)
+{
+    uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+    const uint16_t len = mavlink_msg_to_send_buffer(buf, msg);
+    const ssize_t n = sendto(m->fd, buf, len, 0, (const struct sockaddr *)to, sizeof *to);
+    if (n != (ssize_t)len) {
+        m->n.tx_errors++;
+        return 1u;
+    }
+    m->n.tx_messages++;
+    return 0u;
+}
+
+static unsigned send_dest(mav_udp *m, unsigned dest, const mavlink_message_t *msg)
+{
+    unsigned failed = 0;
+    if ((dest & MAV_TO_GCS) != 0u) {
+        const struct sockaddr_in to = to_sockaddr(&m->cfg.gcs);
+        failed += send_msg(m, &to, msg);
+    }
+    if ((dest & MAV_TO_PLANT) != 0u && m->cfg.has_plant) {
+        const struct sockaddr_in to = to_sockaddr(&m->cfg.plant);
+        failed += send_msg(m, &to, msg);
+    }
+    return failed;
+}
+
+static void ack(mav_udp *m, const struct sockaddr_in *to, const mavlink_message_t *req,
+                uint16_t command, uint8_t result)
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_command_ack_pack_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                            command, result, 0, 0, req->sysid, req->compid);
+    (void)send_msg(m, to, &msg);
+    m->n.commands++;
+}
+
+static bool for_us(const mav_udp *m, uint8_t sys, uint8_t comp)
+{
+    return (sys == 0u || sys == m->cfg.sysid) && (comp == 0u || comp == m->cfg.compid);
+}
+
+static uint8_t engage_result(const mav_udp_handlers *h, float param1)
+{
+    if (h->on_engage == NULL) {
+        return MAV_RESULT_UNSUPPORTED;
+    }
+    if (param1 == 1.0f) {
+        return h->on_engage(h->user, true);
+    }
+    if (param1 == 0.0f) {
+        return h->on_engage(h->user, false);
+    }
+    return MAV_RESULT_DENIED; /* NaN, 0.5, 2: the dialect allows only 0 and 1 */
+}
+
+static void on_command_long(mav_udp *m, const mav_udp_handlers *h, const mavlink_message_t *msg,
+                            const struct sockaddr_in *from)
+{
+    mavlink_command_long_t c;
+    mavlink_msg_command_long_decode(msg, &c);
+    if (!for_us(m, c.target_system, c.target_component)) {
+        m->n.not_for_us++;
+        return;
+    }
+    const uint8_t result =
+        (c.command == MAV_CMD_ASE_ENGAGE) ? engage_result(h, c.param1) : MAV_RESULT_UNSUPPORTED;
+    ack(m, from, msg, c.command, result);
+}
+
+static void on_command_int(mav_udp *m, const mavlink_message_t *msg,
+                           const struct sockaddr_in *from)
+{
+    mavlink_command_int_t c;
+    mavlink_msg_command_int_decode(msg, &c);
+    if (!for_us(m, c.target_system, c.target_component)) {
+        m->n.not_for_us++;
+        return;
+    }
+    /* answered, so a GCS that tries COMMAND_INT first learns to fall back */
+    const uint8_t result =
+        (c.command == MAV_CMD_ASE_ENGAGE) ? MAV_RESULT_COMMAND_LONG_ONLY : MAV_RESULT_UNSUPPORTED;
+    ack(m, from, msg, c.command, result);
+}
+
+static void on_sensor(const mav_udp_handlers *h, const mavlink_message_t *msg)
+{
+    mavlink_ase_hil_sensor_t s;
+    link_sample raw;
+
+    mavlink_msg_ase_hil_sensor_decode(msg, &s);
+    memset(&raw, 0, sizeof raw);
+    raw.counter = s.sample;
+    raw.time_usec = s.time_usec;
+    raw.y[LINK_Y_TIP_LE] = (double)s.tip_accel_le;
+    raw.y[LINK_Y_TIP_TE] = (double)s.tip_accel_te;
+    raw.y[LINK_Y_FUS_ROLL] = (double)s.fus_roll;
+    raw.y[LINK_Y_FUS_YAW] = (double)s.fus_yaw;
+    raw.valid = (uint8_t)(s.valid & 0x0Fu);
+    h->on_sensor(h->user, &raw);
+}
+
+static void dispatch(mav_udp *m, const mav_udp_handlers *h, const mavlink_message_t *msg,
+                     const struct sockaddr_in *from)
+{
+    m->n.messages++;
+    switch (msg->msgid) {
+    case MAVLINK_MSG_ID_ASE_HIL_SENSOR:
+        if (h->on_sensor == NULL) { /* CAN lane: sensors come on the bus, not here */
+            m->n.unhandled++;
+        } else {
+            on_sensor(h, msg);
+        }
+        break;
+    case MAVLINK_MSG_ID_COMMAND_LONG:
+        on_command_long(m, h, msg, from);
+        break;
+    case MAVLINK_MSG_ID_COMMAND_INT:
+        on_command_int(m, msg, from);
+        break;
+    case MAVLINK_MSG_ID_HEARTBEAT:
+        m->n.heartbeats++;
+        break;
+    default:
+        m->n.unhandled++;
+        break;
+    }
+}
+
+/* Parse one datagram byte by byte. UDP keeps messages whole, so a parser left mid-message
+   at the end of a datagram means a truncated message: count it and start clean. */
+static unsigned parse_datagram(mav_udp *m, const mav_udp_handlers *h, const uint8_t *buf,
+                               size_t len, const struct sockaddr_in *from)
+{
+    mavlink_message_t msg;
+    mavlink_status_t st;
+    mavlink_status_t *chan = mavlink_get_channel_status(m->cfg.chan);
+    unsigned handled = 0;
+
+    for (size_t i = 0; i < len; ++i) {
+        const uint8_t got = mavlink_parse_char(m->cfg.chan, buf[i], &msg, &st);
+        /* the parser moves its error count into st on every byte */
+        m->n.parse_errors += st.packet_rx_drop_count;
+        if (got == MAVLINK_FRAMING_OK) {
+            dispatch(m, h, &msg, from);
+            handled++;
+        }
+    }
+    /* a bad CRC on the last byte is only noted in the channel status: collect it */
+    m->n.parse_errors += chan->parse_error;
+    chan->parse_error = 0;
+    if (chan->parse_state != MAVLINK_PARSE_STATE_IDLE &&
+        chan->parse_state != MAVLINK_PARSE_STATE_UNINIT) {
+        m->n.truncated++;
+        mavlink_reset_channel_status(m->cfg.chan);
+    }
+    return handled;
+}
+
+unsigned mav_udp_drain(mav_udp *m, const mav_udp_handlers *h)
+{
+    uint8_t buf[MAV_RX_BUF];
+    unsigned handled = 0;
+
+    for (unsigned k = 0; k < MAV_MAX_DGRAMS_PER_DRAIN; ++k) {
+        struct sockaddr_in from;
+        socklen_t flen = sizeof from;
+        /* MSG_TRUNC: the return value is the real datagram size, so cut datagrams show */
+        const ssize_t n = recvfrom(m->fd, buf, sizeof buf, MSG_TRUNC, (struct sockaddr *)&from,
+                                   &flen);
+        if (n < 0) {
+            if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+                m->n.socket_errors++; /* e.g. ECONNREFUSED reported for an earlier send */
+                continue;
+            }
+            break;
+        }
+        m->n.datagrams++;
+        size_t len = (size_t)n;
+        if (len > sizeof buf) {
+            m->n.truncated++;
+            len = sizeof buf;
+        }
+        handled += parse_datagram(m, h, buf, len, &from);
+    }
+    return handled;
+}
+
+unsigned mav_udp_send_heartbeat(mav_udp *m, unsigned dest, uint8_t base_mode,
+                                uint32_t custom_mode, uint8_t system_status)
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_heartbeat_pack_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                          MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_GENERIC, base_mode,
+                                          custom_mode, system_status);
+    return send_dest(m, dest, &msg);
+}
+
+unsigned mav_udp_send_status(mav_udp *m, unsigned dest, const mavlink_ase_ctrl_status_t *st)
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_ase_ctrl_status_encode_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                                  st);
+    return send_dest(m, dest, &msg);
+}
+
+unsigned mav_udp_send_command(mav_udp *m, uint32_t sample_echo, const float u_deg[4])
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_ase_hil_command_pack_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                                sample_echo, u_deg[0], u_deg[1], u_deg[2],
+                                                u_deg[3]);
+    return send_dest(m, MAV_TO_PLANT, &msg);
+}

@@ -1,0 +1,200 @@
+/* rt_loop.c - see rt_loop.h. */
+#include "rt_loop.h"
+
+#include <errno.h>
+#include <poll.h>
+#include <time.h>
+
+int64_t rt_now_ns(void)
+{
+    struct timespec ts;
+    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * RT_NS_PER_S + (int64_t)ts.tv_nsec;
+}
+
+static struct timespec to_ts(int64_t ns)
+{
+    struct timespec ts;
+    if (ns < 0) {
+        ns = 0;
+    }
+    ts.tv_sec = (time_t)(ns / RT_NS_PER_S);
+    ts.tv_nsec = (long)(ns % RT_NS_PER_S);
+    return ts;
+}
+
+void rt_stats_init(rt_stats *st)
+{
+    st->ticks = 0;
+    st->steps = 0;
+    st->deadline_misses = 0;
+    st->ticks_skipped = 0;
+    st->timeouts = 0;
+    st->wake_err_last_ns = 0;
+    hist_init(&st->wake, 1000);
+}
+
+int rt_wait_readable(const int *fds, unsigned nfds, int64_t deadline_ns, const sigset_t *mask)
+{
+    struct pollfd p[RT_MAX_FDS];
+    const unsigned n = nfds > RT_MAX_FDS ? RT_MAX_FDS : nfds;
+    for (unsigned i = 0; i < n; ++i) {
+        p[i].fd = fds[i];
+        p[i].events = POLLIN;
+        p[i].revents = 0;
+    }
+    const int64_t left = deadline_ns - rt_now_ns();
+    const struct timespec ts = to_ts(left);
+    /* ppoll unblocks the stop signals only while waiting: no lost-wake-up race. */
+    const int r = ppoll(p, (nfds_t)n, &ts, mask);
+    if (r > 0) {
+        return 1;
+    }
+    if (r == 0) {
+        return 0;
+    }
+    return (errno == EINTR) ? -1 : -2;
+}
+
+int rt_sleep_until(int64_t t_ns)
+{
+    const struct timespec ts = to_ts(t_ns);
+    int r;
+    do {
+        r = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL);
+    } while (r == EINTR); /* absolute time: just sleep again */
+    return r;
+}
+
+int64_t rt_next_tick(int64_t due_ns, int64_t period_ns, int64_t now_ns, uint32_t *skipped)
+{
+    int64_t next = due_ns + period_ns;
+    if (next <= now_ns) {
+        /* overran by one or more periods: drop the missed ticks, keep the phase */
+        const int64_t behind = (now_ns - next) / period_ns + 1;
+        next += behind * period_ns;
+        *skipped += (uint32_t)behind;
+    }
+    return next;
+}
+
+static bool stop_requested(volatile sig_atomic_t *stop)
+{
+    return stop != NULL && *stop != 0;
+}
+
+static rt_exit run_realtime(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
+                            volatile sig_atomic_t *stop, int64_t end_ns)
+{
+    int64_t due = rt_now_ns() + cfg->period_ns;
+    unsigned consecutive = 0;
+
+    for (;;) {
+        if (stop_requested(stop)) {
+            return RT_EXIT_STOPPED;
+        }
+        if (end_ns != 0 && due >= end_ns) {
+            return RT_EXIT_DURATION;
+        }
+        if (rt_sleep_until(due) != 0) {
+            return RT_EXIT_ERROR;
+        }
+        const int64_t woke = rt_now_ns();
+        st->ticks++;
+        st->wake_err_last_ns = woke - due;
+        hist_add(&st->wake, woke - due);
+        if (h->service != NULL) {
+            h->service(h->ctx, woke);
+        }
+
+        const int64_t window_end = due + cfg->rx_window_ns;
+        bool ready = h->drain(h->ctx);
+        while (!ready && rt_now_ns() < window_end) {
+            const int w = rt_wait_readable(h->fds, h->nfds, window_end, cfg->wait_mask);
+            if (w == -1 && stop_requested(stop)) {
+                return RT_EXIT_STOPPED;
+            }
+            if (w == -2) {
+                return RT_EXIT_ERROR;
+            }
+            if (w == 1) {
+                ready = h->drain(h->ctx);
+            }
+        }
+        if (ready) {
+            consecutive = 0;
+            h->step(h->ctx, true);
+            st->steps++;
+        } else {
+            consecutive++;
+            st->timeouts++;
+            if (h->timeout != NULL && h->timeout(h->ctx, consecutive)) {
+                h->step(h->ctx, false);
+                st->steps++;
+            }
+        }
+
+        const int64_t done = rt_now_ns();
+        if (done > due + cfg->period_ns) {
+            st->deadline_misses++;
+        }
+        due = rt_next_tick(due, cfg->period_ns, done, &st->ticks_skipped);
+    }
+}
+
+static int64_t min_nonzero(int64_t a, int64_t b)
+{
+    if (a == 0) {
+        return b;
+    }
+    if (b == 0) {
+        return a;
+    }
+    return a < b ? a : b;
+}
+
+static rt_exit run_lockstep(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
+                            volatile sig_atomic_t *stop, int64_t end_ns)
+{
+    int64_t last_sample = rt_now_ns();
+    const int64_t service_ns = cfg->service_ns > 0 ? cfg->service_ns : 100000000LL;
+
+    for (;;) {
+        if (stop_requested(stop)) {
+            return RT_EXIT_STOPPED;
+        }
+        int64_t now = rt_now_ns();
+        if (h->service != NULL) {
+            h->service(h->ctx, now);
+        }
+        if (end_ns != 0 && now >= end_ns) {
+            return RT_EXIT_DURATION;
+        }
+        if (h->drain(h->ctx)) {
+            h->step(h->ctx, true);
+            st->ticks++;
+            st->steps++;
+            last_sample = rt_now_ns();
+            continue; /* more may be queued; drain again before sleeping */
+        }
+        const int64_t idle_end = cfg->idle_timeout_ns > 0 ? last_sample + cfg->idle_timeout_ns : 0;
+        if (idle_end != 0 && now >= idle_end) {
+            return RT_EXIT_IDLE;
+        }
+        const int64_t deadline = min_nonzero(min_nonzero(now + service_ns, idle_end), end_ns);
+        const int w = rt_wait_readable(h->fds, h->nfds, deadline, cfg->wait_mask);
+        if (w == -2) {
+            return RT_EXIT_ERROR;
+        }
+    }
+}
+
+rt_exit rt_run(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
+               volatile sig_atomic_t *stop)
+{
+    const int64_t end_ns = cfg->duration_ns > 0 ? rt_now_ns() + cfg->duration_ns : 0;
+    if (cfg->mode == RT_REALTIME) {
+        return run_realtime(cfg, h, st, stop, end_ns);
+    }
+    return run_lockstep(cfg, h, st, stop, end_ns);
+}

@@ -1,0 +1,86 @@
+/*
+ * rt_loop.h - timing policy of the controller process, and nothing else.
+ *
+ * realtime: own 80 Hz clock, clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) to each tick;
+ *   then wait (ppoll) up to a window for a fresh sample and step as soon as it is there.
+ *   Wake-up error, deadline misses and timeouts are counted; after an overrun the loop
+ *   resynchronises to the next future tick instead of catching up in a burst.
+ * lockstep: block (ppoll with timeout) until a sample is ready and step at once; the plant
+ *   paces the loop. Exits when no sample came for idle_timeout.
+ *
+ * What "ready" and "step" mean is the caller's business (hooks), so this is testable with
+ * a pipe and fake hooks.
+ */
+#ifndef RAC_PORT_RT_LOOP_H
+#define RAC_PORT_RT_LOOP_H
+
+#include <signal.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "hist.h"
+
+#define RT_MAX_FDS 4u
+#define RT_NS_PER_S 1000000000LL
+#define RT_PERIOD_80HZ_NS 12500000LL
+
+typedef enum { RT_LOCKSTEP = 0, RT_REALTIME = 1 } rt_mode;
+
+typedef enum {
+    RT_EXIT_STOPPED = 0,  /* *stop became non-zero (signal) */
+    RT_EXIT_DURATION = 1, /* duration elapsed */
+    RT_EXIT_IDLE = 2,     /* lockstep: no sample within idle_timeout */
+    RT_EXIT_ERROR = 3     /* poll/clock failure (errno kept) */
+} rt_exit;
+
+typedef struct {
+    rt_mode mode;
+    int64_t period_ns;       /* realtime tick period */
+    int64_t rx_window_ns;    /* realtime: wait this long after a tick for a fresh sample */
+    int64_t idle_timeout_ns; /* lockstep: exit after this long without a sample; 0 = never */
+    int64_t duration_ns;     /* stop after this long; 0 = until *stop */
+    int64_t service_ns;      /* lockstep: longest wait between service() calls */
+    const sigset_t *wait_mask; /* signal mask while waiting (ppoll), NULL = unchanged */
+} rt_config;
+
+typedef struct {
+    void *ctx;
+    int fds[RT_MAX_FDS]; /* watched for input */
+    unsigned nfds;
+    /* Read all pending input; true when a sample is ready to step on. */
+    bool (*drain)(void *ctx);
+    /* Step on the ready sample (fresh) or, after a timeout, on held data (!fresh). */
+    void (*step)(void *ctx, bool fresh);
+    /* Realtime: no sample within the window; consecutive counts such ticks.
+       Return true to step on held data anyway. May be NULL (never step). */
+    bool (*timeout)(void *ctx, unsigned consecutive);
+    /* Periodic work (heartbeats); called every tick / wake-up. May be NULL. */
+    void (*service)(void *ctx, int64_t now_ns);
+} rt_hooks;
+
+typedef struct {
+    uint64_t ticks;           /* realtime ticks, or lockstep steps */
+    uint64_t steps;
+    uint32_t deadline_misses; /* steps that ended after the next tick began */
+    uint32_t ticks_skipped;   /* ticks dropped to resynchronise after an overrun */
+    uint32_t timeouts;        /* realtime ticks without a sample in the window */
+    int64_t wake_err_last_ns;
+    hist wake;                /* wake-up error (realtime), 1 us bins */
+} rt_stats;
+
+int64_t rt_now_ns(void);
+void rt_stats_init(rt_stats *st);
+/*
+ * Wait until an fd is readable or the absolute CLOCK_MONOTONIC deadline passes.
+ * Returns 1 readable, 0 deadline, -1 interrupted by a signal (EINTR), -2 error.
+ */
+int rt_wait_readable(const int *fds, unsigned nfds, int64_t deadline_ns, const sigset_t *mask);
+/* Sleep to an absolute CLOCK_MONOTONIC time (clock_nanosleep, TIMER_ABSTIME). */
+int rt_sleep_until(int64_t t_ns);
+/* Next tick strictly after now, given the tick that was due (no burst catch-up). */
+int64_t rt_next_tick(int64_t due_ns, int64_t period_ns, int64_t now_ns, uint32_t *skipped);
+
+rt_exit rt_run(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
+               volatile sig_atomic_t *stop);
+
+#endif

@@ -1,0 +1,329 @@
+/*
+ * rac_controller.c - the mode state machine and the per-sample step (blocks 6-9).
+ *
+ * Modes: OFF (not engaged) -> ARMED (engaged, block 8 watching) -> IDENTIFYING (switched
+ * on; MMFR acts on the database model while MPE refines it) -> ACTIVE (MPE one-step error
+ * below 5 %) -> LOGGED_OFF (block 9: stable for logoff_time_s and the identified open loop
+ * is stable; block 8 may switch on again). FAULT: input fault, adaptation frozen and the
+ * last command faded to neutral over fade_time_s.
+ */
+#include "rac/rac_controller.h"
+
+#include <math.h>
+#include <stddef.h>
+
+#include "rac_linalg.h"
+#include "rac_mmfr.h"
+#include "rac_mpe.h"
+
+#define RAC_ID_CONVERGED_ERR ((rac_real)0.05)
+
+void rac_params_default(rac_params *prm)
+{
+    prm->kappa = (rac_real)0.3;
+    prm->window = 32u;
+    prm->mpe_lambda = (rac_real)1.0;
+    prm->q_weight = (rac_real)1.0;
+    prm->r_weight = (rac_real)0.01;
+    prm->switch_on_g = (rac_real)1.5;
+    prm->logoff_g = (rac_real)0.05;
+    prm->logoff_time_s = (rac_real)2.0;
+    prm->u_limit_deg[0] = (rac_real)25.0;
+    prm->u_limit_deg[1] = (rac_real)20.0;
+    prm->u_limit_deg[2] = (rac_real)10.0;
+    prm->u_limit_deg[3] = (rac_real)10.0;
+    prm->dt = (rac_real)(1.0 / 80.0);
+    prm->guard_regularise = true;
+    prm->guard_bound_adaptation = true;
+    prm->theta_trust = (rac_real)0.2;
+    prm->guard_input_reference = false;
+    prm->fade_time_s = (rac_real)0.25;
+}
+
+rac_status rac_params_check(const rac_params *prm)
+{
+    if (prm == NULL) {
+        return RAC_E_ARG;
+    }
+    const bool ok = prm->kappa > (rac_real)0 && prm->kappa < (rac_real)1 && prm->window >= 4u &&
+                    prm->window <= RAC_S_MAX && prm->mpe_lambda >= (rac_real)0 &&
+                    prm->q_weight > (rac_real)0 && prm->r_weight > (rac_real)0 &&
+                    prm->switch_on_g > (rac_real)0 && prm->logoff_g >= (rac_real)0 &&
+                    prm->logoff_time_s > (rac_real)0 && prm->dt > (rac_real)0 &&
+                    prm->dt < (rac_real)1 && prm->theta_trust > (rac_real)0 &&
+                    prm->fade_time_s > (rac_real)0;
+    if (!ok) {
+        return RAC_E_RANGE;
+    }
+    for (uint16_t i = 0u; i < RAC_M; ++i) {
+        if (!(prm->u_limit_deg[i] > (rac_real)0 && prm->u_limit_deg[i] <= (rac_real)30)) {
+            return RAC_E_RANGE;
+        }
+    }
+    return RAC_OK;
+}
+
+static void reset_histories(rac_controller *c)
+{
+    for (uint16_t i = 0u; i < RAC_P_MAX * RAC_Q_MAX; ++i) {
+        c->Y[i] = (rac_real)0;
+        c->Yhat[i] = (rac_real)0;
+    }
+    for (uint16_t i = 0u; i < RAC_M * (RAC_Q_MAX - 1u); ++i) {
+        c->W[i] = (rac_real)0;
+    }
+    for (uint16_t i = 0u; i < RAC_M; ++i) {
+        c->u_last[i] = (rac_real)0;
+    }
+    c->win_head = 0u;
+    c->win_count = 0u;
+    c->have_phi_prev = false;
+}
+
+rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm)
+{
+    if (c == NULL || design == NULL || prm == NULL) {
+        return RAC_E_ARG;
+    }
+    if (design->p == 0u || design->p > RAC_P_MAX || design->q < 2u || design->q > RAC_Q_MAX) {
+        return RAC_E_ARG;
+    }
+    const rac_status st = rac_params_check(prm);
+    if (st != RAC_OK) {
+        return st;
+    }
+    c->design = design;
+    c->prm = *prm;
+    c->p = design->p;
+    c->q = design->q;
+    c->nphi = (uint16_t)((design->p + RAC_M) * design->q);
+    for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
+        for (uint16_t i = 0u; i < RAC_NPHI_MAX; ++i) {
+            c->theta[r][i] = design->theta0[r][i];
+        }
+    }
+    reset_histories(c);
+    c->mode = RAC_MODE_OFF;
+    c->id_state = RAC_ID_NONE;
+    c->engaged = false;
+    c->fault = false;
+    c->fade = (rac_real)0;
+    c->env_now = (rac_real)0;
+    c->stable_samples = 0u;
+    c->rep.mode = RAC_MODE_OFF;
+    c->rep.id_state = RAC_ID_NONE;
+    c->rep.case_id = design->case_id;
+    c->rep.id_error = (rac_real)1;
+    c->rep.samples = 0u;
+    c->rep.switch_on_sample = 0u;
+    return RAC_OK;
+}
+
+void rac_engage(rac_controller *c, bool engage)
+{
+    c->engaged = engage;
+    if (engage) {
+        if (c->mode == RAC_MODE_OFF || c->mode == RAC_MODE_LOGGED_OFF) {
+            c->mode = RAC_MODE_ARMED;
+        }
+    } else if (c->mode != RAC_MODE_FAULT) {
+        if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
+            c->fade = (rac_real)1; /* pilot disengage: fade the last command out */
+        }
+        c->mode = RAC_MODE_OFF;
+    }
+}
+
+void rac_fault(rac_controller *c, bool active)
+{
+    if (active && !c->fault) {
+        c->fault = true;
+        c->fade = (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) ? (rac_real)1
+                                                                                   : c->fade;
+        c->mode = RAC_MODE_FAULT;
+    } else if (!active && c->fault) {
+        /* Good data again: histories restart from the new data, switch-on logic rearmed. */
+        c->fault = false;
+        reset_histories(c);
+        c->mode = c->engaged ? RAC_MODE_ARMED : RAC_MODE_OFF;
+    }
+}
+
+const rac_report *rac_get_report(const rac_controller *c)
+{
+    return &c->rep;
+}
+
+/* Block 9's stability test of the identified open loop: ||(J_p + I_p alpha)^64||_F < 0.5. */
+static bool identified_open_loop_stable(rac_controller *c)
+{
+    const uint16_t pq = (uint16_t)(c->p * c->q);
+    rac_real(*m)[RAC_P_MAX * RAC_Q_MAX] = c->work_m[0];
+    rac_real(*t)[RAC_P_MAX * RAC_Q_MAX] = c->work_m[1];
+    for (uint16_t i = 0u; i < pq; ++i) {
+        for (uint16_t j = 0u; j < pq; ++j) {
+            m[i][j] = (i < c->p) ? c->theta[i][j] : ((j + c->p == i) ? (rac_real)1 : (rac_real)0);
+        }
+    }
+    rac_real norm2 = (rac_real)0;
+    for (uint16_t sq = 0u; sq < 6u; ++sq) {
+        norm2 = (rac_real)0;
+        for (uint16_t i = 0u; i < pq; ++i) {
+            for (uint16_t j = 0u; j < pq; ++j) {
+                rac_real s = (rac_real)0;
+                for (uint16_t k = 0u; k < pq; ++k) {
+                    s += m[i][k] * m[k][j];
+                }
+                t[i][j] = s;
+                norm2 += s * s;
+            }
+        }
+        if (!(norm2 < (rac_real)1e12)) {
+            return false;
+        }
+        for (uint16_t i = 0u; i < pq; ++i) {
+            for (uint16_t j = 0u; j < pq; ++j) {
+                m[i][j] = t[i][j];
+            }
+        }
+    }
+    return norm2 < (rac_real)0.25;
+}
+
+static void track_envelope(rac_controller *c, const rac_real *y)
+{
+    /* Decaying peak of the wing-tip channels (time constant 0.25 s, about one LCO cycle). */
+    const rac_real decay = (rac_real)exp(-(double)(c->prm.dt / (rac_real)0.25));
+    rac_real env = c->env_now * decay;
+    for (uint16_t i = 0u; i < c->p && i < 2u; ++i) {
+        const rac_real a = (rac_real)fabs((double)y[i]);
+        if (a > env) {
+            env = a;
+        }
+    }
+    c->env_now = env;
+}
+
+static void neutral_or_fade(rac_controller *c, rac_real *u)
+{
+    if (c->fade > (rac_real)0) {
+        c->fade -= c->prm.dt / c->prm.fade_time_s;
+        if (c->fade < (rac_real)0) {
+            c->fade = (rac_real)0;
+        }
+    }
+    for (uint16_t i = 0u; i < RAC_M; ++i) {
+        u[i] = c->u_last[i] * c->fade;
+    }
+}
+
+rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
+{
+    if (c == NULL || u_deg == NULL || c->design == NULL) {
+        return RAC_E_ARG;
+    }
+    c->rep.samples++;
+    if (c->mode == RAC_MODE_FAULT || y_in == NULL || !rac_all_finite(y_in, c->p)) {
+        neutral_or_fade(c, u_deg);
+        c->rep.mode = c->mode;
+        return (y_in == NULL || rac_all_finite(y_in, c->p)) ? RAC_OK : RAC_E_NONFINITE;
+    }
+    const uint16_t p = c->p;
+    const uint16_t pq = (uint16_t)(c->p * c->q);
+    const uint16_t mw = (uint16_t)(RAC_M * (c->q - 1u));
+    /* Y_k = [y_k; Y_{k-1} shifted] */
+    for (uint16_t i = (uint16_t)(pq - 1u); i >= p; --i) {
+        c->Y[i] = c->Y[i - p];
+    }
+    for (uint16_t i = 0u; i < p; ++i) {
+        c->Y[i] = y_in[i];
+    }
+    if (c->have_phi_prev) {
+        rac_mpe_push(c, c->phi_prev, y_in);
+    }
+    track_envelope(c, y_in);
+
+    /* Block 8: switch-on on a growing oscillation crossing the threshold. */
+    if ((c->mode == RAC_MODE_ARMED || c->mode == RAC_MODE_LOGGED_OFF) &&
+        c->env_now > c->prm.switch_on_g) {
+        c->mode = RAC_MODE_IDENTIFYING;
+        c->id_state = RAC_ID_INITIAL_MODEL;
+        c->rep.switch_on_sample = c->rep.samples;
+        c->stable_samples = 0u;
+        for (uint16_t i = 0u; i < pq; ++i) {
+            c->Yhat[i] = c->Y[i];
+        }
+    }
+
+    rac_real u[RAC_M] = {0};
+    rac_status st = RAC_OK;
+    if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
+        if (c->win_count >= c->nphi / 2u) {
+            st = rac_mpe_update(c);
+            if (st == RAC_OK) {
+                const bool conv = c->rep.id_error < RAC_ID_CONVERGED_ERR;
+                c->id_state = conv ? RAC_ID_CONVERGED : RAC_ID_CONVERGING;
+                if (conv) {
+                    c->mode = RAC_MODE_ACTIVE;
+                }
+            }
+        }
+        const rac_status sc = rac_mmfr_control(c, u);
+        if (sc != RAC_OK) {
+            /* Divergence guard: fall back to the database model, restart from the data. */
+            for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
+                for (uint16_t i = 0u; i < RAC_NPHI_MAX; ++i) {
+                    c->theta[r][i] = c->design->theta0[r][i];
+                }
+            }
+            c->id_state = RAC_ID_DIVERGED;
+            for (uint16_t i = 0u; i < RAC_M; ++i) {
+                u[i] = (rac_real)0;
+            }
+            st = sc;
+        }
+        for (uint16_t i = 0u; i < RAC_M; ++i) {
+            const rac_real lim = c->prm.u_limit_deg[i];
+            u[i] = u[i] > lim ? lim : (u[i] < -lim ? -lim : u[i]);
+        }
+        rac_mmfr_estimator(c, u);
+        /* Block 9: log off when stable long enough and the identified open loop is stable. */
+        c->stable_samples = (c->env_now < c->prm.logoff_g) ? c->stable_samples + 1u : 0u;
+        if ((rac_real)c->stable_samples * c->prm.dt >= c->prm.logoff_time_s &&
+            identified_open_loop_stable(c)) {
+            c->mode = RAC_MODE_LOGGED_OFF;
+            c->fade = (rac_real)1;
+        }
+        for (uint16_t i = 0u; i < RAC_M; ++i) {
+            c->u_last[i] = u[i];
+            u_deg[i] = u[i];
+        }
+    } else {
+        neutral_or_fade(c, u_deg);
+        for (uint16_t i = 0u; i < RAC_M; ++i) {
+            u[i] = u_deg[i];
+        }
+    }
+    /* phi_k = [Y_k; u_k; W_k], then W_{k+1} = [u_k; W_k shifted]. */
+    for (uint16_t i = 0u; i < pq; ++i) {
+        c->phi_prev[i] = c->Y[i];
+    }
+    for (uint16_t i = 0u; i < RAC_M; ++i) {
+        c->phi_prev[pq + i] = u[i];
+    }
+    for (uint16_t i = 0u; i < mw; ++i) {
+        c->phi_prev[pq + RAC_M + i] = c->W[i];
+    }
+    c->have_phi_prev = true;
+    if (mw > 0u) {
+        for (uint16_t i = (uint16_t)(mw - 1u); i >= RAC_M; --i) {
+            c->W[i] = c->W[i - RAC_M];
+        }
+        for (uint16_t i = 0u; i < RAC_M; ++i) {
+            c->W[i] = u[i];
+        }
+    }
+    c->rep.mode = c->mode;
+    c->rep.id_state = c->id_state;
+    return st;
+}

@@ -1,0 +1,88 @@
+#include "rac_linalg.h"
+
+#include <math.h>
+#include <stddef.h>
+
+rac_status rac_chol_solve(rac_real *a, uint16_t n, uint16_t lda, rac_real *b, uint16_t nrhs,
+                          uint16_t ldb, rac_real min_pivot_rel)
+{
+    if (a == NULL || b == NULL || n == 0u || lda < n || ldb < nrhs) {
+        return RAC_E_ARG;
+    }
+    rac_real dmax = (rac_real)0;
+    for (uint16_t i = 0u; i < n; ++i) {
+        const rac_real d = a[(uint32_t)i * lda + i];
+        if (!isfinite(d)) {
+            return RAC_E_NONFINITE;
+        }
+        if (d > dmax) {
+            dmax = d;
+        }
+    }
+    if (!(dmax > (rac_real)0)) {
+        return RAC_E_SINGULAR;
+    }
+    const rac_real floor_pivot = min_pivot_rel * dmax;
+    /* Cholesky-Banachiewicz: lower factor L in the lower triangle of a. */
+    for (uint16_t j = 0u; j < n; ++j) {
+        rac_real s = a[(uint32_t)j * lda + j];
+        for (uint16_t k = 0u; k < j; ++k) {
+            const rac_real l = a[(uint32_t)j * lda + k];
+            s -= l * l;
+        }
+        if (!(s > floor_pivot)) {
+            return RAC_E_SINGULAR;
+        }
+        const rac_real ljj = (rac_real)sqrt((double)s);
+        a[(uint32_t)j * lda + j] = ljj;
+        for (uint16_t i = (uint16_t)(j + 1u); i < n; ++i) {
+            rac_real t = a[(uint32_t)i * lda + j];
+            for (uint16_t k = 0u; k < j; ++k) {
+                t -= a[(uint32_t)i * lda + k] * a[(uint32_t)j * lda + k];
+            }
+            a[(uint32_t)i * lda + j] = t / ljj;
+        }
+    }
+    for (uint16_t c = 0u; c < nrhs; ++c) {
+        /* forward: L z = b */
+        for (uint16_t i = 0u; i < n; ++i) {
+            rac_real t = b[(uint32_t)i * ldb + c];
+            for (uint16_t k = 0u; k < i; ++k) {
+                t -= a[(uint32_t)i * lda + k] * b[(uint32_t)k * ldb + c];
+            }
+            b[(uint32_t)i * ldb + c] = t / a[(uint32_t)i * lda + i];
+        }
+        /* backward: L^T x = z */
+        for (uint16_t ii = n; ii > 0u; --ii) {
+            const uint16_t i = (uint16_t)(ii - 1u);
+            rac_real t = b[(uint32_t)i * ldb + c];
+            for (uint16_t k = (uint16_t)(i + 1u); k < n; ++k) {
+                t -= a[(uint32_t)k * lda + i] * b[(uint32_t)k * ldb + c];
+            }
+            b[(uint32_t)i * ldb + c] = t / a[(uint32_t)i * lda + i];
+        }
+    }
+    return rac_all_finite(b, 1u) ? RAC_OK : RAC_E_NONFINITE;
+}
+
+void rac_matvec(const rac_real *m, uint16_t rows, uint16_t cols, uint16_t ld,
+                const rac_real *x, rac_real *y, bool accumulate)
+{
+    for (uint16_t i = 0u; i < rows; ++i) {
+        rac_real s = accumulate ? y[i] : (rac_real)0;
+        for (uint16_t j = 0u; j < cols; ++j) {
+            s += m[(uint32_t)i * ld + j] * x[j];
+        }
+        y[i] = s;
+    }
+}
+
+bool rac_all_finite(const rac_real *x, uint16_t n)
+{
+    for (uint16_t i = 0u; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return false;
+        }
+    }
+    return true;
+}

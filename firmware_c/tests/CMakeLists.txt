@@ -1,0 +1,49 @@
+# Unit tests (plain C, nonzero exit on failure) and port tests over loopback UDP.
+
+# A fake core (tests/fakes) lets the whole port, main.c included, be tested without the
+# real algorithm; ase_rac_fake is that build of main.c. Never installed or shipped.
+add_library(rac_fake_core STATIC fakes/fake_rac_core.c)
+target_include_directories(rac_fake_core PUBLIC fakes ${CMAKE_SOURCE_DIR}/include)
+target_compile_options(rac_fake_core PRIVATE ${RAC_WARNINGS})
+target_link_libraries(rac_fake_core PUBLIC m)
+
+add_executable(ase_rac_fake ${CMAKE_SOURCE_DIR}/port/linux/main.c)
+target_compile_options(ase_rac_fake PRIVATE ${RAC_WARNINGS})
+target_link_libraries(ase_rac_fake PRIVATE rac_port_linux rac_fake_core)
+
+function(rac_test name)
+  add_executable(${name} ${name}.c)
+  target_compile_options(${name} PRIVATE ${RAC_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+endfunction()
+
+rac_test(test_crc8 rac_link)
+rac_test(test_frame_guard rac_link)
+rac_test(test_cmd_encode rac_link)
+rac_test(test_param_table rac_link)
+rac_test(test_args rac_port_linux rac_fake_core)
+rac_test(test_hist rac_port_linux)
+find_package(Threads REQUIRED)
+rac_test(test_rt_loop rac_port_linux Threads::Threads)
+rac_test(test_mav_udp rac_port_linux)
+rac_test(test_can_socket rac_port_linux) # exits 77 (skipped) where the kernel has no CAN
+
+# End to end: ase_rac_fake as a child process, this test as plant and ground station.
+add_executable(test_ase_rac_e2e test_ase_rac_e2e.c)
+target_compile_options(test_ase_rac_e2e PRIVATE ${RAC_WARNINGS})
+target_link_libraries(test_ase_rac_e2e PRIVATE rac_port_linux)
+add_test(NAME test_ase_rac_e2e COMMAND test_ase_rac_e2e $<TARGET_FILE:ase_rac_fake>)
+set_tests_properties(test_ase_rac_e2e PROPERTIES TIMEOUT 120)
+
+if(RAC_HAVE_CORE)
+  # The real binary: command-line contract only (case names belong to the design table).
+  add_test(NAME ase_rac_help COMMAND ase_rac --help)
+  add_test(NAME ase_rac_bad_args COMMAND ase_rac --link bogus)
+  set_tests_properties(ase_rac_bad_args PROPERTIES WILL_FAIL ON)
+  add_test(NAME ase_rac_unknown_case COMMAND ase_rac --case no_such_case --link mavlink
+           --mode lockstep --mav-bind 127.0.0.1:0 --gcs-peer 127.0.0.1:9
+           --plant-peer 127.0.0.1:9)
+  set_tests_properties(ase_rac_unknown_case PROPERTIES WILL_FAIL ON)
+endif()

@@ -1,0 +1,138 @@
+/* test_args.c - the ase_rac command line: required options, forms, every error path. */
+#include <string.h>
+
+#include "args.h"
+#include "test_util.h"
+
+#define ARGC(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+static rac_params prm;
+static args_config cfg;
+static char err[512];
+
+static args_status parse(int argc, char **argv)
+{
+    memset(&prm, 0, sizeof prm);
+    prm.kappa = 0.5;
+    return args_parse(argc, argv, &cfg, &prm, err, sizeof err);
+}
+
+static bool err_has(const char *s)
+{
+    return strstr(err, s) != NULL;
+}
+
+static void test_good(void)
+{
+    char *a[] = {"ase_rac", "--case", "lco1", "--link", "mavlink", "--mode", "realtime",
+                 "--mav-bind", "127.0.0.1:14560", "--gcs-peer", "127.0.0.1:14550",
+                 "--plant-peer=127.0.0.2:14570", "--engage", "--param", "kappa=0.25",
+                 "--param=window=12", "--duration-s", "2.5", "--rx-window-ms=8",
+                 "--timeout-fault-periods", "3", "--idle-timeout-s", "0"};
+    CHECK(parse(ARGC(a), a) == ARGS_OK);
+    CHECK(strcmp(cfg.case_name, "lco1") == 0);
+    CHECK(cfg.link == ARGS_LINK_MAVLINK && cfg.mode == RT_REALTIME);
+    CHECK(cfg.mav_bind.addr == 0x7F000001u && cfg.mav_bind.port == 14560u);
+    CHECK(cfg.gcs_peer.port == 14550u);
+    CHECK(cfg.has_plant_peer && cfg.plant_peer.addr == 0x7F000002u && cfg.plant_peer.port == 14570u);
+    CHECK(cfg.engage && cfg.duration_s == 2.5 && cfg.rx_window_ms == 8.0);
+    CHECK(cfg.timeout_fault_periods == 3u && cfg.idle_timeout_s == 0.0);
+    CHECK(prm.kappa == (rac_real)0.25 && prm.window == 12u);
+    CHECK(strcmp(cfg.iface, "vcan0") == 0);
+
+    char *b[] = {"ase_rac", "--case", "x", "--link", "can", "--iface", "can0", "--mode",
+                 "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:1"};
+    CHECK(parse(ARGC(b), b) == ARGS_OK);
+    CHECK(cfg.link == ARGS_LINK_CAN && cfg.mode == RT_LOCKSTEP && !cfg.has_plant_peer);
+    CHECK(strcmp(cfg.iface, "can0") == 0 && cfg.mav_bind.port == 0u);
+    CHECK(cfg.idle_timeout_s == 30.0 && cfg.timeout_fault_periods == 2u && !cfg.engage);
+    CHECK(cfg.duration_s == 0.0 && cfg.rx_window_ms == 10.0);
+
+    char *h[] = {"ase_rac", "--help"};
+    CHECK(parse(ARGC(h), h) == ARGS_OK && cfg.help);
+    char *h2[] = {"ase_rac", "-h"};
+    CHECK(parse(ARGC(h2), h2) == ARGS_OK && cfg.help);
+}
+
+static void test_required(void)
+{
+    char *no_case[] = {"ase_rac", "--link", "can", "--mode", "lockstep", "--mav-bind",
+                       "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
+    CHECK(parse(ARGC(no_case), no_case) == ARGS_ERROR && err_has("--case"));
+    char *no_link[] = {"ase_rac", "--case", "c", "--mode", "lockstep", "--mav-bind",
+                       "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
+    CHECK(parse(ARGC(no_link), no_link) == ARGS_ERROR && err_has("--link"));
+    char *no_mode[] = {"ase_rac", "--case", "c", "--link", "can", "--mav-bind",
+                       "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
+    CHECK(parse(ARGC(no_mode), no_mode) == ARGS_ERROR && err_has("--mode"));
+    char *no_bind[] = {"ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep",
+                       "--gcs-peer", "127.0.0.1:2"};
+    CHECK(parse(ARGC(no_bind), no_bind) == ARGS_ERROR && err_has("--mav-bind"));
+    char *no_gcs[] = {"ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep",
+                      "--mav-bind", "127.0.0.1:1"};
+    CHECK(parse(ARGC(no_gcs), no_gcs) == ARGS_ERROR && err_has("--gcs-peer"));
+    char *no_plant[] = {"ase_rac", "--case", "c", "--link", "mavlink", "--mode", "lockstep",
+                        "--mav-bind", "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
+    CHECK(parse(ARGC(no_plant), no_plant) == ARGS_ERROR && err_has("--plant-peer"));
+}
+
+#define BASE "ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep", "--mav-bind", \
+             "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"
+
+static void test_bad_values(void)
+{
+    char *a1[] = {BASE, "--link", "bogus"};
+    CHECK(parse(ARGC(a1), a1) == ARGS_ERROR && err_has("bogus"));
+    char *a2[] = {BASE, "--mode", "fast"};
+    CHECK(parse(ARGC(a2), a2) == ARGS_ERROR && err_has("fast"));
+    char *a3[] = {BASE, "--gcs-peer", "10.0.0.1:5"};
+    CHECK(parse(ARGC(a3), a3) == ARGS_ERROR && err_has("loopback"));
+    char *a4[] = {BASE, "--gcs-peer", "127.0.0.1:99999"};
+    CHECK(parse(ARGC(a4), a4) == ARGS_ERROR && err_has("port"));
+    char *a5[] = {BASE, "--gcs-peer", "127.0.0.1:"};
+    CHECK(parse(ARGC(a5), a5) == ARGS_ERROR);
+    char *a6[] = {BASE, "--gcs-peer", "localhost:5"};
+    CHECK(parse(ARGC(a6), a6) == ARGS_ERROR && err_has("IPv4"));
+    char *a7[] = {BASE, "--gcs-peer", "127.0.0.1"};
+    CHECK(parse(ARGC(a7), a7) == ARGS_ERROR && err_has("HOST:PORT"));
+    char *a8[] = {BASE, "--gcs-peer", "127.0.0.1:0"};
+    CHECK(parse(ARGC(a8), a8) == ARGS_ERROR && err_has("port 0"));
+    char *a9[] = {BASE, "--param", "bogus=1"};
+    CHECK(parse(ARGC(a9), a9) == ARGS_ERROR && err_has("bogus") && err_has("kappa"));
+    char *a10[] = {BASE, "--param", "kappa=abc"};
+    CHECK(parse(ARGC(a10), a10) == ARGS_ERROR && err_has("not a number"));
+    char *a11[] = {BASE, "--param", "kappa"};
+    CHECK(parse(ARGC(a11), a11) == ARGS_ERROR && err_has("NAME=VALUE"));
+    char *a12[] = {BASE, "--param", "window=1.5"};
+    CHECK(parse(ARGC(a12), a12) == ARGS_ERROR && err_has("window"));
+    char *a13[] = {BASE, "--duration-s", "-1"};
+    CHECK(parse(ARGC(a13), a13) == ARGS_ERROR);
+    char *a14[] = {BASE, "--duration-s", "nan"};
+    CHECK(parse(ARGC(a14), a14) == ARGS_ERROR);
+    char *a15[] = {BASE, "--rx-window-ms", "13"};
+    CHECK(parse(ARGC(a15), a15) == ARGS_ERROR);
+    char *a16[] = {BASE, "--timeout-fault-periods", "0"};
+    CHECK(parse(ARGC(a16), a16) == ARGS_ERROR);
+    char *a17[] = {BASE, "--timeout-fault-periods", "1.5"};
+    CHECK(parse(ARGC(a17), a17) == ARGS_ERROR);
+    char *a18[] = {BASE, "--engage=1"};
+    CHECK(parse(ARGC(a18), a18) == ARGS_ERROR && err_has("no value"));
+    char *a19[] = {BASE, "--frobnicate", "1"};
+    CHECK(parse(ARGC(a19), a19) == ARGS_ERROR && err_has("frobnicate"));
+    char *a20[] = {BASE, "stray"};
+    CHECK(parse(ARGC(a20), a20) == ARGS_ERROR && err_has("stray"));
+    char *a21[] = {BASE, "--case"};
+    CHECK(parse(ARGC(a21), a21) == ARGS_ERROR && err_has("needs a value"));
+    char *a22[] = {BASE, "--case", ""};
+    CHECK(parse(ARGC(a22), a22) == ARGS_ERROR);
+    char *a23[] = {BASE, "--idle-timeout-s", "x"};
+    CHECK(parse(ARGC(a23), a23) == ARGS_ERROR);
+}
+
+int main(void)
+{
+    test_good();
+    test_required();
+    test_bad_values();
+    return test_report("test_args");
+}

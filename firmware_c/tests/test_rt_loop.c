@@ -1,0 +1,295 @@
+/* test_rt_loop.c - timing policy with fake hooks: tick arithmetic, realtime timeouts,
+   overrun resynchronisation without a burst, stepping as soon as input arrives, lockstep
+   idle exit, stop flag and signal wake-up. Bounds are loose: a shared CI host is no RTOS. */
+#include <errno.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "rt_loop.h"
+#include "test_util.h"
+
+#define MS 1000000LL
+#define MAX_STEPS 256
+
+typedef struct {
+    int fd;                 /* read end of a pipe, or -1 */
+    bool always_ready;
+    unsigned steps, timeouts, services;
+    unsigned last_consecutive;
+    int64_t step_at[MAX_STEPS];
+    int64_t slow_step_ns;   /* the 3rd step takes this long */
+    unsigned stop_after;    /* set *stop after this many steps (0 = never) */
+    volatile sig_atomic_t *stop;
+} fake;
+
+static bool f_drain(void *ctx)
+{
+    fake *f = ctx;
+    if (f->always_ready) {
+        return true;
+    }
+    char b;
+    return f->fd >= 0 && read(f->fd, &b, 1) == 1; /* one sample per byte */
+}
+
+static void f_step(void *ctx, bool fresh)
+{
+    fake *f = ctx;
+    (void)fresh;
+    if (f->steps < MAX_STEPS) {
+        f->step_at[f->steps] = rt_now_ns();
+    }
+    f->steps++;
+    if (f->steps == 3u && f->slow_step_ns > 0) {
+        const struct timespec ts = {0, (long)f->slow_step_ns};
+        (void)nanosleep(&ts, NULL);
+    }
+    if (f->stop_after != 0u && f->steps >= f->stop_after) {
+        *f->stop = 1;
+    }
+}
+
+static bool f_timeout(void *ctx, unsigned consecutive)
+{
+    fake *f = ctx;
+    f->timeouts++;
+    f->last_consecutive = consecutive;
+    return false;
+}
+
+static void f_service(void *ctx, int64_t now)
+{
+    fake *f = ctx;
+    (void)now;
+    f->services++;
+}
+
+static rt_hooks hooks_for(fake *f)
+{
+    rt_hooks h;
+    memset(&h, 0, sizeof h);
+    h.ctx = f;
+    if (f->fd >= 0) {
+        h.fds[h.nfds++] = f->fd;
+    }
+    h.drain = f_drain;
+    h.step = f_step;
+    h.timeout = f_timeout;
+    h.service = f_service;
+    return h;
+}
+
+static rt_config cfg_for(rt_mode mode, int64_t duration_ns)
+{
+    rt_config c;
+    memset(&c, 0, sizeof c);
+    c.mode = mode;
+    c.period_ns = RT_PERIOD_80HZ_NS;
+    c.rx_window_ns = 10 * MS;
+    c.duration_ns = duration_ns;
+    c.service_ns = 20 * MS;
+    return c;
+}
+
+static rt_stats st; /* holds a histogram: keep off the stack */
+
+static void test_next_tick(void)
+{
+    uint32_t skipped = 0;
+    CHECK(rt_next_tick(0, 10, 5, &skipped) == 10 && skipped == 0u);
+    CHECK(rt_next_tick(0, 10, 10, &skipped) == 20 && skipped == 1u);
+    skipped = 0;
+    CHECK(rt_next_tick(0, 10, 35, &skipped) == 40 && skipped == 3u);
+    skipped = 0;
+    CHECK(rt_next_tick(100, 10, 109, &skipped) == 110 && skipped == 0u);
+}
+
+static void test_realtime_no_input(void)
+{
+    fake f;
+    memset(&f, 0, sizeof f);
+    f.fd = -1;
+    const rt_config c = cfg_for(RT_REALTIME, 250 * MS);
+    const rt_hooks h = hooks_for(&f);
+    rt_stats_init(&st);
+    const int64_t t0 = rt_now_ns();
+    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
+    const int64_t took = rt_now_ns() - t0;
+    CHECK(took >= 240 * MS && took < 1000 * MS);
+    CHECK(st.ticks >= 15u && st.ticks <= 21u); /* 250 ms / 12.5 ms = 20 */
+    CHECK(f.timeouts == st.ticks && st.timeouts == st.ticks);
+    CHECK(f.last_consecutive == st.ticks); /* never reset: no sample ever */
+    CHECK(f.steps == 0u && f.services == st.ticks);
+    CHECK(st.wake.count == st.ticks);
+    CHECK(st.wake_err_last_ns >= 0);
+}
+
+static void test_realtime_overrun(void)
+{
+    fake f;
+    memset(&f, 0, sizeof f);
+    f.fd = -1;
+    f.always_ready = true;
+    f.slow_step_ns = 45 * MS; /* spans 3+ periods */
+    const rt_config c = cfg_for(RT_REALTIME, 300 * MS);
+    const rt_hooks h = hooks_for(&f);
+    rt_stats_init(&st);
+    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
+    CHECK(st.deadline_misses >= 1u);
+    CHECK(st.ticks_skipped >= 2u);
+    /* no burst: every step after the first is at least most of a period after the last */
+    int64_t min_gap = INT64_MAX;
+    for (unsigned i = 1; i < f.steps && i < MAX_STEPS; ++i) {
+        const int64_t g = f.step_at[i] - f.step_at[i - 1];
+        if (g < min_gap) {
+            min_gap = g;
+        }
+    }
+    CHECK(f.steps >= 8u);
+    CHECK(min_gap > 6 * MS);
+}
+
+/* Writes one byte every period, 3 ms after the loop's ticks would be at best. */
+typedef struct {
+    int fd;
+    int count;
+    int64_t sent_at[64];
+} feeder;
+
+static void *feed(void *arg)
+{
+    feeder *fd = arg;
+    int64_t t = rt_now_ns() + 20 * MS;
+    for (int i = 0; i < fd->count; ++i) {
+        (void)rt_sleep_until(t);
+        fd->sent_at[i] = rt_now_ns();
+        if (write(fd->fd, "x", 1) != 1) {
+            break;
+        }
+        t += RT_PERIOD_80HZ_NS;
+    }
+    return NULL;
+}
+
+static void test_realtime_steps_on_arrival(void)
+{
+    int p[2];
+    CHECK(pipe(p) == 0);
+    (void)fcntl(p[0], F_SETFL, O_NONBLOCK);
+    fake f;
+    memset(&f, 0, sizeof f);
+    f.fd = p[0];
+    feeder fd = {p[1], 20, {0}};
+    pthread_t th;
+    const rt_config c = cfg_for(RT_REALTIME, 400 * MS);
+    const rt_hooks h = hooks_for(&f);
+    rt_stats_init(&st);
+    CHECK(pthread_create(&th, NULL, feed, &fd) == 0);
+    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
+    (void)pthread_join(th, NULL);
+    CHECK(f.steps >= 15u && f.steps <= 20u);
+    /* latency from write to step: within the window, so well under a period mostly */
+    unsigned fast = 0;
+    for (unsigned i = 0; i < f.steps && i < 20u; ++i) {
+        const int64_t lat = f.step_at[i] - fd.sent_at[i];
+        if (lat >= 0 && lat < 5 * MS) {
+            fast++;
+        }
+    }
+    CHECK(fast * 2u >= f.steps); /* at least half stepped within 5 ms of arrival */
+    (void)close(p[0]);
+    (void)close(p[1]);
+}
+
+static void test_lockstep(void)
+{
+    int p[2];
+    CHECK(pipe(p) == 0);
+    (void)fcntl(p[0], F_SETFL, O_NONBLOCK);
+    CHECK(write(p[1], "abcde", 5) == 5);
+    fake f;
+    memset(&f, 0, sizeof f);
+    f.fd = p[0];
+    rt_config c = cfg_for(RT_LOCKSTEP, 0);
+    c.idle_timeout_ns = 150 * MS;
+    const rt_hooks h = hooks_for(&f);
+    rt_stats_init(&st);
+    const int64_t t0 = rt_now_ns();
+    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_IDLE);
+    const int64_t took = rt_now_ns() - t0;
+    CHECK(f.steps == 5u && st.steps == 5u);
+    CHECK(took >= 150 * MS && took < 1000 * MS);
+    CHECK(f.services >= 5u); /* heartbeats go on while idle */
+    CHECK(f.timeouts == 0u); /* lockstep never times out per period */
+
+    /* stop flag from a hook */
+    volatile sig_atomic_t stop = 0;
+    CHECK(write(p[1], "abcde", 5) == 5);
+    memset(&f, 0, sizeof f);
+    f.fd = p[0];
+    f.stop_after = 2;
+    f.stop = &stop;
+    const rt_hooks h2 = hooks_for(&f);
+    CHECK(rt_run(&c, &h2, &st, &stop) == RT_EXIT_STOPPED && f.steps == 2u);
+
+    /* duration ends a lockstep run too */
+    char drainbuf[8];
+    while (read(p[0], drainbuf, sizeof drainbuf) > 0) {
+    }
+    memset(&f, 0, sizeof f);
+    f.fd = p[0];
+    c = cfg_for(RT_LOCKSTEP, 100 * MS);
+    const rt_hooks h3 = hooks_for(&f);
+    CHECK(rt_run(&c, &h3, &st, NULL) == RT_EXIT_DURATION);
+    (void)close(p[0]);
+    (void)close(p[1]);
+}
+
+static volatile sig_atomic_t g_sig;
+static void on_sig(int s)
+{
+    (void)s;
+    g_sig = 1;
+}
+
+static void test_signal_wakes_wait(void)
+{
+    struct sigaction sa;
+    sigset_t block, wait_mask;
+    int p[2];
+    CHECK(pipe(p) == 0);
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sig;
+    (void)sigaction(SIGUSR1, &sa, NULL);
+    (void)sigemptyset(&block);
+    (void)sigaddset(&block, SIGUSR1);
+    (void)sigprocmask(SIG_BLOCK, &block, &wait_mask);
+    (void)sigdelset(&wait_mask, SIGUSR1);
+    (void)raise(SIGUSR1); /* pending while blocked: must not be lost */
+    CHECK(g_sig == 0);
+    const int64_t t0 = rt_now_ns();
+    CHECK(rt_wait_readable(&p[0], 1, t0 + 2000 * MS, &wait_mask) == -1);
+    CHECK(g_sig == 1);
+    CHECK(rt_now_ns() - t0 < 500 * MS);
+    CHECK(rt_wait_readable(&p[0], 1, rt_now_ns() + 10 * MS, &wait_mask) == 0);
+    CHECK(write(p[1], "x", 1) == 1);
+    CHECK(rt_wait_readable(&p[0], 1, rt_now_ns() + 1000 * MS, &wait_mask) == 1);
+    (void)sigprocmask(SIG_UNBLOCK, &block, NULL);
+    (void)close(p[0]);
+    (void)close(p[1]);
+}
+
+int main(void)
+{
+    test_next_tick();
+    test_realtime_no_input();
+    test_realtime_overrun();
+    test_realtime_steps_on_arrival();
+    test_lockstep();
+    test_signal_wakes_wait();
+    return test_report("test_rt_loop");
+}

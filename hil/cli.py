@@ -1,0 +1,113 @@
+"""The `hil` command line.
+
+    hil run SCENARIO.toml [--link can|mavlink] [--mode lockstep|realtime] [--open-loop]
+            [--seed N] [--out DIR] [--no-reference]
+
+Exit codes: 0 every expectation held, 1 an expectation failed, 2 bad input or rig failure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def _fmt(v: Any) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, list):
+        return "[" + ", ".join(_fmt(x) for x in v) + "]"
+    if isinstance(v, float):
+        return f"{v:.3f}"
+    return str(v)
+
+
+def print_summary(summary: dict[str, Any], out: Path) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    con = Console(stderr=False)
+    verdict = "[green]PASSED[/]" if summary["passed"] else "[red]FAILED[/]"
+    title = (f"{summary['scenario']}  link={summary['link']} mode={summary['mode']} "
+             f"{'open loop' if summary.get('open_loop') else 'closed loop'}  {verdict}")
+    tab = Table(title=title)
+    tab.add_column("expectation")
+    tab.add_column("limit", justify="right")
+    tab.add_column("measured", justify="right")
+    tab.add_column("result")
+    for row in summary.get("expectations", []):
+        tab.add_row(row["name"], _fmt(row["limit"]), _fmt(row["measured"]),
+                    "[green]pass[/]" if row["passed"] else "[red]FAIL[/]")
+    con.print(tab)
+    m = summary.get("metrics", {})
+    keys = ("switch_on_t_s", "identification_time_s", "suppression_time_s", "max_tip_accel_g",
+            "max_surface_deg", "lco_amplitude_g", "open_loop_lco_amplitude_g")
+    con.print("  ".join(f"{k}={_fmt(m[k])}" for k in keys if k in m))
+    tm = summary.get("timing", {})
+    con.print(f"timing: real-time factor {_fmt(tm.get('real_time_factor'))}, "
+              f"sensor->command latency p50 {_fmt(tm.get('latency_us_p50'))} us, "
+              f"p99 {_fmt(tm.get('latency_us_p99'))} us, max {_fmt(tm.get('latency_us_max'))} us")
+    con.print(f"report: {out / 'report.html'}")
+
+
+def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
+    from hil.run import RigError, RunOptions, needs_vm, run_scenario
+    from hil.scenario import ScenarioError, load_scenario
+
+    path = Path(ns.scenario)
+    try:
+        scn = load_scenario(path)
+    except ScenarioError as exc:
+        print(f"hil run: {exc}", file=sys.stderr)
+        return 2
+    link = ns.link or scn.scenario.link
+    opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
+                      seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
+                      reference=not ns.no_reference, iface=ns.iface)
+    try:
+        if needs_vm(link):
+            from hil.run import _vm_reexec
+
+            if opts.out is None:
+                import time
+
+                from hil.run import ROOT
+
+                opts.out = ROOT / "runs" / f"{scn.scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
+                argv = [*argv, "--out", str(opts.out)]
+            return _vm_reexec(opts, argv)
+        res = run_scenario(opts)
+    except RigError as exc:
+        print(f"hil run: rig failure: {exc}", file=sys.stderr)
+        return 2
+    print_summary(res.summary, res.out)
+    return 0 if res.passed else 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = sys.argv[1:] if argv is None else argv
+    ap = argparse.ArgumentParser(prog="hil", description="ase-hil rig")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="run one scenario")
+    r.add_argument("scenario")
+    r.add_argument("--link", choices=["can", "mavlink"])
+    r.add_argument("--mode", choices=["lockstep", "realtime"])
+    r.add_argument("--open-loop", action="store_true")
+    r.add_argument("--seed", type=int)
+    r.add_argument("--out")
+    r.add_argument("--iface", default="vcan0")
+    r.add_argument("--no-reference", action="store_true",
+                   help="closed loop only: skip the open-loop reference run")
+    try:
+        ns = ap.parse_args(args)
+    except SystemExit as exc:
+        return 2 if exc.code else 0
+    if ns.cmd == "run":
+        return cmd_run(ns, args)
+    return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,222 @@
+"""Offline controller design step (report block 4): per database case, the identified-form
+parameters theta0 = [alpha0, CB0, -alpha0 P0], the estimator gain L0, and the LQR gains K1, K2
+of the I/O-history model (eq 2.17). python-control provides the LQR and the estimator.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.float64]
+
+
+def arx_fit(
+    ad: Array, bd: Array, cd: Array, q: int, n_segments: int = 400, seg_len: int = 48, seed: int = 1
+) -> tuple[Array, float]:
+    """Least-squares fit of the identified form y_{k+1} = theta phi_k on the linear plant.
+
+    The plant (actuators included) has more states than pq, so the form is an
+    approximation. The plant is open-loop unstable, so one long record would be dominated by
+    the growing mode and say nothing about the inputs: the fit uses many short segments from
+    random initial states with a persistently exciting random input, scaled so that the
+    free and the forced response are of similar size. Returns theta and the relative
+    one-step prediction error on fresh segments.
+    """
+    rng = np.random.default_rng(seed)
+    m = bd.shape[1]
+    # Initial-state scale: the state an input sequence of unit size produces in seg_len steps.
+    x_scale = np.sqrt(np.mean(np.abs(bd) ** 2)) * np.sqrt(seg_len)
+
+    def regress(n_seg: int) -> tuple[Array, Array]:
+        phis, tg = [], []
+        for _ in range(n_seg):
+            x = rng.standard_normal(ad.shape[0]) * x_scale
+            ys, us = [], []
+            for _ in range(seg_len):
+                u = rng.standard_normal(m)
+                ys.append(cd @ x)
+                us.append(u)
+                x = ad @ x + bd @ u
+            for k in range(q - 1, seg_len - 1):
+                Y = np.concatenate(ys[k - q + 1 : k + 1][::-1])
+                W = np.concatenate(us[k - q + 1 : k][::-1]) if q > 1 else np.zeros(0)
+                phis.append(np.concatenate([Y, us[k], W]))
+                tg.append(ys[k + 1])
+        return np.array(phis), np.array(tg)
+
+    Phi, T = regress(n_segments)
+    theta, *_ = np.linalg.lstsq(Phi, T, rcond=None)
+    Phi2, T2 = regress(n_segments // 4)
+    err = float(np.linalg.norm(T2 - Phi2 @ theta) / np.linalg.norm(T2))
+    return theta.T.copy(), err
+
+
+DEFAULT_Q = 4  # I/O history length (pq = 8 >= 7 ASE states)
+LQR_R_SURFACES = np.array([1.0, 2.0, 8.0, 8.0])  # per deg^2: LEFs cost more (15 deg/s rate limit)
+LQR_Q_OUTPUT = 1.0  # per g^2 on y_k
+ESTIMATOR_RHO = 0.0  # error dynamics E_{k+1} = rho E_k (0: deadbeat)
+LQR_RADIUS = 0.90  # prescribed degree of stability of the LQR
+
+
+def io_design(
+    theta0: Array,
+    p: int,
+    m: int,
+    q: int,
+    r_surfaces: Array = LQR_R_SURFACES,
+    q_output: float = LQR_Q_OUTPUT,
+    rho: float = ESTIMATOR_RHO,
+    radius: float = LQR_RADIUS,
+) -> tuple[Array, Array, Array]:
+    """LQR gains K1, K2 on the I/O-history model (2.17) and the estimator gain L0 (2.21).
+
+    The LQR is solved for (A/radius, B/radius), which places every closed-loop eigenvalue of
+    the model inside |z| < radius (a prescribed degree of stability). On the true plant the
+    history model is approximate (pq = 8 < 15 states with the actuators), and a plain LQR
+    leans on directions of the non-minimal I/O realisation that the plant does not have;
+    the radius keeps the design aggressive where it counts (chosen by closing the loop on
+    the full design model, see tests/test_design.py).
+
+    L0 = (J_p + I_p alpha0) - rho I puts the estimator error dynamics (2.20) at rho for the
+    initial model; with the adapted gain (2.21) it stays there for every identified alpha.
+    """
+    import control
+
+    from hil.rac_reference import io_state_space
+
+    a, b = io_state_space(theta0, p, m, q)
+    pq = p * q
+    qx = np.zeros(a.shape)
+    qx[:p, :p] = q_output * np.eye(p)
+    qx += 1e-6 * np.eye(a.shape[0])  # detectability of every history state
+    k, _, _ = control.dlqr(a / radius, b / radius, qx, np.diag(r_surfaces))
+    ae = a[:pq, :pq]
+    l0 = ae - rho * np.eye(pq)
+    return np.asarray(k[:, :pq]), np.asarray(k[:, pq:]), l0
+
+
+# Database case identifiers (CTRL_STATUS.CaseId); stable across releases.
+CASE_IDS = {
+    "damage_case1": 1, "damage_case2": 2, "damage_case3": 3,
+    "lco_case1": 11, "lco_case2": 12, "lco_case3": 13, "lco_case4": 14, "lco_case5": 15,
+    "lco_rbf": 20,
+}
+DT = 1.0 / 80.0
+P_MAX, M, Q_MAX, S_MAX = 4, 4, 4, 32
+NPHI_MAX = (P_MAX + M) * Q_MAX
+
+
+def design_case(name: str) -> dict[str, object]:
+    """Block-4 design data of one model-database case."""
+    from plant_server.case import load_case
+    from plant_server.dynamics import discrete_design_model
+
+    case = load_case(name)
+    ad, bd, cd = discrete_design_model(case, DT)
+    p, m, q = cd.shape[0], bd.shape[1], DEFAULT_Q
+    theta0, fit_err = arx_fit(ad, bd, cd, q)
+    k1, k2, l0 = io_design(theta0, p, m, q)
+    # 12 significant digits: the committed table must not depend on the last bits a given
+    # BLAS produces, so that `make check-generated` compares like with like.
+    theta0, k1, k2, l0 = (np.array([[float(f"{v:.12g}") for v in row] for row in a])
+                          for a in (theta0, k1, k2, l0))
+    return {"name": name, "case_id": CASE_IDS[name], "p": p, "m": m, "q": q,
+            "theta0": theta0, "L0": l0, "K1": k1, "K2": k2,
+            "fit_error": float(f"{fit_err:.3e}")}
+
+
+def load_design(name: str) -> object:
+    """The committed design of one case as an `hil.rac_reference.Design`."""
+    import json
+    from pathlib import Path
+
+    from hil.rac_reference import Design
+
+    doc = json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON).read_text())
+    d = doc["cases"][name]
+    return Design(name=name, case_id=d["case_id"], p=d["p"], m=d["m"], q=d["q"],
+                  theta0=np.array(d["theta0"]), L0=np.array(d["L0"]),
+                  K1=np.array(d["K1"]), K2=np.array(d["K2"]))
+
+
+DESIGN_JSON = "firmware_c/generated/design/rac_design_table.json"
+DESIGN_C = "firmware_c/generated/design/rac_design_table.c"
+DESIGN_H = "firmware_c/generated/design/rac_design_table.h"
+
+
+def _c_matrix(mat: Array, rows: int, cols: int) -> str:
+    out = []
+    for i in range(rows):
+        vals = [f"{mat[i, j]:.12g}" if i < mat.shape[0] and j < mat.shape[1] else "0"
+                for j in range(cols)]
+        out.append("{" + ", ".join(vals) + "}")
+    return "{\n        " + ",\n        ".join(out) + "}"
+
+
+def write_tables(root: object = None) -> list[str]:
+    import json
+    from pathlib import Path
+
+    from plant_server.case import available_cases
+
+    base = Path(root) if root else Path(__file__).resolve().parents[1]
+    names = [n for n in available_cases() if n in CASE_IDS]
+    designs = [design_case(n) for n in names]
+    (base / DESIGN_JSON).parent.mkdir(parents=True, exist_ok=True)
+    doc = {"format": "ase-hil-design/1", "dt": DT, "cases": {
+        str(d["name"]): {k: (v.tolist() if isinstance(v, np.ndarray) else v)
+                         for k, v in d.items() if k != "name"} for d in designs}}
+    (base / DESIGN_JSON).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
+    h = """/* Generated by hil/design.py (`make generate`) from the model database. Do not edit. */
+#ifndef RAC_DESIGN_TABLE_H
+#define RAC_DESIGN_TABLE_H
+
+#include "rac/rac_controller.h"
+
+extern const rac_design rac_design_table[];
+extern const unsigned rac_design_count;
+/* The design of a case by name (e.g. "lco_case1"), NULL when unknown. */
+const rac_design *rac_design_find(const char *name);
+
+#endif
+"""
+    entries = []
+    for d in designs:
+        th, l0 = np.asarray(d["theta0"]), np.asarray(d["L0"])
+        k1, k2 = np.asarray(d["K1"]), np.asarray(d["K2"])
+        entries.append(f"""    {{
+        .case_id = {d["case_id"]}u,
+        .name = "{d["name"]}",
+        .p = {d["p"]}u,
+        .q = {d["q"]}u,
+        /* one-step fit error of the identified form on the design model: {d["fit_error"]:.3e} */
+        .theta0 = {_c_matrix(th, P_MAX, NPHI_MAX)},
+        .L0 = {_c_matrix(l0, P_MAX * Q_MAX, P_MAX * Q_MAX)},
+        .K1 = {_c_matrix(k1, M, P_MAX * Q_MAX)},
+        .K2 = {_c_matrix(k2, M, M * (Q_MAX - 1))},
+        .y_scale = {{1, 1, 1, 1}},
+        .u_scale = {{1, 1, 1, 1}},
+    }}""")
+    c = ("/* Generated by hil/design.py (`make generate`) from the model database. Do not edit. */\n"
+         "/* Layout: theta0 = [alpha0 (p x pq) | CB0 (p x m) | -alpha0 P0 (p x m(q-1))]; the\n"
+         "   arrays are sized for the largest case and zero-padded. */\n"
+         '#include "rac_design_table.h"\n\n#include <stddef.h>\n#include <string.h>\n\n'
+         "const rac_design rac_design_table[] = {\n" + ",\n".join(entries) + "\n};\n\n"
+         f"const unsigned rac_design_count = {len(designs)}u;\n\n"
+         "const rac_design *rac_design_find(const char *name)\n{\n"
+         "    for (unsigned i = 0u; i < rac_design_count; ++i) {\n"
+         "        if (name != NULL && strcmp(rac_design_table[i].name, name) == 0) {\n"
+         "            return &rac_design_table[i];\n        }\n    }\n    return NULL;\n}\n")
+    (base / DESIGN_H).write_text(h)
+    (base / DESIGN_C).write_text(c)
+    return [DESIGN_JSON, DESIGN_C, DESIGN_H]
+
+
+def main() -> None:
+    for path in write_tables():
+        print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

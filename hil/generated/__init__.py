@@ -1,0 +1,1 @@
+"""Codecs generated from contracts/ (do not edit; run `make generate`)."""

@@ -1,0 +1,80 @@
+"""MAVLink 2 over UDP on loopback, with the codec mavgen generated from contracts/ase_hil.xml.
+
+One UDP socket per endpoint; `MavEndpoint.poll` parses every datagram and returns decoded
+messages. Bad bytes are counted by the generated parser (CRC, unknown IDs), never raised.
+"""
+
+from __future__ import annotations
+
+import select
+import socket
+from typing import Any
+
+from hil.generated import ase_hil_mavlink as mav
+
+SYSID_CONTROLLER = 1
+SYSID_PLANT = 2
+SYSID_GCS = 255
+COMPID_GCS = 190
+COMPID_PLANT = 200
+
+
+class _Sink:
+    """The generated MAVLink object wants a file; we send datagrams ourselves."""
+
+    def write(self, _data: bytes) -> None:  # pragma: no cover - never used
+        pass
+
+
+class MavEndpoint:
+    def __init__(self, bind: tuple[str, int], peer: tuple[str, int] | None,
+                 sysid: int, compid: int) -> None:
+        if not bind[0].startswith("127."):
+            raise ValueError(f"MAVLink endpoint {bind} is not on loopback")
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(bind)
+        self.sock.setblocking(False)
+        self.peer = peer
+        self.mav = mav.MAVLink(_Sink(), srcSystem=sysid, srcComponent=compid)
+        self.mav.robust_parsing = True
+        self.bad_messages = 0
+
+    @property
+    def port(self) -> int:
+        return int(self.sock.getsockname()[1])
+
+    def send(self, msg: Any, peer: tuple[str, int] | None = None) -> None:
+        dest = peer or self.peer
+        if dest is None:
+            raise ValueError("no MAVLink peer to send to")
+        self.sock.sendto(msg.pack(self.mav), dest)
+
+    def poll(self, timeout_s: float) -> list[Any]:
+        out: list[Any] = []
+        ready, _, _ = select.select([self.sock], [], [], max(timeout_s, 0.0))
+        while ready:
+            try:
+                data, _addr = self.sock.recvfrom(4096)
+            except BlockingIOError:
+                break
+            try:
+                msgs = self.mav.parse_buffer(data) or []
+            except mav.MAVError:
+                self.bad_messages += 1
+                continue
+            for m in msgs:
+                if m.get_type() == "BAD_DATA":
+                    self.bad_messages += 1
+                else:
+                    out.append(m)
+            ready, _, _ = select.select([self.sock], [], [], 0.0)
+        return out
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+def free_udp_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])

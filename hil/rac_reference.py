@@ -1,0 +1,203 @@
+"""Python reference of the on-line RAC algorithms, written beside the report's equations.
+
+Notation (report section 2): p outputs, m inputs, history length q.
+  Y_k = [y_k; y_{k-1}; ...; y_{k-q+1}]            (pq)
+  W_k = [u_{k-1}; ...; u_{k-q+1}]                  (m(q-1))
+  phi_k = [Y_k; u_k; W_k]                          ((p+m)q)
+  y_{k+1} = theta phi_k,  theta = [alpha, CB, -alpha P]                         (2.30)
+The C core (firmware_c/src/core) implements the same steps; tests compare the two.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.float64]
+
+MODE_OFF, MODE_ARMED, MODE_IDENTIFYING, MODE_ACTIVE, MODE_LOGGED_OFF, MODE_FAULT = range(6)
+ID_NONE, ID_INITIAL, ID_CONVERGING, ID_CONVERGED, ID_DIVERGED = range(5)
+
+
+@dataclass
+class Design:
+    """Offline design data of one case (block 4)."""
+
+    name: str
+    case_id: int
+    p: int
+    m: int
+    q: int
+    theta0: Array  # (p, (p+m)q)
+    L0: Array  # (pq, pq)
+    K1: Array  # (m, pq)
+    K2: Array  # (m, m(q-1))
+
+    @property
+    def nphi(self) -> int:
+        return (self.p + self.m) * self.q
+
+
+@dataclass
+class Params:
+    kappa: float = 0.3
+    window: int = 32
+    mpe_lambda: float = 1.0
+    q_weight: float = 1.0
+    r_weight: float = 0.01
+    switch_on_g: float = 1.5
+    logoff_g: float = 0.05
+    logoff_time_s: float = 2.0
+    u_limit_deg: Array = field(default_factory=lambda: np.array([25.0, 20.0, 10.0, 10.0]))
+    dt: float = 1.0 / 80.0
+    guard_regularise: bool = True
+    guard_bound_adaptation: bool = True
+    guard_input_reference: bool = False
+    theta_trust: float = 0.2
+
+
+def split_theta(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array, Array]:
+    """theta -> (alpha (p,pq), CB (p,m), alphaP (p, m(q-1)))."""
+    pq = p * q
+    return theta[:, :pq], theta[:, pq : pq + m], -theta[:, pq + m :]
+
+
+def io_state_space(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array]:
+    """The I/O-history realisation of eq 2.17: X = [Y; W], X_{k+1} = A X_k + B u_k."""
+    alpha, cb, alpha_p = split_theta(theta, p, m, q)
+    pq, mw = p * q, m * (q - 1)
+    a = np.zeros((pq + mw, pq + mw))
+    a[:p, :pq] = alpha  # I_p alpha
+    a[p:pq, : pq - p] = np.eye(pq - p)  # J_p (shift)
+    a[:p, pq:] = -alpha_p  # -I_p alpha P
+    if mw:
+        a[pq + m :, pq : pq + mw - m] = np.eye(mw - m)  # J_m
+    b = np.zeros((pq + mw, m))
+    b[:p] = cb  # I_p CB
+    if mw:
+        b[pq : pq + m] = np.eye(m)  # I_m
+    return a, b
+
+
+class RacReference:
+    """Blocks 6-9 for one case, one call of `step` per sample."""
+
+    def __init__(self, design: Design, params: Params) -> None:
+        self.d = design
+        self.prm = params
+        p, m, q = design.p, design.m, design.q
+        self.theta = design.theta0.copy()
+        self.Y = np.zeros(p * q)
+        self.W = np.zeros(m * (q - 1))
+        self.Yhat = np.zeros(p * q)
+        self.win_phi: list[Array] = []
+        self.win_y: list[Array] = []
+        self.phi_prev: Array | None = None
+        self.mode = MODE_OFF
+        self.id_state = ID_NONE
+        self.id_error = 1.0
+        self.engaged = False
+        self.fault = False
+        self.u_prev = np.zeros(m)
+        self.env = 0.0
+
+    def engage(self, on: bool) -> None:
+        self.engaged = on
+        if on and self.mode in (MODE_OFF, MODE_LOGGED_OFF):
+            self.mode = MODE_ARMED
+        if not on:
+            self.mode = MODE_OFF
+
+    # --- block 6: MPE (eqs 2.31-2.34) -------------------------------------------------
+    def mpe_update(self) -> None:
+        """Eq 2.34, theta += kappa * dtheta, with dtheta from eq 2.33.
+
+        Guard (guard_regularise): dtheta minimises ||Y - theta Phi||^2 + lam ||theta - theta0||^2
+        over the step, i.e. dtheta = [(Y - theta Phi) Phi^T - lam (theta - theta0)]
+        (Phi Phi^T + lam I)^-1, a regularised refinement of the database model: closed-loop data
+        excite little more than the oscillating mode, so Phi Phi^T alone is ill-conditioned.
+        lam = mpe_lambda * trace(Phi Phi^T) / nphi keeps the guard scale-free. Without the guard
+        this is the report's plain eq 2.33.
+        """
+        Phi = np.array(self.win_phi).T  # (nphi, s)
+        Yw = np.array(self.win_y).T  # (p, s)
+        resid = Yw - self.theta @ Phi
+        G = Phi @ Phi.T
+        rhs = resid @ Phi.T
+        if self.prm.guard_regularise:
+            lam = self.prm.mpe_lambda * (np.trace(G) / G.shape[0] + 1e-12)
+            G = G + lam * np.eye(G.shape[0])
+            rhs = rhs - lam * (self.theta - self.d.theta0)
+        dtheta = np.linalg.solve(G, rhs.T).T  # G symmetric
+        theta = self.theta + self.prm.kappa * dtheta
+        if self.prm.guard_bound_adaptation:
+            dev = theta - self.d.theta0
+            rad = self.prm.theta_trust * np.linalg.norm(self.d.theta0)
+            nd = np.linalg.norm(dev)
+            if nd > rad:
+                theta = self.d.theta0 + dev * (rad / nd)
+        self.theta = theta
+        pred = self.theta @ Phi
+        self.id_error = float(np.linalg.norm(Yw - pred) / max(np.linalg.norm(Yw), 1e-9))
+
+    # --- block 7: MMFR (eqs 2.19-2.29) ------------------------------------------------
+    def mmfr(self) -> Array:
+        d = self.d
+        p, m, q = d.p, d.m, d.q
+        alpha0, cb0, alpha_p0 = split_theta(d.theta0, p, m, q)
+        alpha, cb, alpha_p = split_theta(self.theta, p, m, q)
+        u_star = -d.K1 @ self.Y - d.K2 @ self.W  # 2.23
+        y_star = alpha0 @ self.Y - alpha_p0 @ self.W + cb0 @ u_star  # 2.24
+        Q = self.prm.q_weight * np.eye(p)
+        R = self.prm.r_weight * np.eye(m)
+        rhs = cb.T @ Q @ (y_star - alpha @ self.Yhat + alpha_p @ self.W)
+        if self.prm.guard_input_reference:
+            # Guard (off by default): weight u - u* instead of u in eq 2.27, so that an exact
+            # model gives u = u*; see firmware_c/src/core/rac_mmfr.h.
+            rhs = rhs + R @ u_star
+        return np.linalg.solve(R + cb.T @ Q @ cb, rhs)  # 2.29
+
+    def estimator_update(self, u: Array) -> None:
+        d = self.d
+        p, m, q = d.p, d.m, d.q
+        alpha0, _, _ = split_theta(d.theta0, p, m, q)
+        alpha, cb, alpha_p = split_theta(self.theta, p, m, q)
+        e = self.Y - self.Yhat
+        nxt = np.empty_like(self.Yhat)
+        nxt[:p] = alpha @ self.Yhat - alpha_p @ self.W + cb @ u + (alpha - alpha0) @ e
+        nxt[p:] = self.Yhat[:-p]
+        self.Yhat = nxt + d.L0 @ e  # 2.19 with 2.21
+
+    def step(self, y: Array) -> Array:
+        d = self.d
+        p, m = d.p, d.m
+        y = np.asarray(y[:p], dtype=float)
+        self.Y = np.concatenate([y, self.Y[:-p]])
+        if self.phi_prev is not None:
+            self.win_phi.append(self.phi_prev)
+            self.win_y.append(y)
+            if len(self.win_phi) > self.prm.window:
+                self.win_phi.pop(0)
+                self.win_y.pop(0)
+        # block 8: switch-on on threshold crossing
+        if self.mode == MODE_ARMED and np.max(np.abs(y)) > self.prm.switch_on_g:
+            self.mode = MODE_IDENTIFYING
+            self.id_state = ID_INITIAL
+            self.Yhat = self.Y.copy()
+        u = np.zeros(m)
+        if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+            if len(self.win_phi) >= d.nphi // 2:
+                self.mpe_update()
+                self.id_state = ID_CONVERGED if self.id_error < 0.05 else ID_CONVERGING
+                if self.id_error < 0.05:
+                    self.mode = MODE_ACTIVE
+            u = self.mmfr()
+            u = np.clip(u, -self.prm.u_limit_deg, self.prm.u_limit_deg)
+            self.estimator_update(u)
+        self.phi_prev = np.concatenate([self.Y, u, self.W])
+        if m * (d.q - 1):
+            self.W = np.concatenate([u, self.W[:-m]])
+        self.u_prev = u
+        return u

@@ -1,0 +1,184 @@
+"""The plant case: one entry of the aeroservoelastic (ASE) model database.
+
+A case is everything the simulator needs to fly one configuration, in an open format (JSON):
+the continuous ASE state space of the flexible aircraft (structural modes + aerodynamic lag
+states), how the four control surfaces enter it, the sensor output equations, the
+amplitude-dependent friction that limits the LCO, the actuators and the sensors. The
+simulator never holds model numbers of its own: it loads a case through `load_case`.
+
+State ordering of the ASE part: [eta (n_modes), eta_dot (n_modes), x_aero (n_lag), (x_rigid)].
+The surfaces enter through their position delta and rate delta_dot (in radians), so the
+actuators stay outside the ASE matrices and keep their own limits.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+SURFACES: tuple[str, ...] = ("ail", "tef", "ilef", "olef")
+SENSORS: tuple[str, ...] = ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")
+DATA_DIR = Path(__file__).resolve().parent / "data" / "models"
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Actuator:
+    """Second-order surface actuator with position and rate limits (about trim)."""
+
+    name: str
+    wn_rad_s: float
+    zeta: float
+    pos_limit_deg: float
+    rate_limit_deg_s: float
+
+
+@dataclass(frozen=True)
+class Friction:
+    """Amplitude-dependent friction damping on one structural mode.
+
+    The damping ratio it adds grows with the square of the modal amplitude
+    a = sqrt(eta^2 + (eta_dot/omega)^2):  zeta_f(a) = zeta_ref * (a / a_ref)^2.
+    Against a slightly negative linear damping zeta_lin < 0 it balances at the LCO amplitude
+    a_lco = a_ref * sqrt(-zeta_lin / zeta_ref).
+    """
+
+    mode: int
+    omega_rad_s: float
+    zeta_ref: float
+    a_ref: float
+
+
+@dataclass(frozen=True)
+class SensorSpec:
+    name: str
+    unit: str
+    noise_std: float
+    bias: float
+    quantum: float
+
+
+@dataclass(frozen=True)
+class AseCase:
+    name: str
+    description: str
+    n_modes: int
+    n_lag: int
+    a: Array            # (n, n) continuous ASE dynamics
+    b_pos: Array        # (n, 4) influence of surface positions [rad]
+    b_rate: Array       # (n, 4) influence of surface rates [rad/s]
+    c: Array            # (p, n) sensor outputs (g, deg) from the ASE state
+    d_pos: Array        # (p, 4) sensor feedthrough of surface positions
+    d_rate: Array       # (p, 4) sensor feedthrough of surface rates
+    sensors: tuple[SensorSpec, ...]
+    actuators: tuple[Actuator, ...]
+    friction: tuple[Friction, ...]
+    flight: dict[str, float]
+    lco_amplitude_g: float | None
+    provenance: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def n_states(self) -> int:
+        return int(self.a.shape[0])
+
+    @property
+    def n_outputs(self) -> int:
+        return int(self.c.shape[0])
+
+    def to_json(self) -> dict[str, Any]:
+        def arr(x: Array) -> list[list[float]]:
+            return [[float(v) for v in row] for row in np.atleast_2d(x)]
+
+        return {
+            "format": "ase-hil-case/1",
+            "name": self.name,
+            "description": self.description,
+            "n_modes": self.n_modes,
+            "n_lag": self.n_lag,
+            "state_space": {
+                "a": arr(self.a), "b_pos": arr(self.b_pos), "b_rate": arr(self.b_rate),
+                "c": arr(self.c), "d_pos": arr(self.d_pos), "d_rate": arr(self.d_rate),
+            },
+            "sensors": [s.__dict__ for s in self.sensors],
+            "actuators": [a.__dict__ for a in self.actuators],
+            "friction": [f.__dict__ for f in self.friction],
+            "flight": self.flight,
+            "lco_amplitude_g": self.lco_amplitude_g,
+            "provenance": self.provenance,
+        }
+
+    @staticmethod
+    def from_json(doc: dict[str, Any]) -> AseCase:
+        if doc.get("format") != "ase-hil-case/1":
+            raise ValueError(f"unknown case format {doc.get('format')!r}")
+        ss = doc["state_space"]
+        case = AseCase(
+            name=doc["name"],
+            description=doc["description"],
+            n_modes=int(doc["n_modes"]),
+            n_lag=int(doc["n_lag"]),
+            a=np.array(ss["a"], dtype=float),
+            b_pos=np.array(ss["b_pos"], dtype=float),
+            b_rate=np.array(ss["b_rate"], dtype=float),
+            c=np.array(ss["c"], dtype=float),
+            d_pos=np.array(ss["d_pos"], dtype=float),
+            d_rate=np.array(ss["d_rate"], dtype=float),
+            sensors=tuple(SensorSpec(**s) for s in doc["sensors"]),
+            actuators=tuple(Actuator(**a) for a in doc["actuators"]),
+            friction=tuple(Friction(**f) for f in doc["friction"]),
+            flight={k: float(v) for k, v in doc["flight"].items()},
+            lco_amplitude_g=doc.get("lco_amplitude_g"),
+            provenance=doc.get("provenance", {}),
+        )
+        case.validate()
+        return case
+
+    def validate(self) -> None:
+        n = self.n_states
+        p = self.n_outputs
+        shapes = {"a": (n, n), "b_pos": (n, 4), "b_rate": (n, 4), "c": (p, n),
+                  "d_pos": (p, 4), "d_rate": (p, 4)}
+        for key, shape in shapes.items():
+            got = getattr(self, key).shape
+            if got != shape:
+                raise ValueError(f"case {self.name}: {key} has shape {got}, expected {shape}")
+            if not np.all(np.isfinite(getattr(self, key))):
+                raise ValueError(f"case {self.name}: {key} has non-finite entries")
+        if tuple(s.name for s in self.sensors) != SENSORS[:p]:
+            raise ValueError(f"case {self.name}: sensors must be {SENSORS[:p]}")
+        if tuple(a.name for a in self.actuators) != SURFACES:
+            raise ValueError(f"case {self.name}: actuators must be {SURFACES}")
+        if n != 2 * self.n_modes + self.n_lag + int(self.flight.get("n_rigid", 0)):
+            raise ValueError(f"case {self.name}: state count {n} does not match modes/lags")
+
+
+def case_path(name: str, data_dir: Path | None = None) -> Path:
+    return (data_dir or DATA_DIR) / f"{name}.json"
+
+
+def available_cases(data_dir: Path | None = None) -> list[str]:
+    return sorted(p.stem for p in (data_dir or DATA_DIR).glob("*.json"))
+
+
+def load_case(name: str, data_dir: Path | None = None) -> AseCase:
+    """Load one case of the model database by name (e.g. ``lco_case1``)."""
+    path = case_path(name, data_dir)
+    if not path.is_file():
+        known = ", ".join(available_cases(data_dir)) or "none"
+        raise FileNotFoundError(f"no model case {name!r} in {path.parent} (known: {known})")
+    with path.open() as fh:
+        return AseCase.from_json(json.load(fh))
+
+
+def save_case(case: AseCase, data_dir: Path | None = None) -> Path:
+    case.validate()
+    path = case_path(case.name, data_dir)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(case.to_json(), indent=1, sort_keys=True) + "\n")
+    return path

@@ -1,0 +1,175 @@
+"""Time integration of one plant case: ASE state space + actuators + friction + sensors.
+
+The linear part (ASE states, surface positions and rates) is discretised exactly (zero-order
+hold through the matrix exponential) over a sub-step h = dt / n_sub. The nonlinear parts are
+applied between sub-steps: the friction force is evaluated at the start of each sub-step and
+held over it, and the actuators' rate and position limits project the surface states back
+inside their bounds. With no friction and no limit active, n_sub exact sub-steps compose to
+the exact ZOH discretisation over dt (tested against scipy).
+
+Sensor sample k is taken at plant time k*dt from the state then (including the surfaces'
+position and rate, which the accelerometers feel through the aerodynamic forces), so a
+command computed from sample k acts on the interval [k*dt, (k+1)*dt).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import expm
+
+from plant_server.case import AseCase
+
+Array = NDArray[np.float64]
+DEG = np.pi / 180.0
+
+
+@dataclass(frozen=True)
+class LinearPlant:
+    """Continuous linear system z' = F z + G_u u_cmd + G_f f with z = [x; delta; delta_dot]."""
+
+    f: Array
+    g_u: Array     # input: surface commands [rad]
+    g_f: Array     # input: friction modal accelerations
+    c: Array       # sensor outputs from z
+    n_ase: int
+
+
+def linear_plant(case: AseCase) -> LinearPlant:
+    n = case.n_states
+    nm = case.n_modes
+    m = len(case.actuators)
+    wn = np.array([a.wn_rad_s for a in case.actuators])
+    zeta = np.array([a.zeta for a in case.actuators])
+    nz = n + 2 * m
+    f = np.zeros((nz, nz))
+    f[:n, :n] = case.a
+    f[:n, n:n + m] = case.b_pos
+    f[:n, n + m:] = case.b_rate
+    f[n:n + m, n + m:] = np.eye(m)
+    f[n + m:, n:n + m] = -np.diag(wn**2)
+    f[n + m:, n + m:] = -np.diag(2 * zeta * wn)
+    g_u = np.zeros((nz, m))
+    g_u[n + m:] = np.diag(wn**2)
+    g_f = np.zeros((nz, nm))
+    g_f[nm:2 * nm] = np.eye(nm)
+    c = np.hstack([case.c, case.d_pos, case.d_rate])
+    return LinearPlant(f=f, g_u=g_u, g_f=g_f, c=c, n_ase=n)
+
+
+def zoh(f: Array, g: Array, h: float) -> tuple[Array, Array]:
+    """Exact zero-order-hold discretisation (Van Loan block exponential)."""
+    nz, ni = g.shape
+    blk = np.zeros((nz + ni, nz + ni))
+    blk[:nz, :nz] = f * h
+    blk[:nz, nz:] = g * h
+    e = expm(blk)
+    return e[:nz, :nz], e[:nz, nz:]
+
+
+def discrete_design_model(case: AseCase, dt: float) -> tuple[Array, Array, Array]:
+    """(A, B, C) at the sample rate from surface commands [deg] to sensors, linear part only.
+
+    This is what an offline design step sees of the plant: the exact ZOH model including the
+    actuators' linear dynamics, without limits, friction or noise.
+    """
+    lin = linear_plant(case)
+    ad, bd = zoh(lin.f, lin.g_u, dt)
+    return ad, bd * DEG, lin.c
+
+
+class PlantDynamics:
+    """Integrates one case; the state is continuous across `set_case` (damage events)."""
+
+    def __init__(self, case: AseCase, dt: float, n_sub: int = 16,
+                 rng: np.random.Generator | None = None, noise: bool = True) -> None:
+        if n_sub < 1:
+            raise ValueError("n_sub must be >= 1")
+        self.dt = dt
+        self.n_sub = n_sub
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.noise = noise
+        self.case = case
+        self._prepare(case)
+        self.z = np.zeros(self.lin.f.shape[0])
+
+    def _prepare(self, case: AseCase) -> None:
+        self.lin = linear_plant(case)
+        h = self.dt / self.n_sub
+        g = np.hstack([self.lin.g_u, self.lin.g_f])
+        self._phi, gam = zoh(self.lin.f, g, h)
+        m = len(case.actuators)
+        self._gam_u = gam[:, :m]
+        self._gam_f = gam[:, m:]
+        self._m = m
+        self._n = case.n_states
+        self._pos_lim = np.array([a.pos_limit_deg for a in case.actuators]) * DEG
+        self._rate_lim = np.array([a.rate_limit_deg_s for a in case.actuators]) * DEG
+        self._sensor_noise = np.array([s.noise_std for s in case.sensors])
+        self._sensor_bias = np.array([s.bias for s in case.sensors])
+        self._sensor_q = np.array([s.quantum for s in case.sensors])
+
+    def set_case(self, case: AseCase) -> None:
+        """Switch the model (e.g. damage) keeping the physical state continuous."""
+        if case.n_states != self.case.n_states:
+            raise ValueError("a damage case must keep the state dimension")
+        self.case = case
+        self._prepare(case)
+
+    def set_modal_state(self, eta: Array, eta_dot: Array) -> None:
+        nm = self.case.n_modes
+        self.z[:nm] = eta
+        self.z[nm:2 * nm] = eta_dot
+
+    @property
+    def surface_pos_deg(self) -> Array:
+        return self.z[self._n:self._n + self._m] / DEG
+
+    @property
+    def surface_rate_deg_s(self) -> Array:
+        return self.z[self._n + self._m:] / DEG
+
+    def friction_force(self, z: Array) -> Array:
+        nm = self.case.n_modes
+        f = np.zeros(nm)
+        for fr in self.case.friction:
+            eta = z[fr.mode]
+            eta_dot = z[nm + fr.mode]
+            amp2 = eta * eta + (eta_dot / fr.omega_rad_s) ** 2
+            zeta = fr.zeta_ref * amp2 / (fr.a_ref * fr.a_ref)
+            f[fr.mode] -= 2.0 * zeta * fr.omega_rad_s * eta_dot
+        return f
+
+    def step(self, u_cmd_deg: Array, limits: bool = True) -> None:
+        """Advance one sample period with the surface commands held."""
+        u = np.clip(np.asarray(u_cmd_deg, dtype=float) * DEG, -self._pos_lim, self._pos_lim) \
+            if limits else np.asarray(u_cmd_deg, dtype=float) * DEG
+        gu = self._gam_u @ u
+        n, m = self._n, self._m
+        z = self.z
+        for _ in range(self.n_sub):
+            z = self._phi @ z + gu
+            if self.case.friction:
+                z = z + self._gam_f @ self.friction_force(z)
+            if limits:
+                rate = z[n + m:]
+                np.clip(rate, -self._rate_lim, self._rate_lim, out=rate)
+                pos = z[n:n + m]
+                hit = np.abs(pos) > self._pos_lim
+                if np.any(hit):
+                    pos[hit] = np.sign(pos[hit]) * self._pos_lim[hit]
+                    rate[hit] = 0.0
+        self.z = z
+
+    def outputs_true(self) -> Array:
+        return self.lin.c @ self.z
+
+    def sense(self) -> Array:
+        """Sensor readings now: true outputs + bias + white noise, quantised."""
+        y = self.outputs_true() + self._sensor_bias
+        if self.noise:
+            y = y + self.rng.standard_normal(y.shape) * self._sensor_noise
+        q = self._sensor_q
+        return np.where(q > 0, np.round(y / np.where(q > 0, q, 1.0)) * q, y)
