@@ -16,125 +16,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "child_proc.h"
 #include "mav_peer.h"
 #include "test_util.h"
-
-static const char *g_bin;
-
-typedef struct {
-    pid_t pid;
-    int err_fd;      /* child's stderr */
-    char text[16384];
-    size_t len;
-} child;
-
-static int child_start(child *c, char *const argv[])
-{
-    int p[2];
-    memset(c, 0, sizeof *c);
-    if (pipe(p) != 0) {
-        return -1;
-    }
-    c->pid = fork();
-    if (c->pid < 0) {
-        return -1;
-    }
-    if (c->pid == 0) {
-        (void)dup2(p[1], 2);
-        (void)close(p[0]);
-        (void)close(p[1]);
-        execv(g_bin, argv);
-        _exit(127);
-    }
-    (void)close(p[1]);
-    c->err_fd = p[0];
-    (void)fcntl(c->err_fd, F_SETFL, O_NONBLOCK);
-    return 0;
-}
-
-static void child_read(child *c, int timeout_ms)
-{
-    struct pollfd pf = {c->err_fd, POLLIN, 0};
-    if (poll(&pf, 1, timeout_ms) > 0 && c->len + 1u < sizeof c->text) {
-        const ssize_t n = read(c->err_fd, c->text + c->len, sizeof c->text - 1u - c->len);
-        if (n > 0) {
-            c->len += (size_t)n;
-            c->text[c->len] = '\0';
-        }
-    }
-}
-
-/* Wait until stderr contains s. */
-static bool child_expect(child *c, const char *s, int timeout_ms)
-{
-    const int64_t end = rt_now_ns() + (int64_t)timeout_ms * 1000000LL;
-    while (strstr(c->text, s) == NULL) {
-        if (rt_now_ns() > end) {
-            return false;
-        }
-        child_read(c, 50);
-    }
-    return true;
-}
-
-/* Exit code, or -1 (child killed) if it did not exit within timeout_ms. */
-static int child_wait(child *c, int timeout_ms)
-{
-    const int64_t end = rt_now_ns() + (int64_t)timeout_ms * 1000000LL;
-    int status = 0;
-    for (;;) {
-        child_read(c, 10);
-        const pid_t r = waitpid(c->pid, &status, WNOHANG);
-        if (r == c->pid) {
-            break;
-        }
-        if (rt_now_ns() > end) {
-            (void)kill(c->pid, SIGKILL);
-            (void)waitpid(c->pid, &status, 0);
-            (void)close(c->err_fd);
-            return -1;
-        }
-    }
-    for (int i = 0; i < 5; ++i) {
-        child_read(c, 10);
-    }
-    (void)close(c->err_fd);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static uint16_t bound_port(const child *c)
-{
-    const char *p = strstr(c->text, "mav_bind=127.0.0.1:");
-    return p ? (uint16_t)atoi(p + strlen("mav_bind=127.0.0.1:")) : 0u;
-}
-
-static int run_quick(char *const argv[], child *c)
-{
-    if (child_start(c, argv) != 0) {
-        return -2;
-    }
-    return child_wait(c, 10000);
-}
-
-static bool recv_cmd(mav_peer *plant, mavlink_ase_hil_command_t *cmd, int timeout_ms)
-{
-    mavlink_message_t msg;
-    if (!peer_recv(plant, MAVLINK_MSG_ID_ASE_HIL_COMMAND, &msg, timeout_ms)) {
-        return false;
-    }
-    mavlink_msg_ase_hil_command_decode(&msg, cmd);
-    return true;
-}
-
-static bool recv_status(mav_peer *p, mavlink_ase_ctrl_status_t *st, int timeout_ms)
-{
-    mavlink_message_t msg;
-    if (!peer_recv(p, MAVLINK_MSG_ID_ASE_CTRL_STATUS, &msg, timeout_ms)) {
-        return false;
-    }
-    mavlink_msg_ase_ctrl_status_decode(&msg, st);
-    return true;
-}
 
 static void send_sample(mav_peer *plant, uint16_t port, uint32_t k, float le)
 {
@@ -170,10 +54,10 @@ static void test_lockstep_session(void)
 
     /* sample 1 -> command echoing 1, u = -(i+1) * y0 */
     send_sample(&plant, port, 1, 1.0f);
-    CHECK(recv_cmd(&plant, &cmd, 2000));
+    CHECK(recv_step(&plant, &cmd, &st, 2000));
     CHECK(cmd.sample_echo == 1u && cmd.ail == -1.0f && cmd.tef == -2.0f && cmd.ilef == -3.0f &&
           cmd.olef == -4.0f);
-    CHECK(recv_status(&plant, &st, 2000) && st.sample == 1u && st.mode == ASE_CTRL_MODE_ACTIVE);
+    CHECK(st.sample == 1u && st.mode == ASE_CTRL_MODE_ACTIVE);
     CHECK(st.case_id == 7u);
     CHECK(recv_status(&gcs, &st, 2000) && st.sample == 1u);
 
@@ -185,18 +69,18 @@ static void test_lockstep_session(void)
     CHECK(!recv_cmd(&plant, &cmd, 300));
     /* NaN sample 3: answered (lockstep must not stall) in fault, neutral */
     send_sample(&plant, port, 3, NAN);
-    CHECK(recv_cmd(&plant, &cmd, 2000) && cmd.sample_echo == 3u && cmd.ail == 0.0f);
-    CHECK(recv_status(&plant, &st, 2000) && st.sample == 3u && st.mode == ASE_CTRL_MODE_FAULT);
+    CHECK(recv_step(&plant, &cmd, &st, 2000) && cmd.sample_echo == 3u && cmd.ail == 0.0f);
+    CHECK(st.sample == 3u && st.mode == ASE_CTRL_MODE_FAULT);
     CHECK(st.counter_errors == 1u && st.rx_errors == 1u);
     /* good data again clears the fault */
     send_sample(&plant, port, 4, 0.5f);
-    CHECK(recv_cmd(&plant, &cmd, 2000) && cmd.sample_echo == 4u && cmd.ail == -0.5f);
-    CHECK(recv_status(&plant, &st, 2000) && st.mode == ASE_CTRL_MODE_ACTIVE);
+    CHECK(recv_step(&plant, &cmd, &st, 2000) && cmd.sample_echo == 4u && cmd.ail == -0.5f);
+    CHECK(st.mode == ASE_CTRL_MODE_ACTIVE);
     /* a gap: accepted, counted */
     send_sample(&plant, port, 10, 30.0f);
-    CHECK(recv_cmd(&plant, &cmd, 2000) && cmd.sample_echo == 10u);
+    CHECK(recv_step(&plant, &cmd, &st, 2000) && cmd.sample_echo == 10u);
     CHECK(cmd.ail == -25.6f && cmd.olef == -25.6f); /* clipped to the wire range */
-    CHECK(recv_status(&plant, &st, 2000) && st.counter_errors == 2u);
+    CHECK(st.counter_errors == 2u);
 
     /* pilot disengage from the ground station */
     peer_flush(&gcs);
@@ -208,8 +92,8 @@ static void test_lockstep_session(void)
     CHECK(ack.command == MAV_CMD_ASE_ENGAGE && ack.result == MAV_RESULT_ACCEPTED);
     CHECK(child_expect(&c, "disengaged by ground station", 2000));
     send_sample(&plant, port, 11, 1.0f);
-    CHECK(recv_cmd(&plant, &cmd, 2000) && cmd.sample_echo == 11u && cmd.ail == 0.0f);
-    CHECK(recv_status(&plant, &st, 2000) && st.mode == ASE_CTRL_MODE_OFF);
+    CHECK(recv_step(&plant, &cmd, &st, 2000) && cmd.sample_echo == 11u && cmd.ail == 0.0f);
+    CHECK(st.mode == ASE_CTRL_MODE_OFF);
     /* engage again */
     pack_engage(&msg, 1.0f, 0);
     CHECK(peer_send(&gcs, port, &msg) == 0);
@@ -269,8 +153,8 @@ static void test_realtime(void)
     /* plant goes silent: timeouts counted, fault after 2 periods, commands go on */
     (void)rt_sleep_until(rt_now_ns() + 200000000LL);
     peer_flush(&plant);
-    CHECK(recv_cmd(&plant, &cmd, 500) && cmd.sample_echo == 80u && cmd.ail == 0.0f);
-    CHECK(recv_status(&plant, &st, 500) && st.mode == ASE_CTRL_MODE_FAULT && st.sensor_timeouts >= 2u);
+    CHECK(recv_step(&plant, &cmd, &st, 500) && cmd.sample_echo == 80u && cmd.ail == 0.0f);
+    CHECK(st.mode == ASE_CTRL_MODE_FAULT && st.sensor_timeouts >= 2u);
     CHECK(child_wait(&c, 8000) == 0);
     CHECK(strstr(c.text, "stop reason=duration") != NULL);
     CHECK(strstr(c.text, "wake_err_us_p99=") != NULL);
