@@ -73,7 +73,7 @@ class PlantServer:
         init = cfg.get("initial_modal_m", [])
         amp[:len(init)] = init
         self.dyn.set_modal_state(amp, np.zeros(self.case.n_modes))
-        self.n_samples = int(round(float(cfg["duration_s"]) / DT))
+        self.n_samples = round(float(cfg["duration_s"]) / DT)
         self.mode = cfg["mode"]
         from hil.telemetry import TelemetryPublisher
 
@@ -132,7 +132,7 @@ class PlantServer:
         rc = 0
         u = np.zeros(4)
         lost_at: int | None = None
-        grace = int(round(float(self.cfg.get("controller_lost_grace_s", 0.5)) / DT))
+        grace = round(float(self.cfg.get("controller_lost_grace_s", 0.5)) / DT)
         timeout = float(self.cfg.get("lockstep_timeout_s", 2.0))
         missed_run = 0
         neutral_after = int(self.cfg.get("neutral_after_missed", 3))

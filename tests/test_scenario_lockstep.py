@@ -74,7 +74,8 @@ def test_closed_loop_suppresses_within_two_seconds(closed_run: Path) -> None:
 def test_same_seed_same_timeseries(closed_run: Path, tmp_path: Path) -> None:
     res = _hil("run", str(SCENARIO), "--link", "mavlink", "--out", str(tmp_path), "--no-reference")
     assert res.returncode == 0, res.stderr
-    assert (tmp_path / "timeseries.csv").read_bytes() == (closed_run / "timeseries.csv").read_bytes()
+    again = (tmp_path / "timeseries.csv").read_bytes()
+    assert again == (closed_run / "timeseries.csv").read_bytes()
 
 
 def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path) -> None:
@@ -87,7 +88,7 @@ def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path)
     deadline = time.monotonic() + 60
     pid = None
     while time.monotonic() < deadline and pid is None:
-        out = subprocess.run(["pgrep", "-f", f"ase_rac .*--gcs-peer"], capture_output=True,
+        out = subprocess.run(["pgrep", "-f", "ase_rac .*--gcs-peer"], capture_output=True,
                              text=True).stdout.split()
         cands = [int(p) for p in out if str(tmp_path) in _cwd_log(int(p), tmp_path)]
         pid = cands[0] if cands else None

@@ -2,9 +2,9 @@
 """Generate every wire codec from the two contracts (one command: `make generate`).
 
 Sources of truth:
-  contracts/ase_hil.dbc  -> firmware_c/generated/can/ase_hil_can.{c,h}   (cantools generate_c_source)
-  contracts/ase_hil.xml  -> firmware_c/generated/mavlink/               (pymavlink mavgen, C, MAVLink 2)
-                         -> hil/generated/ase_hil_mavlink.py             (pymavlink mavgen, Python)
+  contracts/ase_hil.dbc -> firmware_c/generated/can/ase_hil_can.{c,h} (cantools)
+  contracts/ase_hil.xml -> firmware_c/generated/mavlink/ (pymavlink mavgen, C, MAVLink 2)
+                        -> hil/generated/ase_hil_mavlink.py (pymavlink mavgen, Python)
 
 The Python CAN side loads the .dbc with cantools at run time, so it needs no generated file.
 Output is made deterministic (no dates) so that `make check-generated` can diff it.

@@ -38,12 +38,18 @@ add_test(NAME test_ase_rac_e2e COMMAND test_ase_rac_e2e $<TARGET_FILE:ase_rac_fa
 set_tests_properties(test_ase_rac_e2e PROPERTIES TIMEOUT 120)
 
 if(RAC_HAVE_CORE)
-  # The real binary: command-line contract only (case names belong to the design table).
+  # The real binary with the real core: exit codes, then the wire contract over MAVLink
+  # (the first case of the design table; control performance is not judged here).
   add_test(NAME ase_rac_help COMMAND ase_rac --help)
-  add_test(NAME ase_rac_bad_args COMMAND ase_rac --link bogus)
-  set_tests_properties(ase_rac_bad_args PROPERTIES WILL_FAIL ON)
-  add_test(NAME ase_rac_unknown_case COMMAND ase_rac --case no_such_case --link mavlink
-           --mode lockstep --mav-bind 127.0.0.1:0 --gcs-peer 127.0.0.1:9
-           --plant-peer 127.0.0.1:9)
-  set_tests_properties(ase_rac_unknown_case PROPERTIES WILL_FAIL ON)
+  add_test(NAME ase_rac_bad_args
+           COMMAND sh -c "\"$1\" --link bogus 2>/dev/null; test $? -eq 2" sh $<TARGET_FILE:ase_rac>)
+  add_test(NAME ase_rac_unknown_case
+           COMMAND sh -c "\"$1\" --case no_such_case --link mavlink --mode lockstep \
+--mav-bind 127.0.0.1:0 --gcs-peer 127.0.0.1:9 --plant-peer 127.0.0.1:9 2>/dev/null; test $? -eq 2"
+                   sh $<TARGET_FILE:ase_rac>)
+  add_executable(test_ase_rac_contract test_ase_rac_contract.c)
+  target_compile_options(test_ase_rac_contract PRIVATE ${RAC_WARNINGS})
+  target_link_libraries(test_ase_rac_contract PRIVATE rac_port_linux rac_core)
+  add_test(NAME test_ase_rac_contract COMMAND test_ase_rac_contract $<TARGET_FILE:ase_rac>)
+  set_tests_properties(test_ase_rac_contract PROPERTIES TIMEOUT 120)
 endif()

@@ -124,6 +124,23 @@ static inline bool recv_cmd(mav_peer *plant, mavlink_ase_hil_command_t *cmd, int
     return true;
 }
 
+/* The command echoing k; older commands still queued (answered late) are skipped, so one
+   late answer does not shift every later comparison. */
+static inline bool recv_cmd_echo(mav_peer *plant, uint32_t k, mavlink_ase_hil_command_t *cmd,
+                                 int timeout_ms)
+{
+    const int64_t end = rt_now_ns() + (int64_t)timeout_ms * 1000000LL;
+    for (;;) {
+        const int64_t left_ms = (end - rt_now_ns()) / 1000000LL;
+        if (left_ms < 0 || !recv_cmd(plant, cmd, (int)left_ms)) {
+            return false;
+        }
+        if (cmd->sample_echo == k) {
+            return true;
+        }
+    }
+}
+
 static inline bool recv_status(mav_peer *p, mavlink_ase_ctrl_status_t *st, int timeout_ms)
 {
     mavlink_message_t msg;

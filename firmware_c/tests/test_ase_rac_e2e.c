@@ -144,7 +144,7 @@ static void test_realtime(void)
     for (uint32_t k = 1; k <= 80; ++k) {
         (void)rt_sleep_until(t);
         send_sample(&plant, port, k, 1.0f);
-        if (recv_cmd(&plant, &cmd, 11) && cmd.sample_echo == k) {
+        if (recv_cmd_echo(&plant, k, &cmd, 11)) {
             answered++;
         }
         t += RT_PERIOD_80HZ_NS;

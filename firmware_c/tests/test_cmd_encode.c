@@ -35,7 +35,7 @@ static void test_surface(void)
     CHECK_NEAR(surf(m.olef_cmd), -25.6, 1e-12);
 
     /* clipping to the DBC range, NaN/Inf to neutral */
-    const double big[4] = {100.0, -100.0, NAN, INFINITY};
+    const double big[4] = {100.0, -100.0, (double)NAN, (double)INFINITY};
     CHECK(cmd_surface(&f, big, 0xFFu) == 0xFu);
     CHECK(ase_hil_can_surface_cmd_unpack(&m, f.data, 8) == 0);
     CHECK_NEAR(surf(m.ail_cmd), CMD_SURFACE_MAX_DEG, 1e-12);
@@ -56,7 +56,7 @@ static void test_surface(void)
     bool clipped;
     CHECK(cmd_clip_deg(3.0, &clipped) == 3.0 && !clipped);
     CHECK(cmd_clip_deg(-30.0, &clipped) == CMD_SURFACE_MIN_DEG && clipped);
-    CHECK(cmd_clip_deg(NAN, &clipped) == 0.0 && clipped);
+    CHECK(cmd_clip_deg((double)NAN, &clipped) == 0.0 && clipped);
 
     /* every value of the range round-trips to within half a bit */
     for (int raw = -2048; raw <= 2047; raw += 7) {

@@ -304,18 +304,18 @@ static void test_mavlink_lane(void)
     CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.counter == 5u);
     CHECK_NEAR(out.y[2], 3.0, 0);
 
-    in = mav(6, NAN, 0.2, 0, 0);
+    in = mav(6, (double)NAN, 0.2, 0, 0);
     CHECK(fg_mav_sample(&s, &in, &out) == FG_FAULTED && s.reason == FG_R_VALUE);
     CHECK(s.n.bad_value == 1u && s.n.rx_errors == 1u && out.y[0] == 0.0);
-    in = mav(7, 0.1, INFINITY, 0, 0);
+    in = mav(7, 0.1, (double)INFINITY, 0, 0);
     CHECK(fg_mav_sample(&s, &in, &out) == FG_FAULTED && s.n.bad_value == 2u);
     in = mav(8, 40.0, 0, 0, 0); /* beyond the +-32.768 g wire range */
     CHECK(fg_mav_sample(&s, &in, &out) == FG_FAULTED && s.n.bad_value == 3u);
     /* one sample with two bad values counts once */
-    in = mav(9, NAN, NAN, 0, 0);
+    in = mav(9, (double)NAN, (double)NAN, 0, 0);
     CHECK(fg_mav_sample(&s, &in, &out) == FG_FAULTED && s.n.bad_value == 4u);
     /* NaN in an unused sensor: sample good, the NaN never leaks out */
-    in = mav(10, 0.1, 0.2, NAN, 500.0);
+    in = mav(10, 0.1, 0.2, (double)NAN, 500.0);
     CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE);
     CHECK(out.y[2] == 0.0 && out.y[3] == 0.0);
     /* used sensor flagged invalid */

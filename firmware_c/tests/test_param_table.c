@@ -24,7 +24,7 @@ int main(void)
     CHECK(prm_set(&p, "u_limit_tef_deg", 5) == PRM_OK);
     CHECK(p.u_limit_deg[1] == 5 && p.u_limit_deg[0] == 8 && p.u_limit_deg[2] == 8);
     CHECK(prm_set(&p, "u_limit_olef_deg", 3) == PRM_OK && p.u_limit_deg[3] == 3);
-    CHECK(prm_set(&p, "theta_trust", NAN) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "theta_trust", (double)NAN) == PRM_E_VALUE);
     CHECK(prm_set(&p, "nope", 1) == PRM_E_NAME);
     CHECK(prm_set(&p, "dt", 0.01) == PRM_E_NAME); /* the loop period is not tunable */
 

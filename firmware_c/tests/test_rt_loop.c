@@ -270,6 +270,7 @@ static void test_signal_wakes_wait(void)
     (void)sigprocmask(SIG_BLOCK, &block, &wait_mask);
     (void)sigdelset(&wait_mask, SIGUSR1);
     (void)raise(SIGUSR1); /* pending while blocked: must not be lost */
+    /* cppcheck-suppress unreachableCode ; raise() returns: the signal is blocked */
     CHECK(g_sig == 0);
     const int64_t t0 = rt_now_ns();
     CHECK(rt_wait_readable(&p[0], 1, t0 + 2000 * MS, &wait_mask) == -1);

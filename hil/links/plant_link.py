@@ -109,7 +109,7 @@ class MavPlantLink:
 
         vals = {n: float(np.float32(y[n])) for n in
                 ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")}
-        msg = self.ep.mav.ase_hil_sensor_encode(int(round(t * 1e6)), k, vals["tip_accel_le"],
+        msg = self.ep.mav.ase_hil_sensor_encode(round(t * 1e6), k, vals["tip_accel_le"],
                                                 vals["tip_accel_te"], vals["fus_roll"],
                                                 vals["fus_yaw"], 0xF)
         self.ep.send(msg)

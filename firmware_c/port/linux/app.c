@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+_Static_assert(LINK_NY <= RAC_P_MAX, "every link sensor must fit the core's y[]");
+
 #define HEARTBEAT_NS RT_NS_PER_S
 #define CAN_FRAMES_PER_DRAIN 64u /* bound one drain; the rest is read on the next wake-up */
 
@@ -151,7 +153,7 @@ static void hook_step(void *ctx, bool fresh)
         a->echo = a->ready.counter;
         if (a->ready_kind == FG_SAMPLE) {
             set_fault(a, false);
-            for (unsigned i = 0; i < RAC_P_MAX && i < LINK_NY; ++i) {
+            for (unsigned i = 0; i < LINK_NY; ++i) {
                 a->y_hold[i] = (rac_real)a->ready.y[i];
             }
         } else {

@@ -38,6 +38,7 @@ int rt_wait_readable(const int *fds, unsigned nfds, int64_t deadline_ns, const s
 {
     struct pollfd p[RT_MAX_FDS];
     const unsigned n = nfds > RT_MAX_FDS ? RT_MAX_FDS : nfds;
+    /* cppcheck-suppress knownConditionTrueFalse ; false positive from a caller with nfds 0 */
     for (unsigned i = 0; i < n; ++i) {
         p[i].fd = fds[i];
         p[i].events = POLLIN;
@@ -78,7 +79,7 @@ int64_t rt_next_tick(int64_t due_ns, int64_t period_ns, int64_t now_ns, uint32_t
     return next;
 }
 
-static bool stop_requested(volatile sig_atomic_t *stop)
+static bool stop_requested(const volatile sig_atomic_t *stop)
 {
     return stop != NULL && *stop != 0;
 }
