@@ -311,8 +311,9 @@ def _vm_reexec(opts: RunOptions, argv: list[str]) -> int:
           f"({kernel.name}, vcan0)", file=sys.stderr, flush=True)
     cmd = [str(ROOT / ".venv" / "bin" / "hil"), *argv]
     res = vmlane.run_in_vm(cmd, cwd=ROOT, timeout_s=3000.0, env={ENV_IN_VM: "1"})
-    sys.stdout.write(res.stdout)
     sys.stderr.write(res.stderr)
+    sys.stderr.flush()
+    sys.stdout.write(res.stdout)
     return int(res.returncode)
 
 

@@ -36,7 +36,6 @@ static void offer(app *a, fg_result r, const link_sample *s)
            leaves the stepped data stream intact, and rac_fault(false) restarts the core's
            histories, so one replayed frame must not be able to interrupt suppression.
            If fresh data stops, the realtime timeout raises the fault. */
-        break;
     case FG_NONE:
     default:
         break;

@@ -53,9 +53,8 @@ static int parse_double(const char *s, double *out)
 }
 
 /* Format the one-line reason into err; always returns ARGS_ERROR. */
-static args_status bad(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static args_status bad(char *err, size_t errlen, const char *fmt, ...)
+__attribute__((format(printf, 3, 4))) static args_status bad(char *err, size_t errlen,
+                                                             const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);

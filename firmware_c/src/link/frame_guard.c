@@ -217,9 +217,8 @@ fg_result fg_can_frame(fg_state *s, const link_can_frame *f, link_sample *out)
         s->reason = FG_R_ERROR_FRAME;
         return FG_DROPPED;
     }
-    if ((f->id & (LINK_CAN_EFF_FLAG | LINK_CAN_RTR_FLAG)) != 0u) {
-        k = -1; /* 0x101 as an extended or remote frame is not our sensor frame */
-    } else if (f->id == ASE_HIL_CAN_SENSOR_TIP_FRAME_ID) {
+    /* exact match on the whole id word: 0x101 as an extended or remote frame is not ours */
+    if (f->id == ASE_HIL_CAN_SENSOR_TIP_FRAME_ID) {
         k = HALF_TIP;
     } else if (f->id == ASE_HIL_CAN_SENSOR_FUS_FRAME_ID) {
         k = HALF_FUS;
