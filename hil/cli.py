@@ -70,14 +70,25 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
         if needs_vm(link):
             from hil.run import _vm_reexec
 
-            if opts.out is None:
-                import time
+            import shutil
+            import time
+            import uuid
 
-                from hil.run import ROOT
+            from hil.run import ROOT
 
-                opts.out = ROOT / "runs" / f"{scn.scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
-                argv = [*argv, "--out", str(opts.out)]
-            return _vm_reexec(opts, argv)
+            # Only the repository is shared with the VM: run there, then copy to --out.
+            final = opts.out or (ROOT / "runs" /
+                                 f"{scn.scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+            inner = ROOT / "runs" / f".vm-{uuid.uuid4().hex[:8]}"
+            argv = [a for i, a in enumerate(argv) if a != "--out" and
+                    (i == 0 or argv[i - 1] != "--out")]
+            rc = _vm_reexec(opts, [*argv, "--out", str(inner)])
+            if inner.exists():
+                if inner.resolve() != final.resolve():
+                    shutil.copytree(inner, final, dirs_exist_ok=True)
+                    shutil.rmtree(inner, ignore_errors=True)
+                print(f"outputs: {final}")
+            return rc
         res = run_scenario(opts)
     except RigError as exc:
         print(f"hil run: rig failure: {exc}", file=sys.stderr)
