@@ -68,13 +68,11 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
                       reference=not ns.no_reference, iface=ns.iface)
     try:
         if needs_vm(link):
-            from hil.run import _vm_reexec
-
             import shutil
             import time
             import uuid
 
-            from hil.run import ROOT
+            from hil.run import ROOT, _vm_reexec
 
             # Only the repository is shared with the VM: run there, then copy to --out.
             final = opts.out or (ROOT / "runs" /
