@@ -53,3 +53,11 @@ if(RAC_HAVE_CORE)
   add_test(NAME test_ase_rac_contract COMMAND test_ase_rac_contract $<TARGET_FILE:ase_rac>)
   set_tests_properties(test_ase_rac_contract PROPERTIES TIMEOUT 120)
 endif()
+
+# CAN lane end to end on vcan0; skipped (77) where the kernel has no CAN: run it in the VM
+# with tests/can_vm.sh.
+add_executable(test_can_lane_e2e test_can_lane_e2e.c)
+target_compile_options(test_can_lane_e2e PRIVATE ${RAC_WARNINGS})
+target_link_libraries(test_can_lane_e2e PRIVATE rac_port_linux)
+add_test(NAME test_can_lane_e2e COMMAND test_can_lane_e2e $<TARGET_FILE:ase_rac_fake>)
+set_tests_properties(test_can_lane_e2e PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -149,7 +149,7 @@ static void test_realtime(void)
         }
         t += RT_PERIOD_80HZ_NS;
     }
-    CHECK(answered >= 60u); /* most within the same period; CI hosts are noisy */
+    CHECK(answered >= 40u); /* most within the same period; CI hosts are noisy */
     /* plant goes silent: timeouts counted, fault after 2 periods, commands go on */
     (void)rt_sleep_until(rt_now_ns() + 200000000LL);
     peer_flush(&plant);

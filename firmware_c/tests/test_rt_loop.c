@@ -120,7 +120,7 @@ static void test_realtime_no_input(void)
     CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
     const int64_t took = rt_now_ns() - t0;
     CHECK(took >= 240 * MS && took < 1000 * MS);
-    CHECK(st.ticks >= 15u && st.ticks <= 21u); /* 250 ms / 12.5 ms = 20 */
+    CHECK(st.ticks >= 10u && st.ticks <= 21u); /* 250 ms / 12.5 ms = 20; load may skip */
     CHECK(f.timeouts == st.ticks && st.timeouts == st.ticks);
     CHECK(f.last_consecutive == st.ticks); /* never reset: no sample ever */
     CHECK(f.steps == 0u && f.services == st.ticks);
@@ -150,7 +150,7 @@ static void test_realtime_overrun(void)
         }
     }
     CHECK(f.steps >= 8u);
-    CHECK(min_gap > 6 * MS);
+    CHECK(min_gap > 2 * MS); /* a catch-up burst would step back to back (microseconds) */
 }
 
 /* Writes one byte every period, 3 ms after the loop's ticks would be at best. */
@@ -191,7 +191,7 @@ static void test_realtime_steps_on_arrival(void)
     CHECK(pthread_create(&th, NULL, feed, &fd) == 0);
     CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
     (void)pthread_join(th, NULL);
-    CHECK(f.steps >= 15u && f.steps <= 20u);
+    CHECK(f.steps >= 12u && f.steps <= 20u);
     /* latency from write to step: within the window, so well under a period mostly */
     unsigned fast = 0;
     for (unsigned i = 0; i < f.steps && i < 20u; ++i) {

@@ -58,6 +58,8 @@ __attribute__((format(printf, 3, 4))) static args_status bad(char *err, size_t e
 {
     va_list ap;
     va_start(ap, fmt);
+    /* clang 14's analyzer misses the va_start above (false positive) */
+    // NOLINTNEXTLINE(clang-analyzer-valist.Uninitialized)
     (void)vsnprintf(err, errlen, fmt, ap);
     va_end(ap);
     return ARGS_ERROR;
