@@ -16,28 +16,10 @@
 #include "child_proc.h"
 #include "crc8.h"
 #include "mav_peer.h"
+#include "can_peer.h"
 #include "test_util.h"
 
-#define SKIP 77
-
 static int g_bus = -1;
-
-static int bus_open(const char *iface)
-{
-    struct sockaddr_can a;
-    const int fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
-    if (fd < 0) {
-        return -1;
-    }
-    memset(&a, 0, sizeof a);
-    a.can_family = AF_CAN;
-    a.can_ifindex = (int)if_nametoindex(iface);
-    if (a.can_ifindex == 0 || bind(fd, (struct sockaddr *)&a, sizeof a) != 0) {
-        (void)close(fd);
-        return -1;
-    }
-    return fd;
-}
 
 static void bus_send(uint32_t id, const uint8_t *data, uint8_t len)
 {
@@ -133,7 +115,7 @@ int main(int argc, char **argv)
         return 2;
     }
     g_bin = argv[1];
-    g_bus = bus_open(iface);
+    g_bus = can_peer_open(iface);
     if (g_bus < 0) {
         (void)printf("test_can_lane_e2e: skipped (no CAN interface %s)\n", iface);
         return SKIP;

@@ -16,26 +16,8 @@
 #include <linux/can/raw.h>
 
 #include "can_socket.h"
+#include "can_peer.h"
 #include "test_util.h"
-
-#define SKIP 77
-
-static int raw_open(const char *iface)
-{
-    struct sockaddr_can a;
-    const int fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
-    if (fd < 0) {
-        return -1;
-    }
-    memset(&a, 0, sizeof a);
-    a.can_family = AF_CAN;
-    a.can_ifindex = (int)if_nametoindex(iface);
-    if (a.can_ifindex == 0 || bind(fd, (struct sockaddr *)&a, sizeof a) != 0) {
-        (void)close(fd);
-        return -1;
-    }
-    return fd;
-}
 
 static void raw_send(int fd, uint32_t id, uint8_t len)
 {
@@ -70,7 +52,7 @@ int main(void)
         (void)printf("test_can_socket: skipped (%s)\n", err);
         return SKIP;
     }
-    const int peer = raw_open(iface);
+    const int peer = can_peer_open(iface);
     CHECK(peer >= 0);
 
     raw_send(peer, 0x101u, 8);
