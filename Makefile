@@ -6,10 +6,12 @@ VENV := .venv
 PY := $(VENV)/bin/python
 HIL := $(VENV)/bin/hil
 BUILD := build/firmware_c
-APT_PACKAGES := can-utils cmake clang iproute2 kmod qemu-system-x86 linux-image-amd64 busybox-static
+APT_PACKAGES := can-utils cmake clang iproute2 kmod qemu-system-x86 linux-image-amd64 busybox-static \
+                cppcheck clang-tidy gcc-multilib libc6-dev-i386
 STAMP := build/.stamps
 
-.PHONY: all setup deps venv build generate check-generated test test-c test-py test-vm demo clean
+.PHONY: all setup deps venv build generate check-generated test test-c test-py test-vm demo clean \
+        test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 
 all: build
 
@@ -44,25 +46,105 @@ generate: venv
 	$(PY) tools/generate_codecs.py
 	$(PY) -m hil.design
 
-# CI: generated files must be fresh.
-check-generated: generate
-	@if ! git diff --quiet -- firmware_c/generated hil/generated; then \
+# CI: generated files must be fresh. The codecs are regenerated and compared byte for byte;
+# the design table (an optimisation's result) is recomputed and compared numerically within
+# the tolerances stated in hil/design.py (CHECK_RTOL), without rewriting it.
+check-generated: venv
+	$(PY) tools/generate_codecs.py
+	@if ! git diff --quiet -- firmware_c/generated/can firmware_c/generated/mavlink hil/generated; then \
 	  echo "generated code is stale: run 'make generate' and commit"; \
-	  git diff --stat -- firmware_c/generated hil/generated; exit 1; fi
-	@echo "generated code is fresh"
+	  git diff --stat -- firmware_c/generated/can firmware_c/generated/mavlink hil/generated; exit 1; fi
+	@echo "generated codecs are fresh"
+	$(PY) -m hil.design --check
 
 test-c: build
 	ctest --test-dir $(BUILD) --output-on-failure
 
 test-py: build
-	$(VENV)/bin/ruff check hil plant_server tests tools
+	$(VENV)/bin/ruff check hil plant_server tests tools bench
 	$(VENV)/bin/pytest -q -m "not vm"
 
 # The SocketCAN lane: natively where vcan exists, otherwise in a virtme-ng VM.
 test-vm: build
 	$(VENV)/bin/pytest -q -m vm
 
-test: check-generated test-c test-py test-vm
+# --- C quality gates (DESIGN.md section 7; each gate, its command and every suppression
+# with its reason are in docs/quality.md). Each lane has its own build dir. ---------------
+BUILD_CLANG := build/firmware_c_clang
+BUILD_ASAN := build/firmware_c_asan
+BUILD_32 := build/firmware_c_32
+BUILD_COV := build/firmware_c_cov
+# Minimum line coverage, in %, of the algorithm core firmware_c/src/core/*.c (test-c-cov).
+CORE_COVERAGE_MIN := 95
+# 32 bit: ILP32 with SSE2 arithmetic. x87 excess precision (FLT_EVAL_METHOD 2) is no
+# property of our targets (arm-none-eabi with an FPU evaluates in the declared type) and
+# would break the bit-equal host/target vectors -ffp-contract=off is there for.
+M32_FLAGS := -m32 -msse2 -mfpmath=sse
+ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+            UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Our own C code for clang-tidy and cppcheck; their headers (include/, src/, port/) are
+# checked through it. Not generated/ (regenerated, never edited), nor the tests except
+# the fake core (the port's second build of main.c links it).
+LINT_C_SOURCES = $(sort $(wildcard firmware_c/src/*/*.c firmware_c/port/*/*.c firmware_c/bindings/*.c \
+                   firmware_c/tests/fakes/*.c))
+# Narrow clang-tidy suppressions: per file, the checks switched off for that file only.
+# Each is a finding in a file owned elsewhere, reported with its fix (docs/quality.md);
+# delete the line when the fix lands.
+CPPCHECK_FLAGS := --enable=warning,style,performance,portability --error-exitcode=1 \
+                  --inline-suppr --library=posix -q -j2 \
+                  --file-filter='*/firmware_c/src/*' --file-filter='*/firmware_c/port/*' \
+                  --file-filter='*/firmware_c/tests/fakes/*' --file-filter='*/firmware_c/bindings/*' \
+                  --suppress='*:*/firmware_c/generated/*'
+
+# clang build: the same warning set (-Werror) must hold with clang as with gcc.
+test-c-clang: deps
+	cmake -S firmware_c -B $(BUILD_CLANG) -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD_CLANG) -j2
+	ctest --test-dir $(BUILD_CLANG) --output-on-failure
+
+# clang-tidy (firmware_c/.clang-tidy) and cppcheck on compile_commands.json of the clang build.
+lint-c: deps
+	cmake -S firmware_c -B $(BUILD_CLANG) -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@echo "clang-tidy: $(words $(LINT_C_SOURCES)) files"
+	@fail=0; $(foreach f,$(LINT_C_SOURCES),clang-tidy --quiet -p $(BUILD_CLANG) \
+	  $(if $(TIDY_OFF_$(f)),--checks='$(TIDY_OFF_$(f))') $(f) 2>&1 | \
+	  grep -v '^[0-9]* warnings* generated\.$$'; [ $${PIPESTATUS[0]} = 0 ] || fail=1;) \
+	  if [ $$fail = 0 ]; then echo "clang-tidy: clean"; else echo "clang-tidy: findings above"; fi; \
+	  exit $$fail
+	cppcheck --project=$(CURDIR)/$(BUILD_CLANG)/compile_commands.json $(CPPCHECK_FLAGS)
+	@echo "cppcheck: clean"
+
+# AddressSanitizer + UndefinedBehaviorSanitizer (RAC_SANITIZE), every ctest.
+test-c-asan: deps
+	cmake -S firmware_c -B $(BUILD_ASAN) -DCMAKE_C_COMPILER=gcc -DRAC_SANITIZE=ON \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD_ASAN) -j2
+	$(ASAN_ENV) ctest --test-dir $(BUILD_ASAN) --output-on-failure
+
+# 32 bit (i386 multilib): every unit test runs; the CAN tests skip (77) as natively.
+test-c-32: deps
+	cmake -S firmware_c -B $(BUILD_32) -DCMAKE_C_COMPILER=gcc -DCMAKE_C_FLAGS="$(M32_FLAGS)" \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD_32) -j2
+	@readelf -h $(BUILD_32)/tests/test_crc8 | grep -q 'Class: *ELF32' || \
+	  { echo "test-c-32: not a 32-bit build"; exit 1; }
+	ctest --test-dir $(BUILD_32) --output-on-failure
+
+# Line coverage of the core (gcc --coverage, gcovr): fails below CORE_COVERAGE_MIN %.
+test-c-cov: setup
+	cmake -S firmware_c -B $(BUILD_COV) -DCMAKE_C_COMPILER=gcc -DRAC_COVERAGE=ON \
+	  -DCMAKE_BUILD_TYPE=Debug >/dev/null
+	cmake --build $(BUILD_COV) -j2
+	find $(BUILD_COV) -name '*.gcda' -delete
+	ctest --test-dir $(BUILD_COV) --output-on-failure
+	$(VENV)/bin/gcovr --root . --filter 'firmware_c/src/core/[^/]*\.c$$' \
+	  --txt-metric line --fail-under-line $(CORE_COVERAGE_MIN) $(BUILD_COV)
+
+test-c-quality: lint-c test-c-clang test-c-asan test-c-32 test-c-cov
+
+test: check-generated test-c test-c-quality test-py test-vm
 
 demo: build
 	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="

@@ -1,7 +1,10 @@
 # firmware_c - the RAC controller: portable core + link layer, Linux port (ase_rac), tests.
 #   cmake -S firmware_c -B build/firmware_c && cmake --build build/firmware_c
 #   ctest --test-dir build/firmware_c
-# Options: -DRAC_SANITIZE=ON (ASan+UBSan), -DRAC_WERROR=OFF (warnings not fatal).
+# Options: -DRAC_SANITIZE=ON (ASan+UBSan), -DRAC_WERROR=OFF (warnings not fatal),
+#          -DRAC_COVERAGE=ON (gcc --coverage, for `make test-c-cov`).
+# The quality lanes (clang, ASan+UBSan, 32 bit, coverage, lint) are in the Makefile and
+# docs/quality.md.
 cmake_minimum_required(VERSION 3.20)
 project(ase_hil_firmware LANGUAGES C)
 
@@ -15,6 +18,9 @@ endif()
 
 option(RAC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAC_WERROR "Treat warnings in our own code as errors" ON)
+option(RAC_COVERAGE "Instrument for gcov line coverage (use with CMAKE_BUILD_TYPE=Debug)" OFF)
+# compile_commands.json for clang-tidy and cppcheck (`make lint-c`)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # The project's warning set (DESIGN.md section 7), for our code only.
 set(RAC_WARNINGS
@@ -28,6 +34,11 @@ if(RAC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(RAC_COVERAGE)
+  add_compile_options(--coverage)
+  add_link_options(--coverage)
 endif()
 
 set(GEN ${CMAKE_CURRENT_SOURCE_DIR}/generated)
@@ -65,6 +76,16 @@ else()
   set(RAC_HAVE_CORE OFF)
   message(STATUS "rac_core and ase_rac NOT built: src/core/*.c or generated/design/*.c "
                  "missing (the port is still built and tested against tests/fakes)")
+endif()
+
+# --- Python binding (hil/rac.py loads it with ctypes): core + design table + flat shim ---
+if(RAC_HAVE_CORE)
+  add_library(librac_py SHARED bindings/rac_py.c ${RAC_CORE_SOURCES} ${RAC_DESIGN_SOURCES})
+  set_target_properties(librac_py PROPERTIES OUTPUT_NAME rac_py)
+  target_include_directories(librac_py PRIVATE include ${GEN}/design)
+  # the same floating-point results as rac_core: no fused multiply-add contraction
+  target_compile_options(librac_py PRIVATE ${RAC_WARNINGS} -ffp-contract=off)
+  target_link_libraries(librac_py PRIVATE m)
 endif()
 
 # --- Linux port: sockets, loop, CLI, application glue (main.c is per executable) -------

@@ -1,6 +1,16 @@
 """Offline controller design step (report block 4): per database case, the identified-form
-parameters theta0 = [alpha0, CB0, -alpha0 P0], the estimator gain L0, and the LQR gains K1, K2
-of the I/O-history model (eq 2.17). python-control provides the LQR and the estimator.
+parameters theta0 = [alpha0, CB0, -alpha0 P0], the estimator gain L0, and the gains K1, K2 of
+the desired model u* = -K1 Y - K2 W (eq 2.23).
+
+- theta0: a ridge-regularised least-squares fit of the identified form on the exact design
+  model (`arx_fit`). Unregularised, the q = 4 fit of a 15-state plant has near-cancelling
+  coefficients (||alpha0|| up to 72, lco_case4), and a 1 % change of alpha, which MPE makes
+  on closed-loop data, destabilised the loop (measured); a relative ridge of 1e-5 keeps
+  ||alpha0|| below 8 for a one-step fit error of at most 1.4 %.
+- K1, K2: the discounted LQ design on the full-order design model under the on-line law
+  (hil/design_lq.py). The report's LQR on the I/O-history model (`io_design`, kept for the
+  estimator gain and for lco_rbf, whose rigid-body heading mode no discount can meet) was slow
+  or unstable on the full plant for five of the eight cases (docs/controller_design.md).
 """
 
 from __future__ import annotations
@@ -11,8 +21,12 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 
 
+ARX_RIDGE = 1e-5  # relative ridge of the theta0 fit (times the mean diagonal of Phi'Phi)
+
+
 def arx_fit(
-    ad: Array, bd: Array, cd: Array, q: int, n_segments: int = 400, seg_len: int = 48, seed: int = 1
+    ad: Array, bd: Array, cd: Array, q: int, n_segments: int = 400, seg_len: int = 48,
+    seed: int = 1, ridge: float = ARX_RIDGE
 ) -> tuple[Array, float]:
     """Least-squares fit of the identified form y_{k+1} = theta phi_k on the linear plant.
 
@@ -46,7 +60,9 @@ def arx_fit(
         return np.array(phis), np.array(tg)
 
     Phi, T = regress(n_segments)
-    theta, *_ = np.linalg.lstsq(Phi, T, rcond=None)
+    gram = Phi.T @ Phi
+    lam = ridge * float(np.trace(gram)) / gram.shape[0]
+    theta = np.linalg.solve(gram + lam * np.eye(gram.shape[0]), Phi.T @ T)
     Phi2, T2 = regress(n_segments // 4)
     err = float(np.linalg.norm(T2 - Phi2 @ theta) / np.linalg.norm(T2))
     return theta.T.copy(), err
@@ -107,8 +123,13 @@ P_MAX, M, Q_MAX, S_MAX = 4, 4, 4, 32
 NPHI_MAX = (P_MAX + M) * Q_MAX
 
 
+DESIGN_DECAY = 3.0  # 1/s: prescribed decay rate of the closed loop (discount of the LQ design)
+LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing tips
+
+
 def design_case(name: str) -> dict[str, object]:
     """Block-4 design data of one model-database case."""
+    from hil import design_lq
     from plant_server.case import load_case
     from plant_server.dynamics import discrete_design_model
 
@@ -117,12 +138,21 @@ def design_case(name: str) -> dict[str, object]:
     p, m, q = cd.shape[0], bd.shape[1], DEFAULT_Q
     theta0, fit_err = arx_fit(ad, bd, cd, q)
     k1, k2, l0 = io_design(theta0, p, m, q)
+    method = "lqr_io_history"
+    if int(case.flight.get("n_rigid", 0)) == 0:
+        rates = np.array([a.rate_limit_deg_s for a in case.actuators])
+        rdu = np.diag(1.0 / (rates * DT) ** 2)   # a rate-limited step per sample costs 1 g^2
+        loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
+                 for a, b, c in design_lq.friction_variants(name, DT)]
+        k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT, DESIGN_DECAY,
+                                           np.diag(LQ_R_SURFACES), rdu)
+        method = "lq_full_order"
     # 12 significant digits: the committed table must not depend on the last bits a given
     # BLAS produces, so that `make check-generated` compares like with like.
     theta0, k1, k2, l0 = (np.array([[float(f"{v:.12g}") for v in row] for row in a])
                           for a in (theta0, k1, k2, l0))
     return {"name": name, "case_id": CASE_IDS[name], "p": p, "m": m, "q": q,
-            "theta0": theta0, "L0": l0, "K1": k1, "K2": k2,
+            "theta0": theta0, "L0": l0, "K1": k1, "K2": k2, "gain_design": method,
             "fit_error": float(f"{fit_err:.3e}")}
 
 
@@ -214,7 +244,56 @@ const rac_design *rac_design_find(const char *name);
     return [DESIGN_JSON, DESIGN_C, DESIGN_H]
 
 
+# How closely a regenerated design must reproduce the committed one (`--check`). theta0 and
+# L0 are linear algebra on fixed data: 1e-7 of the matrix's largest entry allows for another
+# BLAS. K1, K2 are the optimum of an iterative minimisation whose path depends on the last
+# bits; L-BFGS-B stops at a relative cost change of 2e-9, which leaves the gains reproducible
+# to about 1e-4 of their size: 2e-3 is the bound.
+CHECK_RTOL = {"theta0": 1e-7, "L0": 1e-7, "K1": 2e-3, "K2": 2e-3}
+
+
+def check_tables(root: object = None) -> list[str]:
+    """Regenerate every design in memory and compare it with the committed JSON; the list
+    of differences beyond CHECK_RTOL (empty: fresh)."""
+    import json
+    from pathlib import Path
+
+    base = Path(root) if root else Path(__file__).resolve().parents[1]
+    doc = json.loads((base / DESIGN_JSON).read_text())
+    from plant_server.case import available_cases
+
+    names = [n for n in available_cases() if n in CASE_IDS]
+    problems = []
+    if sorted(names) != sorted(doc["cases"]):
+        problems.append(f"cases {sorted(doc['cases'])} committed, {sorted(names)} in the database")
+    for name in names:
+        if name not in doc["cases"]:
+            continue
+        new, old = design_case(name), doc["cases"][name]
+        for key, rtol in CHECK_RTOL.items():
+            a, b = np.asarray(new[key]), np.asarray(old[key])
+            scale = float(np.max(np.abs(b))) or 1.0
+            err = float(np.max(np.abs(a - b))) if a.shape == b.shape else np.inf
+            if err > rtol * scale:
+                problems.append(f"{name}.{key}: differs by {err:.3g} (allowed {rtol * scale:.3g})")
+        for key in ("p", "m", "q", "case_id", "gain_design"):
+            if new[key] != old.get(key):
+                problems.append(f"{name}.{key}: {new[key]!r} != committed {old.get(key)!r}")
+    return problems
+
+
 def main() -> None:
+    import sys
+
+    if "--check" in sys.argv[1:]:
+        problems = check_tables()
+        for p in problems:
+            print(f"design table stale: {p}")
+        if problems:
+            print("run 'make generate' and commit")
+            raise SystemExit(1)
+        print("design table fresh (within CHECK_RTOL)")
+        return
     for path in write_tables():
         print(f"wrote {path}")
 

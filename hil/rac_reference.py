@@ -17,6 +17,9 @@ from numpy.typing import NDArray
 
 Array = NDArray[np.float64]
 
+SWITCH_NONE, SWITCH_IMPACT, SWITCH_GROWING, SWITCH_SUSTAINED = range(4)
+PEAK_WINDOW_S = 0.25  # block 8's peak windows for the growth test
+ENV_HIST = 80  # samples of |wing-tip accel| block 8 keeps
 MODE_OFF, MODE_ARMED, MODE_IDENTIFYING, MODE_ACTIVE, MODE_LOGGED_OFF, MODE_FAULT = range(6)
 ID_NONE, ID_INITIAL, ID_CONVERGING, ID_CONVERGED, ID_DIVERGED = range(5)
 
@@ -44,17 +47,21 @@ class Design:
 class Params:
     kappa: float = 0.3
     window: int = 32
-    mpe_lambda: float = 1.0
+    mpe_lambda: float = 1000.0
     q_weight: float = 1.0
     r_weight: float = 1.0
     switch_on_g: float = 1.5
+    osc_g: float = 0.2
+    growth_ratio: float = 1.2
+    growth_window_s: float = 0.5
+    osc_hold_s: float = 1.0
     logoff_g: float = 0.05
     logoff_time_s: float = 2.0
     u_limit_deg: Array = field(default_factory=lambda: np.array([25.0, 20.0, 10.0, 10.0]))
     dt: float = 1.0 / 80.0
     guard_regularise: bool = True
     guard_bound_adaptation: bool = True
-    guard_input_reference: bool = False
+    guard_input_reference: bool = True
     theta_trust: float = 0.2
 
 
@@ -62,6 +69,23 @@ def split_theta(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array, Arr
     """theta -> (alpha (p,pq), CB (p,m), alphaP (p, m(q-1)))."""
     pq = p * q
     return theta[:, :pq], theta[:, pq : pq + m], -theta[:, pq + m :]
+
+
+def _chol_ok(g: Array, min_pivot_rel: float) -> bool:
+    """Whether the C core's Cholesky (rac_chol_solve) accepts g: every pivot above
+    min_pivot_rel times the largest diagonal entry."""
+    n = g.shape[0]
+    dmax = float(np.max(np.diag(g))) if n else 0.0
+    if not dmax > 0:
+        return False
+    low = np.zeros_like(g)
+    for j in range(n):
+        s = g[j, j] - low[j, :j] @ low[j, :j]
+        if not s > min_pivot_rel * dmax:
+            return False
+        low[j, j] = np.sqrt(s)
+        low[j + 1:, j] = (g[j + 1:, j] - low[j + 1:, :j] @ low[j, :j]) / low[j, j]
+    return True
 
 
 def io_state_space(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array]:
@@ -102,6 +126,9 @@ class RacReference:
         self.fault = False
         self.u_prev = np.zeros(m)
         self.env = 0.0
+        self.peaks: list[float] = []  # max |wing-tip accel| per sample, newest last
+        self.osc_samples = 0
+        self.switch_cause = SWITCH_NONE
 
     def engage(self, on: bool) -> None:
         self.engaged = on
@@ -110,8 +137,36 @@ class RacReference:
         if not on:
             self.mode = MODE_OFF
 
+    # --- block 8: switch-on ----------------------------------------------------------
+    def track_envelope(self, y: Array) -> None:
+        """Decaying peak (0.25 s) of the wing-tip channels and the per-sample peaks."""
+        peak = float(np.max(np.abs(y[:2])))
+        self.env = max(self.env * float(np.exp(-self.prm.dt / 0.25)), peak)
+        self.peaks = [*self.peaks, peak][-ENV_HIST:]
+        self.osc_samples = self.osc_samples + 1 if self.env > self.prm.osc_g else 0
+
+    def switch_on_cause(self) -> int:
+        """Impact (|y| above switch_on_g), growing oscillation (peak over the last 0.25 s
+        above osc_g and growth_ratio times the peak growth_window_s earlier) or sustained
+        oscillation (envelope above osc_g for osc_hold_s)."""
+        prm = self.prm
+        if self.env > prm.switch_on_g:
+            return SWITCH_IMPACT
+        if self.env <= prm.osc_g:
+            return SWITCH_NONE
+        win = int(PEAK_WINDOW_S / prm.dt + 0.5)
+        back = int(prm.growth_window_s / prm.dt + 0.5)
+        if win >= 1 and back + win <= len(self.peaks):
+            now = max(self.peaks[len(self.peaks) - win:])
+            then = max(self.peaks[len(self.peaks) - back - win:len(self.peaks) - back])
+            if now > prm.osc_g and now > prm.growth_ratio * then:
+                return SWITCH_GROWING
+        if self.osc_samples * prm.dt >= prm.osc_hold_s:
+            return SWITCH_SUSTAINED
+        return SWITCH_NONE
+
     # --- block 6: MPE (eqs 2.31-2.34) -------------------------------------------------
-    def mpe_update(self) -> None:
+    def mpe_update(self) -> bool:
         """Eq 2.34, theta += kappa * dtheta, with dtheta from eq 2.33.
 
         Guard (guard_regularise): dtheta minimises ||Y - theta Phi||^2 + lam ||theta - theta0||^2
@@ -120,6 +175,9 @@ class RacReference:
         excite little more than the oscillating mode, so Phi Phi^T alone is ill-conditioned.
         lam = mpe_lambda * trace(Phi Phi^T) / nphi keeps the guard scale-free. Without the guard
         this is the report's plain eq 2.33.
+        The solve is the C core's: a Cholesky factor whose pivots must stay above 1e-12 of
+        the largest diagonal entry; otherwise (plain eq 2.33 on closed-loop data, where
+        Phi Phi^T is singular) the update is skipped and theta kept. Returns whether it ran.
         """
         Phi = np.array(self.win_phi).T  # (nphi, s)
         Yw = np.array(self.win_y).T  # (p, s)
@@ -130,7 +188,9 @@ class RacReference:
             lam = self.prm.mpe_lambda * (np.trace(G) / G.shape[0] + 1e-12)
             G = G + lam * np.eye(G.shape[0])
             rhs = rhs - lam * (self.theta - self.d.theta0)
-        dtheta = np.linalg.solve(G, rhs.T).T  # G symmetric
+        if not _chol_ok(G, 1e-12):
+            return False
+        dtheta = np.linalg.solve(G, rhs.T).T  # G symmetric positive definite
         theta = self.theta + self.prm.kappa * dtheta
         if self.prm.guard_bound_adaptation:
             dev = theta - self.d.theta0
@@ -141,6 +201,7 @@ class RacReference:
         self.theta = theta
         pred = self.theta @ Phi
         self.id_error = float(np.linalg.norm(Yw - pred) / max(np.linalg.norm(Yw), 1e-9))
+        return True
 
     # --- block 7: MMFR (eqs 2.19-2.29) ------------------------------------------------
     def mmfr(self) -> Array:
@@ -181,18 +242,21 @@ class RacReference:
             if len(self.win_phi) > self.prm.window:
                 self.win_phi.pop(0)
                 self.win_y.pop(0)
-        # block 8: switch-on on threshold crossing
-        if self.mode == MODE_ARMED and np.max(np.abs(y)) > self.prm.switch_on_g:
+        self.track_envelope(y)
+        cause = self.switch_on_cause() if self.mode in (MODE_ARMED, MODE_LOGGED_OFF) \
+            else SWITCH_NONE
+        if cause != SWITCH_NONE:
+            self.switch_cause = cause
             self.mode = MODE_IDENTIFYING
             self.id_state = ID_INITIAL
             self.Yhat = self.Y.copy()
         u = np.zeros(m)
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             if len(self.win_phi) >= d.nphi // 2:
-                self.mpe_update()
-                self.id_state = ID_CONVERGED if self.id_error < 0.05 else ID_CONVERGING
-                if self.id_error < 0.05:
-                    self.mode = MODE_ACTIVE
+                if self.mpe_update():
+                    self.id_state = ID_CONVERGED if self.id_error < 0.05 else ID_CONVERGING
+                    if self.id_error < 0.05:
+                        self.mode = MODE_ACTIVE
             u = self.mmfr()
             u = np.clip(u, -self.prm.u_limit_deg, self.prm.u_limit_deg)
             self.estimator_update(u)

@@ -110,6 +110,10 @@ class Initial(_Strict):
 class Controller(_Strict):
     engage: bool = True
     params: dict[str, float] = Field(default_factory=dict)
+    model: str | None = Field(default=None, description="the design-table case the controller "
+                              "starts from (block 4); default: the scenario's case. Needed "
+                              "when the plant starts on a case the table does not hold (an "
+                              "intact twin before a damage event).")
 
 
 # ----------------------------------------------------------------------------- events

@@ -43,16 +43,30 @@ class Actuator:
 class Friction:
     """Amplitude-dependent friction damping on one structural mode.
 
-    The damping ratio it adds grows with the square of the modal amplitude
-    a = sqrt(eta^2 + (eta_dot/omega)^2):  zeta_f(a) = zeta_ref * (a / a_ref)^2.
-    Against a slightly negative linear damping zeta_lin < 0 it balances at the LCO amplitude
+    The law is stated by the damping ratio it adds in a harmonic oscillation of modal
+    amplitude a at omega:  zeta_f(a) = zeta_ref * (a / a_ref)^2. Against a slightly negative
+    linear damping zeta_lin < 0 it balances at the LCO amplitude
     a_lco = a_ref * sqrt(-zeta_lin / zeta_ref).
+    The plant realises it as velocity-cubed damping, f = -k eta_dot^3 with
+    k = (8/3) zeta_ref / (omega a_ref^2), which has exactly that describing function
+    (c_eq = 3/4 k (a omega)^2 = 2 zeta_f(a) omega). It depends on the vibration velocity only:
+    a static deflection of the mode (trim, a held surface command) adds no damping.
+    The instantaneous damping ratio k eta_dot^2 / (2 omega) is capped at FRICTION_ZETA_MAX: joint
+    friction stops adding damping once the joints slip through the whole cycle. The cap
+    (0.08) is twice the largest value any case reaches in its open-loop LCO (0.039, damage
+    case 2), so the stated LCO amplitudes are untouched; without it a control transient
+    that drives the friction mode hard met a cubic damper of zeta 0.5 (measured), which no
+    linear design model represents.
     """
 
     mode: int
     omega_rad_s: float
     zeta_ref: float
     a_ref: float
+
+
+# The friction law's cap on the instantaneous damping ratio (see Friction).
+FRICTION_ZETA_MAX = 0.08
 
 
 @dataclass(frozen=True)

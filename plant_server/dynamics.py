@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 from scipy.linalg import expm
 
 from plant_server.aeroelastic.statespace import least_stable
-from plant_server.case import AseCase
+from plant_server.case import FRICTION_ZETA_MAX, AseCase
 
 Array = NDArray[np.float64]
 DEG = np.pi / 180.0
@@ -160,14 +160,22 @@ class PlantDynamics:
         return self.z[self._n + self._m:] / DEG
 
     def friction_force(self, z: Array) -> Array:
+        """Modal friction forces over the next sub-step (see `Friction` for the law).
+
+        Velocity-cubed damping f = -k v^3 (c = k v^2 capped at 2 FRICTION_ZETA_MAX omega), applied
+        implicitly: with b the sub-step's velocity
+        change per unit modal force, f = -c v / (1 + b c), c = k v^2. An explicit force
+        would overshoot and blow up once b c > 2 (a large transient); the implicit one can
+        only slow the mode down, for any amplitude.
+        """
         nm = self.case.n_modes
         f = np.zeros(nm)
         for fr in self.case.friction:
-            eta = z[fr.mode]
-            eta_dot = z[nm + fr.mode]
-            amp2 = eta * eta + (eta_dot / fr.omega_rad_s) ** 2
-            zeta = fr.zeta_ref * amp2 / (fr.a_ref * fr.a_ref)
-            f[fr.mode] -= 2.0 * zeta * fr.omega_rad_s * eta_dot
+            v = z[nm + fr.mode]
+            c = min((8.0 / 3.0) * fr.zeta_ref / (fr.omega_rad_s * fr.a_ref * fr.a_ref) * v * v,
+                    2.0 * FRICTION_ZETA_MAX * fr.omega_rad_s)
+            b = self._gam_f[nm + fr.mode, fr.mode]
+            f[fr.mode] -= c * v / (1.0 + b * c)
         return f
 
     def set_stuck(self, surface: int, pos_deg: float | None) -> None:

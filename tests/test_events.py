@@ -243,7 +243,7 @@ def test_overrides_are_validated_like_the_file(tmp_path: Path) -> None:
     new = with_overrides(scn, duration_s=4.0, params={"fade_time_s": 0.5},
                          events=[{"t": 1.0, "kind": "pilot_disengage"}])
     assert new.scenario.duration_s == 4.0 and new.controller.params == {
-        "switch_on_g": 1.5, "fade_time_s": 0.5}
+        "switch_on_g": 1.5, "osc_g": 1.5, "fade_time_s": 0.5}
     assert [e.kind for e in new.event] == ["pilot_disengage"]
     with pytest.raises(ScenarioError, match=r"<overrides>: field 'event\[0\]\.sensor'"):
         with_overrides(scn, events=[{"t": 1.0, "kind": "bias", "sensor": "pitot",

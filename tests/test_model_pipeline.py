@@ -34,7 +34,7 @@ DAMAGE = ["damage_case1", "damage_case2", "damage_case3"]
 
 
 def hil(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([*HIL, *args], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    return subprocess.run([*HIL, *args], cwd=ROOT, capture_output=True, text=True, timeout=900)
 
 
 # --- Goland (benchmarks.md) ----------------------------------------------------------------

@@ -61,3 +61,15 @@ target_compile_options(test_can_lane_e2e PRIVATE ${RAC_WARNINGS})
 target_link_libraries(test_can_lane_e2e PRIVATE rac_port_linux)
 add_test(NAME test_can_lane_e2e COMMAND test_can_lane_e2e $<TARGET_FILE:ase_rac_fake>)
 set_tests_properties(test_can_lane_e2e PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+if(RAC_HAVE_CORE)
+  # Unit tests of the algorithm core, one test_core_<module>.c per core module, through its
+  # public and module headers (src/core/*.h); picked up by name like src/core/*.c. With
+  # the contract test above they are what `make test-c-cov` measures.
+  file(GLOB RAC_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_core_*.c)
+  foreach(src ${RAC_CORE_TESTS})
+    get_filename_component(t ${src} NAME_WE)
+    rac_test(${t} rac_core)
+    target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/src/core)
+  endforeach()
+endif()

@@ -34,7 +34,11 @@ typedef struct {
     rac_real mpe_lambda;       /* guard: Tikhonov regularisation of Phi Phi^T (0 = report's plain form) */
     rac_real q_weight;         /* Q = q_weight * I (eq 2.27) */
     rac_real r_weight;         /* R = r_weight * I (eq 2.27) */
-    rac_real switch_on_g;      /* block 8: |tip accel| threshold, g */
+    rac_real switch_on_g;      /* block 8, impact: |tip accel| threshold, g */
+    rac_real osc_g;            /* block 8, oscillation: envelope floor, g (above the noise) */
+    rac_real growth_ratio;     /* block 8, growing: envelope grew by this factor ... */
+    rac_real growth_window_s;  /* ... over this time (+ 0.25 s <= RAC_ENV_HIST * dt) */
+    rac_real osc_hold_s;       /* block 8, sustained: envelope above osc_g for this time */
     rac_real logoff_g;         /* block 9: envelope below which the plant counts as stable, g */
     rac_real logoff_time_s;    /* block 9: time the envelope must stay below logoff_g */
     rac_real u_limit_deg[RAC_M]; /* command saturation, degrees about trim */
@@ -53,6 +57,7 @@ typedef struct {
     rac_real id_error;         /* relative one-step prediction error over the window */
     uint32_t samples;          /* samples processed */
     uint32_t switch_on_sample; /* samples count at switch-on (0 if never) */
+    rac_switch_cause switch_cause; /* why block 8 switched on last */
 } rac_report;
 
 /* The whole controller state, owned by the caller. */
@@ -74,7 +79,10 @@ typedef struct {
     uint16_t win_head, win_count;
     rac_real phi_prev[RAC_NPHI_MAX];        /* phi_{k-1}, pairs with y_k */
     bool have_phi_prev;
-    rac_real env_now;                       /* decaying peak of |wing-tip accel| (block 9) */
+    rac_real env_now;                       /* decaying peak of |wing-tip accel| (blocks 8, 9) */
+    rac_real env_hist[RAC_ENV_HIST];        /* max |wing-tip accel| of the last samples */
+    uint16_t env_head, env_count;
+    uint32_t osc_samples;                   /* consecutive samples with env_now > osc_g */
     uint32_t stable_samples;                /* consecutive samples with env_now < logoff_g */
     rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
     bool fault;

@@ -22,6 +22,7 @@ typedef double rac_real;
 /* Regressor phi_k = [Y_k; u_k; W_k]: p*q + m + m*(q-1) = (p+m)*q. */
 #define RAC_NPHI_MAX ((RAC_P_MAX + RAC_M) * RAC_Q_MAX)
 #define RAC_S_MAX 32u  /* MPE data window (samples) */
+#define RAC_ENV_HIST 80u /* block 8's envelope history (samples): 1 s at 80 Hz */
 
 typedef enum {
     RAC_OK = 0,
@@ -47,5 +48,13 @@ typedef enum {
     RAC_ID_CONVERGED = 3,
     RAC_ID_DIVERGED = 4
 } rac_id_state;
+
+/* Why block 8 switched the controller on. */
+typedef enum {
+    RAC_SWITCH_NONE = 0,
+    RAC_SWITCH_IMPACT = 1,     /* |y| above switch_on_g */
+    RAC_SWITCH_GROWING = 2,    /* envelope above osc_g and grown by growth_ratio */
+    RAC_SWITCH_SUSTAINED = 3   /* envelope above osc_g for osc_hold_s (an established LCO) */
+} rac_switch_cause;
 
 #endif

@@ -69,7 +69,9 @@ static void ep_str(char *buf, size_t n, const mav_endpoint *ep)
 
 static void print_start(const args_config *cfg, const app *a, const rac_design *d)
 {
-    char bind[32], gcs[32], plant[32];
+    char bind[32];
+    char gcs[32];
+    char plant[32];
     mav_endpoint b = cfg->mav_bind;
     b.port = a->mav.bound_port;
     ep_str(bind, sizeof bind, &b);

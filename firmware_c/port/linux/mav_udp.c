@@ -33,7 +33,7 @@ int mav_parse_endpoint(const char *text, mav_endpoint *ep, char *err, size_t err
     char *end = NULL;
     errno = 0;
     const unsigned long port = strtoul(colon + 1, &end, 10);
-    if (colon[1] == '\0' || *end != '\0' || errno != 0 || port > 65535ul) {
+    if (colon[1] == '\0' || *end != '\0' || errno != 0 || port > 65535UL) {
         (void)snprintf(err, errlen, "'%s': bad port '%s'", text, colon + 1);
         return -1;
     }

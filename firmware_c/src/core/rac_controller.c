@@ -17,15 +17,20 @@
 #include "rac_mpe.h"
 
 #define RAC_ID_CONVERGED_ERR ((rac_real)0.05)
+#define RAC_PEAK_WINDOW_S ((rac_real)0.25) /* block 8's peak windows for the growth test */
 
 void rac_params_default(rac_params *prm)
 {
     prm->kappa = (rac_real)0.3;
     prm->window = 32u;
-    prm->mpe_lambda = (rac_real)1.0;
+    prm->mpe_lambda = (rac_real)1000.0; /* strong pull to theta0: see rac_mpe.h */
     prm->q_weight = (rac_real)1.0;
     prm->r_weight = (rac_real)1.0;   /* tuned on the pipeline's lco_case1: hil/design.py */
     prm->switch_on_g = (rac_real)1.5;
+    prm->osc_g = (rac_real)0.2;
+    prm->growth_ratio = (rac_real)1.2;
+    prm->growth_window_s = (rac_real)0.5;
+    prm->osc_hold_s = (rac_real)1.0;
     prm->logoff_g = (rac_real)0.05;
     prm->logoff_time_s = (rac_real)2.0;
     prm->u_limit_deg[0] = (rac_real)25.0;
@@ -36,7 +41,7 @@ void rac_params_default(rac_params *prm)
     prm->guard_regularise = true;
     prm->guard_bound_adaptation = true;
     prm->theta_trust = (rac_real)0.2;
-    prm->guard_input_reference = false;
+    prm->guard_input_reference = true; /* the gains are designed for it: hil/design_lq.py */
     prm->fade_time_s = (rac_real)0.25;
 }
 
@@ -51,7 +56,12 @@ rac_status rac_params_check(const rac_params *prm)
                     prm->switch_on_g > (rac_real)0 && prm->logoff_g >= (rac_real)0 &&
                     prm->logoff_time_s > (rac_real)0 && prm->dt > (rac_real)0 &&
                     prm->dt < (rac_real)1 && prm->theta_trust > (rac_real)0 &&
-                    prm->fade_time_s > (rac_real)0;
+                    prm->fade_time_s > (rac_real)0 && prm->osc_g > (rac_real)0 &&
+                    prm->osc_g <= prm->switch_on_g && prm->growth_ratio > (rac_real)1 &&
+                    prm->growth_window_s >= prm->dt &&
+                    prm->growth_window_s + RAC_PEAK_WINDOW_S <=
+                        (rac_real)RAC_ENV_HIST * prm->dt &&
+                    prm->osc_hold_s > (rac_real)0;
     if (!ok) {
         return RAC_E_RANGE;
     }
@@ -69,7 +79,7 @@ static void reset_histories(rac_controller *c)
         c->Y[i] = (rac_real)0;
         c->Yhat[i] = (rac_real)0;
     }
-    for (uint16_t i = 0u; i < RAC_M * (RAC_Q_MAX - 1u); ++i) {
+    for (uint16_t i = 0u; i < (uint16_t)(RAC_M * (RAC_Q_MAX - 1u)); ++i) {
         c->W[i] = (rac_real)0;
     }
     for (uint16_t i = 0u; i < RAC_M; ++i) {
@@ -78,6 +88,10 @@ static void reset_histories(rac_controller *c)
     c->win_head = 0u;
     c->win_count = 0u;
     c->have_phi_prev = false;
+    c->env_now = (rac_real)0;
+    c->env_head = 0u;
+    c->env_count = 0u;
+    c->osc_samples = 0u;
 }
 
 rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm)
@@ -98,7 +112,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->q = design->q;
     c->nphi = (uint16_t)((design->p + RAC_M) * design->q);
     for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
-        for (uint16_t i = 0u; i < RAC_NPHI_MAX; ++i) {
+        for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
             c->theta[r][i] = design->theta0[r][i];
         }
     }
@@ -108,8 +122,8 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->engaged = false;
     c->fault = false;
     c->fade = (rac_real)0;
-    c->env_now = (rac_real)0;
     c->stable_samples = 0u;
+    c->rep.switch_cause = RAC_SWITCH_NONE;
     c->rep.mode = RAC_MODE_OFF;
     c->rep.id_state = RAC_ID_NONE;
     c->rep.case_id = design->case_id;
@@ -195,13 +209,64 @@ static void track_envelope(rac_controller *c, const rac_real *y)
     /* Decaying peak of the wing-tip channels (time constant 0.25 s, about one LCO cycle). */
     const rac_real decay = (rac_real)exp(-(double)(c->prm.dt / (rac_real)0.25));
     rac_real env = c->env_now * decay;
+    rac_real peak = (rac_real)0;
     for (uint16_t i = 0u; i < c->p && i < 2u; ++i) {
         const rac_real a = (rac_real)fabs((double)y[i]);
-        if (a > env) {
-            env = a;
+        peak = (a > peak) ? a : peak;
+    }
+    env = (peak > env) ? peak : env;
+    c->env_now = env;
+    c->env_hist[c->env_head] = peak;
+    c->env_head = (uint16_t)((c->env_head + 1u) % RAC_ENV_HIST);
+    if (c->env_count < RAC_ENV_HIST) {
+        c->env_count++;
+    }
+    c->osc_samples = (env > c->prm.osc_g) ? c->osc_samples + 1u : 0u;
+}
+
+/* Largest |wing-tip accel| over `len` samples ending `back` samples ago (0: now). */
+static rac_real peak_over(const rac_controller *c, uint16_t back, uint16_t len)
+{
+    rac_real m = (rac_real)0;
+    for (uint16_t j = back; j < (uint16_t)(back + len); ++j) {
+        const uint16_t idx = (uint16_t)((c->env_head + 2u * RAC_ENV_HIST - 1u - j) % RAC_ENV_HIST);
+        m = (c->env_hist[idx] > m) ? c->env_hist[idx] : m;
+    }
+    return m;
+}
+
+/*
+ * Block 8: why to switch on now, RAC_SWITCH_NONE if not. An impact (a hole, a store
+ * release) shows as a large acceleration at once; a flutter or LCO onset as an
+ * oscillation that grows from the noise, too small at first for the impact threshold; an
+ * LCO already established when the pilot engages as one that stays. The envelope floor
+ * osc_g keeps sensor noise (0.003 g here) from counting as either.
+ * Growth compares peaks over RAC_PEAK_WINDOW_S windows (at least one cycle of every mode
+ * above 4 Hz, so the envelope's ripple between peaks does not count as growth; sampling a
+ * 10 Hz peak at 80 Hz still misses it by up to 8 %, hence growth_ratio well above 1.08).
+ * Cost O(RAC_ENV_HIST).
+ */
+static rac_switch_cause switch_on_cause(const rac_controller *c)
+{
+    if (c->env_now > c->prm.switch_on_g) {
+        return RAC_SWITCH_IMPACT;
+    }
+    if (c->env_now <= c->prm.osc_g) {
+        return RAC_SWITCH_NONE;
+    }
+    const uint16_t win = (uint16_t)(RAC_PEAK_WINDOW_S / c->prm.dt + (rac_real)0.5);
+    const uint16_t back = (uint16_t)(c->prm.growth_window_s / c->prm.dt + (rac_real)0.5);
+    if (win >= 1u && (uint32_t)back + win <= c->env_count) {
+        const rac_real now = peak_over(c, 0u, win);
+        const rac_real then = peak_over(c, back, win);
+        if (now > c->prm.osc_g && now > c->prm.growth_ratio * then) {
+            return RAC_SWITCH_GROWING;
         }
     }
-    c->env_now = env;
+    if ((rac_real)c->osc_samples * c->prm.dt >= c->prm.osc_hold_s) {
+        return RAC_SWITCH_SUSTAINED;
+    }
+    return RAC_SWITCH_NONE;
 }
 
 static void neutral_or_fade(rac_controller *c, rac_real *u)
@@ -243,9 +308,12 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     }
     track_envelope(c, y_in);
 
-    /* Block 8: switch-on on a growing oscillation crossing the threshold. */
-    if ((c->mode == RAC_MODE_ARMED || c->mode == RAC_MODE_LOGGED_OFF) &&
-        c->env_now > c->prm.switch_on_g) {
+    /* Block 8: switch-on on an impact, a growing or a sustained oscillation. */
+    const rac_switch_cause cause = (c->mode == RAC_MODE_ARMED || c->mode == RAC_MODE_LOGGED_OFF)
+                                       ? switch_on_cause(c)
+                                       : RAC_SWITCH_NONE;
+    if (cause != RAC_SWITCH_NONE) {
+        c->rep.switch_cause = cause;
         c->mode = RAC_MODE_IDENTIFYING;
         c->id_state = RAC_ID_INITIAL_MODEL;
         c->rep.switch_on_sample = c->rep.samples;
@@ -272,7 +340,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         if (sc != RAC_OK) {
             /* Divergence guard: fall back to the database model, restart from the data. */
             for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
-                for (uint16_t i = 0u; i < RAC_NPHI_MAX; ++i) {
+                for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
                     c->theta[r][i] = c->design->theta0[r][i];
                 }
             }

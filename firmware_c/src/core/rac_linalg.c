@@ -62,7 +62,13 @@ rac_status rac_chol_solve(rac_real *a, uint16_t n, uint16_t lda, rac_real *b, ui
             b[(uint32_t)i * ldb + c] = t / a[(uint32_t)i * lda + i];
         }
     }
-    return rac_all_finite(b, 1u) ? RAC_OK : RAC_E_NONFINITE;
+    /* every entry of X, not just the first: a NaN anywhere must not come back RAC_OK */
+    for (uint16_t i = 0u; i < n; ++i) {
+        if (!rac_all_finite(&b[(size_t)i * ldb], nrhs)) {
+            return RAC_E_NONFINITE;
+        }
+    }
+    return RAC_OK;
 }
 
 void rac_matvec(const rac_real *m, uint16_t rows, uint16_t cols, uint16_t ld,

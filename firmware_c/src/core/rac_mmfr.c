@@ -75,7 +75,7 @@ void rac_mmfr_estimator(rac_controller *c, const rac_real *u)
     const uint16_t pq = (uint16_t)(c->p * c->q);
     const uint16_t mw = (uint16_t)(RAC_M * (c->q - 1u));
     const uint16_t ow = (uint16_t)(pq + RAC_M);
-    rac_real err[RAC_P_MAX * RAC_Q_MAX];
+    rac_real err[RAC_P_MAX * RAC_Q_MAX] = {0};
     rac_real nxt[RAC_P_MAX * RAC_Q_MAX];
     for (uint16_t i = 0u; i < pq; ++i) {
         err[i] = c->Y[i] - c->Yhat[i];

@@ -9,6 +9,12 @@
  * i.e. dtheta = [(Y - theta Phi) Phi^T - lam (theta - theta0)] (Phi Phi^T + lam I)^-1:
  * closed-loop data excite little beyond the oscillating mode, so the plain normal matrix
  * is ill-conditioned; the guard makes identification a refinement of the database model.
+ * Default mpe_lambda = 1000: the MMFR loop closed on the full plant tolerates little change
+ * of theta (a random 1 % change of alpha still destabilises lco_case3 and lco_case4's loops,
+ * docs/controller_design.md); with mpe_lambda = 1 the adaptation on closed-loop data
+ * destabilised six of the eight report cases, with 100 still two (lco_case1, lco_case4). At
+ * 1000 theta stays next to theta0: adaptation is all but frozen, the robustness is the
+ * offline design's, and the one-step error reports how well the database model predicts.
  * Guard (prm.guard_bound_adaptation): theta is kept within theta_trust * ||theta0||_F of
  * theta0. Cost O(nphi^2 s + nphi^3/6).
  */

@@ -20,7 +20,10 @@ void fg_init(fg_state *s, uint8_t used_mask)
 
 uint8_t fg_used_mask(unsigned p)
 {
-    return (p >= LINK_NY) ? 0x0Fu : (uint8_t)((1u << p) - 1u);
+    /* mask in unsigned, narrowed once: gcc's -Wconversion misreads a narrowed shift under
+       -fsanitize=shift (the ASan+UBSan build) */
+    const unsigned m = (p >= LINK_NY) ? 0x0Fu : ((1u << p) - 1u);
+    return (uint8_t)(m & 0x0Fu);
 }
 
 fg_freshness fg_classify(uint32_t last, uint32_t now, unsigned bits, uint32_t *gap)
@@ -99,7 +102,7 @@ static fg_result check_values(fg_state *s, link_sample *out)
 {
     fg_result r = FG_SAMPLE;
     for (unsigned i = 0; i < LINK_NY; ++i) {
-        const bool used = ((s->used_mask >> i) & 1u) != 0u;
+        const bool used = (((unsigned)s->used_mask >> i) & 1u) != 0u;
         const bool ok = (i < 2u) ? tip_in_range(out->y[i]) : fus_in_range(out->y[i]);
         if (!ok) {
             out->y[i] = 0.0;
@@ -114,7 +117,7 @@ static fg_result check_values(fg_state *s, link_sample *out)
                 s->reason = FG_R_VALUE;
             }
             r = FG_FAULTED;
-        } else if (((out->valid >> i) & 1u) == 0u) {
+        } else if ((((unsigned)out->valid >> i) & 1u) == 0u) {
             if (r == FG_SAMPLE) {
                 s->n.sensor_invalid++;
                 s->reason = FG_R_INVALID;

@@ -1,0 +1,641 @@
+/*
+ * test_core_controller.c - the controller's public API (include/rac/rac_controller.h):
+ * parameter checks, init, the mode machine (blocks 8 and 9), command fade on a fault or
+ * disengage, non-finite input, saturation and the divergence guard.
+ *
+ * Closed loop: the plant is the ARX model of the generated design lco_case1 itself,
+ * y_{k+1} = theta0 [Y_k; u_k; W_k]. Its open loop is the LCO (an oscillation that grows
+ * from a small disturbance); a gust puts it at 2 g while the controller is ARMED.
+ * Log-off (block 9) needs an identified open loop that is stable, so that part runs on
+ * two small synthetic designs (alpha = 0.5 I: stable; alpha = 1.6 I: unstable) fed with
+ * recorded-like data (a spike, then a quiet wing).
+ */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "rac/rac_controller.h"
+#include "rac_design_table.h"
+#include "test_util.h"
+
+#define PQMAX (RAC_P_MAX * RAC_Q_MAX)
+#define MWMAX (RAC_M * (RAC_Q_MAX - 1u))
+#define GUST_K 40u /* sample at which the gust hits */
+
+static rac_controller g_c;
+
+/* Value equality of n reals (exact: "unchanged", not "close"). */
+static bool same_values(const rac_real *a, const rac_real *b, unsigned n)
+{
+    for (unsigned i = 0; i < n; ++i) {
+        if (!(a[i] == b[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* ---- the lco_case1 plant ------------------------------------------------------------ */
+
+typedef struct {
+    const rac_design *d;
+    unsigned p, pq, mw;
+    double Y[PQMAX];
+    double W[MWMAX];
+} plant;
+
+static void plant_reset(plant *pl, const rac_design *d)
+{
+    memset(pl, 0, sizeof *pl);
+    pl->d = d;
+    pl->p = d->p;
+    pl->pq = (unsigned)d->p * d->q;
+    pl->mw = RAC_M * (d->q - 1u);
+}
+
+static void plant_step(plant *pl, const rac_real u[RAC_M])
+{
+    double yn[RAC_P_MAX] = {0};
+    for (unsigned r = 0; r < pl->p; ++r) {
+        double s = 0.0;
+        for (unsigned i = 0; i < pl->pq; ++i) {
+            s += (double)pl->d->theta0[r][i] * pl->Y[i];
+        }
+        for (unsigned j = 0; j < RAC_M; ++j) {
+            s += (double)pl->d->theta0[r][pl->pq + j] * (double)u[j];
+        }
+        for (unsigned i = 0; i < pl->mw; ++i) {
+            s += (double)pl->d->theta0[r][pl->pq + RAC_M + i] * pl->W[i];
+        }
+        yn[r] = s;
+    }
+    for (unsigned i = pl->pq - 1u; i >= pl->p; --i) {
+        pl->Y[i] = pl->Y[i - pl->p];
+    }
+    for (unsigned r = 0; r < pl->p; ++r) {
+        pl->Y[r] = yn[r];
+    }
+    for (unsigned i = pl->mw - 1u; i >= RAC_M; --i) {
+        pl->W[i] = pl->W[i - RAC_M];
+    }
+    for (unsigned j = 0; j < RAC_M; ++j) {
+        pl->W[j] = (double)u[j];
+    }
+}
+
+static double plant_amp(const plant *pl)
+{
+    double a = 0.0;
+    for (unsigned r = 0; r < pl->p; ++r) {
+        a = fmax(a, fabs(pl->Y[r]));
+    }
+    return a;
+}
+
+static void plant_y(const plant *pl, rac_real y[RAC_P_MAX])
+{
+    for (unsigned r = 0; r < RAC_P_MAX; ++r) {
+        y[r] = (r < pl->p) ? (rac_real)pl->Y[r] : (rac_real)0;
+    }
+}
+
+static const rac_design *g_lco;
+static double g_gust_state[PQMAX]; /* plant output history of the LCO at 2 g */
+
+/* Open-loop LCO growth from a small disturbance: the state when it reaches 1 g, x 2. */
+static void make_gust(void)
+{
+    plant pl;
+    plant_reset(&pl, g_lco);
+    pl.Y[0] = 0.01;
+    pl.Y[1] = -0.005;
+    const rac_real zero[RAC_M] = {0};
+    unsigned k = 0;
+    const double a0 = plant_amp(&pl);
+    while (plant_amp(&pl) < 1.0 && k < 20000u) {
+        plant_step(&pl, zero);
+        ++k;
+    }
+    CHECK(k < 20000u && plant_amp(&pl) > 50.0 * a0); /* the open loop is the growing LCO */
+    for (unsigned i = 0; i < pl.pq; ++i) {
+        g_gust_state[i] = 2.0 * pl.Y[i];
+    }
+}
+
+static double max_abs(const rac_real *v, unsigned n)
+{
+    double a = 0.0;
+    for (unsigned i = 0; i < n; ++i) {
+        a = fmax(a, fabs((double)v[i]));
+    }
+    return a;
+}
+
+/* ---- parameters and init ------------------------------------------------------------ */
+
+static void test_params(void)
+{
+    rac_params d;
+    rac_params_default(&d);
+    CHECK(rac_params_check(&d) == RAC_OK);
+    CHECK(rac_params_check(NULL) == RAC_E_ARG);
+    CHECK(d.window <= RAC_S_MAX && d.kappa > 0 && d.kappa < 1);
+    CHECK_NEAR(d.dt, 1.0 / 80.0, 1e-15);
+
+    rac_params p;
+#define BAD(field, value)                                 \
+    do {                                                  \
+        p = d;                                            \
+        p.field = (value);                                \
+        CHECK(rac_params_check(&p) == RAC_E_RANGE);       \
+    } while (0)
+#define GOOD(field, value)                                \
+    do {                                                  \
+        p = d;                                            \
+        p.field = (value);                                \
+        CHECK(rac_params_check(&p) == RAC_OK);            \
+    } while (0)
+    BAD(kappa, (rac_real)0);
+    BAD(kappa, (rac_real)1);
+    BAD(kappa, (rac_real)-0.1);
+    BAD(kappa, (rac_real)NAN);
+    GOOD(kappa, (rac_real)0.999);
+    BAD(window, 3u);
+    BAD(window, (uint16_t)(RAC_S_MAX + 1u));
+    GOOD(window, 4u);
+    GOOD(window, (uint16_t)RAC_S_MAX);
+    BAD(mpe_lambda, (rac_real)-1e-9);
+    BAD(mpe_lambda, (rac_real)NAN);
+    GOOD(mpe_lambda, (rac_real)0);
+    BAD(q_weight, (rac_real)0);
+    BAD(r_weight, (rac_real)0);
+    BAD(r_weight, (rac_real)-1);
+    BAD(switch_on_g, (rac_real)0);
+    BAD(logoff_g, (rac_real)-0.01);
+    GOOD(logoff_g, (rac_real)0);
+    BAD(logoff_time_s, (rac_real)0);
+    BAD(dt, (rac_real)0);
+    BAD(dt, (rac_real)1);
+    BAD(dt, (rac_real)INFINITY);
+    BAD(theta_trust, (rac_real)0);
+    BAD(fade_time_s, (rac_real)0);
+    BAD(fade_time_s, (rac_real)NAN);
+    for (unsigned i = 0; i < RAC_M; ++i) {
+        BAD(u_limit_deg[i], (rac_real)0);
+        BAD(u_limit_deg[i], (rac_real)30.001);
+        BAD(u_limit_deg[i], (rac_real)NAN);
+        BAD(u_limit_deg[i], (rac_real)-5);
+        GOOD(u_limit_deg[i], (rac_real)30);
+    }
+#undef BAD
+#undef GOOD
+}
+
+static void test_init(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    CHECK(rac_init(NULL, g_lco, &prm) == RAC_E_ARG);
+    CHECK(rac_init(&g_c, NULL, &prm) == RAC_E_ARG);
+    CHECK(rac_init(&g_c, g_lco, NULL) == RAC_E_ARG);
+    static rac_design bad;
+    bad = *g_lco;
+    bad.p = 0u;
+    CHECK(rac_init(&g_c, &bad, &prm) == RAC_E_ARG);
+    bad.p = (uint8_t)(RAC_P_MAX + 1u);
+    CHECK(rac_init(&g_c, &bad, &prm) == RAC_E_ARG);
+    bad = *g_lco;
+    bad.q = 1u;
+    CHECK(rac_init(&g_c, &bad, &prm) == RAC_E_ARG);
+    bad.q = (uint8_t)(RAC_Q_MAX + 1u);
+    CHECK(rac_init(&g_c, &bad, &prm) == RAC_E_ARG);
+    rac_params badp = prm;
+    badp.kappa = (rac_real)2;
+    CHECK(rac_init(&g_c, g_lco, &badp) == RAC_E_RANGE);
+
+    CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
+    const rac_report *r = rac_get_report(&g_c);
+    CHECK(r->mode == RAC_MODE_OFF && r->id_state == RAC_ID_NONE);
+    CHECK(r->case_id == g_lco->case_id && r->samples == 0u && r->switch_on_sample == 0u);
+    CHECK(r->id_error == (rac_real)1);
+    CHECK(g_c.nphi == (uint16_t)((g_lco->p + RAC_M) * g_lco->q));
+    CHECK(same_values(&g_c.theta[0][0], &g_lco->theta0[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
+
+    /* rac_step refuses missing arguments and an uninitialised controller */
+    rac_real y[RAC_P_MAX] = {0};
+    rac_real u[RAC_M];
+    CHECK(rac_step(NULL, y, u) == RAC_E_ARG);
+    CHECK(rac_step(&g_c, y, NULL) == RAC_E_ARG);
+    static rac_controller blank; /* zeroed: no design */
+    CHECK(rac_step(&blank, y, u) == RAC_E_ARG);
+}
+
+/* ---- closed loop on lco_case1 ------------------------------------------------------- */
+
+/* Init, engage, quiet plant until GUST_K, gust, closed loop for n samples (n > GUST_K).
+   Records the reported mode per sample; returns the first ACTIVE sample (or n). */
+static rac_mode g_modes[1200];
+static double g_amp[1200];
+static double g_umax[1200];
+
+static unsigned run_gust(plant *pl, const rac_params *prm, unsigned n)
+{
+    CHECK(rac_init(&g_c, g_lco, prm) == RAC_OK);
+    plant_reset(pl, g_lco);
+    rac_engage(&g_c, true);
+    unsigned first_active = n;
+    rac_real u[RAC_M] = {0};
+    for (unsigned k = 0; k < n; ++k) {
+        if (k == GUST_K) {
+            for (unsigned i = 0; i < pl->pq; ++i) {
+                pl->Y[i] = g_gust_state[i];
+            }
+        }
+        rac_real y[RAC_P_MAX];
+        plant_y(pl, y);
+        const rac_status st = rac_step(&g_c, y, u);
+        CHECK(st == RAC_OK);
+        g_modes[k] = rac_get_report(&g_c)->mode;
+        g_amp[k] = plant_amp(pl);
+        g_umax[k] = max_abs(u, RAC_M);
+        if (g_modes[k] == RAC_MODE_ACTIVE && first_active == n) {
+            first_active = k;
+        }
+        plant_step(pl, u);
+    }
+    return first_active;
+}
+
+static void test_modes_closed_loop(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    plant pl;
+
+    /* OFF: not engaged, no switch-on however large the signal, commands neutral */
+    CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
+    const rac_real big[RAC_P_MAX] = {5, -5, 0, 0};
+    rac_real u[RAC_M] = {1, 1, 1, 1};
+    for (unsigned k = 0; k < 10u; ++k) {
+        CHECK(rac_step(&g_c, big, u) == RAC_OK);
+        CHECK(g_c.rep.mode == RAC_MODE_OFF && max_abs(u, RAC_M) == 0.0);
+    }
+    CHECK(rac_get_report(&g_c)->samples == 10u);
+
+    const unsigned n = 1200u;
+    const unsigned first_active = run_gust(&pl, &prm, n);
+    for (unsigned k = 0; k < GUST_K; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_ARMED && g_umax[k] == 0.0); /* armed, neutral */
+    }
+    /* block 8: the gust sample crosses switch_on_g: identification starts on it */
+    CHECK(g_modes[GUST_K] == RAC_MODE_IDENTIFYING);
+    CHECK(g_c.rep.switch_on_sample == GUST_K + 1u);
+    /* MMFR acts on the database model while MPE refines it: real commands */
+    CHECK(g_umax[GUST_K + 1u] > 0.1);
+    /* ACTIVE once the one-step error is below 5 %: the gust sample (not explained by
+       the model) has to leave the window first */
+    CHECK(first_active > GUST_K + 1u && first_active < GUST_K + 2u * RAC_S_MAX);
+    for (unsigned k = GUST_K; k < first_active; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_IDENTIFYING);
+    }
+    for (unsigned k = first_active; k < n; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_ACTIVE);
+    }
+    CHECK(g_c.rep.id_state == RAC_ID_CONVERGED && g_c.rep.id_error < (rac_real)0.05);
+    /* No suppression is asserted here: this plant is the identified form itself, and the
+       gains K1, K2 are designed for the full-order plant with its actuators
+       (hil/design_lq.py), on which the I/O-history model is only a one-step predictor.
+       Suppression is asserted on the rig, plant and controller process, in
+       tests/test_report_cases.py. What holds here: real, bounded, finite commands. */
+    double umax_all = 0.0;
+    for (unsigned k = GUST_K; k < n; ++k) {
+        CHECK(isfinite(g_umax[k]));
+        umax_all = fmax(umax_all, g_umax[k]);
+    }
+    CHECK(umax_all > 0.1 && umax_all <= 25.0);
+    CHECK(g_c.rep.mode == RAC_MODE_ACTIVE && g_c.rep.samples == n);
+
+    /* without the controller the same gust keeps oscillating */
+    plant open;
+    plant_reset(&open, g_lco);
+    for (unsigned i = 0; i < open.pq; ++i) {
+        open.Y[i] = g_gust_state[i];
+    }
+    const rac_real zero[RAC_M] = {0};
+    double open_late = 0.0;
+    for (unsigned k = GUST_K; k < n; ++k) {
+        plant_step(&open, zero);
+        if (k >= GUST_K + 240u) {
+            open_late = fmax(open_late, plant_amp(&open));
+        }
+    }
+    CHECK(open_late > 1.0);
+}
+
+static void test_saturation(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    for (unsigned i = 0; i < RAC_M; ++i) {
+        prm.u_limit_deg[i] = (rac_real)0.05;
+    }
+    plant pl;
+    (void)run_gust(&pl, &prm, 120u);
+    double umax = 0.0;
+    for (unsigned k = 0; k < 120u; ++k) {
+        umax = fmax(umax, g_umax[k]);
+    }
+    CHECK_NEAR(umax, 0.05, 1e-15); /* the limit is reached and never exceeded */
+}
+
+/* Run the gust scenario until ACTIVE + 2 samples; u holds the last command. */
+static void to_active(plant *pl, rac_real u[RAC_M])
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
+    plant_reset(pl, g_lco);
+    rac_engage(&g_c, true);
+    unsigned after = 0;
+    for (unsigned k = 0; k < 400u && after < 3u; ++k) {
+        if (k == GUST_K) {
+            for (unsigned i = 0; i < pl->pq; ++i) {
+                pl->Y[i] = g_gust_state[i];
+            }
+        }
+        rac_real y[RAC_P_MAX];
+        plant_y(pl, y);
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+        if (g_c.rep.mode == RAC_MODE_ACTIVE) {
+            ++after;
+        }
+        plant_step(pl, u);
+    }
+    CHECK(g_c.rep.mode == RAC_MODE_ACTIVE && max_abs(u, RAC_M) > 1e-4);
+}
+
+/* After a fault or disengage: u_k = u_last (1 - k dt / fade_time), 0 within fade_time. */
+static void check_fade(plant *pl, const rac_real u_last[RAC_M], rac_mode mode)
+{
+    const double dt = (double)g_c.prm.dt;
+    const double tf = (double)g_c.prm.fade_time_s;
+    const unsigned n_fade = (unsigned)ceil(tf / dt - 1e-9); /* 20 samples at 80 Hz */
+    rac_real u[RAC_M];
+    double prev = max_abs(u_last, RAC_M);
+    unsigned zero_at = 0;
+    for (unsigned k = 1; k <= n_fade + 5u; ++k) {
+        rac_real y[RAC_P_MAX];
+        plant_y(pl, y);
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+        CHECK(g_c.rep.mode == mode);
+        const double now = max_abs(u, RAC_M);
+        CHECK(now <= prev);
+        if (k < n_fade) {
+            for (unsigned i = 0; i < RAC_M; ++i) {
+                CHECK_NEAR(u[i], (double)u_last[i] * (1.0 - (double)k * dt / tf), 1e-12);
+            }
+        }
+        if (now == 0.0 && zero_at == 0u) {
+            zero_at = k;
+        }
+        prev = now;
+        plant_step(pl, u);
+    }
+    /* neutral within fade_time_s (one sample of rounding slack) and stays neutral */
+    CHECK(zero_at >= n_fade && zero_at <= n_fade + 1u);
+    CHECK(prev == 0.0);
+}
+
+static void test_fault_fade(void)
+{
+    plant pl;
+    rac_real u[RAC_M];
+    to_active(&pl, u);
+    rac_real u_last[RAC_M];
+    memcpy(u_last, u, sizeof u_last);
+    rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
+    memcpy(theta, g_c.theta, sizeof theta);
+
+    rac_fault(&g_c, true);
+    CHECK(g_c.mode == RAC_MODE_FAULT);
+    rac_fault(&g_c, true); /* repeated: no restart of the fade */
+    const uint32_t s0 = g_c.rep.samples;
+    check_fade(&pl, u_last, RAC_MODE_FAULT);
+    CHECK(g_c.rep.samples > s0);
+    CHECK(same_values(&theta[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* adaptation frozen */
+    /* engage/disengage do not leave FAULT */
+    rac_engage(&g_c, true);
+    CHECK(g_c.mode == RAC_MODE_FAULT);
+
+    /* fault cleared: re-armed (engaged), histories restart from the new data */
+    rac_fault(&g_c, false);
+    CHECK(g_c.mode == RAC_MODE_ARMED && g_c.win_count == 0u && !g_c.have_phi_prev);
+    CHECK(max_abs(g_c.Y, PQMAX) == 0.0 && max_abs(g_c.W, MWMAX) == 0.0);
+    rac_fault(&g_c, false); /* no-op */
+    CHECK(g_c.mode == RAC_MODE_ARMED);
+
+    /* a fault while armed and then disengaged: cleared to OFF, nothing to fade */
+    rac_fault(&g_c, true);
+    rac_engage(&g_c, false);
+    CHECK(g_c.mode == RAC_MODE_FAULT);
+    rac_fault(&g_c, false);
+    CHECK(g_c.mode == RAC_MODE_OFF);
+    rac_real y[RAC_P_MAX] = {0};
+    CHECK(rac_step(&g_c, y, u) == RAC_OK && max_abs(u, RAC_M) == 0.0);
+}
+
+static void test_disengage_fade(void)
+{
+    plant pl;
+    rac_real u[RAC_M];
+    to_active(&pl, u);
+    rac_real u_last[RAC_M];
+    memcpy(u_last, u, sizeof u_last);
+    rac_engage(&g_c, false);
+    CHECK(g_c.mode == RAC_MODE_OFF);
+    check_fade(&pl, u_last, RAC_MODE_OFF);
+    rac_engage(&g_c, true);
+    CHECK(g_c.mode == RAC_MODE_ARMED);
+    rac_engage(&g_c, true); /* engage while armed: stays armed */
+    CHECK(g_c.mode == RAC_MODE_ARMED);
+    rac_engage(&g_c, false); /* disengage while armed: OFF, no fade */
+    CHECK(g_c.mode == RAC_MODE_OFF && g_c.fade == (rac_real)0);
+}
+
+static void test_nonfinite_input(void)
+{
+    plant pl;
+    rac_real u[RAC_M];
+    to_active(&pl, u);
+    rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
+    memcpy(theta, g_c.theta, sizeof theta);
+    rac_real hist[PQMAX];
+    memcpy(hist, g_c.Y, sizeof hist);
+    const uint32_t s0 = g_c.rep.samples;
+
+    const rac_real bad[3][RAC_P_MAX] = {{(rac_real)NAN, 0, 0, 0},
+                                        {0, (rac_real)INFINITY, 0, 0},
+                                        {0, (rac_real)-INFINITY, 0, 0}};
+    for (unsigned b = 0; b < 3u; ++b) {
+        rac_real out[RAC_M] = {9, 9, 9, 9};
+        CHECK(rac_step(&g_c, bad[b], out) == RAC_E_NONFINITE);
+        CHECK(out[0] == 0 && out[1] == 0 && out[2] == 0 && out[3] == 0); /* neutral */
+    }
+    CHECK(g_c.rep.samples == s0 + 3u);
+    CHECK(same_values(&theta[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));   /* nothing learnt from it */
+    CHECK(same_values(hist, g_c.Y, PQMAX));         /* not in the history */
+    CHECK(g_c.rep.mode == RAC_MODE_ACTIVE);
+
+    /* no sample at all (held data): neutral, not an error */
+    rac_real out[RAC_M] = {9, 9, 9, 9};
+    CHECK(rac_step(&g_c, NULL, out) == RAC_OK);
+    CHECK(max_abs(out, RAC_M) == 0.0);
+
+    /* a NaN in a channel the case does not use (p = 2) is ignored */
+    rac_real y[RAC_P_MAX];
+    plant_y(&pl, y);
+    y[2] = (rac_real)NAN;
+    y[3] = (rac_real)INFINITY;
+    CHECK(rac_step(&g_c, y, out) == RAC_OK && g_c.rep.mode == RAC_MODE_ACTIVE);
+}
+
+static void test_divergence_guard(void)
+{
+    plant pl;
+    rac_real u[RAC_M];
+    to_active(&pl, u);
+    const unsigned pq = (unsigned)g_lco->p * g_lco->q;
+    g_c.theta[0][pq] = (rac_real)NAN; /* a broken model (e.g. a corrupted estimate) */
+    rac_real y[RAC_P_MAX];
+    plant_y(&pl, y);
+    const rac_status st = rac_step(&g_c, y, u);
+    CHECK(st == RAC_E_NONFINITE || st == RAC_E_SINGULAR);
+    CHECK(g_c.rep.id_state == RAC_ID_DIVERGED);
+    CHECK(max_abs(u, RAC_M) == 0.0);
+    CHECK(same_values(&g_c.theta[0][0], &g_lco->theta0[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* back to theta0 */
+    /* and the controller goes on from the database model */
+    plant_step(&pl, u);
+    plant_y(&pl, y);
+    CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    for (unsigned i = 0; i < RAC_M; ++i) {
+        CHECK(isfinite((double)u[i]));
+    }
+}
+
+/* ---- block 9 on synthetic designs --------------------------------------------------- */
+
+static rac_design g_syn;
+
+static void make_synthetic(double alpha)
+{
+    memset(&g_syn, 0, sizeof g_syn);
+    g_syn.case_id = 200u;
+    g_syn.name = "synthetic";
+    g_syn.p = 2u;
+    g_syn.q = 2u;
+    /* theta row r = [alpha (pq = 4) | CB (4) | thW (4)] */
+    g_syn.theta0[0][0] = (rac_real)alpha;
+    g_syn.theta0[1][1] = (rac_real)alpha;
+    g_syn.theta0[0][4] = (rac_real)0.5; /* AIL moves tip 1, TEF tip 2 */
+    g_syn.theta0[1][5] = (rac_real)0.5;
+    /* K1 = K2 = 0 (u* = 0), L0 = 0 */
+}
+
+/* ARMED, spike of 2 g at sample 5, then a quiet wing. Returns the log-off sample or n. */
+static unsigned run_spike(unsigned n, unsigned *first_quiet, double trust)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    prm.theta_trust = (rac_real)trust;
+    CHECK(rac_init(&g_c, &g_syn, &prm) == RAC_OK);
+    rac_engage(&g_c, true);
+    unsigned logoff = n;
+    *first_quiet = n;
+    rac_real u[RAC_M];
+    for (unsigned k = 0; k < n; ++k) {
+        rac_real y[RAC_P_MAX] = {0};
+        if (k == 5u) {
+            y[0] = (rac_real)2.0;
+        }
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+        g_modes[k] = g_c.rep.mode;
+        if (k > 5u && *first_quiet == n && g_c.env_now < prm.logoff_g) {
+            *first_quiet = k;
+        }
+        if (g_c.rep.mode == RAC_MODE_LOGGED_OFF && logoff == n) {
+            logoff = k;
+        }
+    }
+    return logoff;
+}
+
+static void test_logoff(void)
+{
+    make_synthetic(0.5); /* stable identified open loop */
+    unsigned quiet = 0;
+    const unsigned n = 400u;
+    const unsigned logoff = run_spike(n, &quiet, 0.2);
+    CHECK(g_modes[4] == RAC_MODE_ARMED);
+    CHECK(g_modes[5] == RAC_MODE_IDENTIFYING || g_modes[5] == RAC_MODE_ACTIVE);
+    /* the envelope decays with 0.25 s: 2 g -> 0.05 g in 0.25 ln(40) s = 74 samples */
+    CHECK(quiet >= 5u + 72u && quiet <= 5u + 76u);
+    /* log-off after logoff_time_s = 2 s (160 samples) below logoff_g */
+    CHECK(logoff >= quiet + 158u && logoff <= quiet + 160u);
+    for (unsigned k = 6; k < logoff; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_IDENTIFYING || g_modes[k] == RAC_MODE_ACTIVE);
+    }
+    for (unsigned k = logoff; k < n; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_LOGGED_OFF);
+    }
+    rac_real u[RAC_M];
+    rac_real y[RAC_P_MAX] = {0};
+    CHECK(rac_step(&g_c, y, u) == RAC_OK && max_abs(u, RAC_M) == 0.0);
+
+    /* block 8 stays active after log-off: a new oscillation switches on again */
+    const uint32_t s_before = g_c.rep.samples;
+    y[1] = (rac_real)-1.8;
+    CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    CHECK(g_c.rep.mode == RAC_MODE_IDENTIFYING || g_c.rep.mode == RAC_MODE_ACTIVE);
+    CHECK(g_c.rep.switch_on_sample == s_before + 1u);
+
+    /* engaging from LOGGED_OFF arms */
+    make_synthetic(0.5);
+    (void)run_spike(n, &quiet, 0.2);
+    CHECK(g_c.mode == RAC_MODE_LOGGED_OFF);
+    rac_engage(&g_c, true);
+    CHECK(g_c.mode == RAC_MODE_ARMED);
+}
+
+static void test_no_logoff_when_unstable(void)
+{
+    make_synthetic(1.6); /* the identified open loop diverges (1.6^64) */
+    unsigned quiet = 0;
+    const unsigned n = 400u;
+    const unsigned logoff = run_spike(n, &quiet, 0.01);
+    CHECK(logoff == n);
+    CHECK(quiet < 100u);
+    CHECK(g_c.rep.mode == RAC_MODE_IDENTIFYING || g_c.rep.mode == RAC_MODE_ACTIVE);
+    CHECK((double)g_c.stable_samples * (double)g_c.prm.dt > (double)g_c.prm.logoff_time_s);
+}
+
+int main(void)
+{
+    g_lco = rac_design_find("lco_case1");
+    CHECK(g_lco != NULL);
+    CHECK(rac_design_find("no_such_case") == NULL);
+    if (g_lco == NULL) {
+        return test_report("test_core_controller");
+    }
+    make_gust();
+    test_params();
+    test_init();
+    test_modes_closed_loop();
+    test_saturation();
+    test_fault_fade();
+    test_disengage_fade();
+    test_nonfinite_input();
+    test_divergence_guard();
+    test_logoff();
+    test_no_logoff_when_unstable();
+    return test_report("test_core_controller");
+}

@@ -1,0 +1,318 @@
+/*
+ * test_core_mpe.c - block 6, modal parameter estimation (src/core/rac_mpe.h), on
+ * synthetic data from a known ARX model in the controller's regressor layout
+ * phi_k = [Y_k; u_k; W_k]:
+ *   - plain form (eq 2.33/2.34): theta approaches the true theta by exactly (1 - kappa)
+ *     per update on noise-free data, and the one-step error goes to ~0;
+ *   - regularised guard: theta converges to the fixed point of the regularised normal
+ *     equations, between theta0 and the truth; an under-determined window (s < nphi) is
+ *     singular in the plain form and solvable with the guard;
+ *   - bounded adaptation: theta stays on the trust sphere around theta0;
+ *   - the window ring buffer keeps the last s samples; rac_mpe_error's definition.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "rac/rac_controller.h"
+#include "rac_mpe.h"
+#include "test_util.h"
+
+#define P 2u
+#define Q 3u
+#define PQ (P * Q)
+#define MW (RAC_M * (Q - 1u))
+#define NPHI (PQ + RAC_M + MW) /* (p + m) q = 18 */
+#define NSAMP 64u
+
+static uint32_t g_seed = 2024u;
+static double urand(void)
+{
+    g_seed = g_seed * 1664525u + 1013904223u;
+    return (double)(g_seed >> 8) / (double)(1u << 24) * 2.0 - 1.0;
+}
+
+/* Value equality of n reals (exact: "unchanged", not "close"). */
+static bool same_values(const rac_real *a, const rac_real *b, unsigned n)
+{
+    for (unsigned i = 0; i < n; ++i) {
+        if (!(a[i] == b[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static rac_design g_design;
+static rac_controller g_c;
+static rac_real g_theta_true[RAC_P_MAX][RAC_NPHI_MAX];
+static rac_real g_phi[NSAMP][RAC_NPHI_MAX]; /* phi_k */
+static rac_real g_y[NSAMP][RAC_P_MAX];      /* y_{k+1} = theta_true phi_k */
+
+/* A stable ARX model: y_{k+1} = A0 y_k + A1 y_{k-1} + A2 y_{k-2} + B0 u_k + B1 u_{k-1} + B2 u_{k-2}. */
+static void make_true_model(void)
+{
+    memset(g_theta_true, 0, sizeof g_theta_true);
+    const double a[Q][P][P] = {{{0.5, 0.1}, {-0.1, 0.4}},
+                               {{-0.2, 0.0}, {0.05, -0.1}},
+                               {{0.05, 0.02}, {0.0, 0.03}}};
+    for (unsigned r = 0; r < P; ++r) {
+        for (unsigned lag = 0; lag < Q; ++lag) {
+            for (unsigned ch = 0; ch < P; ++ch) {
+                g_theta_true[r][lag * P + ch] = (rac_real)a[lag][r][ch];
+            }
+        }
+        for (unsigned j = 0; j < RAC_M; ++j) {
+            g_theta_true[r][PQ + j] = (rac_real)(0.5 * urand());        /* CB */
+        }
+        for (unsigned j = 0; j < MW; ++j) {
+            g_theta_true[r][PQ + RAC_M + j] = (rac_real)(0.2 * urand()); /* -alpha P */
+        }
+    }
+}
+
+/* Simulate the model with white-noise inputs; record (phi_k, y_{k+1}). */
+static void simulate(void)
+{
+    rac_real yh[Q][P] = {{0}};         /* y_k, y_{k-1}, ... */
+    rac_real uh[Q][RAC_M] = {{0}};     /* u_k, u_{k-1}, ... */
+    for (unsigned k = 0; k < NSAMP; ++k) {
+        for (unsigned lag = Q - 1u; lag > 0u; --lag) {
+            memcpy(uh[lag], uh[lag - 1u], sizeof uh[0]);
+        }
+        for (unsigned j = 0; j < RAC_M; ++j) {
+            uh[0][j] = (rac_real)urand();
+        }
+        memset(g_phi[k], 0, sizeof g_phi[k]);
+        for (unsigned lag = 0; lag < Q; ++lag) {
+            for (unsigned ch = 0; ch < P; ++ch) {
+                g_phi[k][lag * P + ch] = yh[lag][ch];
+            }
+        }
+        for (unsigned j = 0; j < RAC_M; ++j) {
+            g_phi[k][PQ + j] = uh[0][j];
+        }
+        for (unsigned lag = 1; lag < Q; ++lag) {
+            for (unsigned j = 0; j < RAC_M; ++j) {
+                g_phi[k][PQ + RAC_M + (lag - 1u) * RAC_M + j] = uh[lag][j];
+            }
+        }
+        for (unsigned r = 0; r < P; ++r) {
+            double s = 0.0;
+            for (unsigned i = 0; i < NPHI; ++i) {
+                s += (double)g_theta_true[r][i] * (double)g_phi[k][i];
+            }
+            g_y[k][r] = (rac_real)s;
+        }
+        for (unsigned lag = Q - 1u; lag > 0u; --lag) {
+            memcpy(yh[lag], yh[lag - 1u], sizeof yh[0]);
+        }
+        memcpy(yh[0], g_y[k], sizeof yh[0]);
+    }
+}
+
+/* Design whose theta0 is the truth plus a perturbation of relative size rel. */
+static void make_design(double rel)
+{
+    memset(&g_design, 0, sizeof g_design);
+    g_design.case_id = 99u;
+    g_design.name = "mpe_synthetic";
+    g_design.p = (uint8_t)P;
+    g_design.q = (uint8_t)Q;
+    for (unsigned r = 0; r < P; ++r) {
+        for (unsigned i = 0; i < NPHI; ++i) {
+            g_design.theta0[r][i] = g_theta_true[r][i] + (rac_real)(rel * urand());
+        }
+    }
+}
+
+static void init(uint16_t window, bool regularise, bool bound, double trust)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    prm.window = window;
+    prm.kappa = (rac_real)0.3;
+    prm.guard_regularise = regularise;
+    prm.guard_bound_adaptation = bound;
+    prm.theta_trust = (rac_real)trust;
+    CHECK(rac_init(&g_c, &g_design, &prm) == RAC_OK);
+    CHECK(g_c.nphi == NPHI);
+}
+
+static void fill_window(unsigned first, unsigned count)
+{
+    for (unsigned k = first; k < first + count; ++k) {
+        rac_mpe_push(&g_c, g_phi[k], g_y[k]);
+    }
+}
+
+static double dist(rac_real a[RAC_P_MAX][RAC_NPHI_MAX], rac_real b[RAC_P_MAX][RAC_NPHI_MAX])
+{
+    double s = 0.0;
+    for (unsigned r = 0; r < P; ++r) {
+        for (unsigned i = 0; i < NPHI; ++i) {
+            const double d = (double)a[r][i] - (double)b[r][i];
+            s += d * d;
+        }
+    }
+    return sqrt(s);
+}
+
+static void test_plain_converges_geometrically(void)
+{
+    make_design(0.05);
+    init(32u, false, false, 0.2);
+    fill_window(0u, 32u);
+    CHECK(g_c.win_count == 32u);
+    const double e_start = dist(g_c.theta, g_theta_true);
+    double e_prev = e_start;
+    CHECK(e_start > 0.05);
+    const double id0 = (double)rac_mpe_error(&g_c);
+    CHECK(id0 > 1e-3);
+    double id_prev = id0;
+    for (unsigned it = 0; it < 40u; ++it) {
+        CHECK(rac_mpe_update(&g_c) == RAC_OK);
+        const double e = dist(g_c.theta, g_theta_true);
+        if (e_prev > 1e-9) {
+            CHECK_NEAR(e / e_prev, 0.7, 1e-4); /* theta += kappa (theta_true - theta) */
+        }
+        CHECK((double)g_c.rep.id_error <= id_prev * (1.0 + 1e-9));
+        CHECK_NEAR(g_c.rep.id_error, rac_mpe_error(&g_c), 1e-15);
+        id_prev = (double)g_c.rep.id_error;
+        e_prev = e;
+    }
+    CHECK(e_prev < 1e-6 * e_start); /* 0.7^40 = 6.4e-7 */
+    CHECK(g_c.rep.id_error < 1e-6);
+    CHECK(g_c.rep.id_error < (rac_real)0.05); /* the controller's ACTIVE threshold */
+}
+
+static void test_regularised_fixed_point(void)
+{
+    make_design(0.05);
+    init(32u, true, false, 0.2);
+    fill_window(10u, 32u);
+    const double e0 = dist(g_design.theta0, g_theta_true);
+    for (unsigned it = 0; it < 200u; ++it) {
+        CHECK(rac_mpe_update(&g_c) == RAC_OK);
+    }
+    const double e = dist(g_c.theta, g_theta_true);
+    CHECK(e < e0);          /* closer to the truth than the database model ... */
+    CHECK(e > 1e-6 * e0);   /* ... but held back by the regularisation */
+
+    /* fixed point: (theta_true - theta) G = lam (theta - theta0), G = Phi Phi^T */
+    static double g[NPHI][NPHI];
+    double tr = 0.0;
+    for (unsigned i = 0; i < NPHI; ++i) {
+        for (unsigned j = 0; j < NPHI; ++j) {
+            double s = 0.0;
+            for (unsigned k = 10u; k < 42u; ++k) {
+                s += (double)g_phi[k][i] * (double)g_phi[k][j];
+            }
+            g[i][j] = s;
+        }
+        tr += g[i][i];
+    }
+    const double lam = (double)g_c.prm.mpe_lambda * (tr / (double)NPHI + 1e-12);
+    double worst = 0.0;
+    for (unsigned r = 0; r < P; ++r) {
+        for (unsigned j = 0; j < NPHI; ++j) {
+            double s = 0.0;
+            for (unsigned i = 0; i < NPHI; ++i) {
+                s += ((double)g_theta_true[r][i] - (double)g_c.theta[r][i]) * g[i][j];
+            }
+            s -= lam * ((double)g_c.theta[r][j] - (double)g_design.theta0[r][j]);
+            worst = fmax(worst, fabs(s));
+        }
+    }
+    CHECK(worst < 1e-9 * lam);
+}
+
+static void test_underdetermined_window(void)
+{
+    /* s = 8 < nphi = 18: Phi Phi^T has rank 8 */
+    make_design(0.05);
+    init(8u, false, false, 0.2);
+    fill_window(0u, 8u);
+    rac_real before[RAC_P_MAX][RAC_NPHI_MAX];
+    memcpy(before, g_c.theta, sizeof before);
+    const rac_real id_before = g_c.rep.id_error;
+    CHECK(rac_mpe_update(&g_c) == RAC_E_SINGULAR);
+    CHECK(same_values(&before[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* theta unchanged */
+    CHECK(g_c.rep.id_error == id_before);
+
+    g_c.prm.guard_regularise = true;
+    const double err_before = (double)rac_mpe_error(&g_c);
+    CHECK(rac_mpe_update(&g_c) == RAC_OK);
+    CHECK((double)g_c.rep.id_error < err_before); /* fits the window better */
+}
+
+static void test_bounded_adaptation(void)
+{
+    make_design(0.3); /* the truth lies far outside a 5 % trust region */
+    init(32u, false, true, 0.05);
+    fill_window(0u, 32u);
+    double ref = 0.0;
+    for (unsigned r = 0; r < P; ++r) {
+        for (unsigned i = 0; i < NPHI; ++i) {
+            ref += (double)g_design.theta0[r][i] * (double)g_design.theta0[r][i];
+        }
+    }
+    const double rad = 0.05 * sqrt(ref);
+    for (unsigned it = 0; it < 20u; ++it) {
+        CHECK(rac_mpe_update(&g_c) == RAC_OK);
+        CHECK(dist(g_c.theta, g_design.theta0) <= rad * (1.0 + 1e-12));
+    }
+    CHECK_NEAR(dist(g_c.theta, g_design.theta0), rad, 1e-9 * rad); /* on the sphere */
+    CHECK(dist(g_c.theta, g_theta_true) < dist(g_design.theta0, g_theta_true));
+
+    /* inside the trust region the bound does not act: same step as the plain form */
+    make_design(0.001);
+    init(32u, false, true, 0.5);
+    fill_window(0u, 32u);
+    const double e0 = dist(g_c.theta, g_theta_true);
+    CHECK(rac_mpe_update(&g_c) == RAC_OK);
+    CHECK_NEAR(dist(g_c.theta, g_theta_true) / e0, 0.7, 1e-4);
+}
+
+static void test_window_ring(void)
+{
+    make_design(0.05);
+    init(8u, false, false, 0.2);
+    CHECK(rac_mpe_error(&g_c) == 0); /* empty window: no error */
+    /* 12 samples that do not fit the model, then 8 that do */
+    static rac_real junk[RAC_P_MAX] = {5, -5, 0, 0};
+    for (unsigned k = 0; k < 12u; ++k) {
+        rac_mpe_push(&g_c, g_phi[k], junk);
+    }
+    CHECK(g_c.win_count == 8u);
+    fill_window(20u, 8u);
+    CHECK(g_c.win_count == 8u && g_c.win_head == (uint16_t)(20u % 8u));
+    memcpy(g_c.theta, g_theta_true, sizeof g_c.theta);
+    CHECK(rac_mpe_error(&g_c) < 1e-12); /* only the last s samples count */
+    /* theta = 0 predicts 0: the relative error is exactly 1 */
+    memset(g_c.theta, 0, sizeof g_c.theta);
+    CHECK_NEAR(rac_mpe_error(&g_c), 1.0, 1e-15);
+    /* one junk sample back in the window is seen */
+    memcpy(g_c.theta, g_theta_true, sizeof g_c.theta);
+    rac_mpe_push(&g_c, g_phi[0], junk);
+    CHECK(rac_mpe_error(&g_c) > 0.1);
+}
+
+int main(void)
+{
+    make_true_model();
+    simulate();
+    /* the simulated data stay bounded (stable model) and excite every regressor */
+    double ymax = 0.0;
+    for (unsigned k = 0; k < NSAMP; ++k) {
+        ymax = fmax(ymax, fabs((double)g_y[k][0]) + fabs((double)g_y[k][1]));
+    }
+    CHECK(ymax > 0.1 && ymax < 100.0);
+
+    test_plain_converges_geometrically();
+    test_regularised_fixed_point();
+    test_underdetermined_window();
+    test_bounded_adaptation();
+    test_window_ring();
+    return test_report("test_core_mpe");
+}

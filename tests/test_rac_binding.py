@@ -1,0 +1,409 @@
+"""The C core (hil.rac.RacC, through firmware_c/bindings/rac_py.c) against the Python
+reference (hil.rac_reference.RacReference) on the shared vectors tests/vectors/rac_*.json.
+
+Tolerance. Both implementations are IEEE double (the library is built with
+-ffp-contract=off: no fused multiply-add) and evaluate the same equations, but not in the
+same operation order: numpy's BLAS dot products and LU solve against the C loops and
+Cholesky. One sample therefore differs by a few ulp times the condition number of its
+solves (the regularised MPE matrix has condition <= nphi + 1 = 25, R + CB^T Q CB is well
+conditioned), i.e. about 1e-15 relative. We allow
+
+    |u_C - u_ref| <= 1e-9 * max|u_ref| + 1e-12     (deg), and the same form for theta,
+    |id_error_C - id_error_ref| <= 1e-9,           modes and id_state exactly equal,
+
+which is about 1e4 above the largest difference seen on a well-conditioned run, and far
+below any algorithmic difference (a changed term, an off-by-one sample, a different
+guard moves u by 1e-3 or more).
+
+Two replays. Free-running: both controllers start from scratch and see the recorded y.
+The adaptive loop is not always well conditioned: on damage_case2 a 1e-12 change of theta
+grows by about 2.5x per sample from a few samples after switch-on (in closed loop with the
+plant too, where it saturates at about 1e-2 deg), so no two implementations with different
+rounding can agree there for long. The free-running comparison therefore stops at the
+reference's own predictability horizon: the first sample where the reference, with y
+perturbed by one ulp per sample, drifts from itself by 1 % of the tolerance; it must still
+cover MIN_UPDATES MPE updates (rac_damage_case2: about 8). State-synchronised: before every
+sample the reference is given the C core's state (RacC.load_into), then both step once;
+this compares every sample of every vector and cannot accumulate rounding.
+
+Known C/Python mismatches are marked xfail(strict=True) with the reason (KNOWN_MISMATCH).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hil import rac
+from hil.design import load_design
+from hil.rac import RacC, Vector, apply_events, load_vector, vector_paths
+from hil.rac_reference import (
+    MODE_ACTIVE,
+    MODE_ARMED,
+    MODE_FAULT,
+    MODE_IDENTIFYING,
+    Params,
+    RacReference,
+)
+
+U_REL, U_ABS = 1e-9, 1e-12
+ID_ERR_ABS = 1e-9
+HORIZON_FRACTION = 1e-2  # of the tolerance: where the reference stops being predictable
+MIN_UPDATES = 5  # MPE updates a free-running comparison must cover (see the docstring)
+
+REQUIRED = {"rac_lco_case1", "rac_damage_case2", "rac_guards_off", "rac_nan_fault"}
+
+KNOWN_MISMATCH = {
+    "rac_nan_fault": (
+        "the reference has no fault() and no non-finite input handling: a NaN y gives a NaN "
+        "u and, once in the MPE window, a NaN theta for good; C returns u_last * fade with "
+        "RAC_E_NONFINITE and leaves its state untouched, and rac_fault fades the last "
+        "command to neutral over fade_time_s (mode FAULT), then re-arms."),
+    "rac_logoff": (
+        "block 9 (log-off) exists only in C: after logoff_time_s with the envelope below "
+        "logoff_g and a stable identified open loop C goes LOGGED_OFF and fades the command "
+        "out over fade_time_s; the reference stays ACTIVE and keeps commanding."),
+}
+
+VECTORS = {p.stem: p for p in vector_paths()}
+
+
+# Mismatches of the state-synchronised replay only.
+SYNC_MISMATCH = {
+    "rac_guards_off": (
+        "the plain eq 2.33: Phi Phi^T sits at the Cholesky floor (pivot 1e-12 of the "
+        "diagonal), and C's loops and the reference's vectorised factor decide differently on "
+        "the same pivot within rounding: one updates theta, the other skips (theta differs by "
+        "0.25 at sample 24). A knife-edge of the unguarded algorithm, not of either code."),
+}
+
+
+def _vector_params(marks_for_mismatch: bool = True,
+                   extra: dict[str, str] | None = None) -> list[object]:
+    out = []
+    mismatches = {**KNOWN_MISMATCH, **(extra or {})}
+    for name in sorted(VECTORS):
+        marks = []
+        if marks_for_mismatch and name in mismatches:
+            marks.append(pytest.mark.xfail(strict=True, raises=AssertionError,
+                                           reason=mismatches[name]))
+        out.append(pytest.param(name, marks=marks, id=name))
+    return out
+
+
+def _controllers(vec: Vector) -> tuple[RacC, RacReference]:
+    design = load_design(vec.case)
+    return RacC(design, vec.params, vec.c_params), RacReference(design, vec.params)
+
+
+def _scale(u: np.ndarray) -> float:
+    finite = np.abs(u[np.isfinite(u)])
+    return float(finite.max()) if finite.size else 0.0
+
+
+def _reference_run(vec: Vector, perturb: bool) -> np.ndarray:
+    _, ref = _controllers(vec)
+    rng = np.random.default_rng(7)
+    us = []
+    for k in range(len(vec)):
+        apply_events(ref, vec.events.get(k, []))
+        y = vec.y[k]
+        if perturb:
+            y = np.array([np.nextafter(v, math.copysign(np.inf, s)) if np.isfinite(v) else v
+                          for v, s in zip(y, rng.choice([-1.0, 1.0], y.size), strict=True)])
+        us.append(ref.step(y))
+    return np.array(us)
+
+
+def predictability_horizon(vec: Vector) -> tuple[int, float]:
+    """(first sample where the ulp-perturbed reference drifts by HORIZON_FRACTION of the
+    tolerance, or len(vec); the u tolerance)."""
+    nominal = _reference_run(vec, perturb=False)
+    perturbed = _reference_run(vec, perturb=True)
+    tol = U_REL * _scale(nominal) + U_ABS
+    drift = np.abs(nominal - perturbed).max(axis=1)
+    over = np.flatnonzero(drift > HORIZON_FRACTION * tol)  # NaN compares False
+    return (int(over[0]) if over.size else len(vec)), tol
+
+
+# --- the vectors themselves ---------------------------------------------------------------
+
+def test_required_vectors_exist_and_are_small() -> None:
+    assert REQUIRED <= set(VECTORS), f"missing: {REQUIRED - set(VECTORS)}; run " \
+        "tools/make_rac_vectors.py"
+    for name, path in VECTORS.items():
+        vec = load_vector(path)
+        assert vec.name == name
+        assert 100 <= len(vec) <= 1000
+        assert path.stat().st_size < 200_000
+        assert vec.u.shape == (len(vec), 4)
+    guards = load_vector(VECTORS["rac_guards_off"]).params
+    assert not guards.guard_regularise and not guards.guard_bound_adaptation
+    nan = load_vector(VECTORS["rac_nan_fault"])
+    assert np.isnan(nan.y).any()
+    assert any("fault" in ev for evs in nan.events.values() for ev in evs)
+
+
+# --- design table and parameters ------------------------------------------------------------
+
+@pytest.mark.parametrize("name", rac.case_names())
+def test_compiled_design_table_is_the_committed_json(name: str) -> None:
+    # RacC(Design) compares theta0, L0, K1, K2 element for element (exact equality: both
+    # come from the same 12-significant-digit decimal strings).
+    ctl = RacC(load_design(name))
+    assert ctl.case_id == load_design(name).case_id
+
+
+def test_every_reference_param_is_settable_in_c() -> None:
+    c_names = rac.param_names()
+    for f in dataclasses.fields(Params):
+        assert f.name in c_names, f"Params.{f.name} missing in rac_py.c's table"
+    ctl = RacC("lco_case1", Params(kappa=0.4, window=20, guard_regularise=False,
+                                   u_limit_deg=np.array([21.0, 19.0, 9.0, 8.0])))
+    assert ctl.get_param("kappa") == 0.4
+    assert ctl.get_param("window") == 20
+    assert ctl.get_param("guard_regularise") == 0.0
+    assert [ctl.get_param(f"u_limit_deg[{i}]") for i in range(4)] == [21.0, 19.0, 9.0, 8.0]
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+    "rac_params.fade_time_s (C: fade of the last command on a fault, disengage or log-off) "
+    "has no counterpart in hil.rac_reference.Params: the reference has no fade"))
+def test_every_c_param_is_in_the_reference() -> None:
+    py_names = {f.name for f in dataclasses.fields(Params)}
+    missing = sorted(set(rac.param_names()) - py_names)
+    assert not missing, f"C parameters without a Params field: {missing}"
+
+
+def test_unknown_case_is_a_value_error() -> None:
+    with pytest.raises(ValueError, match="unknown case 'no_such_case'"):
+        RacC("no_such_case")
+
+
+@pytest.mark.parametrize(("params", "match"), [
+    (Params(kappa=1.5), r"'lco_case1'.*RAC_E_RANGE.*kappa=1\.5"),
+    (Params(window=64), r"RAC_E_RANGE.*window=64"),
+    (Params(u_limit_deg=np.array([25.0, 20.0, 10.0, 45.0])), r"u_limit_deg\[3\]=45"),
+    (Params(dt=0.0), r"RAC_E_RANGE.*dt=0"),
+    (Params(window=7.5), r"'lco_case1'.*window=7\.5.*not a value"),  # type: ignore[arg-type]
+    (Params(kappa=float("nan")), r"kappa=nan.*not a value"),
+])
+def test_bad_params_are_value_errors_naming_the_case(params: Params, match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        RacC("lco_case1", params)
+
+
+def test_a_python_only_param_is_a_value_error() -> None:
+    @dataclasses.dataclass
+    class Extra(Params):
+        stft_window: int = 64
+
+    with pytest.raises(ValueError, match=r"Params\.stft_window has no C counterpart"):
+        RacC("lco_case1", Extra())
+
+
+def test_a_design_other_than_the_table_is_a_value_error() -> None:
+    d = load_design("lco_case1")
+    d.K1 = d.K1 * 1.01
+    with pytest.raises(ValueError, match=r"'lco_case1'.*K1 differs"):
+        RacC(d)
+
+
+# --- C against the reference on the vectors ------------------------------------------------
+
+@pytest.mark.parametrize("name", _vector_params())
+def test_free_running_replay_agrees(name: str) -> None:
+    vec = load_vector(VECTORS[name])
+    horizon, tol = predictability_horizon(vec)
+    ctl, ref = _controllers(vec)
+    updates = 0  # samples with an MPE update in the compared range
+    for k in range(horizon):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        updates += ref.mode in (MODE_IDENTIFYING, MODE_ACTIVE) and \
+            len(ref.win_phi) >= load_design(vec.case).nphi // 2
+        du = float(np.abs(u_c - u_r).max())
+        assert du <= tol, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol:.3g}; " \
+            f"u_C {u_c}, u_ref {u_r}"
+        assert ctl.mode == ref.mode, f"sample {k}: mode C {ctl.mode}, reference {ref.mode}"
+        assert ctl.id_state == ref.id_state, f"sample {k}: id_state C {ctl.id_state}, " \
+            f"reference {ref.id_state}"
+        de = abs(ctl.id_error - ref.id_error)
+        assert de <= ID_ERR_ABS, f"sample {k}: id_error C {ctl.id_error}, " \
+            f"reference {ref.id_error}"
+    # The comparison must cover the adaptation, not only the armed phase.
+    assert horizon == len(vec) or updates >= MIN_UPDATES, \
+        f"predictability horizon {horizon} covers {updates} MPE updates (< {MIN_UPDATES})"
+
+
+@pytest.mark.parametrize("name", _vector_params(extra=SYNC_MISMATCH))
+def test_state_synchronised_replay_agrees(name: str) -> None:
+    vec = load_vector(VECTORS[name])
+    ctl, ref = _controllers(vec)
+    tol_u = U_REL * _scale(vec.u) + U_ABS
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        ctl.load_into(ref)
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        du = float(np.abs(u_c - u_r).max())
+        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}; " \
+            f"u_C {u_c}, u_ref {u_r}, mode C {ctl.mode} ref {ref.mode}"
+        assert ctl.mode == ref.mode, f"sample {k}: mode C {ctl.mode}, reference {ref.mode}"
+        assert ctl.id_state == ref.id_state, f"sample {k}: id_state C {ctl.id_state}, " \
+            f"reference {ref.id_state}"
+        de = abs(ctl.id_error - ref.id_error)
+        assert de <= ID_ERR_ABS, f"sample {k}: id_error C {ctl.id_error}, " \
+            f"reference {ref.id_error}"
+        th_c, th_r = ctl.theta, ref.theta
+        tol_th = U_REL * float(np.abs(th_r).max()) + U_ABS
+        dth = float(np.abs(th_c - th_r).max())
+        assert dth <= tol_th, f"sample {k}: |theta_C - theta_ref| = {dth:.3g}"
+
+
+# --- non-finite input and faults -----------------------------------------------------------
+
+def _active(vec_name: str = "rac_lco_case1") -> tuple[RacC, RacReference, Vector, int]:
+    """Both controllers replayed (free-running) up to the first ACTIVE sample."""
+    vec = load_vector(VECTORS[vec_name])
+    ctl, ref = _controllers(vec)
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        ctl.step(vec.y[k])
+        ref.step(vec.y[k])
+        if ctl.mode == MODE_ACTIVE:
+            return ctl, ref, vec, k
+    raise AssertionError(f"{vec_name}: never ACTIVE")
+
+
+def test_c_nan_input_commands_neutral_and_is_counted() -> None:
+    ctl, _, vec, k = _active()
+    theta = ctl.theta
+    samples = ctl.samples
+    u = ctl.step(np.array([math.nan, 0.1]))
+    # ACTIVE has no fade running (fade 0): u_last * fade is neutral.
+    assert np.array_equal(u, np.zeros(4))
+    assert ctl.last_status == rac.RAC_E_NONFINITE
+    assert ctl.n_nonfinite == 1
+    assert ctl.mode == MODE_ACTIVE
+    assert ctl.samples == samples + 1
+    assert np.array_equal(ctl.theta, theta)  # no adaptation on the bad sample
+    u = ctl.step(vec.y[k + 1])
+    assert ctl.last_status == rac.RAC_OK and np.all(np.isfinite(u))
+    assert ctl.n_nonfinite == 1
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=KNOWN_MISMATCH["rac_nan_fault"])
+def test_nan_input_c_and_reference_agree() -> None:
+    ctl, ref, vec, k = _active()
+    y = np.array([math.nan, 0.1])
+    u_c, u_r = ctl.step(y), ref.step(y)
+    assert np.all(np.isfinite(u_r)), f"reference u on a NaN sample: {u_r}"
+    assert np.array_equal(u_c, u_r)
+    for j in range(k + 1, min(k + 40, len(vec))):
+        u_c, u_r = ctl.step(vec.y[j]), ref.step(vec.y[j])
+        assert np.all(np.isfinite(u_r)), f"reference u {j - k} samples after the NaN: {u_r}"
+
+
+def test_c_fault_fades_the_last_command_then_rearms() -> None:
+    ctl, _, vec, k = _active()
+    u_last = ctl.state_vec("u_last")
+    assert np.abs(u_last).max() > 0
+    ctl.fault(True)
+    assert ctl.mode == MODE_FAULT
+    n_fade = round(ctl.get_param("fade_time_s") / ctl.get_param("dt"))
+    for j in range(1, n_fade + 3):
+        u = ctl.step(vec.y[k + j])
+        assert ctl.mode == MODE_FAULT
+        expect = max(0.0, 1.0 - j / n_fade)
+        np.testing.assert_allclose(u, u_last * expect, rtol=1e-12, atol=1e-12)
+    ctl.fault(False)
+    assert ctl.mode == MODE_ARMED  # engaged: switch-on logic rearmed, histories restarted
+    assert np.array_equal(ctl.state_vec("Y"), np.zeros(ctl.p * ctl.q))
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+    "the reference has no fault(): its `fault` attribute is a bool nothing reads; C's "
+    "rac_fault freezes adaptation (mode FAULT) and fades u_last to neutral over fade_time_s"))
+def test_fault_c_and_reference_agree() -> None:
+    ctl, ref, vec, k = _active()
+    ctl.fault(True)
+    assert callable(getattr(ref, "fault", None)), "RacReference has no fault()"
+    ref.fault(True)  # type: ignore[operator]
+    for j in range(1, 25):
+        np.testing.assert_allclose(ctl.step(vec.y[k + j]), ref.step(vec.y[k + j]), atol=1e-12)
+        assert ctl.mode == ref.mode
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+    "pilot disengage while IDENTIFYING/ACTIVE: C fades the last command out over "
+    "fade_time_s (rac_engage sets fade = 1), the reference commands neutral at once"))
+def test_disengage_c_and_reference_agree() -> None:
+    ctl, ref, vec, k = _active()
+    ctl.engage(False)
+    ref.engage(False)
+    u_c, u_r = ctl.step(vec.y[k + 1]), ref.step(vec.y[k + 1])
+    assert ctl.mode == ref.mode
+    np.testing.assert_allclose(u_c, u_r, atol=1e-12)
+
+
+def test_switch_on_uses_the_wing_tips_only_for_p4() -> None:
+    # block 8 looks at y[0], y[1] (wing tips, g); the fuselage channels of p = 4 are in deg
+    ctl, ref = RacC("lco_rbf"), RacReference(load_design("lco_rbf"), Params())
+    ctl.engage(True)
+    ref.engage(True)
+    y = np.array([0.1, 0.1, 2.0, 0.0])
+    ctl.step(y)
+    ref.step(y)
+    assert ctl.mode == ref.mode == MODE_ARMED
+
+
+def test_switch_on_just_after_engage_agrees() -> None:
+    # the envelope is tracked before engage too: a peak just before engaging still counts
+    ctl, ref = RacC("lco_case1"), RacReference(load_design("lco_case1"), Params())
+    for c in (ctl, ref):
+        c.step(np.array([3.0, 0.0]))  # not engaged yet
+        c.engage(True)
+        c.step(np.array([0.5, 0.0]))
+    assert ctl.mode == ref.mode == MODE_IDENTIFYING
+    assert ctl.switch_cause == ref.switch_cause
+
+
+# --- the library build -----------------------------------------------------------------
+
+def test_library_build_is_cached_and_safe_in_parallel(tmp_path: Path) -> None:
+    out = tmp_path / "librac_py.so"
+    code = ("import sys; from pathlib import Path; from hil.rac import build_library; "
+            "build_library(Path(sys.argv[1]))")
+    procs = [subprocess.Popen([sys.executable, "-c", code, str(out)]) for _ in range(3)]
+    assert [p.wait(timeout=120) for p in procs] == [0, 0, 0]
+    mtime = out.stat().st_mtime_ns
+    assert rac.build_library(out) == out
+    assert out.stat().st_mtime_ns == mtime  # fresh: not rebuilt
+    assert not list(tmp_path.glob(".librac_py.*"))  # no temporaries left behind
+
+
+def test_library_is_rebuilt_when_a_source_is_newer(tmp_path: Path,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    import os
+    import shutil
+
+    fw = tmp_path / "firmware_c"
+    for d in ("src/core", "include/rac", "generated/design", "bindings"):
+        shutil.copytree(rac.FW / d, fw / d)
+    monkeypatch.setattr(rac, "FW", fw)
+    out = tmp_path / "lib" / "librac_py.so"
+    rac.build_library(out)
+    before = out.stat().st_mtime_ns
+    src = fw / "bindings" / "rac_py.c"
+    future = out.stat().st_mtime + 10
+    os.utime(src, (future, future))
+    rac.build_library(out)
+    assert out.stat().st_mtime_ns != before

@@ -1,0 +1,62 @@
+"""The report's cases as scenarios (scenarios/*.toml), flown in lockstep over MAVLink with
+sensor noise and actuator limits on, judged by DESIGN.md section 6's budgets through the
+pytest plugin: block 8 switches on by itself, then the wing-tip envelope falls below 10 % of
+its peak within 1.0 s (LCO) or 2.0 s (damage) and stays there.
+
+With the full-order LQ design (hil/design_lq.py, docs/controller_design.md) the wing-tip
+budget holds on every flexible case but LCO case 4; identification (the MPE error below 5 %)
+fails in the damage cases, and the rigid-body case has no design yet. Those are strict
+xfails with the measured numbers, so that a better controller turns them into failures to be
+removed (XPASS), and a worse one shows up at once on the cases that pass.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from hil.pytest_plugin import RunScenario
+from hil.query import MODE, TIP_ENV, ExpectationFailedError
+
+ROOT = Path(__file__).resolve().parents[1]
+DT = 1 / 80
+
+# case -> (suppression budget s, strict-xfail reason measured on main or None)
+CASES: dict[str, tuple[float, str | None]] = {
+    "damage_case1": (2.0, "suppressed in 0.60 s, but the MPE one-step error never falls below "
+                          "5 % (identified_within 0.5 s; docs/controller_design.md)"),
+    "damage_case2": (2.0, None),
+    "damage_case3": (2.0, "suppressed in 0.48 s, but the MPE error never below 5 %"),
+    "lco_case1": (1.0, None),
+    "lco_case2": (1.0, None),
+    "lco_case3": (1.0, None),
+    "lco_case4": (1.0, "never below 10 % of its 0.44 g switch-on peak: 0.05 g residual"),
+    "lco_case5": (1.0, None),
+    "lco_rbf": (1.0, "no full-order design for the rigid-body case yet (eq 2.17 LQR): not "
+                     "suppressed, roll response 22 % RMS off the FCS-only run"),
+    "damage_midflight": (2.0, "suppressed in 0.48 s after switch-on, but the MPE error never "
+                              "below 5 %"),
+}
+
+
+def _params() -> list[object]:
+    out = []
+    for name, (budget, reason) in CASES.items():
+        marks = [pytest.mark.xfail(strict=True, reason=reason,
+                                   raises=(AssertionError, ExpectationFailedError))] \
+            if reason else []
+        out.append(pytest.param(name, budget, id=name, marks=marks))
+    return out
+
+
+@pytest.mark.parametrize(("name", "budget"), _params())
+def test_report_case_within_budget(hil_run: RunScenario, name: str, budget: float) -> None:
+    res = hil_run(ROOT / "scenarios" / f"{name}.toml", link="mavlink", reference=True)
+    on = res.first_time(MODE >= 2)
+    assert on is not None, f"{name}: block 8 never switched on"
+    peak = float(res.column("tip_env").max())
+    assert peak > 0
+    hit = res.within(budget, TIP_ENV < 0.1 * peak, after=on)
+    res.never(TIP_ENV >= 0.1 * peak, after=hit)
+    res.assert_expectations()
