@@ -121,6 +121,7 @@ def _declare(lib: ctypes.CDLL) -> None:
         "rac_py_check": (ctypes.c_int, [vp]),
         "rac_py_init": (ctypes.c_int, [vp, cp]),
         "rac_py_dims": (ctypes.c_int, [vp, ctypes.POINTER(u)]),
+        "rac_py_set_database": (ctypes.c_int, [vp]),
         "rac_py_step": (ctypes.c_int, [vp, dp, dp]),
         "rac_py_engage": (None, [vp, ctypes.c_int]),
         "rac_py_fault": (None, [vp, ctypes.c_int]),
@@ -283,6 +284,16 @@ class RacC:
                                  "design table (regenerate with `make generate`)")
 
     # --- the RacReference interface ---------------------------------------------------
+    def set_database(self) -> None:
+        """Block 5 over the whole compiled design table (rac_set_database)."""
+        st = self._lib.rac_py_set_database(self._buf)
+        if st != 0:
+            raise ValueError(f"rac_set_database failed (status {st})")
+
+    @property
+    def selected(self) -> int:
+        return int(self._rep("selected"))
+
     def engage(self, on: bool) -> None:
         self._lib.rac_py_engage(self._buf, int(bool(on)))
 

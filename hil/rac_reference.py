@@ -37,6 +37,7 @@ class Design:
     L0: Array  # (pq, pq)
     K1: Array  # (m, pq)
     K2: Array  # (m, m(q-1))
+    signature: Array = field(default_factory=lambda: np.zeros(0))  # block 5: [f Hz, m_le, m_te]
 
     @property
     def nphi(self) -> int:
@@ -63,6 +64,9 @@ class Params:
     guard_bound_adaptation: bool = True
     guard_input_reference: bool = True
     theta_trust: float = 0.2
+    stfa_window: int = 40
+    select_min_samples: int = 16
+    select_threshold: float = 10.0
 
 
 def split_theta(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array, Array]:
@@ -129,6 +133,11 @@ class RacReference:
         self.peaks: list[float] = []  # max |wing-tip accel| per sample, newest last
         self.osc_samples = 0
         self.switch_cause = SWITCH_NONE
+        self.table: list[Design] = []       # block 5 (set_database)
+        self.stfa: object | None = None
+        self.select_pending = False
+        self.selected = -1
+        self.select_residual = 0.0
 
     def engage(self, on: bool) -> None:
         self.engaged = on
@@ -136,6 +145,42 @@ class RacReference:
             self.mode = MODE_ARMED
         if not on:
             self.mode = MODE_OFF
+
+    # --- block 5: initial model from the wing-tip signature (rac_set_database) ---------
+    def set_database(self, designs: list[Design]) -> None:
+        """Pick the initial model at each switch-on among `designs` (those with this p, q)
+        by the least-norm match of the short-time Fourier signature (hil.stfa_reference)."""
+        from hil.stfa_reference import TIP_NOISE_VAR, Stfa
+
+        self.table = list(designs)
+        self._sel = [i for i, d in enumerate(self.table) if d.p == self.d.p and d.q == self.d.q]
+        if not self._sel:
+            raise ValueError("no design with this controller's p and q")
+        self._sel_sig = np.array([self.table[i].signature for i in self._sel])
+        self.stfa = Stfa(p=2, n_window=self.prm.stfa_window, dt=self.prm.dt,
+                         noise_var=[TIP_NOISE_VAR, TIP_NOISE_VAR])
+
+    def select_initial_model(self) -> None:
+        from hil.stfa_reference import NO_MATCH, default_weights, select
+
+        st = self.stfa
+        assert st is not None
+        if not st.valid or len(st.win) < self.prm.select_min_samples:  # type: ignore[attr-defined]
+            return
+        self.select_pending = False
+        r = select(st.signature(), self._sel_sig, default_weights(2),  # type: ignore[attr-defined]
+                   self.prm.select_threshold)
+        self.select_residual = r.residual
+        if r.index == NO_MATCH:
+            self.selected = -1
+            return
+        idx = self._sel[r.index]
+        self.selected = idx
+        d = self.table[idx]
+        if d is not self.d:
+            self.d = d
+            self.theta = d.theta0.copy()
+            self.Yhat = self.Y.copy()
 
     # --- block 8: switch-on ----------------------------------------------------------
     def track_envelope(self, y: Array) -> None:
@@ -243,6 +288,8 @@ class RacReference:
                 self.win_phi.pop(0)
                 self.win_y.pop(0)
         self.track_envelope(y)
+        if self.stfa is not None:
+            self.stfa.push(y[:2])  # type: ignore[attr-defined]
         cause = self.switch_on_cause() if self.mode in (MODE_ARMED, MODE_LOGGED_OFF) \
             else SWITCH_NONE
         if cause != SWITCH_NONE:
@@ -250,6 +297,10 @@ class RacReference:
             self.mode = MODE_IDENTIFYING
             self.id_state = ID_INITIAL
             self.Yhat = self.Y.copy()
+            self.select_pending = self.stfa is not None
+        if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+            self.select_initial_model()
+            d = self.d
         u = np.zeros(m)
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             if len(self.win_phi) >= d.nphi // 2:

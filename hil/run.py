@@ -191,6 +191,7 @@ EXTRA_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
     *((f"u.{s}.in", ("u_in", s)) for s in SURFACES),
     *((f"ctrl.{c}", ("ctrl", c)) for c in ("crc_errors", "counter_errors", "rx_errors",
                                              "sensor_timeouts")),
+    ("ctrl.case_id", ("ctrl", "case_id")),
     ("link.sensor_sent", ("link", "sensor_sent")),
     ("link.sensor_valid", ("link", "sensor_valid")),
     ("link.rx_errors", ("link", "rx_errors")),

@@ -113,7 +113,8 @@ class Controller(_Strict):
     model: str | None = Field(default=None, description="the design-table case the controller "
                               "starts from (block 4); default: the scenario's case. Needed "
                               "when the plant starts on a case the table does not hold (an "
-                              "intact twin before a damage event).")
+                              "intact twin before a damage event). 'auto': block 5 picks it "
+                              "at switch-on from the wing-tip signature (ctrl.case_id).")
 
 
 # ----------------------------------------------------------------------------- events

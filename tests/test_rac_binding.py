@@ -407,3 +407,38 @@ def test_library_is_rebuilt_when_a_source_is_newer(tmp_path: Path,
     os.utime(src, (future, future))
     rac.build_library(out)
     assert out.stat().st_mtime_ns != before
+
+
+@pytest.mark.parametrize("name", ["rac_lco_case1"])
+def test_block5_selection_agrees(name: str) -> None:
+    """Block 5 over the whole design table (C rac_set_database, reference set_database),
+    started on another case's design: both pick the vector's own case at the same sample and
+    then command the same, to the replay tolerance. (The LCO vector only: the others carry a
+    NaN the reference does not take, a knife-edge of the plain MPE, or with mpe_lambda 1
+    rounding differences that grow along the run; see the replay tests above.)"""
+    import json
+
+    from hil.design import CASE_IDS, DESIGN_JSON
+
+    vec = load_vector(VECTORS[name])
+    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
+                            .read_text())["cases"])
+    designs = [load_design(n) for n in names]
+    start = load_design("damage_case1")
+    ctl, ref = RacC(start, vec.params, vec.c_params), RacReference(start, vec.params)
+    ctl.set_database()
+    ref.set_database(designs)
+    tol_u = U_REL * _scale(vec.u) + U_ABS
+    picked = None
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        assert ctl.selected == ref.selected, f"sample {k}: C picks {ctl.selected}, " \
+            f"reference {ref.selected}"
+        if picked is None and ref.selected >= 0:
+            picked = k
+        du = float(np.abs(u_c - u_r).max())
+        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
+    assert picked is not None and names[ref.selected] == vec.case
+    assert ctl.case_id == CASE_IDS[vec.case]

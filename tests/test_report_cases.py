@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from hil.design import CASE_IDS
 from hil.pytest_plugin import RunScenario
 from hil.query import MODE, TIP_ENV, ExpectationFailedError
 
@@ -26,7 +27,7 @@ DT = 1 / 80
 CASES: dict[str, tuple[float, str | None]] = {
     "damage_case1": (2.0, "suppressed in 0.60 s, but the MPE one-step error never falls below "
                           "5 % (identified_within 0.5 s; docs/controller_design.md)"),
-    "damage_case2": (2.0, None),
+    "damage_case2": (2.0, None),   # block 5 picks it 16 samples after the impact
     "damage_case3": (2.0, "suppressed in 0.48 s, but the MPE error never below 5 %"),
     "lco_case1": (1.0, None),
     "lco_case2": (1.0, None),
@@ -57,6 +58,12 @@ def test_report_case_within_budget(hil_run: RunScenario, name: str, budget: floa
     assert on is not None, f"{name}: block 8 never switched on"
     peak = float(res.column("tip_env").max())
     assert peak > 0
+    # block 5 (scenario model = "auto"): the design case it flies is the plant's, picked
+    # from the wing-tip signature alone (the damage scenario's plant ends on damage_case1)
+    flown = {"damage_midflight": "damage_case1"}.get(name, name)
+    case_id = res.column("ctrl.case_id")
+    assert int(case_id[-1]) == CASE_IDS[flown], \
+        f"{name}: block 5 flies case id {int(case_id[-1])}, the plant is {flown}"
     hit = res.within(budget, TIP_ENV < 0.1 * peak, after=on)
     res.never(TIP_ENV >= 0.1 * peak, after=hit)
     res.assert_expectations()

@@ -63,6 +63,9 @@ static const pt_entry params[] = {
     SCALAR(guard_input_reference),
     SCALAR(theta_trust),
     SCALAR(fade_time_s),
+    SCALAR(stfa_window),
+    SCALAR(select_min_samples),
+    SCALAR(select_threshold),
 };
 
 #define N_PARAMS (sizeof params / sizeof params[0])
@@ -321,6 +324,15 @@ int rac_py_init(void *buf, const char *case_name)
     return RAC_OK;
 }
 
+int rac_py_set_database(void *buf)
+{
+    rac_py_state *s = buf;
+    if (s == NULL || !s->ready) {
+        return RAC_PY_E_STATE;
+    }
+    return (int)rac_set_database(&s->c, rac_design_table, (uint16_t)rac_design_count);
+}
+
 int rac_py_dims(const void *buf, unsigned *out)
 {
     const rac_py_state *s = buf;
@@ -384,6 +396,7 @@ static const char *const report_names[] = {
     "mode",        "id_state",   "case_id",       "id_error",
     "samples",     "switch_on_sample", "last_status", "n_nonfinite",
     "n_singular",  "n_other_error",    "report_mode", "switch_cause",
+    "selected",    "select_residual",
 };
 
 #define N_REPORT (sizeof report_names / sizeof report_names[0])
@@ -405,6 +418,7 @@ int rac_py_report(const void *buf, double *out, unsigned n)
         (double)r->id_error, (double)r->samples,     (double)r->switch_on_sample,
         (double)s->last_status, (double)s->n_nonfinite, (double)s->n_singular,
         (double)s->n_other,  (double)r->mode,       (double)r->switch_cause,
+        (double)r->selected, (double)r->select_residual,
     };
     for (unsigned i = 0u; out != NULL && i < n && i < N_REPORT; ++i) {
         out[i] = v[i];

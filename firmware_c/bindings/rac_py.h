@@ -56,6 +56,8 @@ int rac_py_init(void *buf, const char *case_name);
 
 /* out[0..3] = p, m, q, nphi of the initialised controller; returns 4 or RAC_PY_E_STATE. */
 int rac_py_dims(const void *buf, unsigned *out);
+/* Block 5 over the whole generated design table (rac_set_database); a rac_status. */
+int rac_py_set_database(void *buf);
 
 /* y: p values (engineering units), u_out: m values (deg). Returns rac_step's status. */
 int rac_py_step(void *buf, const double *y, double *u_out);

@@ -618,6 +618,84 @@ static void test_no_logoff_when_unstable(void)
     CHECK((double)g_c.stable_samples * (double)g_c.prm.dt > (double)g_c.prm.logoff_time_s);
 }
 
+/* y = A [m_le, m_te] sin(2 pi f k dt), the critical mode of design `d` as block 5 sees it;
+   k runs on across calls (g_sine_k), so the sine is continuous */
+static unsigned g_sine_k;
+
+static void feed_sine(rac_controller *c, const rac_design *d, rac_real f_hz, unsigned n)
+{
+    rac_real u[RAC_M];
+    for (unsigned j = 0; j < n; ++j, ++g_sine_k) {
+        const double s =
+            sin(2.0 * 3.141592653589793 * (double)f_hz * (double)g_sine_k / 80.0 + 0.3);
+        const rac_real y[RAC_P_MAX] = {(rac_real)(2.0 * (double)d->signature[1] * s),
+                                       (rac_real)(2.0 * (double)d->signature[2] * s), 0, 0};
+        CHECK(rac_step(c, y, u) == RAC_OK);
+    }
+}
+
+static void test_block5_selection(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    const rac_design *start = rac_design_find("lco_case1");
+    const rac_design *d3 = rac_design_find("damage_case3");
+    CHECK(start != NULL && d3 != NULL);
+    if (start == NULL || d3 == NULL) {
+        return;
+    }
+    CHECK(rac_init(&g_c, start, &prm) == RAC_OK);
+    CHECK(rac_set_database(NULL, rac_design_table, 1u) == RAC_E_ARG);
+    CHECK(rac_set_database(&g_c, NULL, 1u) == RAC_E_ARG);
+    CHECK(rac_set_database(&g_c, rac_design_table, 0u) == RAC_E_ARG);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)(RAC_DESIGN_MAX + 1u)) == RAC_E_ARG);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
+    CHECK(g_c.rep.selected == RAC_SELECT_NO_MATCH && g_c.rep.case_id == start->case_id);
+    rac_engage(&g_c, true);
+    g_sine_k = 0u;
+    /* an impact (2 g at once): switch-on at the first sample; the pick waits for
+       select_min_samples samples of the window, then flies damage_case3's design */
+    feed_sine(&g_c, d3, d3->signature[0], prm.select_min_samples - 1u);
+    CHECK(g_c.mode == RAC_MODE_IDENTIFYING && g_c.select_pending);
+    CHECK(g_c.design == start);
+    feed_sine(&g_c, d3, d3->signature[0], 2u);
+    CHECK(!g_c.select_pending && g_c.design == d3 && g_c.rep.case_id == d3->case_id);
+    CHECK(g_c.rep.selected >= 0 && &rac_design_table[g_c.rep.selected] == d3);
+    CHECK(g_c.rep.select_residual < prm.select_threshold);
+    /* theta restarted from its theta0 (MPE has refined it by one anchored step since) */
+    double dev = 0.0, norm = 0.0;
+    for (unsigned r = 0; r < RAC_P_MAX; ++r) {
+        for (unsigned i = 0; i < RAC_NPHI_MAX; ++i) {
+            dev = fmax(dev, fabs((double)(g_c.theta[r][i] - d3->theta0[r][i])));
+            norm = fmax(norm, fabs((double)d3->theta0[r][i]));
+        }
+    }
+    CHECK(dev < 0.01 * norm);
+    /* a 3 Hz oscillation is no case of the database: no match, the design is kept */
+    CHECK(rac_init(&g_c, start, &prm) == RAC_OK);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
+    rac_engage(&g_c, true);
+    g_sine_k = 0u;
+    feed_sine(&g_c, d3, (rac_real)3.0, 40u);
+    CHECK(!g_c.select_pending && g_c.rep.selected == RAC_SELECT_NO_MATCH);
+    CHECK(g_c.design == start && g_c.rep.select_residual > prm.select_threshold);
+    /* a database without a design of this p is refused */
+    const rac_design *rbf = rac_design_find("lco_rbf");
+    if (rbf != NULL) {
+        CHECK(rac_set_database(&g_c, rbf, 1u) == RAC_E_ARG);
+    }
+    /* block 5's parameters are range-checked */
+    rac_params bad = prm;
+    bad.select_min_samples = (uint16_t)(prm.stfa_window + 1u);
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    bad = prm;
+    bad.stfa_window = (uint16_t)(RAC_STFA_N_MAX + 1u);
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    bad = prm;
+    bad.select_threshold = (rac_real)-1;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+}
+
 int main(void)
 {
     g_lco = rac_design_find("lco_case1");
@@ -637,5 +715,6 @@ int main(void)
     test_divergence_guard();
     test_logoff();
     test_no_logoff_when_unstable();
+    test_block5_selection();
     return test_report("test_core_controller");
 }

@@ -18,7 +18,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "../src/core/rac_stfa.h" /* by path: builds with or without src/core on the path */
+#include "rac/rac_stfa.h"
 #include "test_util.h"
 
 #define DT ((rac_real)(1.0 / 80.0))

@@ -6,12 +6,22 @@
  * Caller-owned state, no heap, no globals: the caller allocates rac_controller and
  * calls rac_step() once per 80 Hz sample. Every function returns a rac_status.
  * Complexity of rac_step: O(p*nphi*s) for the MPE update plus O(nphi^3) for its solve
- * (nphi = (p+m)q <= RAC_NPHI_MAX), bounded at compile time.
+ * (nphi = (p+m)q <= RAC_NPHI_MAX), bounded at compile time; with block 5 on
+ * (rac_set_database) plus O(N) for the short-time Fourier window and, once per switch-on,
+ * O(RAC_DESIGN_MAX) for the selection.
  */
 #ifndef RAC_CONTROLLER_H
 #define RAC_CONTROLLER_H
 
+#include "rac/rac_stfa.h"
 #include "rac/rac_types.h"
+
+/* Largest number of designs block 5 chooses among (rac_set_database). */
+#define RAC_DESIGN_MAX 16u
+/* Block 5's signature weights (rac_select; docs/block5_stfa.md, the "estimation" set):
+   per Hz of frequency and per unit of normalised magnitude, 1 / the estimation error. */
+#define RAC_SELECT_W_FREQ ((rac_real)500.0)
+#define RAC_SELECT_W_MAG ((rac_real)1000.0)
 
 /* Offline design data of one database case (generated table, see rac_design_table.h). */
 typedef struct {
@@ -25,6 +35,9 @@ typedef struct {
     rac_real K2[RAC_M][RAC_M * (RAC_Q_MAX - 1u)];
     rac_real y_scale[RAC_P_MAX];               /* engineering units per normalised unit */
     rac_real u_scale[RAC_M];                   /* degrees per normalised unit */
+    /* block 5: [f Hz, m_1 .. m_p] of the critical mode at the wing tips (p = 2 entries of
+       m, unit norm), from hil/stfa_reference.py case_signature */
+    rac_real signature[RAC_SIG_MAX];
 } rac_design;
 
 /* Tunable parameters (the MAVLink parameter table maps onto these). */
@@ -48,6 +61,9 @@ typedef struct {
     rac_real theta_trust;      /* relative trust radius for the bounded adaptation */
     bool guard_input_reference; /* weight u - u* instead of u in eq 2.27 (see rac_mmfr.h) */
     rac_real fade_time_s;      /* commands fade to neutral in this time on a fault */
+    uint16_t stfa_window;      /* block 5: short-time Fourier window N, samples */
+    uint16_t select_min_samples; /* block 5: picks once the window holds this many */
+    rac_real select_threshold; /* block 5: no match above this weighted residual */
 } rac_params;
 
 typedef struct {
@@ -58,17 +74,17 @@ typedef struct {
     uint32_t samples;          /* samples processed */
     uint32_t switch_on_sample; /* samples count at switch-on (0 if never) */
     rac_switch_cause switch_cause; /* why block 8 switched on last */
+    int16_t selected;          /* block 5: database index picked at the last switch-on,
+                                  RAC_SELECT_NO_MATCH for none (or no database) */
+    rac_real select_residual;  /* its weighted residual (0 if none) */
 } rac_report;
 
-/* The whole controller state, owned by the caller. */
+/* The whole controller state, owned by the caller. Fields are grouped by size (largest
+   first), not by block, so that the struct carries no padding. */
 typedef struct {
     const rac_design *design;
+    const rac_design *table;                /* block 5 (rac_set_database), or NULL */
     rac_params prm;
-    rac_mode mode;
-    rac_id_state id_state;
-    bool engaged;                    /* pilot engage (MAVLink) */
-    uint8_t p, q;
-    uint16_t nphi;
     rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
     rac_real Y[RAC_P_MAX * RAC_Q_MAX];      /* output history, newest first */
     rac_real W[RAC_M * (RAC_Q_MAX - 1u)];   /* input history u_{k-1}..u_{k-q+1} */
@@ -76,22 +92,34 @@ typedef struct {
     /* MPE window: regressors and targets, ring buffer of s columns. */
     rac_real win_phi[RAC_S_MAX][RAC_NPHI_MAX];
     rac_real win_y[RAC_S_MAX][RAC_P_MAX];
-    uint16_t win_head, win_count;
     rac_real phi_prev[RAC_NPHI_MAX];        /* phi_{k-1}, pairs with y_k */
-    bool have_phi_prev;
     rac_real env_now;                       /* decaying peak of |wing-tip accel| (blocks 8, 9) */
     rac_real env_hist[RAC_ENV_HIST];        /* max |wing-tip accel| of the last samples */
-    uint16_t env_head, env_count;
-    uint32_t osc_samples;                   /* consecutive samples with env_now > osc_g */
-    uint32_t stable_samples;                /* consecutive samples with env_now < logoff_g */
     rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
-    bool fault;
     rac_real u_last[RAC_M];                 /* last command sent (faded from on a fault) */
     /* Work buffers (no stack arrays, no heap). */
     rac_real work_g[RAC_NPHI_MAX][RAC_NPHI_MAX];
     rac_real work_x[RAC_NPHI_MAX][RAC_P_MAX];
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
+    /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */
+    rac_real sel_sig[RAC_DESIGN_MAX][RAC_SIG_MAX];
+    rac_stfa stfa;
     rac_report rep;
+    uint32_t osc_samples;                   /* consecutive samples with env_now > osc_g */
+    uint32_t stable_samples;                /* consecutive samples with env_now < logoff_g */
+    rac_mode mode;
+    rac_id_state id_state;
+    uint16_t nphi;
+    uint16_t win_head, win_count;
+    uint16_t env_head, env_count;
+    uint16_t n_table;
+    uint16_t n_sel;                         /* designs with this controller's p and q */
+    uint16_t sel_index[RAC_DESIGN_MAX];     /* block 5 row -> index into table */
+    uint8_t p, q;
+    bool engaged;                           /* pilot engage (MAVLink) */
+    bool have_phi_prev;
+    bool fault;
+    bool select_pending;                    /* switched on, case not picked yet */
 } rac_controller;
 
 /* Default parameters for the report's form with the standard guards on. */
@@ -100,6 +128,18 @@ void rac_params_default(rac_params *prm);
 rac_status rac_params_check(const rac_params *prm);
 
 rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm);
+/*
+ * Block 5: let the controller pick its initial model from `table` (n designs, the generated
+ * design table) by the wing-tip signature, instead of the design given to rac_init. From
+ * now on the wing-tip samples feed a short-time Fourier analysis (rac_stfa.h); at each
+ * switch-on, once its window holds prm.select_min_samples samples (at once when the
+ * oscillation grew in view, up to that many samples later after an impact), the least-
+ * norm match among the designs with the same p selects the design: theta restarts from its
+ * theta0 and the estimator from the measured history. No match (residual above
+ * prm.select_threshold) keeps the design in use. Call after rac_init. RAC_E_ARG: null,
+ * n = 0 or > RAC_DESIGN_MAX, no design with this p. Cost O(n).
+ */
+rac_status rac_set_database(rac_controller *c, const rac_design *table, uint16_t n);
 /* Pilot engage (true: arm, switch-on logic active) or disengage (false: commands neutral). */
 void rac_engage(rac_controller *c, bool engage);
 /*

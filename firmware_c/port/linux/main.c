@@ -114,7 +114,16 @@ int main(int argc, char **argv)
                               "check the --param values\n", (int)pst);
         return EXIT_USAGE;
     }
-    const rac_design *d = rac_design_find(cfg.case_name);
+    /* "auto": block 5 picks the case at switch-on; it starts from the first design with
+       the wing-tip outputs only (p = 2) until then */
+    const bool auto_case = strcmp(cfg.case_name, "auto") == 0;
+    const rac_design *d = NULL;
+    for (unsigned i = 0u; auto_case && d == NULL && i < rac_design_count; ++i) {
+        d = (rac_design_table[i].p == 2u) ? &rac_design_table[i] : NULL;
+    }
+    if (!auto_case) {
+        d = rac_design_find(cfg.case_name);
+    }
     if (d == NULL) {
         (void)fprintf(stderr, "ase_rac: unknown case '%s'\n", cfg.case_name);
         list_cases(stderr);
@@ -124,6 +133,11 @@ int main(int argc, char **argv)
     if (ist != RAC_OK) {
         (void)fprintf(stderr, "ase_rac: rac_init failed for case '%s' (status %d)\n",
                       cfg.case_name, (int)ist);
+        return EXIT_USAGE;
+    }
+    if (auto_case &&
+        rac_set_database(&g_ctrl, rac_design_table, (uint16_t)rac_design_count) != RAC_OK) {
+        (void)fprintf(stderr, "ase_rac: rac_set_database failed\n");
         return EXIT_USAGE;
     }
     if (cfg.engage) {

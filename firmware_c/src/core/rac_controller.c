@@ -18,6 +18,10 @@
 
 #define RAC_ID_CONVERGED_ERR ((rac_real)0.05)
 #define RAC_PEAK_WINDOW_S ((rac_real)0.25) /* block 8's peak windows for the growth test */
+/* Block 5: noise variance of the wing-tip accelerometers, subtracted in the frequency
+   regression: 0.003 g white noise and the 0.001 g quantum of the DBC (uniform, q^2/12). */
+#define RAC_TIP_NOISE_VAR ((rac_real)(0.003 * 0.003 + 0.001 * 0.001 / 12.0))
+#define RAC_TIP_P 2u /* block 5 looks at the two wing-tip channels (y[0], y[1]) */
 
 void rac_params_default(rac_params *prm)
 {
@@ -43,6 +47,12 @@ void rac_params_default(rac_params *prm)
     prm->theta_trust = (rac_real)0.2;
     prm->guard_input_reference = true; /* the gains are designed for it: hil/design_lq.py */
     prm->fade_time_s = (rac_real)0.25;
+    prm->stfa_window = 40u;            /* the report's N = 40 at 80 Hz */
+    /* 0.2 s: after an impact the controller suppresses a damage case in about 0.5 s, by when
+       a full window holds a controlled response; the pick is stable after 6-12 samples of
+       the growing mode (docs/block5_stfa.md) */
+    prm->select_min_samples = 16u;
+    prm->select_threshold = (rac_real)10.0;
 }
 
 rac_status rac_params_check(const rac_params *prm)
@@ -61,7 +71,10 @@ rac_status rac_params_check(const rac_params *prm)
                     prm->growth_window_s >= prm->dt &&
                     prm->growth_window_s + RAC_PEAK_WINDOW_S <=
                         (rac_real)RAC_ENV_HIST * prm->dt &&
-                    prm->osc_hold_s > (rac_real)0;
+                    prm->osc_hold_s > (rac_real)0 && prm->stfa_window >= 3u &&
+                    prm->stfa_window <= RAC_STFA_N_MAX && prm->select_threshold >= (rac_real)0 &&
+                    prm->select_min_samples >= 4u &&
+                    prm->select_min_samples <= prm->stfa_window;
     if (!ok) {
         return RAC_E_RANGE;
     }
@@ -124,6 +137,12 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->fade = (rac_real)0;
     c->stable_samples = 0u;
     c->rep.switch_cause = RAC_SWITCH_NONE;
+    c->rep.selected = RAC_SELECT_NO_MATCH;
+    c->rep.select_residual = (rac_real)0;
+    c->table = NULL;
+    c->n_table = 0u;
+    c->n_sel = 0u;
+    c->select_pending = false;
     c->rep.mode = RAC_MODE_OFF;
     c->rep.id_state = RAC_ID_NONE;
     c->rep.case_id = design->case_id;
@@ -131,6 +150,80 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->rep.samples = 0u;
     c->rep.switch_on_sample = 0u;
     return RAC_OK;
+}
+
+rac_status rac_set_database(rac_controller *c, const rac_design *table, uint16_t n)
+{
+    if (c == NULL || c->design == NULL || table == NULL || n == 0u || n > RAC_DESIGN_MAX) {
+        return RAC_E_ARG;
+    }
+    uint16_t k = 0u;
+    for (uint16_t i = 0u; i < n; ++i) {
+        if (table[i].p == c->p && table[i].q == c->q) {
+            c->sel_index[k] = i;
+            for (uint16_t e = 0u; e < (uint16_t)RAC_SIG_MAX; ++e) {
+                c->sel_sig[k][e] = table[i].signature[e];
+            }
+            ++k;
+        }
+    }
+    if (k == 0u) {
+        return RAC_E_ARG;
+    }
+    const rac_real nv[RAC_TIP_P] = {RAC_TIP_NOISE_VAR, RAC_TIP_NOISE_VAR};
+    const rac_status st = rac_stfa_init(&c->stfa, RAC_TIP_P, c->prm.stfa_window, c->prm.dt, nv);
+    if (st != RAC_OK) {
+        return st;
+    }
+    c->table = table;
+    c->n_table = n;
+    c->n_sel = k;
+    c->select_pending = false;
+    return RAC_OK;
+}
+
+/*
+ * Block 5 at (or after) switch-on: once the window holds select_min_samples samples of an
+ * oscillation, pick the design by least-norm match of the signature; a different design
+ * restarts theta from its theta0 and the estimator from the measured history (the MPE
+ * window's data stay: they are measurements, whichever model explains them).
+ */
+static void select_initial_model(rac_controller *c)
+{
+    if (!c->stfa.valid || c->stfa.count < c->prm.select_min_samples) {
+        return; /* not yet: an impact, the window fills over the next samples */
+    }
+    c->select_pending = false;
+    rac_real sig[RAC_SIG_MAX];
+    const rac_real w[RAC_SIG_LEN(RAC_TIP_P)] = {RAC_SELECT_W_FREQ, RAC_SELECT_W_MAG,
+                                                RAC_SELECT_W_MAG};
+    rac_select_result r;
+    if (rac_stfa_signature(&c->stfa, sig) != RAC_OK ||
+        rac_select(sig, (uint16_t)RAC_SIG_LEN(RAC_TIP_P), &c->sel_sig[0][0], c->n_sel,
+                   (uint16_t)RAC_SIG_MAX, w, c->prm.select_threshold, &r) != RAC_OK) {
+        c->rep.selected = RAC_SELECT_NO_MATCH;
+        return;
+    }
+    c->rep.select_residual = r.residual;
+    if (r.index == RAC_SELECT_NO_MATCH) {
+        c->rep.selected = RAC_SELECT_NO_MATCH; /* keep the design in use */
+        return;
+    }
+    const uint16_t idx = c->sel_index[(uint16_t)r.index];
+    c->rep.selected = (int16_t)idx;
+    const rac_design *d = &c->table[idx];
+    if (d != c->design) {
+        c->design = d;
+        for (uint16_t row = 0u; row < RAC_P_MAX; ++row) {
+            for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
+                c->theta[row][i] = d->theta0[row][i];
+            }
+        }
+        for (uint16_t i = 0u; i < (uint16_t)(c->p * c->q); ++i) {
+            c->Yhat[i] = c->Y[i];
+        }
+        c->rep.case_id = d->case_id;
+    }
 }
 
 void rac_engage(rac_controller *c, bool engage)
@@ -307,6 +400,9 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         rac_mpe_push(c, c->phi_prev, y_in);
     }
     track_envelope(c, y_in);
+    if (c->n_table > 0u) {
+        (void)rac_stfa_push(&c->stfa, y_in); /* finite (checked above); first two channels */
+    }
 
     /* Block 8: switch-on on an impact, a growing or a sustained oscillation. */
     const rac_switch_cause cause = (c->mode == RAC_MODE_ARMED || c->mode == RAC_MODE_LOGGED_OFF)
@@ -321,6 +417,10 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         for (uint16_t i = 0u; i < pq; ++i) {
             c->Yhat[i] = c->Y[i];
         }
+        c->select_pending = c->n_table > 0u;
+    }
+    if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
+        select_initial_model(c);
     }
 
     rac_real u[RAC_M] = {0};

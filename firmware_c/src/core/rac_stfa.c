@@ -4,7 +4,7 @@
  * The order of every sum is that of hil/stfa_reference.py, operation for operation, so the
  * double build agrees with the reference to rounding (tests/test_stfa.py compares them).
  */
-#include "rac_stfa.h"
+#include "rac/rac_stfa.h"
 
 #include <math.h>
 #include <stddef.h>

@@ -42,6 +42,9 @@ static const prm_entry table[] = {
     ENTRY(theta_trust, PT_REAL),
     ENTRY(guard_input_reference, PT_BOOL),
     ENTRY(fade_time_s, PT_REAL),
+    ENTRY(stfa_window, PT_U16),
+    ENTRY(select_min_samples, PT_U16),
+    ENTRY(select_threshold, PT_REAL),
 };
 
 #define TABLE_LEN (sizeof table / sizeof table[0])

@@ -60,6 +60,14 @@ rac_status rac_params_check(const rac_params *prm)
     return RAC_OK;
 }
 
+/* Block 5 is the real core's; the fake only checks the arguments (main.c's --case auto).
+   The signature must be the real one's, which writes c. */
+/* cppcheck-suppress constParameter */
+rac_status rac_set_database(rac_controller *c, const rac_design *table, uint16_t n)
+{
+    return (c == NULL || table == NULL || n == 0u || n > RAC_DESIGN_MAX) ? RAC_E_ARG : RAC_OK;
+}
+
 rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm)
 {
     if (c == NULL || design == NULL || prm == NULL) {
