@@ -145,6 +145,10 @@ void rac_engage(rac_controller *c, bool engage);
 /*
  * One control step. y: p sensor values in engineering units (g for the wing tips, deg for
  * the fuselage). u_deg: m surface commands in degrees about trim (neutral 0 when not active).
+ * u_deg is written and safe to send whatever the status, except RAC_E_ARG (null pointers):
+ * RAC_E_NONFINITE (y not finite): the last command faded, the state untouched;
+ * RAC_E_SINGULAR (the MPE solve rejected): the update skipped, theta kept, the command the
+ * normal one; an MMFR failure: neutral, theta back to the database model (divergence guard).
  */
 rac_status rac_step(rac_controller *c, const rac_real *y, rac_real *u_deg);
 /* Freeze adaptation and fade to neutral (input fault); cleared by rac_fault(c, false). */

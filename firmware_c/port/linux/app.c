@@ -169,7 +169,13 @@ static void hook_step(void *ctx, bool fresh)
     a->n.steps++;
     if (st != RAC_OK) {
         a->n.step_errors++;
-        memset(u, 0, sizeof u); /* outputs are undefined on error: command neutral */
+        /* The core writes a safe command whatever the status (rac_controller.h): the last
+           command faded on a non-finite input, neutral when MMFR fails, the normal one
+           when only the MPE update was skipped (RAC_E_SINGULAR). Only a bad argument
+           leaves it undefined. */
+        if (st == RAC_E_ARG) {
+            memset(u, 0, sizeof u);
+        }
     }
     /* Status first: a lockstep plant that has the command then also has the status of
      * the same sample queued before it (frames and datagrams keep their order on one

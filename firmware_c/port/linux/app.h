@@ -28,7 +28,7 @@ typedef struct {
     uint64_t steps;        /* rac_step calls */
     uint64_t fault_steps;  /* steps on a faulted sample (held data, fault asserted) */
     uint64_t held_steps;   /* steps after sensor timeouts (held data) */
-    uint64_t step_errors;  /* rac_step returned non-OK: neutral command sent */
+    uint64_t step_errors;  /* rac_step returned non-OK (its command is still sent, see app.c) */
     uint64_t overwritten;  /* a ready sample replaced before it was stepped on */
     uint64_t clipped;      /* commands clipped to the wire range */
     uint64_t faults_raised;
