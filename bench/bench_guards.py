@@ -8,7 +8,7 @@ actuator limits, sensor noise) with the Python reference of the controller (hil/
 the same algorithm as the C core, checked step by step in tests/test_rac_binding.py), from the
 scenario's start (2 mm of the critical mode at the wing tip), for three settings:
 * default: the guards on (regularised MPE with mpe_lambda = 1000, bounded adaptation, the
-  input reference in eq 2.29);
+  input reference in eq 2.29, closed-loop divergence log-off);
 * adaptive: the same with mpe_lambda = 1 (the MPE refines theta on the closed-loop data);
 * plain: every guard off, the report's eqs 2.29-2.34 as printed.
 Columns: switch-on time, suppression time after switch-on (envelope below 10 % of its peak
@@ -34,7 +34,7 @@ SETTINGS = {
     "default": Params(),
     "adaptive": Params(mpe_lambda=1.0),
     "plain": Params(guard_regularise=False, guard_bound_adaptation=False,
-                    guard_input_reference=False),
+                    guard_input_reference=False, guard_divergence=False),
 }
 
 

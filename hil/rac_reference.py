@@ -64,6 +64,9 @@ class Params:
     guard_bound_adaptation: bool = True
     guard_input_reference: bool = True
     theta_trust: float = 0.2
+    guard_divergence: bool = True
+    diverge_ratio: float = 2.0
+    diverge_grace_s: float = 0.5
     stfa_window: int = 40
     select_min_samples: int = 16
     select_threshold: float = 10.0
@@ -138,9 +141,15 @@ class RacReference:
         self.select_pending = False
         self.selected = -1
         self.select_residual = 0.0
+        self.env_ref = 0.0        # guard_divergence: envelope peak over the grace
+        self.since_on = 0
+        self.diverged = False
+        self.divergences = 0
 
     def engage(self, on: bool) -> None:
         self.engaged = on
+        if on:
+            self.diverged = False
         if on and self.mode in (MODE_OFF, MODE_LOGGED_OFF):
             self.mode = MODE_ARMED
         if not on:
@@ -209,6 +218,22 @@ class RacReference:
         if self.osc_samples * prm.dt >= prm.osc_hold_s:
             return SWITCH_SUSTAINED
         return SWITCH_NONE
+
+    def check_divergence(self) -> None:
+        """Guard (guard_divergence): the envelope above diverge_ratio times its peak over the
+        first diverge_grace_s after switch-on (and above osc_g) logs off and latches until
+        the pilot engages again (the C core also fades the last command out)."""
+        prm = self.prm
+        self.since_on += 1
+        if self.since_on * prm.dt <= prm.diverge_grace_s:
+            self.env_ref = max(self.env_ref, self.env)
+            return
+        if prm.guard_divergence and self.env > prm.osc_g \
+                and self.env > prm.diverge_ratio * self.env_ref:
+            self.mode = MODE_LOGGED_OFF
+            self.id_state = ID_DIVERGED
+            self.diverged = True
+            self.divergences += 1
 
     # --- block 6: MPE (eqs 2.31-2.34) -------------------------------------------------
     def mpe_update(self) -> bool:
@@ -290,17 +315,20 @@ class RacReference:
         self.track_envelope(y)
         if self.stfa is not None:
             self.stfa.push(y[:2])  # type: ignore[attr-defined]
-        cause = self.switch_on_cause() if self.mode in (MODE_ARMED, MODE_LOGGED_OFF) \
-            else SWITCH_NONE
+        cause = self.switch_on_cause() \
+            if self.mode in (MODE_ARMED, MODE_LOGGED_OFF) and not self.diverged else SWITCH_NONE
         if cause != SWITCH_NONE:
             self.switch_cause = cause
             self.mode = MODE_IDENTIFYING
             self.id_state = ID_INITIAL
             self.Yhat = self.Y.copy()
             self.select_pending = self.stfa is not None
+            self.since_on, self.env_ref = 0, 0.0
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d
+        if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+            self.check_divergence()
         u = np.zeros(m)
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             if len(self.win_phi) >= d.nphi // 2:

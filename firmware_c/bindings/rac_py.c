@@ -63,6 +63,9 @@ static const pt_entry params[] = {
     SCALAR(guard_input_reference),
     SCALAR(theta_trust),
     SCALAR(fade_time_s),
+    SCALAR(guard_divergence),
+    SCALAR(diverge_ratio),
+    SCALAR(diverge_grace_s),
     SCALAR(stfa_window),
     SCALAR(select_min_samples),
     SCALAR(select_threshold),
@@ -396,7 +399,7 @@ static const char *const report_names[] = {
     "mode",        "id_state",   "case_id",       "id_error",
     "samples",     "switch_on_sample", "last_status", "n_nonfinite",
     "n_singular",  "n_other_error",    "report_mode", "switch_cause",
-    "selected",    "select_residual",
+    "selected",    "select_residual", "divergences",
 };
 
 #define N_REPORT (sizeof report_names / sizeof report_names[0])
@@ -418,7 +421,7 @@ int rac_py_report(const void *buf, double *out, unsigned n)
         (double)r->id_error, (double)r->samples,     (double)r->switch_on_sample,
         (double)s->last_status, (double)s->n_nonfinite, (double)s->n_singular,
         (double)s->n_other,  (double)r->mode,       (double)r->switch_cause,
-        (double)r->selected, (double)r->select_residual,
+        (double)r->selected, (double)r->select_residual, (double)r->divergences,
     };
     for (unsigned i = 0u; out != NULL && i < n && i < N_REPORT; ++i) {
         out[i] = v[i];

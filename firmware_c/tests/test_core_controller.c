@@ -270,6 +270,9 @@ static void test_modes_closed_loop(void)
 {
     rac_params prm;
     rac_params_default(&prm);
+    /* the identified-form plant diverges under gains designed for the full-order one (see
+       below): the divergence guard would log off; test_divergence_guard_logs_off has it */
+    prm.guard_divergence = false;
     plant pl;
 
     /* OFF: not engaged, no switch-on however large the signal, commands neutral */
@@ -618,6 +621,55 @@ static void test_no_logoff_when_unstable(void)
     CHECK((double)g_c.stable_samples * (double)g_c.prm.dt > (double)g_c.prm.logoff_time_s);
 }
 
+/* The same gust with the divergence guard on (the default): the loop makes the plant worse
+   than at switch-on, so the guard logs off, fades the command out, latches (no switch-on
+   although the oscillation is far above switch_on_g) until the pilot engages again. */
+static void test_divergence_guard_logs_off(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    plant pl;
+    const unsigned n = 600u;
+    (void)run_gust(&pl, &prm, n);
+    unsigned k_off = n;
+    for (unsigned k = GUST_K; k < n; ++k) {
+        if (g_modes[k] == RAC_MODE_LOGGED_OFF) {
+            k_off = k;
+            break;
+        }
+    }
+    CHECK(k_off < n);
+    CHECK((double)(k_off - GUST_K) * (double)prm.dt > (double)prm.diverge_grace_s);
+    CHECK(g_c.rep.divergences == 1u && g_c.diverged && g_c.rep.id_state == RAC_ID_DIVERGED);
+    for (unsigned k = k_off; k < n; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_LOGGED_OFF); /* latched: no switch-on */
+    }
+    /* commands faded to neutral within fade_time_s of the log-off */
+    const unsigned fade_n = (unsigned)(prm.fade_time_s / prm.dt) + 1u;
+    for (unsigned k = k_off + fade_n; k < n; ++k) {
+        CHECK(g_umax[k] == 0.0);
+    }
+    CHECK(g_amp[n - 1u] > (double)prm.switch_on_g);
+    /* the pilot engages again: the latch clears and block 8 switches on at once */
+    rac_engage(&g_c, true);
+    CHECK(!g_c.diverged);
+    rac_real u[RAC_M];
+    rac_real y[RAC_P_MAX];
+    plant_y(&pl, y);
+    CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    /* switched on (and, on this exact-model plant, identified in the same step) */
+    CHECK(g_c.mode == RAC_MODE_IDENTIFYING || g_c.mode == RAC_MODE_ACTIVE);
+    CHECK(g_c.rep.switch_on_sample == g_c.rep.samples);
+    /* off, the report's plain behaviour: no log-off */
+    prm.guard_divergence = false;
+    (void)run_gust(&pl, &prm, n);
+    CHECK(g_c.rep.divergences == 0u && g_c.mode != RAC_MODE_LOGGED_OFF);
+    rac_params bad;
+    rac_params_default(&bad);
+    bad.diverge_ratio = (rac_real)1.0;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+}
+
 /* y = A [m_le, m_te] sin(2 pi f k dt), the critical mode of design `d` as block 5 sees it;
    k runs on across calls (g_sine_k), so the sine is continuous */
 static unsigned g_sine_k;
@@ -716,5 +768,6 @@ int main(void)
     test_logoff();
     test_no_logoff_when_unstable();
     test_block5_selection();
+    test_divergence_guard_logs_off();
     return test_report("test_core_controller");
 }

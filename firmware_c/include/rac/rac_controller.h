@@ -61,6 +61,9 @@ typedef struct {
     rac_real theta_trust;      /* relative trust radius for the bounded adaptation */
     bool guard_input_reference; /* weight u - u* instead of u in eq 2.27 (see rac_mmfr.h) */
     rac_real fade_time_s;      /* commands fade to neutral in this time on a fault */
+    bool guard_divergence;     /* closed-loop divergence: log off, latched until re-engage */
+    rac_real diverge_ratio;    /* ... when the envelope exceeds this times its peak ... */
+    rac_real diverge_grace_s;  /* ... over the first diverge_grace_s after switch-on */
     uint16_t stfa_window;      /* block 5: short-time Fourier window N, samples */
     uint16_t select_min_samples; /* block 5: picks once the window holds this many */
     rac_real select_threshold; /* block 5: no match above this weighted residual */
@@ -77,6 +80,7 @@ typedef struct {
     int16_t selected;          /* block 5: database index picked at the last switch-on,
                                   RAC_SELECT_NO_MATCH for none (or no database) */
     rac_real select_residual;  /* its weighted residual (0 if none) */
+    uint32_t divergences;      /* closed-loop divergences detected (guard_divergence) */
 } rac_report;
 
 /* The whole controller state, owned by the caller. Fields are grouped by size (largest
@@ -97,6 +101,7 @@ typedef struct {
     rac_real env_hist[RAC_ENV_HIST];        /* max |wing-tip accel| of the last samples */
     rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
     rac_real u_last[RAC_M];                 /* last command sent (faded from on a fault) */
+    rac_real env_ref;                       /* envelope peak over the grace after switch-on */
     /* Work buffers (no stack arrays, no heap). */
     rac_real work_g[RAC_NPHI_MAX][RAC_NPHI_MAX];
     rac_real work_x[RAC_NPHI_MAX][RAC_P_MAX];
@@ -107,6 +112,7 @@ typedef struct {
     rac_report rep;
     uint32_t osc_samples;                   /* consecutive samples with env_now > osc_g */
     uint32_t stable_samples;                /* consecutive samples with env_now < logoff_g */
+    uint32_t since_on;                      /* samples since the last switch-on */
     rac_mode mode;
     rac_id_state id_state;
     uint16_t nphi;
@@ -120,6 +126,8 @@ typedef struct {
     bool have_phi_prev;
     bool fault;
     bool select_pending;                    /* switched on, case not picked yet */
+    bool diverged;                          /* guard_divergence fired: no switch-on until
+                                               the pilot engages again */
 } rac_controller;
 
 /* Default parameters for the report's form with the standard guards on. */
@@ -140,7 +148,8 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
  * n = 0 or > RAC_DESIGN_MAX, no design with this p. Cost O(n).
  */
 rac_status rac_set_database(rac_controller *c, const rac_design *table, uint16_t n);
-/* Pilot engage (true: arm, switch-on logic active) or disengage (false: commands neutral). */
+/* Pilot engage (true: arm, switch-on logic active; clears a divergence latch) or
+   disengage (false: commands neutral). */
 void rac_engage(rac_controller *c, bool engage);
 /*
  * One control step. y: p sensor values in engineering units (g for the wing tips, deg for

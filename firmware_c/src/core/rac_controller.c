@@ -47,6 +47,13 @@ void rac_params_default(rac_params *prm)
     prm->theta_trust = (rac_real)0.2;
     prm->guard_input_reference = true; /* the gains are designed for it: hil/design_lq.py */
     prm->fade_time_s = (rac_real)0.25;
+    /* A loop that makes the wing worse than it found it (an actuator stuck, a model far off)
+       must hand back rather than drive it: twice the envelope peak of the first 0.5 s after
+       switch-on (which holds an impact's own transient and the switch-on overshoot, 1.35x on
+       lco_case1) is well above anything a working loop reaches (scenarios/faults/). */
+    prm->guard_divergence = true;
+    prm->diverge_ratio = (rac_real)2.0;
+    prm->diverge_grace_s = (rac_real)0.5;
     prm->stfa_window = 40u;            /* the report's N = 40 at 80 Hz */
     /* 0.2 s: after an impact the controller suppresses a damage case in about 0.5 s, by when
        a full window holds a controlled response; the pick is stable after 6-12 samples of
@@ -74,7 +81,8 @@ rac_status rac_params_check(const rac_params *prm)
                     prm->osc_hold_s > (rac_real)0 && prm->stfa_window >= 3u &&
                     prm->stfa_window <= RAC_STFA_N_MAX && prm->select_threshold >= (rac_real)0 &&
                     prm->select_min_samples >= 4u &&
-                    prm->select_min_samples <= prm->stfa_window;
+                    prm->select_min_samples <= prm->stfa_window &&
+                    prm->diverge_ratio > (rac_real)1 && prm->diverge_grace_s >= (rac_real)0;
     if (!ok) {
         return RAC_E_RANGE;
     }
@@ -139,6 +147,10 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->rep.switch_cause = RAC_SWITCH_NONE;
     c->rep.selected = RAC_SELECT_NO_MATCH;
     c->rep.select_residual = (rac_real)0;
+    c->rep.divergences = 0u;
+    c->env_ref = (rac_real)0;
+    c->since_on = 0u;
+    c->diverged = false;
     c->table = NULL;
     c->n_table = 0u;
     c->n_sel = 0u;
@@ -230,6 +242,7 @@ void rac_engage(rac_controller *c, bool engage)
 {
     c->engaged = engage;
     if (engage) {
+        c->diverged = false; /* the pilot takes the decision back */
         if (c->mode == RAC_MODE_OFF || c->mode == RAC_MODE_LOGGED_OFF) {
             c->mode = RAC_MODE_ARMED;
         }
@@ -362,6 +375,30 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
     return RAC_SWITCH_NONE;
 }
 
+/*
+ * Guard (prm.guard_divergence): closed-loop divergence. The envelope's peak over the first
+ * diverge_grace_s after switch-on is the reference; later, an envelope above diverge_ratio
+ * times it (and above osc_g) means the loop is making the wing worse: log off, fade the
+ * last command out, and latch, so that block 8 does not switch straight on again; the pilot
+ * re-engages (rac_engage) to clear it. Off, the report's plain behaviour: no such check.
+ */
+static void check_divergence(rac_controller *c)
+{
+    c->since_on++;
+    if ((rac_real)c->since_on * c->prm.dt <= c->prm.diverge_grace_s) {
+        c->env_ref = (c->env_now > c->env_ref) ? c->env_now : c->env_ref;
+        return;
+    }
+    if (c->prm.guard_divergence && c->env_now > c->prm.osc_g &&
+        c->env_now > c->prm.diverge_ratio * c->env_ref) {
+        c->mode = RAC_MODE_LOGGED_OFF;
+        c->id_state = RAC_ID_DIVERGED;
+        c->fade = (rac_real)1;
+        c->diverged = true;
+        c->rep.divergences++;
+    }
+}
+
 static void neutral_or_fade(rac_controller *c, rac_real *u)
 {
     if (c->fade > (rac_real)0) {
@@ -405,9 +442,10 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     }
 
     /* Block 8: switch-on on an impact, a growing or a sustained oscillation. */
-    const rac_switch_cause cause = (c->mode == RAC_MODE_ARMED || c->mode == RAC_MODE_LOGGED_OFF)
-                                       ? switch_on_cause(c)
-                                       : RAC_SWITCH_NONE;
+    const rac_switch_cause cause =
+        ((c->mode == RAC_MODE_ARMED || c->mode == RAC_MODE_LOGGED_OFF) && !c->diverged)
+            ? switch_on_cause(c)
+            : RAC_SWITCH_NONE;
     if (cause != RAC_SWITCH_NONE) {
         c->rep.switch_cause = cause;
         c->mode = RAC_MODE_IDENTIFYING;
@@ -418,11 +456,16 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
             c->Yhat[i] = c->Y[i];
         }
         c->select_pending = c->n_table > 0u;
+        c->since_on = 0u;
+        c->env_ref = (rac_real)0;
     }
     if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
         select_initial_model(c);
     }
 
+    if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
+        check_divergence(c);
+    }
     rac_real u[RAC_M] = {0};
     rac_status st = RAC_OK;
     if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
