@@ -374,8 +374,8 @@ class RacC:
     # --- internal state (read only) -------------------------------------------------
     def state_vec(self, which: str) -> Array:
         """Y, Yhat, W, phi_prev, win_phi, win_y, u_last, env_hist, engaged, fault, fade,
-        env, stable_samples, osc_samples (see rac_py_state_vec in rac_py.h); win_* as
-        (count, n) arrays."""
+        env, stable_samples, osc_samples, since_on, env_ref, diverged (see rac_py_state_vec
+        in rac_py.h); win_* as (count, n) arrays."""
         lib = self._lib
         n = lib.rac_py_state_vec(self._buf, which.encode(), None, 0)
         if n < 0:
@@ -406,6 +406,13 @@ class RacC:
         ref.id_error = self.id_error
         ref.engaged = bool(self.state_vec("engaged")[0])
         ref.u_prev = self.state_vec("u_last")
+        ref.u_last = self.state_vec("u_last")
+        ref.fade = float(self.state_vec("fade")[0])
+        ref.fault_active = bool(self.state_vec("fault")[0])
+        ref.stable_samples = int(self.state_vec("stable_samples")[0])
+        ref.since_on = int(self.state_vec("since_on")[0])
+        ref.env_ref = float(self.state_vec("env_ref")[0])
+        ref.diverged = bool(self.state_vec("diverged")[0])
         # block 8 (switch-on) state, where the reference has it
         if hasattr(ref, "peaks"):
             ref.peaks = [float(v) for v in self.state_vec("env_hist")]
@@ -492,7 +499,7 @@ def vector_paths() -> list[Path]:
 
 def apply_events(ctl: object, events: list[dict[str, object]]) -> list[str]:
     """Apply a sample's events (engage, fault) to a controller; returns the events the
-    controller has no method for (RacReference has no fault())."""
+    controller has no method for."""
     missing = []
     for ev in events:
         for key in ("engage", "fault"):

@@ -64,6 +64,7 @@ class Params:
     guard_bound_adaptation: bool = True
     guard_input_reference: bool = True
     theta_trust: float = 0.2
+    fade_time_s: float = 0.25
     guard_divergence: bool = True
     diverge_ratio: float = 2.0
     diverge_grace_s: float = 0.5
@@ -130,7 +131,7 @@ class RacReference:
         self.id_state = ID_NONE
         self.id_error = 1.0
         self.engaged = False
-        self.fault = False
+        self.fault_active = False
         self.u_prev = np.zeros(m)
         self.env = 0.0
         self.peaks: list[float] = []  # max |wing-tip accel| per sample, newest last
@@ -141,19 +142,74 @@ class RacReference:
         self.select_pending = False
         self.selected = -1
         self.select_residual = 0.0
+        self.fade = 0.0           # 1 -> 0: the last command faded out (fault, disengage, log-off)
+        self.u_last = np.zeros(design.m)
+        self.stable_samples = 0   # block 9
+        self.n_nonfinite = 0
         self.env_ref = 0.0        # guard_divergence: envelope peak over the grace
         self.since_on = 0
         self.diverged = False
         self.divergences = 0
 
     def engage(self, on: bool) -> None:
+        """Pilot engage (arm; clears a divergence latch) or disengage (off; a command in
+        flight fades out over fade_time_s). A FAULT stays until the input is good again."""
         self.engaged = on
         if on:
             self.diverged = False
-        if on and self.mode in (MODE_OFF, MODE_LOGGED_OFF):
-            self.mode = MODE_ARMED
-        if not on:
+            if self.mode in (MODE_OFF, MODE_LOGGED_OFF):
+                self.mode = MODE_ARMED
+        elif self.mode != MODE_FAULT:
+            if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+                self.fade = 1.0
             self.mode = MODE_OFF
+
+    def fault(self, active: bool) -> None:
+        """Input fault: adaptation frozen, the last command faded to neutral (mode FAULT).
+        Cleared: the histories restart from the new data, block 8 re-armed."""
+        if active and not self.fault_active:
+            self.fault_active = True
+            if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+                self.fade = 1.0
+            self.mode = MODE_FAULT
+        elif not active and self.fault_active:
+            self.fault_active = False
+            self._reset_histories()
+            self.mode = MODE_ARMED if self.engaged else MODE_OFF
+
+    def _reset_histories(self) -> None:
+        d = self.d
+        self.Y = np.zeros(d.p * d.q)
+        self.Yhat = np.zeros(d.p * d.q)
+        self.W = np.zeros(d.m * (d.q - 1))
+        self.u_last = np.zeros(d.m)
+        self.win_phi, self.win_y = [], []
+        self.phi_prev = None
+        self.env = 0.0
+        self.peaks = []
+        self.osc_samples = 0
+
+    def neutral_or_fade(self) -> Array:
+        """Outside IDENTIFYING/ACTIVE: the last command faded by dt / fade_time_s per sample."""
+        if self.fade > 0:
+            self.fade = max(0.0, self.fade - self.prm.dt / self.prm.fade_time_s)
+        return self.u_last * self.fade
+
+    # --- block 9: log-off -------------------------------------------------------------
+    def identified_open_loop_stable(self) -> bool:
+        """||(J_p + I_p alpha)^64||_F^2 < 0.25, by six squarings (overflow guard 1e12)."""
+        d = self.d
+        p, pq = d.p, d.p * d.q
+        mat = np.zeros((pq, pq))
+        mat[:p] = self.theta[:, :pq]
+        mat[p:, :pq - p] = np.eye(pq - p)
+        norm2 = 0.0
+        for _ in range(6):
+            mat = mat @ mat
+            norm2 = float(np.sum(mat * mat))
+            if not norm2 < 1e12:
+                return False
+        return norm2 < 0.25
 
     # --- block 5: initial model from the wing-tip signature (rac_set_database) ---------
     def set_database(self, designs: list[Design]) -> None:
@@ -305,6 +361,10 @@ class RacReference:
         d = self.d
         p, m = d.p, d.m
         y = np.asarray(y[:p], dtype=float)
+        if self.mode == MODE_FAULT or not np.all(np.isfinite(y)):
+            # the C core's RAC_E_NONFINITE: the state untouched, the last command faded
+            self.n_nonfinite += int(not np.all(np.isfinite(y)))
+            return self.neutral_or_fade()
         self.Y = np.concatenate([y, self.Y[:-p]])
         if self.phi_prev is not None:
             self.win_phi.append(self.phi_prev)
@@ -324,6 +384,7 @@ class RacReference:
             self.Yhat = self.Y.copy()
             self.select_pending = self.stfa is not None
             self.since_on, self.env_ref = 0, 0.0
+            self.stable_samples = 0
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d
@@ -339,6 +400,15 @@ class RacReference:
             u = self.mmfr()
             u = np.clip(u, -self.prm.u_limit_deg, self.prm.u_limit_deg)
             self.estimator_update(u)
+            # block 9: log off when stable long enough and the identified open loop is stable
+            self.stable_samples = self.stable_samples + 1 if self.env < self.prm.logoff_g else 0
+            if self.stable_samples * self.prm.dt >= self.prm.logoff_time_s \
+                    and self.identified_open_loop_stable():
+                self.mode = MODE_LOGGED_OFF
+                self.fade = 1.0
+            self.u_last = u.copy()
+        else:
+            u = self.neutral_or_fade()
         self.phi_prev = np.concatenate([self.Y, u, self.W])
         if m * (d.q - 1):
             self.W = np.concatenate([u, self.W[:-m]])

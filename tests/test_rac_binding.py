@@ -59,17 +59,9 @@ MIN_UPDATES = 5  # MPE updates a free-running comparison must cover (see the doc
 
 REQUIRED = {"rac_lco_case1", "rac_damage_case2", "rac_guards_off", "rac_nan_fault"}
 
-KNOWN_MISMATCH = {
-    "rac_nan_fault": (
-        "the reference has no fault() and no non-finite input handling: a NaN y gives a NaN "
-        "u and, once in the MPE window, a NaN theta for good; C returns u_last * fade with "
-        "RAC_E_NONFINITE and leaves its state untouched, and rac_fault fades the last "
-        "command to neutral over fade_time_s (mode FAULT), then re-arms."),
-    "rac_logoff": (
-        "block 9 (log-off) exists only in C: after logoff_time_s with the envelope below "
-        "logoff_g and a stable identified open loop C goes LOGGED_OFF and fades the command "
-        "out over fade_time_s; the reference stays ACTIVE and keeps commanding."),
-}
+# Known C/Python mismatches of whole-vector replays (none left: the reference ported the
+# C core's fault, non-finite input, disengage fade and block 9 log-off).
+KNOWN_MISMATCH: dict[str, str] = {}
 
 VECTORS = {p.stem: p for p in vector_paths()}
 
@@ -172,9 +164,6 @@ def test_every_reference_param_is_settable_in_c() -> None:
     assert [ctl.get_param(f"u_limit_deg[{i}]") for i in range(4)] == [21.0, 19.0, 9.0, 8.0]
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "rac_params.fade_time_s (C: fade of the last command on a fault, disengage or log-off) "
-    "has no counterpart in hil.rac_reference.Params: the reference has no fade"))
 def test_every_c_param_is_in_the_reference() -> None:
     py_names = {f.name for f in dataclasses.fields(Params)}
     missing = sorted(set(rac.param_names()) - py_names)
@@ -300,7 +289,6 @@ def test_c_nan_input_commands_neutral_and_is_counted() -> None:
     assert ctl.n_nonfinite == 1
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=KNOWN_MISMATCH["rac_nan_fault"])
 def test_nan_input_c_and_reference_agree() -> None:
     ctl, ref, vec, k = _active()
     y = np.array([math.nan, 0.1])
@@ -329,9 +317,6 @@ def test_c_fault_fades_the_last_command_then_rearms() -> None:
     assert np.array_equal(ctl.state_vec("Y"), np.zeros(ctl.p * ctl.q))
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "the reference has no fault(): its `fault` attribute is a bool nothing reads; C's "
-    "rac_fault freezes adaptation (mode FAULT) and fades u_last to neutral over fade_time_s"))
 def test_fault_c_and_reference_agree() -> None:
     ctl, ref, vec, k = _active()
     ctl.fault(True)
@@ -342,9 +327,6 @@ def test_fault_c_and_reference_agree() -> None:
         assert ctl.mode == ref.mode
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "pilot disengage while IDENTIFYING/ACTIVE: C fades the last command out over "
-    "fade_time_s (rac_engage sets fade = 1), the reference commands neutral at once"))
 def test_disengage_c_and_reference_agree() -> None:
     ctl, ref, vec, k = _active()
     ctl.engage(False)

@@ -11,9 +11,10 @@ corrupts a sample), and the reference's u, mode, id_state and id_error after ste
 tests/test_rac_binding.py replays the recorded y into the C core (hil.rac.RacC) and the
 reference and compares them; the recorded outputs document what the reference did.
 
-Events the reference has no method for (it has no fault()) are recorded in
+Events a controller has no method for are recorded in
 "unsupported_by_reference" and not applied to it. A non-finite command is applied to the
-plant as neutral, as ase_rac commands neutral on a failed step.
+plant as neutral (the reference, like the C core, answers a non-finite input with the
+last command faded, so none occurs).
 """
 
 from __future__ import annotations

@@ -558,6 +558,12 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
             scalar = (double)c->stable_samples;
         } else if (strcmp(which, "osc_samples") == 0) {
             scalar = (double)c->osc_samples;
+        } else if (strcmp(which, "since_on") == 0) {
+            scalar = (double)c->since_on;
+        } else if (strcmp(which, "env_ref") == 0) {
+            scalar = (double)c->env_ref;
+        } else if (strcmp(which, "diverged") == 0) {
+            scalar = c->diverged ? 1.0 : 0.0;
         } else {
             return RAC_PY_E_NAME;
         }
