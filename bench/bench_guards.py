@@ -22,6 +22,7 @@ import dataclasses
 
 import numpy as np
 
+from hil import metrics
 from hil.design import load_design
 from hil.rac_reference import MODE_IDENTIFYING, Params, RacReference
 from plant_server.case import load_case
@@ -58,14 +59,13 @@ def fly(name: str, prm: Params, seconds: float) -> dict[str, float | None]:
         plant.step(u)
         tip.append(float(np.max(np.abs(y[:2]))))
         umax = max(umax, float(np.max(np.abs(u))))
-    a = np.array(tip)
-    env = np.array([a[max(0, i - 20):i + 1].max() for i in range(a.size)])  # 0.25 s peak
+    env = metrics.envelope(np.array(tip), DT)  # the rig's 0.25 s trailing peak
     peak = float(env.max())
     sup = None
     if on is not None:
         above = np.nonzero(env[on:] >= 0.1 * peak)[0]
         last = on + (int(above[-1]) if above.size else -1)
-        if last < a.size - 1:
+        if last < env.size - 1:
             sup = (last + 1 - on) * DT
     return {"on": None if on is None else on * DT, "sup": sup, "peak": peak,
             "final": float(env[-1]), "umax": umax}

@@ -130,6 +130,7 @@ LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing
 def design_case(name: str) -> dict[str, object]:
     """Block-4 design data of one model-database case."""
     from hil import design_lq
+    from hil.stfa_reference import case_signature
     from plant_server.case import load_case
     from plant_server.dynamics import discrete_design_model
 
@@ -151,8 +152,6 @@ def design_case(name: str) -> dict[str, object]:
     # BLAS produces, so that `make check-generated` compares like with like.
     theta0, k1, k2, l0 = (np.array([[float(f"{v:.12g}") for v in row] for row in a])
                           for a in (theta0, k1, k2, l0))
-    from hil.stfa_reference import case_signature
-
     # block 5: the critical mode's wing-tip signature [f Hz, m_le, m_te] (every case: the
     # two tip accelerometers, lco_rbf included)
     signature = np.array([float(f"{v:.12g}") for v in case_signature(name, p=2)])

@@ -405,7 +405,6 @@ class RacC:
         ref.id_state = self.id_state
         ref.id_error = self.id_error
         ref.engaged = bool(self.state_vec("engaged")[0])
-        ref.u_prev = self.state_vec("u_last")
         ref.u_last = self.state_vec("u_last")
         ref.fade = float(self.state_vec("fade")[0])
         ref.fault_active = bool(self.state_vec("fault")[0])

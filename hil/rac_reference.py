@@ -132,7 +132,6 @@ class RacReference:
         self.id_error = 1.0
         self.engaged = False
         self.fault_active = False
-        self.u_prev = np.zeros(m)
         self.env = 0.0
         self.peaks: list[float] = []  # max |wing-tip accel| per sample, newest last
         self.osc_samples = 0
@@ -412,5 +411,4 @@ class RacReference:
         self.phi_prev = np.concatenate([self.Y, u, self.W])
         if m * (d.q - 1):
             self.W = np.concatenate([u, self.W[:-m]])
-        self.u_prev = u
         return u

@@ -206,27 +206,35 @@ def test_a_design_other_than_the_table_is_a_value_error() -> None:
 
 # --- C against the reference on the vectors ------------------------------------------------
 
+def _assert_step_agrees(k: int, ctl: RacC, ref: RacReference, u_c: np.ndarray,
+                        u_r: np.ndarray, tol_u: float) -> None:
+    """One sample of a replay: commands within tol_u, the same mode and id_state, id_error
+    within ID_ERR_ABS."""
+    du = float(np.abs(u_c - u_r).max())
+    assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}; " \
+        f"u_C {u_c}, u_ref {u_r}, mode C {ctl.mode} ref {ref.mode}"
+    assert ctl.mode == ref.mode, f"sample {k}: mode C {ctl.mode}, reference {ref.mode}"
+    assert ctl.id_state == ref.id_state, f"sample {k}: id_state C {ctl.id_state}, " \
+        f"reference {ref.id_state}"
+    de = abs(ctl.id_error - ref.id_error)
+    assert de <= ID_ERR_ABS, f"sample {k}: id_error C {ctl.id_error}, " \
+        f"reference {ref.id_error}"
+
+
 @pytest.mark.parametrize("name", _vector_params())
 def test_free_running_replay_agrees(name: str) -> None:
     vec = load_vector(VECTORS[name])
     horizon, tol = predictability_horizon(vec)
     ctl, ref = _controllers(vec)
+    nphi = load_design(vec.case).nphi
     updates = 0  # samples with an MPE update in the compared range
     for k in range(horizon):
         apply_events(ctl, vec.events.get(k, []))
         apply_events(ref, vec.events.get(k, []))
         u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
         updates += ref.mode in (MODE_IDENTIFYING, MODE_ACTIVE) and \
-            len(ref.win_phi) >= load_design(vec.case).nphi // 2
-        du = float(np.abs(u_c - u_r).max())
-        assert du <= tol, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol:.3g}; " \
-            f"u_C {u_c}, u_ref {u_r}"
-        assert ctl.mode == ref.mode, f"sample {k}: mode C {ctl.mode}, reference {ref.mode}"
-        assert ctl.id_state == ref.id_state, f"sample {k}: id_state C {ctl.id_state}, " \
-            f"reference {ref.id_state}"
-        de = abs(ctl.id_error - ref.id_error)
-        assert de <= ID_ERR_ABS, f"sample {k}: id_error C {ctl.id_error}, " \
-            f"reference {ref.id_error}"
+            len(ref.win_phi) >= nphi // 2
+        _assert_step_agrees(k, ctl, ref, u_c, u_r, tol)
     # The comparison must cover the adaptation, not only the armed phase.
     assert horizon == len(vec) or updates >= MIN_UPDATES, \
         f"predictability horizon {horizon} covers {updates} MPE updates (< {MIN_UPDATES})"
@@ -241,15 +249,7 @@ def test_state_synchronised_replay_agrees(name: str) -> None:
         apply_events(ctl, vec.events.get(k, []))
         ctl.load_into(ref)
         u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
-        du = float(np.abs(u_c - u_r).max())
-        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}; " \
-            f"u_C {u_c}, u_ref {u_r}, mode C {ctl.mode} ref {ref.mode}"
-        assert ctl.mode == ref.mode, f"sample {k}: mode C {ctl.mode}, reference {ref.mode}"
-        assert ctl.id_state == ref.id_state, f"sample {k}: id_state C {ctl.id_state}, " \
-            f"reference {ref.id_state}"
-        de = abs(ctl.id_error - ref.id_error)
-        assert de <= ID_ERR_ABS, f"sample {k}: id_error C {ctl.id_error}, " \
-            f"reference {ref.id_error}"
+        _assert_step_agrees(k, ctl, ref, u_c, u_r, tol_u)
         th_c, th_r = ctl.theta, ref.theta
         tol_th = U_REL * float(np.abs(th_r).max()) + U_ABS
         dth = float(np.abs(th_c - th_r).max())

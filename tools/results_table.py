@@ -13,7 +13,6 @@ section 6's budgets) held, and the report's numbers beside them.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import subprocess
 import sys
@@ -40,11 +39,11 @@ def _fmt(v: object, unit: str = " s") -> str:
 
 def flown_case(run_dir: Path) -> str:
     from hil.design import CASE_IDS
+    from hil.run import read_series
 
     names = {v: k for k, v in CASE_IDS.items()}
-    with (run_dir / "timeseries.csv").open() as f:
-        rows = list(csv.DictReader(f))
-    cid = int(float(rows[-1]["ctrl.case_id"])) if rows else 0
+    ids = read_series(run_dir)["ctrl.case_id"]
+    cid = int(ids[-1]) if ids.size else 0
     return names.get(cid, str(cid))
 
 

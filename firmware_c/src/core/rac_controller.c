@@ -115,6 +115,24 @@ static void reset_histories(rac_controller *c)
     c->osc_samples = 0u;
 }
 
+/* theta = the design in use's theta0 (init, block 5's pick, the MMFR divergence guard). */
+static void theta_from_database(rac_controller *c)
+{
+    for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
+        for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
+            c->theta[r][i] = c->design->theta0[r][i];
+        }
+    }
+}
+
+/* The estimator (eq 2.19) restarts from the measured history: Yhat = Y. */
+static void estimator_from_data(rac_controller *c)
+{
+    for (uint16_t i = 0u; i < (uint16_t)(c->p * c->q); ++i) {
+        c->Yhat[i] = c->Y[i];
+    }
+}
+
 rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm)
 {
     if (c == NULL || design == NULL || prm == NULL) {
@@ -132,11 +150,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->p = design->p;
     c->q = design->q;
     c->nphi = (uint16_t)((design->p + RAC_M) * design->q);
-    for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
-        for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
-            c->theta[r][i] = design->theta0[r][i];
-        }
-    }
+    theta_from_database(c);
     reset_histories(c);
     c->mode = RAC_MODE_OFF;
     c->id_state = RAC_ID_NONE;
@@ -226,14 +240,8 @@ static void select_initial_model(rac_controller *c)
     const rac_design *d = &c->table[idx];
     if (d != c->design) {
         c->design = d;
-        for (uint16_t row = 0u; row < RAC_P_MAX; ++row) {
-            for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
-                c->theta[row][i] = d->theta0[row][i];
-            }
-        }
-        for (uint16_t i = 0u; i < (uint16_t)(c->p * c->q); ++i) {
-            c->Yhat[i] = c->Y[i];
-        }
+        theta_from_database(c);
+        estimator_from_data(c);
         c->rep.case_id = d->case_id;
     }
 }
@@ -452,9 +460,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->id_state = RAC_ID_INITIAL_MODEL;
         c->rep.switch_on_sample = c->rep.samples;
         c->stable_samples = 0u;
-        for (uint16_t i = 0u; i < pq; ++i) {
-            c->Yhat[i] = c->Y[i];
-        }
+        estimator_from_data(c);
         c->select_pending = c->n_table > 0u;
         c->since_on = 0u;
         c->env_ref = (rac_real)0;
@@ -482,11 +488,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         const rac_status sc = rac_mmfr_control(c, u);
         if (sc != RAC_OK) {
             /* Divergence guard: fall back to the database model, restart from the data. */
-            for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
-                for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
-                    c->theta[r][i] = c->design->theta0[r][i];
-                }
-            }
+            theta_from_database(c);
             c->id_state = RAC_ID_DIVERGED;
             for (uint16_t i = 0u; i < RAC_M; ++i) {
                 u[i] = (rac_real)0;
