@@ -127,6 +127,7 @@ class RacReference:
         self.win_phi: list[Array] = []
         self.win_y: list[Array] = []
         self.phi_prev: Array | None = None
+        self.hist_fill = 0
         self.mode = MODE_OFF
         self.id_state = ID_NONE
         self.id_error = 1.0
@@ -184,6 +185,7 @@ class RacReference:
         self.u_last = np.zeros(d.m)
         self.win_phi, self.win_y = [], []
         self.phi_prev = None
+        self.hist_fill = 0  # samples in Y since the reset; phi enters the window at q
         self.env = 0.0
         self.peaks = []
         self.osc_samples = 0
@@ -365,6 +367,7 @@ class RacReference:
             self.n_nonfinite += int(not np.all(np.isfinite(y)))
             return self.neutral_or_fade()
         self.Y = np.concatenate([y, self.Y[:-p]])
+        self.hist_fill = min(self.hist_fill + 1, d.q)
         if self.phi_prev is not None:
             self.win_phi.append(self.phi_prev)
             self.win_y.append(y)
@@ -408,7 +411,8 @@ class RacReference:
             self.u_last = u.copy()
         else:
             u = self.neutral_or_fade()
-        self.phi_prev = np.concatenate([self.Y, u, self.W])
+        # a regressor with the zero history of a reset is no plant data (C core: hist_fill)
+        self.phi_prev = np.concatenate([self.Y, u, self.W]) if self.hist_fill >= d.q else None
         if m * (d.q - 1):
             self.W = np.concatenate([u, self.W[:-m]])
         return u

@@ -4,8 +4,9 @@ pytest plugin: block 8 switches on by itself, then the wing-tip envelope falls b
 its peak within 1.0 s (LCO) or 2.0 s (damage) and stays there.
 
 With the full-order LQ design (hil/design_lq.py, docs/controller_design.md) the wing-tip
-budget holds on every flexible case but LCO case 4; identification (the MPE error below 5 %)
-fails in the damage cases, and the rigid-body case has no design yet. Those are strict
+budget holds on every flexible case but LCO case 4, identification (the MPE error below 5 %)
+on every report case; the mid-flight hit is not identified, and the rigid-body case has no
+design yet. Those are strict
 xfails with the measured numbers, so that a better controller turns them into failures to be
 removed (XPASS), and a worse one shows up at once on the cases that pass.
 """
@@ -25,19 +26,20 @@ DT = 1 / 80
 
 # case -> (suppression budget s, strict-xfail reason measured on main or None)
 CASES: dict[str, tuple[float, str | None]] = {
-    "damage_case1": (2.0, "suppressed in 0.60 s, but the MPE one-step error never falls below "
-                          "5 % (identified_within 0.5 s; docs/controller_design.md)"),
-    "damage_case2": (2.0, None),   # block 5 picks it 16 samples after the impact
-    "damage_case3": (2.0, "suppressed in 0.48 s, but the MPE error never below 5 %"),
+    "damage_case1": (2.0, None),   # the impact switches on; block 5 picks 16 samples later
+    "damage_case2": (2.0, None),
+    "damage_case3": (2.0, None),
     "lco_case1": (1.0, None),
     "lco_case2": (1.0, None),
     "lco_case3": (1.0, None),
-    "lco_case4": (1.0, "never below 10 % of its 0.44 g switch-on peak: 0.05 g residual"),
+    "lco_case4": (1.0, "never below 10 % of its 0.44 g switch-on peak: the gains amplify "
+                       "the 0.003 g sensor noise into a 0.015 g RMS, 0.08 g peak residual"),
     "lco_case5": (1.0, None),
     "lco_rbf": (1.0, "no full-order design for the rigid-body case yet (eq 2.17 LQR): not "
                      "suppressed, roll response 22 % RMS off the FCS-only run"),
-    "damage_midflight": (2.0, "suppressed in 0.48 s after switch-on, but the MPE error never "
-                              "below 5 %"),
+    "damage_midflight": (2.0, "suppressed in 0.42 s after switch-on, but the MPE error never "
+                              "below 5 %: the hit's aileron impulse is an input the model "
+                              "does not see, then closed-loop data it predicts to 15-50 %"),
 }
 
 

@@ -748,6 +748,34 @@ static void test_block5_selection(void)
     CHECK(rac_params_check(&bad) == RAC_E_RANGE);
 }
 
+/* The MPE window takes a regressor only once Y holds q samples: phi built on the zero
+ * history of a reset is no data of the plant (a wing already oscillating when the
+ * controller starts would be mis-predicted by the whole zero-filled part). */
+static void test_window_waits_for_history(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
+    rac_engage(&g_c, true);
+    const rac_real y[RAC_P_MAX] = {(rac_real)0.5, (rac_real)-0.25};
+    rac_real u[RAC_M];
+    const unsigned q = g_lco->q;
+    for (unsigned k = 1u; k <= q + 2u; ++k) {
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+        /* phi_{k-1} pairs with y_k: the first full phi is built at sample q and enters
+         * the window with sample q + 1 */
+        CHECK(g_c.hist_fill == (k < q ? k : q));
+        CHECK(g_c.have_phi_prev == (k >= q));
+        CHECK(g_c.win_count == (k > q ? k - q : 0u));
+    }
+    /* a fault's recovery restarts the count */
+    rac_fault(&g_c, true);
+    rac_fault(&g_c, false);
+    CHECK(g_c.hist_fill == 0u && !g_c.have_phi_prev && g_c.win_count == 0u);
+    CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    CHECK(g_c.hist_fill == 1u && !g_c.have_phi_prev && g_c.win_count == 0u);
+}
+
 int main(void)
 {
     g_lco = rac_design_find("lco_case1");
@@ -769,5 +797,6 @@ int main(void)
     test_no_logoff_when_unstable();
     test_block5_selection();
     test_divergence_guard_logs_off();
+    test_window_waits_for_history();
     return test_report("test_core_controller");
 }

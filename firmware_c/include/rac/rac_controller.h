@@ -122,8 +122,9 @@ typedef struct {
     uint16_t n_sel;                         /* designs with this controller's p and q */
     uint16_t sel_index[RAC_DESIGN_MAX];     /* block 5 row -> index into table */
     uint8_t p, q;
+    uint8_t hist_fill;                      /* samples in Y since the last reset (<= q) */
     bool engaged;                           /* pilot engage (MAVLink) */
-    bool have_phi_prev;
+    bool have_phi_prev;                     /* phi_prev holds q samples of history */
     bool fault;
     bool select_pending;                    /* switched on, case not picked yet */
     bool diverged;                          /* guard_divergence fired: no switch-on until

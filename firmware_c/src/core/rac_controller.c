@@ -109,6 +109,7 @@ static void reset_histories(rac_controller *c)
     c->win_head = 0u;
     c->win_count = 0u;
     c->have_phi_prev = false;
+    c->hist_fill = 0u;
     c->env_now = (rac_real)0;
     c->env_head = 0u;
     c->env_count = 0u;
@@ -321,11 +322,11 @@ static bool identified_open_loop_stable(rac_controller *c)
 static void track_envelope(rac_controller *c, const rac_real *y)
 {
     /* Decaying peak of the wing-tip channels (time constant 0.25 s, about one LCO cycle). */
-    const rac_real decay = (rac_real)exp(-(double)(c->prm.dt / (rac_real)0.25));
+    const rac_real decay = RAC_EXP(-(c->prm.dt / (rac_real)0.25));
     rac_real env = c->env_now * decay;
     rac_real peak = (rac_real)0;
     for (uint16_t i = 0u; i < c->p && i < 2u; ++i) {
-        const rac_real a = (rac_real)fabs((double)y[i]);
+        const rac_real a = RAC_FABS(y[i]);
         peak = (a > peak) ? a : peak;
     }
     env = (peak > env) ? peak : env;
@@ -441,6 +442,9 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     for (uint16_t i = 0u; i < p; ++i) {
         c->Y[i] = y_in[i];
     }
+    if (c->hist_fill < c->q) {
+        c->hist_fill++;
+    }
     if (c->have_phi_prev) {
         rac_mpe_push(c, c->phi_prev, y_in);
     }
@@ -527,7 +531,9 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     for (uint16_t i = 0u; i < mw; ++i) {
         c->phi_prev[pq + RAC_M + i] = c->W[i];
     }
-    c->have_phi_prev = true;
+    /* A regressor whose history is still the zeros of a reset is no data of the plant: it
+     * enters the MPE window only once Y holds q samples (after start, re-engage, recovery). */
+    c->have_phi_prev = c->hist_fill >= c->q;
     if (mw > 0u) {
         for (uint16_t i = (uint16_t)(mw - 1u); i >= RAC_M; --i) {
             c->W[i] = c->W[i - RAC_M];

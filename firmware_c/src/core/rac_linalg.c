@@ -33,7 +33,7 @@ rac_status rac_chol_solve(rac_real *a, uint16_t n, uint16_t lda, rac_real *b, ui
         if (!(s > floor_pivot)) {
             return RAC_E_SINGULAR;
         }
-        const rac_real ljj = (rac_real)sqrt((double)s);
+        const rac_real ljj = RAC_SQRT(s);
         a[(uint32_t)j * lda + j] = ljj;
         for (uint16_t i = (uint16_t)(j + 1u); i < n; ++i) {
             rac_real t = a[(uint32_t)i * lda + j];

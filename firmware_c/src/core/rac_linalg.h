@@ -5,9 +5,23 @@
 #ifndef RAC_LINALG_H
 #define RAC_LINALG_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include "rac/rac_types.h"
+
+/* libm in the precision of rac_real: a (double) cast around sqrt/exp/fabs would make the
+   float build (RAC_USE_FLOAT, Cortex-M4F: single-precision FPU only) call the double
+   functions through soft-float helpers. The double build calls exactly what it did. */
+#ifdef RAC_USE_FLOAT
+#define RAC_SQRT(x) sqrtf(x)
+#define RAC_EXP(x) expf(x)
+#define RAC_FABS(x) fabsf(x)
+#else
+#define RAC_SQRT(x) sqrt(x)
+#define RAC_EXP(x) exp(x)
+#define RAC_FABS(x) fabs(x)
+#endif
 
 /*
  * Solve A X = B for symmetric positive definite A (n x n, leading dimension lda) by

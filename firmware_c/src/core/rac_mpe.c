@@ -48,7 +48,7 @@ rac_real rac_mpe_error(const rac_controller *c)
         }
     }
     const rac_real tiny = (rac_real)1e-18;
-    return (rac_real)sqrt((double)(num / (den > tiny ? den : tiny)));
+    return RAC_SQRT(num / (den > tiny ? den : tiny));
 }
 
 rac_status rac_mpe_update(rac_controller *c)
@@ -116,8 +116,8 @@ rac_status rac_mpe_update(rac_controller *c)
                 ref2 += c->design->theta0[r][i] * c->design->theta0[r][i];
             }
         }
-        const rac_real rad = c->prm.theta_trust * (rac_real)sqrt((double)ref2);
-        const rac_real dev = (rac_real)sqrt((double)dev2);
+        const rac_real rad = c->prm.theta_trust * RAC_SQRT(ref2);
+        const rac_real dev = RAC_SQRT(dev2);
         if (dev > rad) {
             const rac_real s = rad / dev;
             for (uint16_t r = 0u; r < p; ++r) {
