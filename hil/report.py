@@ -21,6 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from hil import metrics
 from hil.timeseries import SURFACES
 
 Arrays = Mapping[str, np.ndarray]
@@ -48,9 +49,35 @@ _RC = {
 }
 
 _PLOT_CAPTIONS = {
-    "tip_accel.png": "Wing-tip accelerations (leading and trailing edge), open vs closed loop.",
-    "surfaces.png": "Control-surface commands (dashed) and positions (solid), closed loop.",
+    "tip_accel.png": "Wing-tip accelerations (leading and trailing edge), open vs closed loop "
+                     "(report Figures 8.2-8.16).",
+    "surfaces.png": "Control-surface commands (dashed) and positions (solid), closed loop "
+                    "(report Figures 8.3-8.17).",
+    "controller.png": "The controller: wing-tip envelope against 10 % of its peak (the "
+                      "suppression criterion), the MPE one-step prediction error against 5 % "
+                      "(identification), and the mode.",
+    "fuselage.png": "Fuselage roll and yaw attitude, open vs closed loop (report Figures "
+                    "9.x, the rigid-body case).",
 }
+
+DT = 1.0 / 80.0
+"""The plant's sample time (80 Hz)."""
+
+ENVELOPE_WINDOW_S = 0.25
+"""The envelope of the rig's metrics (hil.run.compute_metrics): the trailing 0.25 s peak."""
+
+MODE_NAMES = ("off", "armed", "identifying", "active", "logged off", "fault")
+"""CTRL_STATUS.Mode values 0..5 (firmware_c/include/rac/rac_types.h)."""
+
+MARK_STYLE = {
+    "identified": ("tab:green", "--"),
+    "suppressed": ("tab:blue", "--"),
+}
+"""Instants from the run's metrics drawn on the time plots (plant time)."""
+
+FUSELAGE_MIN_RANGE = 0.5
+"""Below this range (deg) in both runs the fuselage attitudes hold still (their sensor noise
+alone spans 0.06 deg): no fuselage plot. The rigid-body case moves them by degrees."""
 
 _SURFACE_NAMES = {
     "ail": "aileron",
@@ -60,12 +87,32 @@ _SURFACE_NAMES = {
 }
 
 
+def switch_on_times(events: Sequence[Mapping[str, Any]]) -> list[float]:
+    """Plant times of every switch-on event (kind in :data:`SWITCH_ON_KINDS`), in order: a
+    run that logs off (block 9) or is re-engaged switches on again."""
+    return [float(ev["t"]) for ev in events
+            if ev.get("kind") in SWITCH_ON_KINDS and _is_num(ev.get("t"))]
+
+
 def switch_on_time(events: Sequence[Mapping[str, Any]]) -> float | None:
     """Plant time of the first switch-on event (kind in :data:`SWITCH_ON_KINDS`)."""
-    for ev in events:
-        if ev.get("kind") in SWITCH_ON_KINDS and _is_num(ev.get("t")):
-            return float(ev["t"])
-    return None
+    times = switch_on_times(events)
+    return times[0] if times else None
+
+
+def key_instants(summary: Mapping[str, Any]) -> dict[str, float]:
+    """Plant times of identification and suppression from a run's metrics (which state them
+    after the first switch-on)."""
+    m = summary.get("metrics") or {}
+    t_on = m.get("switch_on_t_s")
+    out: dict[str, float] = {}
+    if not _is_num(t_on):
+        return out
+    for name, key in (("identified", "identification_time_s"),
+                      ("suppressed", "suppression_time_s")):
+        if _is_num(m.get(key)):
+            out[name] = float(t_on) + float(m[key])
+    return out
 
 
 def _is_num(x: Any) -> bool:
@@ -79,12 +126,17 @@ def _figure(rows: int, height_in: float) -> tuple[Figure, list[Axes]]:
     return fig, list(axes)
 
 
-def _mark_events(axes: list[Axes], events: Sequence[Mapping[str, Any]]) -> None:
-    t_on = switch_on_time(events)
+def _mark_events(axes: list[Axes], events: Sequence[Mapping[str, Any]],
+                 marks: Mapping[str, float] | None = None) -> None:
+    ons = switch_on_times(events)
     others = [e for e in events if e.get("kind") not in SWITCH_ON_KINDS and _is_num(e.get("t"))]
     for i, ax in enumerate(axes):
-        if t_on is not None:
-            ax.axvline(t_on, color="tab:red", lw=1.0, label="switch-on" if i == 0 else None)
+        for j, t_on in enumerate(ons):
+            ax.axvline(t_on, color="tab:red", lw=1.0,
+                       label="switch-on" if i == 0 and j == 0 else None)
+        for name, t in (marks or {}).items():
+            color, ls = MARK_STYLE.get(name, ("0.2", "--"))
+            ax.axvline(t, color=color, lw=1.0, ls=ls, label=name if i == 0 else None)
         if len(others) <= MAX_EVENT_LINES:
             for j, ev in enumerate(others):
                 ax.axvline(
@@ -113,7 +165,8 @@ def _mark_events(axes: list[Axes], events: Sequence[Mapping[str, Any]]) -> None:
 def _legend(fig: Figure, ax: Axes) -> None:
     handles, labels = ax.get_legend_handles_labels()
     if handles:  # above the panels, clear of the data and the event labels
-        fig.legend(handles, labels, loc="outside upper center", ncol=len(handles), frameon=False)
+        fig.legend(handles, labels, loc="outside upper center", ncol=min(len(handles), 4),
+                   frameon=False)
 
 
 def _save(fig: Figure, path: Path) -> Path:
@@ -127,7 +180,8 @@ def _tip_columns(data: Arrays) -> list[str]:
 
 
 def plot_tip_accel(
-    closed: Arrays, open_: Arrays | None, events: Sequence[Mapping[str, Any]], path: Path
+    closed: Arrays, open_: Arrays | None, events: Sequence[Mapping[str, Any]], path: Path,
+    marks: Mapping[str, float] | None = None,
 ) -> Path:
     """Open- vs closed-loop wing-tip accelerations, one panel per tip sensor."""
     cols = _tip_columns(closed) or _tip_columns(open_ or {})
@@ -147,7 +201,7 @@ def plot_tip_accel(
             )
             ax.set_ylabel(f"tip accel., {edge} [g]")
             ax.grid(True, lw=0.3, color="0.85")
-        _mark_events(axes, events)
+        _mark_events(axes, events, marks)
         _legend(fig, axes[0])
         axes[-1].set_xlabel("plant time [s]")
         return _save(fig, path)
@@ -178,23 +232,108 @@ def plot_surfaces(closed: Arrays, events: Sequence[Mapping[str, Any]], path: Pat
         return _save(fig, path)
 
 
+def _tip_envelope(data: Arrays) -> np.ndarray | None:
+    cols = _tip_columns(data)
+    if not cols:
+        return None
+    tip = np.max(np.abs(np.vstack([np.asarray(data[c], dtype=float) for c in cols])), axis=0)
+    return metrics.envelope(tip, DT, ENVELOPE_WINDOW_S)
+
+
+def plot_controller(closed: Arrays, open_: Arrays | None, events: Sequence[Mapping[str, Any]],
+                    path: Path, marks: Mapping[str, float] | None = None) -> Path:
+    """What the metrics are read from: the wing-tip envelope (trailing 0.25 s peak of the
+    larger tip) with 10 % of its peak, the MPE prediction error with 5 %, and the mode."""
+    t = np.asarray(closed["t"], dtype=float)
+    with matplotlib.rc_context(_RC):
+        fig, axes = _figure(3, 5.6)
+        ax = axes[0]
+        env_open = _tip_envelope(open_) if open_ is not None else None
+        if env_open is not None:
+            ax.plot(open_["t"], env_open, color="0.55", lw=0.8, label="open loop")  # type: ignore[index]
+        env = _tip_envelope(closed)
+        if env is not None:
+            ax.plot(t, env, color="black", lw=0.9, label="closed loop")
+            peak = float(np.nanmax(env)) if env.size else 0.0
+            if peak > 0:
+                ax.axhline(0.1 * peak, color="tab:blue", lw=0.7, ls=":",
+                           label="10 % of the closed-loop peak")
+        ax.set_ylabel("tip envelope [g]")
+        ax.grid(True, lw=0.3, color="0.85")
+        ax = axes[1]
+        if "ctrl.id_error" in closed:
+            err = np.asarray(closed["ctrl.id_error"], dtype=float)
+            ax.semilogy(t, np.clip(err, 1e-4, None), color="black", lw=0.9)
+            ax.axhline(0.05, color="tab:green", lw=0.7, ls=":")
+        ax.set_ylabel("MPE error [-]")
+        ax.grid(True, lw=0.3, color="0.85")
+        ax = axes[2]
+        if "ctrl.mode" in closed:
+            ax.step(t, np.asarray(closed["ctrl.mode"], dtype=float), where="post",
+                    color="black", lw=0.9)
+        ax.set_yticks(range(len(MODE_NAMES)), MODE_NAMES)
+        ax.set_ylim(-0.5, len(MODE_NAMES) - 0.5)
+        ax.set_ylabel("mode")
+        ax.grid(True, lw=0.3, color="0.85")
+        _mark_events(axes, events, marks)
+        _legend(fig, axes[0])
+        axes[-1].set_xlabel("plant time [s]")
+        return _save(fig, path)
+
+
+def _fuselage_columns(closed: Arrays, open_: Arrays | None) -> list[str]:
+    out = []
+    for c in ("y.fus_roll", "y.fus_yaw"):
+        ranges = [float(np.ptp(d[c])) for d in (closed, open_ or {}) if c in d and len(d[c])]
+        if ranges and max(ranges) > FUSELAGE_MIN_RANGE:
+            out.append(c)
+    return out
+
+
+def plot_fuselage(closed: Arrays, open_: Arrays | None, events: Sequence[Mapping[str, Any]],
+                  path: Path, cols: Sequence[str]) -> Path:
+    """Fuselage roll and yaw attitude, open vs closed loop (the rigid-body case)."""
+    with matplotlib.rc_context(_RC):
+        fig, axes = _figure(len(cols), 1.9 * len(cols) + 0.6)
+        for ax, col in zip(axes, cols, strict=True):
+            if open_ is not None and col in open_:
+                ax.plot(open_["t"], open_[col], color="0.55", lw=0.8, label="open loop")
+            ax.plot(closed["t"], closed[col], color="black", lw=0.9, label="closed loop")
+            ax.set_ylabel(f"{col[6:]} [deg]")
+            ax.grid(True, lw=0.3, color="0.85")
+        _mark_events(axes, events)
+        _legend(fig, axes[0])
+        axes[-1].set_xlabel("plant time [s]")
+        return _save(fig, path)
+
+
 def write_plots(
     closed: Arrays,
     open_: Arrays | None,
     events: Sequence[Mapping[str, Any]],
     out_dir: str | Path,
+    marks: Mapping[str, float] | None = None,
 ) -> list[Path]:
-    """Write ``<out_dir>/plots/tip_accel.png`` and ``<out_dir>/plots/surfaces.png``.
+    """Write ``<out_dir>/plots/``: ``tip_accel.png``, ``surfaces.png``, ``controller.png``
+    (when the closed-loop run recorded the controller) and ``fuselage.png`` (when the
+    fuselage attitudes move: the rigid-body case).
 
     ``closed`` / ``open_`` are column dicts as from :func:`hil.timeseries.read_timeseries_csv`
-    (``open_`` None when no open-loop run was made); ``events`` are event payloads, the
-    first of kind ``switch_on``/``engage`` drawn as the switch-on line.
+    (``open_`` None when no open-loop run was made); ``events`` are event payloads, every
+    one of kind ``switch_on``/``engage`` drawn as a switch-on line; ``marks`` are named
+    plant times (:func:`key_instants`: identified, suppressed) drawn as lines too.
     """
     plots = Path(out_dir) / "plots"
-    return [
-        plot_tip_accel(closed, open_, events, plots / "tip_accel.png"),
+    out = [
+        plot_tip_accel(closed, open_, events, plots / "tip_accel.png", marks),
         plot_surfaces(closed, events, plots / "surfaces.png"),
     ]
+    if "ctrl.mode" in closed and "t" in closed:
+        out.append(plot_controller(closed, open_, events, plots / "controller.png", marks))
+    fus = _fuselage_columns(closed, open_)
+    if fus:
+        out.append(plot_fuselage(closed, open_, events, plots / "fuselage.png", fus))
+    return out
 
 
 # --------------------------------------------------------------------------- HTML
@@ -277,6 +416,28 @@ def _expectations_table(exps: Sequence[Mapping[str, Any]]) -> str:
     )
 
 
+def _instants_table(summary: Mapping[str, Any]) -> str:
+    """Timeline events, every switch-on, identification and suppression, in time order."""
+    rows: list[tuple[float, str, str]] = []
+    for ev in summary.get("events") or []:
+        if not _is_num(ev.get("t")):
+            continue
+        if ev.get("kind") in SWITCH_ON_KINDS:
+            rows.append((float(ev["t"]), "switch-on", str(ev.get("detail", ""))))
+        elif ev.get("source") == "timeline":
+            rows.append((float(ev["t"]), str(ev.get("kind", "")), str(ev.get("detail", ""))))
+    m = summary.get("metrics") or {}
+    for name, t in key_instants(summary).items():
+        key = "identification_time_s" if name == "identified" else "suppression_time_s"
+        rows.append((t, name, f"{float(m[key]):.4f} s after the first switch-on"))
+    if not rows:
+        return "<p>No events.</p>"
+    rows.sort(key=lambda r: r[0])
+    body = "".join(f'<tr><td class="num">{t:.4f}</td><td>{html.escape(k)}</td>'
+                   f"<td>{html.escape(d)}</td></tr>" for t, k, d in rows)
+    return f"<table><tr><th>t (s)</th><th>what</th><th>detail</th></tr>{body}</table>"
+
+
 def _figures(plots: Sequence[Path], base: Path) -> str:
     parts = []
     for p in plots:
@@ -320,6 +481,8 @@ def write_report_html(
  mode <b>{html.escape(fmt_value(summary.get("mode")))}</b></p>
 <h2>Expectations</h2>
 {_expectations_table(summary.get("expectations") or [])}
+<h2>Key instants (plant time)</h2>
+{_instants_table(summary)}
 <h2>Metrics</h2>
 {_kv_table(sorted((summary.get("metrics") or {}).items()), ("metric", "value"))}
 <h2>Plots</h2>

@@ -750,7 +750,7 @@ def _timeline_settings(scn: Scenario) -> dict[str, str]:
 
 
 def run_scenario(opts: RunOptions) -> RunResult:
-    from hil.report import write_plots, write_report_html
+    from hil.report import key_instants, write_plots, write_report_html
 
     scn = prepare_scenario(opts)
     out = opts.out or (ROOT / "runs" / f"{scn.scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}")
@@ -800,7 +800,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
         "events": raw["events"],
     })
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
-    plots = write_plots(series, ref_series, raw["events"], out)
+    plots = write_plots(series, ref_series, raw["events"], out, key_instants(summary))
     write_report_html(summary, plots, out / "report.html")
     return RunResult(out=out, summary=summary, series=series, events=raw["events"],
                      reference=ref_series, scenario=scn)

@@ -8,7 +8,14 @@ from typing import Any
 
 import numpy as np
 
-from hil.report import fmt_value, switch_on_time, write_plots, write_report_html
+from hil.report import (
+    fmt_value,
+    key_instants,
+    switch_on_time,
+    switch_on_times,
+    write_plots,
+    write_report_html,
+)
 from hil.timeseries import read_timeseries_csv, write_timeseries_csv
 
 DT = 1 / 80
@@ -76,15 +83,38 @@ def test_csv_is_deterministic(tmp_path: Path) -> None:
 
 def test_plots_written(tmp_path: Path) -> None:
     closed, open_ = columns(tmp_path, True), columns(tmp_path, False)
-    plots = write_plots(closed, open_, EVENTS, tmp_path / "run")
+    plots = write_plots(closed, open_, EVENTS, tmp_path / "run",
+                        {"identified": T_ON + 0.1, "suppressed": T_ON + 0.9})
+    # the fuselage attitudes hold still in these data: no fuselage plot
     assert [p.relative_to(tmp_path / "run").as_posix() for p in plots] == [
         "plots/tip_accel.png",
         "plots/surfaces.png",
+        "plots/controller.png",
     ]
     for p in plots:
         data = p.read_bytes()
         assert data.startswith(PNG_MAGIC) and len(data) > 10_000
     assert switch_on_time(EVENTS) == T_ON
+
+
+def test_every_switch_on_and_the_rigid_body_plot(tmp_path: Path) -> None:
+    samples = synthetic_samples(True)
+    for s in samples:  # a rigid-body roll of degrees: the fuselage plot appears
+        s["y"]["fus_roll"] = 5.0 * min(1.0, s["t"] / 2.0)
+    path = tmp_path / "rbf.csv"
+    write_timeseries_csv(samples, path)
+    events = [*EVENTS, {"k": 400, "t": 5.0, "kind": "switch_on", "detail": "again"}]
+    assert switch_on_times(events) == [T_ON, 5.0]
+    plots = write_plots(read_timeseries_csv(path), None, events, tmp_path / "run")
+    assert [p.name for p in plots][-1] == "fuselage.png"
+    assert plots[-1].read_bytes().startswith(PNG_MAGIC)
+
+
+def test_key_instants_from_metrics() -> None:
+    m = {"switch_on_t_s": 2.0, "identification_time_s": 0.05, "suppression_time_s": 0.8}
+    assert key_instants({"metrics": m}) == {"identified": 2.05, "suppressed": 2.8}
+    assert key_instants({"metrics": {"suppression_time_s": 0.8}}) == {}  # no switch-on
+    assert key_instants({"metrics": {"switch_on_t_s": 1.0}}) == {}
 
 
 def test_plots_without_open_loop_and_many_events(tmp_path: Path) -> None:
@@ -100,7 +130,10 @@ def summary(passed: bool) -> dict[str, Any]:
         "link": "mavlink",
         "mode": "lockstep",
         "passed": passed,
-        "metrics": {"suppression_time_s": 0.8125, "peak_tip_accel_g": 1.5, "missed": 0},
+        "events": [{"t": T_ON, "kind": "switch_on", "detail": "controller mode identifying"},
+                   {"t": 3.0, "kind": "damage", "source": "timeline", "detail": "hole <2>"}],
+        "metrics": {"suppression_time_s": 0.8125, "peak_tip_accel_g": 1.5, "missed": 0,
+                    "switch_on_t_s": T_ON},
         "expectations": [
             {"name": "suppression_time_s <= 1.0", "limit": 1.0, "measured": 0.8125, "passed": True},
             {"name": "id_time_s <= 0.2", "limit": 0.2, "measured": 0.3125, "passed": passed},
@@ -131,6 +164,10 @@ def test_report_html(tmp_path: Path) -> None:
         "lockstep",
     ):
         assert text in doc
+    # key instants in plant time, in order: the switch-on, the suppression, the damage
+    inst = doc[doc.index("Key instants"):doc.index("<h2>Metrics")]
+    assert inst.index(">2.0000<") < inst.index(">2.8125<") < inst.index(">3.0000<")
+    assert "suppressed" in inst and "hole &lt;2&gt;" in inst
     again = write_report_html(summary(False), plots, tmp_path / "again.html")
     assert 'src="run/plots/tip_accel.png"' in again.read_text()  # relative to the page
     assert doc == write_report_html(summary(False), plots, run / "report.html").read_text()
