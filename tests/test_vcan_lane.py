@@ -1,6 +1,13 @@
-"""The SocketCAN lane: LCO case 1 over vcan0 (natively where the kernel has vcan, otherwise
-inside a virtme-ng VM with Debian's kernel). Assertions on the recorded time series, in plant
-time, exactly as for the MAVLink lane.
+"""The SocketCAN lane: two of the report's cases over vcan0 (natively where the kernel has
+vcan, otherwise inside one virtme-ng VM with Debian's kernel, where `hil suite` groups its can
+runs). Assertions on the recorded time series, in plant time, with the budgets of the MAVLink
+lane (tests/test_report_cases.py); the 12-bit command quantisation (0.0125 deg) and the CAN
+framing are in the loop here.
+
+- lco_case1 (the demo): impact switch-on, its design named; the open loop's LCO checked too.
+- damage_case2: switch-on on the growing flutter, block 5 picks the design over CAN.
+One run at a time: under TCG two parallel lockstep pairs are slow enough for the rig's stall
+watchdog to end one (measured: lco_case5 beside damage_case2).
 """
 
 from __future__ import annotations
@@ -19,22 +26,29 @@ ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.vm
 
 
-def test_lco_case1_over_vcan(tmp_path: Path) -> None:
-    out = tmp_path / "can"
-    res = subprocess.run([str(ROOT / ".venv" / "bin" / "hil"), "run",
-                          str(ROOT / "scenarios" / "lco_case1.toml"), "--link", "can",
-                          "--mode", "lockstep", "--out", str(out)],
+# case -> (suppression budget after switch-on s, design case id flown)
+VCAN_CASES = {"lco_case1": (1.0, 11), "damage_case2": (2.0, 2)}
+
+
+def test_report_cases_over_vcan(tmp_path: Path) -> None:
+    out = tmp_path / "suite"
+    res = subprocess.run([str(ROOT / ".venv" / "bin" / "hil"), "suite",
+                          *[str(ROOT / "scenarios" / f"{n}.toml") for n in VCAN_CASES],
+                          "--link", "can", "--jobs", "1", "--out", str(out)],
                          capture_output=True, text=True, timeout=2400, cwd=ROOT)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["link"] == "can" and summary["passed"]
-    open_ts = read_timeseries_csv(out / "open_loop" / "timeseries.csv")
+    assert (out / "junit.xml").is_file() and (out / "index.html").is_file()
+    for name, (budget, case_id) in VCAN_CASES.items():
+        summary = json.loads((out / name / "summary.json").read_text())
+        assert summary["link"] == "can" and summary["passed"], name
+        ts = read_timeseries_csv(out / name / "timeseries.csv")
+        tip = np.maximum(np.abs(ts["y.tip_accel_le"]), np.abs(ts["y.tip_accel_te"]))
+        env = metrics.envelope(tip, 1 / 80, 0.25)
+        t_on = metrics.first_time(ts["t"], ts["ctrl.mode"] >= 2)
+        assert t_on is not None, name
+        t_sup = metrics.suppression_time(ts["t"], env, t_on, ratio=0.1)
+        assert t_sup is not None and t_sup - t_on <= budget, (name, t_on, t_sup)
+        assert int(ts["ctrl.case_id"][-1]) == case_id, name
+    open_ts = read_timeseries_csv(out / "lco_case1" / "open_loop" / "timeseries.csv")
     env_open = metrics.envelope(np.abs(open_ts["y.tip_accel_le"]), 1 / 80, 0.25)
     assert 0.5 < metrics.lco_sustained(open_ts["t"], env_open, open_ts["t"][-1] - 2).mean < 5.0
-    ts = read_timeseries_csv(out / "timeseries.csv")
-    tip = np.maximum(np.abs(ts["y.tip_accel_le"]), np.abs(ts["y.tip_accel_te"]))
-    env = metrics.envelope(tip, 1 / 80, 0.25)
-    t_on = metrics.first_time(ts["t"], ts["ctrl.mode"] >= 2)
-    assert t_on is not None
-    t_sup = metrics.suppression_time(ts["t"], env, t_on, ratio=0.1)
-    assert t_sup is not None and t_sup - t_on <= 2.0

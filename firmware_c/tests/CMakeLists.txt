@@ -22,12 +22,19 @@ endfunction()
 rac_test(test_crc8 rac_link)
 rac_test(test_frame_guard rac_link)
 rac_test(test_cmd_encode rac_link)
-rac_test(test_param_table rac_link)
+# the table against the real core's rac_params_check where there is one (else the fake's)
+if(RAC_HAVE_CORE)
+  rac_test(test_param_table rac_link rac_core)
+  target_compile_definitions(test_param_table PRIVATE TEST_REAL_CORE=1)
+else()
+  rac_test(test_param_table rac_link rac_fake_core)
+endif()
 rac_test(test_args rac_port_linux rac_fake_core)
 rac_test(test_hist rac_port_linux)
 find_package(Threads REQUIRED)
 rac_test(test_rt_loop rac_port_linux Threads::Threads)
 rac_test(test_mav_udp rac_port_linux)
+rac_test(test_app rac_port_linux rac_fake_core) # the glue: status fields, parameter when-rules
 rac_test(test_can_socket rac_port_linux) # exits 77 (skipped) where the kernel has no CAN
 
 # End to end: ase_rac_fake as a child process, this test as plant and ground station.

@@ -1,4 +1,5 @@
-/* test_args.c - the ase_rac command line: required options, forms, every error path. */
+/* test_args.c - the ase_rac command line: required options, forms, every error path, the
+   real-time options and --param against the parameter table (names, aliases, ranges). */
 #include <string.h>
 
 #include "args.h"
@@ -9,6 +10,10 @@
 static rac_params prm;
 static args_config cfg;
 static char err[512];
+
+/* the required options, for the tests of one more option */
+#define BASE0 "ase_rac", "--case", "c", "--link", "can", "--mode", "realtime", "--mav-bind", \
+              "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"
 
 static args_status parse(int argc, char **argv)
 {
@@ -47,11 +52,59 @@ static void test_good(void)
     CHECK(strcmp(cfg.iface, "can0") == 0 && cfg.mav_bind.port == 0u);
     CHECK(cfg.idle_timeout_s == 30.0 && cfg.timeout_fault_periods == 2u && !cfg.engage);
     CHECK(cfg.duration_s == 0.0 && cfg.rx_window_ms == 10.0);
+    CHECK(cfg.rt && cfg.rt_priority == ARGS_DEFAULT_RT_PRIORITY && cfg.rt_priority == 49);
 
     char *h[] = {"ase_rac", "--help"};
     CHECK(parse(ARGC(h), h) == ARGS_OK && cfg.help);
     char *h2[] = {"ase_rac", "-h"};
     CHECK(parse(ARGC(h2), h2) == ARGS_OK && cfg.help);
+}
+
+static void test_rt_options(void)
+{
+    char *a[] = {BASE0, "--no-rt"};
+    CHECK(parse(ARGC(a), a) == ARGS_OK && !cfg.rt);
+    char *b[] = {BASE0, "--rt-priority", "10"};
+    CHECK(parse(ARGC(b), b) == ARGS_OK && cfg.rt && cfg.rt_priority == 10);
+    char *c[] = {BASE0, "--rt-priority=99"};
+    CHECK(parse(ARGC(c), c) == ARGS_OK && cfg.rt_priority == 99);
+    char *d[] = {BASE0, "--rt-priority=1"};
+    CHECK(parse(ARGC(d), d) == ARGS_OK && cfg.rt_priority == 1);
+    static const char *const bad_prio[] = {"0", "100", "1.5", "x", "-3", ""};
+    for (unsigned i = 0; i < sizeof bad_prio / sizeof bad_prio[0]; ++i) {
+        char *e[] = {BASE0, "--rt-priority", (char *)bad_prio[i]};
+        CHECK(parse(ARGC(e), e) == ARGS_ERROR && err_has("--rt-priority") && err_has("1..99"));
+    }
+    char *f[] = {BASE0, "--no-rt=1"};
+    CHECK(parse(ARGC(f), f) == ARGS_ERROR && err_has("no value"));
+    char *g[] = {BASE0, "--no-rt", "--rt-priority", "20"};
+    CHECK(parse(ARGC(g), g) == ARGS_ERROR && err_has("exclude"));
+    char *h[] = {BASE0, "--rt-priority", "20", "--no-rt"}; /* either order */
+    CHECK(parse(ARGC(h), h) == ARGS_ERROR && err_has("exclude"));
+    char *i[] = {BASE0, "--rt-priority"};
+    CHECK(parse(ARGC(i), i) == ARGS_ERROR && err_has("needs a value"));
+}
+
+static void test_params(void)
+{
+    char *a[] = {BASE0, "--param", "guard_bound_adaptation=0", "--param", "guard_trust=1",
+                 "--param", "select_min_samples=8", "--param", "select_min_samp=9",
+                 "--param", "u_limit_deg=7", "--param", "u_limit_tef_deg=3"};
+    CHECK(parse(ARGC(a), a) == ARGS_OK);
+    CHECK(prm.guard_bound_adaptation && prm.select_min_samples == 9u); /* in order */
+    CHECK(prm.u_limit_deg[0] == 7 && prm.u_limit_deg[1] == 3 && prm.u_limit_deg[3] == 7);
+    char *b[] = {BASE0, "--param", "kappa=1"};
+    CHECK(parse(ARGC(b), b) == ARGS_ERROR && err_has("kappa") && err_has("(0, 1)"));
+    char *c[] = {BASE0, "--param", "window=40"};
+    CHECK(parse(ARGC(c), c) == ARGS_ERROR && err_has("an integer in [4, 32]"));
+    char *d[] = {BASE0, "--param", "guard_divergence=0.5"};
+    CHECK(parse(ARGC(d), d) == ARGS_ERROR && err_has("0 or 1"));
+    char *e[] = {BASE0, "--param", "u_limit_deg=45"};
+    CHECK(parse(ARGC(e), e) == ARGS_ERROR && err_has("(0, 30]"));
+    char *f[] = {BASE0, "--param", "dt=0.01"};
+    CHECK(parse(ARGC(f), f) == ARGS_ERROR && err_has("read-only"));
+    char *g[] = {BASE0, "--param", "q=3"}; /* the design's q is no parameter */
+    CHECK(parse(ARGC(g), g) == ARGS_ERROR && err_has("unknown parameter"));
 }
 
 static void test_required(void)
@@ -132,6 +185,8 @@ static void test_bad_values(void)
 int main(void)
 {
     test_good();
+    test_rt_options();
+    test_params();
     test_required();
     test_bad_values();
     return test_report("test_args");

@@ -776,6 +776,37 @@ static void test_window_waits_for_history(void)
     CHECK(g_c.hist_fill == 1u && !g_c.have_phi_prev && g_c.win_count == 0u);
 }
 
+/* The report follows engage and fault at once (the status frame is built from it), and a
+ * window shrunk under a full ring restarts it instead of indexing outside its new size. */
+static void test_report_current_and_window_resize(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
+    rac_engage(&g_c, true);
+    CHECK(g_c.rep.mode == RAC_MODE_ARMED);
+    rac_fault(&g_c, true);
+    CHECK(g_c.rep.mode == RAC_MODE_FAULT);
+    rac_fault(&g_c, false);
+    CHECK(g_c.rep.mode == RAC_MODE_ARMED);
+    rac_engage(&g_c, false);
+    CHECK(g_c.rep.mode == RAC_MODE_OFF);
+    rac_engage(&g_c, true);
+    const rac_real y[RAC_P_MAX] = {(rac_real)0.01, (rac_real)-0.01};
+    rac_real u[RAC_M];
+    for (unsigned k = 0u; k < 3u * prm.window; ++k) {
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    }
+    CHECK(g_c.win_count == prm.window);
+    g_c.prm.window = (uint16_t)(prm.window / 2u); /* what a port's parameter change does */
+    CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    CHECK(g_c.win_count == 1u && g_c.win_head == 1u);
+    for (unsigned k = 0u; k < prm.window; ++k) {
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    }
+    CHECK(g_c.win_count == g_c.prm.window && g_c.win_head < g_c.prm.window);
+}
+
 int main(void)
 {
     g_lco = rac_design_find("lco_case1");
@@ -798,5 +829,6 @@ int main(void)
     test_block5_selection();
     test_divergence_guard_logs_off();
     test_window_waits_for_history();
+    test_report_current_and_window_resize();
     return test_report("test_core_controller");
 }

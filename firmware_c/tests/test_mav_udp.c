@@ -1,5 +1,6 @@
 /* test_mav_udp.c - the MAVLink/UDP module over real loopback sockets: engage command and
-   its ACK, sensor decoding, targeting, bad CRC, truncation, garbage, and what we send. */
+   its ACK, sensor decoding, targeting, bad CRC, truncation, garbage, what we send, and the
+   wire rules of the parameter protocol against a fake backend. */
 #include <string.h>
 
 #include "mav_peer.h"
@@ -231,6 +232,221 @@ static void test_send(void)
     CHECK(!peer_recv(&plant, MAVLINK_MSG_ID_HEARTBEAT, &msg, 100));
 }
 
+/* ---- parameter protocol ---------------------------------------------------------------- */
+
+/* Fake backend: "alpha" REAL32 in [0, 10]; "exactly_16_chars" UINT16, settable; "ro"
+   read-only. Counts the calls so a test sees what reached it. */
+#define NPRM 3u
+static const char *const prm_names[NPRM] = {"alpha", "exactly_16_chars", "ro"};
+static const uint8_t prm_types[NPRM] = {MAV_PARAM_TYPE_REAL32, MAV_PARAM_TYPE_UINT16,
+                                        MAV_PARAM_TYPE_REAL32};
+static float prm_vals[NPRM] = {1.5f, 7.0f, 42.0f};
+static unsigned prm_set_calls;
+
+static uint16_t b_count(void *user)
+{
+    (void)user;
+    return NPRM;
+}
+
+static bool b_get(void *user, uint16_t i, mav_param *out)
+{
+    (void)user;
+    if (i >= NPRM) {
+        return false;
+    }
+    const size_t n = strlen(prm_names[i]);
+    memcpy(out->id, prm_names[i], n < MAV_PARAM_ID_LEN ? n : MAV_PARAM_ID_LEN);
+    out->value = prm_vals[i];
+    out->type = prm_types[i];
+    return true;
+}
+
+static uint8_t b_set(void *user, uint16_t i, float v, uint8_t type)
+{
+    (void)user;
+    prm_set_calls++;
+    if (i == 2u) {
+        return MAV_PARAM_ERROR_READ_ONLY;
+    }
+    if (type != prm_types[i] || !(v >= 0.0f && v <= 10.0f)) {
+        return MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE;
+    }
+    prm_vals[i] = v;
+    return MAV_PARAM_ERROR_NO_ERROR;
+}
+
+static bool recv_value(mav_peer *p, mavlink_param_value_t *v, int ms)
+{
+    mavlink_message_t msg;
+    if (!peer_recv(p, MAVLINK_MSG_ID_PARAM_VALUE, &msg, ms)) {
+        return false;
+    }
+    mavlink_msg_param_value_decode(&msg, v);
+    return true;
+}
+
+static bool recv_error(mav_peer *p, mavlink_param_error_t *e, int ms)
+{
+    mavlink_message_t msg;
+    if (!peer_recv(p, MAVLINK_MSG_ID_PARAM_ERROR, &msg, ms)) {
+        return false;
+    }
+    mavlink_msg_param_error_decode(&msg, e);
+    return true;
+}
+
+static bool id_is(const char id[16], const char *name)
+{
+    char z[17];
+    memcpy(z, id, 16);
+    z[16] = '\0';
+    return strcmp(z, name) == 0;
+}
+
+static void send_read(const mav_peer *from, const char *id16, int16_t index, uint8_t sys,
+                      uint8_t comp)
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_param_request_read_pack(PEER_SYSID, PEER_COMPID, &msg, sys, comp, id16,
+                                              index);
+    CHECK(peer_send(from, m.bound_port, &msg) == 0);
+    (void)drain();
+}
+
+static void send_set(const mav_peer *from, const char *id16, float v, uint8_t type, uint8_t sys,
+                     uint8_t comp)
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_param_set_pack(PEER_SYSID, PEER_COMPID, &msg, sys, comp, id16, v, type);
+    CHECK(peer_send(from, m.bound_port, &msg) == 0);
+    (void)drain();
+}
+
+/* 16 bytes: the pack functions copy exactly that many */
+static const char *id16(const char *name, char buf[16])
+{
+    const size_t n = strlen(name);
+    memset(buf, 0, 16);
+    memcpy(buf, name, n < 16u ? n : 16u);
+    return buf;
+}
+
+static void test_params(void)
+{
+    mavlink_message_t msg;
+    mavlink_param_value_t v;
+    mavlink_param_error_t e;
+    char b[16];
+    hs.param_count = b_count;
+    hs.param_get = b_get;
+    hs.param_set = b_set;
+    peer_flush(&gcs);
+    peer_flush(&plant);
+
+    /* list: every entry once, count and index right, 16-char id intact */
+    for (unsigned round = 0; round < 2u; ++round) { /* and the same again */
+        (void)mavlink_msg_param_request_list_pack(PEER_SYSID, PEER_COMPID, &msg, 1,
+                                                  round == 0u ? 1 : 0);
+        CHECK(peer_send(&gcs, m.bound_port, &msg) == 0);
+        (void)drain();
+        unsigned seen = 0;
+        for (unsigned k = 0; k < NPRM; ++k) {
+            CHECK(recv_value(&gcs, &v, 1000));
+            CHECK(v.param_count == NPRM && v.param_index == k);
+            CHECK(id_is(v.param_id, prm_names[k]) && v.param_type == prm_types[k]);
+            CHECK(v.param_value == prm_vals[k]);
+            seen |= 1u << v.param_index;
+        }
+        CHECK(seen == 7u && !recv_value(&gcs, &v, 100));
+    }
+    /* requests for another system or component: ignored */
+    uint32_t nfu = m.n.not_for_us;
+    (void)mavlink_msg_param_request_list_pack(PEER_SYSID, PEER_COMPID, &msg, 42, 0);
+    CHECK(peer_send(&gcs, m.bound_port, &msg) == 0);
+    (void)drain();
+    (void)mavlink_msg_param_request_list_pack(PEER_SYSID, PEER_COMPID, &msg, 1, 7);
+    CHECK(peer_send(&gcs, m.bound_port, &msg) == 0);
+    (void)drain();
+    send_read(&gcs, id16("alpha", b), -1, 42, 1);
+    send_set(&gcs, id16("alpha", b), 3.0f, MAV_PARAM_TYPE_REAL32, 1, 9);
+    CHECK(m.n.not_for_us == nfu + 4u && prm_set_calls == 0u && prm_vals[0] == 1.5f);
+    CHECK(!recv_value(&gcs, &v, 100));
+    /* target system 0 is every system */
+    send_read(&gcs, id16("alpha", b), -1, 0, 0);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 0u);
+
+    /* read by name (index -1): 16 chars without NUL, bytes after a NUL ignored */
+    send_read(&gcs, "exactly_16_chars", -1, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 1u && v.param_value == 7.0f);
+    CHECK(v.param_type == MAV_PARAM_TYPE_UINT16 && id_is(v.param_id, "exactly_16_chars"));
+    send_read(&gcs, "alpha\0xxxxxxxxxx", -1, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 0u);
+    /* read by index: the id is ignored */
+    send_read(&gcs, id16("no_such_thing", b), 2, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 2u && id_is(v.param_id, "ro"));
+    /* unknown: PARAM_ERROR DOES_NOT_EXIST to the requester, no PARAM_VALUE */
+    send_read(&gcs, id16("no_such_thing", b), -1, 1, 1);
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_DOES_NOT_EXIST);
+    CHECK(e.param_index == -1 && id_is(e.param_id, "no_such_thing"));
+    CHECK(e.target_system == PEER_SYSID && e.target_component == PEER_COMPID);
+    send_read(&gcs, id16("alpha", b), 3, 1, 1);
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_DOES_NOT_EXIST);
+    CHECK(e.param_index == 3);
+    send_read(&gcs, id16("alpha", b), -2, 1, 1); /* only -1 means by name */
+    CHECK(recv_error(&gcs, &e, 1000) && e.param_index == -2);
+    CHECK(!recv_value(&gcs, &v, 100));
+
+    /* set: PARAM_VALUE with the new value, no error */
+    const uint32_t errs = m.n.param_errors;
+    send_set(&gcs, id16("alpha", b), 2.5f, MAV_PARAM_TYPE_REAL32, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 0u && v.param_value == 2.5f);
+    CHECK(v.param_count == NPRM && prm_vals[0] == 2.5f && m.n.param_errors == errs);
+    send_set(&gcs, "exactly_16_chars", 9.0f, MAV_PARAM_TYPE_UINT16, 1, 0);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 1u && v.param_value == 9.0f);
+    /* refused: PARAM_VALUE with the value still held, and PARAM_ERROR with the reason */
+    send_set(&gcs, id16("alpha", b), 99.0f, MAV_PARAM_TYPE_REAL32, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 0u && v.param_value == 2.5f);
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    CHECK(e.param_index == 0 && id_is(e.param_id, "alpha") && e.target_system == PEER_SYSID);
+    send_set(&gcs, id16("alpha", b), 3.0f, MAV_PARAM_TYPE_INT32, 1, 1); /* wrong type */
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_value == 2.5f);
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    send_set(&gcs, id16("ro", b), 1.0f, MAV_PARAM_TYPE_REAL32, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 2u && v.param_value == 42.0f);
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_READ_ONLY);
+    /* unknown name: PARAM_ERROR only (there is no value to report), backend not asked */
+    const unsigned calls = prm_set_calls;
+    send_set(&gcs, id16("no_such_thing", b), 1.0f, MAV_PARAM_TYPE_REAL32, 1, 1);
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_DOES_NOT_EXIST);
+    CHECK(e.param_index == -1 && prm_set_calls == calls && !recv_value(&gcs, &v, 100));
+
+    /* a requester other than the ground-station peer: PARAM_VALUE to both (broadcast),
+       PARAM_ERROR to the requester only */
+    peer_flush(&gcs);
+    send_set(&plant, id16("alpha", b), 4.0f, MAV_PARAM_TYPE_REAL32, 1, 1);
+    CHECK(recv_value(&plant, &v, 1000) && v.param_value == 4.0f);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_value == 4.0f);
+    send_set(&plant, id16("alpha", b), -1.0f, MAV_PARAM_TYPE_REAL32, 1, 1);
+    CHECK(recv_value(&plant, &v, 1000) && v.param_value == 4.0f);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_value == 4.0f);
+    CHECK(recv_error(&plant, &e, 1000) && !recv_error(&gcs, &e, 100));
+
+    /* an unsolicited change goes to the ground station */
+    prm_vals[2] = 43.0f;
+    CHECK(mav_udp_send_param(&m, &hs, 2) == 0u);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 2u && v.param_value == 43.0f);
+    CHECK(mav_udp_send_param(&m, &hs, NPRM) == 1u);
+
+    /* without a backend the PARAM messages are unhandled, not answered */
+    hs.param_count = NULL;
+    const uint32_t un = m.n.unhandled;
+    send_read(&gcs, id16("alpha", b), -1, 1, 1);
+    CHECK(m.n.unhandled == un + 1u && !recv_value(&gcs, &v, 100));
+    CHECK(mav_udp_send_param(&m, &hs, 0) == 1u);
+    hs.param_count = b_count;
+}
+
 int main(void)
 {
     mav_udp_config cfg;
@@ -264,6 +480,7 @@ int main(void)
     test_engage();
     test_sensor_and_errors();
     test_send();
+    test_params();
     mav_udp_close(&m);
     peer_close(&gcs);
     peer_close(&plant);

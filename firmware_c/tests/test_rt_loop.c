@@ -1,11 +1,17 @@
 /* test_rt_loop.c - timing policy with fake hooks: tick arithmetic, realtime timeouts,
-   overrun resynchronisation without a burst, stepping as soon as input arrives, lockstep
-   idle exit, stop flag and signal wake-up. Bounds are loose: a shared CI host is no RTOS. */
+   overrun resynchronisation without a burst (and its exact accounting), stepping as soon as
+   input arrives, lockstep idle exit, stop flag and signal wake-up; rt_setup's decision and
+   its one warning line through the system-call hook, and the real calls once. Time bounds
+   are loose: a shared CI host is no RTOS. */
 #include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -24,6 +30,10 @@ typedef struct {
     int64_t slow_step_ns;   /* the 3rd step takes this long */
     unsigned stop_after;    /* set *stop after this many steps (0 = never) */
     volatile sig_atomic_t *stop;
+    const rt_stats *st;     /* if set: the loop's counters as each step starts */
+    uint32_t misses_at[MAX_STEPS];
+    uint32_t skipped_at[MAX_STEPS];
+    int64_t wake_err_at[MAX_STEPS];
 } fake;
 
 static bool f_drain(void *ctx)
@@ -42,6 +52,11 @@ static void f_step(void *ctx, bool fresh)
     (void)fresh;
     if (f->steps < MAX_STEPS) {
         f->step_at[f->steps] = rt_now_ns();
+        if (f->st != NULL) {
+            f->misses_at[f->steps] = f->st->deadline_misses;
+            f->skipped_at[f->steps] = f->st->ticks_skipped;
+            f->wake_err_at[f->steps] = f->st->wake_err_last_ns;
+        }
     }
     f->steps++;
     if (f->steps == 3u && f->slow_step_ns > 0) {
@@ -134,13 +149,21 @@ static void test_realtime_overrun(void)
     memset(&f, 0, sizeof f);
     f.fd = -1;
     f.always_ready = true;
-    f.slow_step_ns = 45 * MS; /* spans 3+ periods */
+    f.slow_step_ns = 45 * MS; /* the 3rd step spans 3.6 periods */
+    f.st = &st;
     const rt_config c = cfg_for(RT_REALTIME, 300 * MS);
     const rt_hooks h = hooks_for(&f);
     rt_stats_init(&st);
     CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
-    CHECK(st.deadline_misses >= 1u);
-    CHECK(st.ticks_skipped >= 2u);
+    CHECK(f.steps >= 8u && f.steps == st.steps && st.steps == st.ticks);
+    /* the overrun is one deadline miss, counted when the slow step's period ends (between
+       the 3rd and the 4th step), and at least the 3 ticks it covered are dropped */
+    CHECK(f.misses_at[3] == f.misses_at[2] + 1u);
+    CHECK(f.skipped_at[3] >= f.skipped_at[2] + 3u);
+    CHECK(st.deadline_misses >= 1u && st.ticks_skipped >= 3u);
+    /* resynchronised, not caught up: every tick of the 300 ms (23 after the start) was
+       either run or skipped, once; a catch-up would run them all */
+    CHECK(st.ticks + st.ticks_skipped == 23u);
     /* no burst: every step after the first is at least most of a period after the last */
     int64_t min_gap = INT64_MAX;
     for (unsigned i = 1; i < f.steps && i < MAX_STEPS; ++i) {
@@ -149,8 +172,14 @@ static void test_realtime_overrun(void)
             min_gap = g;
         }
     }
-    CHECK(f.steps >= 8u);
     CHECK(min_gap > 2 * MS); /* a catch-up burst would step back to back (microseconds) */
+    CHECK(f.step_at[3] - f.step_at[2] >= 45 * MS);
+    /* after the overrun the loop wakes on the phase again: wake-up errors stay small (an
+       absolute-time sleep never wakes early) */
+    for (unsigned i = 0; i < f.steps && i < MAX_STEPS; ++i) {
+        CHECK(f.wake_err_at[i] >= 0 && f.wake_err_at[i] < 1000 * MS);
+    }
+    CHECK(st.wake.count == st.ticks);
 }
 
 /* Writes one byte every period, 3 ms after the loop's ticks would be at best. */
@@ -284,6 +313,143 @@ static void test_signal_wakes_wait(void)
     (void)close(p[1]);
 }
 
+/* ---- rt_setup ----------------------------------------------------------------------- */
+
+static int fake_fifo_err, fake_lock_err, fake_prio_seen;
+static int fake_fifo(int priority)
+{
+    fake_prio_seen = priority;
+    return fake_fifo_err;
+}
+static int fake_lock(void)
+{
+    return fake_lock_err;
+}
+static const rt_sys fake_sys = {fake_fifo, fake_lock};
+
+/* What rt_setup wrote, read back from a temporary file; its number of lines. */
+static unsigned run_setup(int fifo_err, int lock_err, rt_setup_result *r, char *text, size_t n)
+{
+    FILE *f = tmpfile();
+    CHECK(f != NULL);
+    if (f == NULL) {
+        return 0;
+    }
+    fake_fifo_err = fifo_err;
+    fake_lock_err = lock_err;
+    *r = rt_setup(49, &fake_sys, f);
+    rewind(f);
+    const size_t got = fread(text, 1, n - 1u, f);
+    text[got] = '\0';
+    (void)fclose(f);
+    unsigned lines = 0;
+    for (size_t i = 0; i < got; ++i) {
+        lines += (text[i] == '\n') ? 1u : 0u;
+    }
+    return lines;
+}
+
+static void test_rt_setup_decision(void)
+{
+    rt_setup_result r;
+    char text[512];
+    char d[32];
+
+    CHECK(run_setup(0, 0, &r, text, sizeof text) == 0u && text[0] == '\0');
+    CHECK(r.fifo && r.locked && r.priority == 49 && fake_prio_seen == 49);
+    rt_setup_describe(&r, d, sizeof d);
+    CHECK(strcmp(d, "fifo:49+mlock") == 0);
+
+    CHECK(run_setup(EPERM, 0, &r, text, sizeof text) == 1u);
+    CHECK(!r.fifo && r.locked && r.fifo_errno == EPERM);
+    CHECK(strncmp(text, "ase_rac: warning: ", 18) == 0);
+    CHECK(strstr(text, "SCHED_FIFO priority 49") && strstr(text, strerror(EPERM)));
+    CHECK(strstr(text, "mlockall") == NULL && strstr(text, "--no-rt") != NULL);
+    rt_setup_describe(&r, d, sizeof d);
+    CHECK(strcmp(d, "mlock") == 0);
+
+    CHECK(run_setup(0, ENOMEM, &r, text, sizeof text) == 1u);
+    CHECK(r.fifo && !r.locked && r.lock_errno == ENOMEM);
+    CHECK(strstr(text, "mlockall") && strstr(text, strerror(ENOMEM)));
+    CHECK(strstr(text, "SCHED_FIFO") == NULL);
+    rt_setup_describe(&r, d, sizeof d);
+    CHECK(strcmp(d, "fifo:49") == 0);
+
+    /* both refused: still ONE line, naming both */
+    CHECK(run_setup(EPERM, EPERM, &r, text, sizeof text) == 1u);
+    CHECK(!r.fifo && !r.locked && strstr(text, "SCHED_FIFO") && strstr(text, "mlockall"));
+    rt_setup_describe(&r, d, sizeof d);
+    CHECK(strcmp(d, "refused") == 0);
+}
+
+static long vm_locked_kb(void)
+{
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    long kb = -1;
+    while (f != NULL && fgets(line, sizeof line, f) != NULL) {
+        if (strncmp(line, "VmLck:", 6) == 0) {
+            kb = strtol(line + 6, NULL, 10);
+        }
+    }
+    if (f != NULL) {
+        (void)fclose(f);
+    }
+    return kb;
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define UNDER_ASAN 1 /* ASan intercepts mlockall: returns 0, locks nothing */
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define UNDER_ASAN 1
+#endif
+#endif
+
+/* The real system calls once, whatever this host permits: granted is checked with the
+   kernel's view, refused with its one warning line; the test process is put back after. */
+static void test_rt_setup_real(void)
+{
+    char text[512];
+    FILE *f = tmpfile();
+    CHECK(f != NULL && sched_getscheduler(0) == SCHED_OTHER);
+    if (f == NULL) {
+        return;
+    }
+    const rt_setup_result r = rt_setup(1, NULL, f);
+    rewind(f);
+    const size_t got = fread(text, 1, sizeof text - 1u, f);
+    text[got] = '\0';
+    (void)fclose(f);
+    unsigned lines = 0;
+    for (size_t i = 0; i < got; ++i) {
+        lines += (text[i] == '\n') ? 1u : 0u;
+    }
+    CHECK(lines == ((r.fifo && r.locked) ? 0u : 1u));
+    if (r.fifo) {
+        struct sched_param sp;
+        CHECK((sched_getscheduler(0) & ~SCHED_RESET_ON_FORK) == SCHED_FIFO);
+        CHECK(sched_getparam(0, &sp) == 0 && sp.sched_priority == 1);
+        memset(&sp, 0, sizeof sp);
+        CHECK(sched_setscheduler(0, SCHED_OTHER, &sp) == 0);
+    } else {
+        CHECK(r.fifo_errno != 0 && strstr(text, strerror(r.fifo_errno)) != NULL);
+        CHECK(sched_getscheduler(0) == SCHED_OTHER); /* unchanged, and the test goes on */
+    }
+    if (r.locked) {
+        const long kb = vm_locked_kb();
+#ifndef UNDER_ASAN
+        CHECK(kb > 0);
+#endif
+        (void)printf("VmLck %ld kB\n", kb);
+        CHECK(munlockall() == 0);
+    } else {
+        CHECK(r.lock_errno != 0 && strstr(text, strerror(r.lock_errno)) != NULL);
+    }
+    (void)printf("rt_setup on this host: %s%s%s\n", r.fifo ? "SCHED_FIFO granted" : "SCHED_FIFO refused",
+                 r.locked ? ", mlockall granted" : ", mlockall refused", lines ? " (warned)" : "");
+}
+
 int main(void)
 {
     test_next_tick();
@@ -292,5 +458,7 @@ int main(void)
     test_realtime_steps_on_arrival();
     test_lockstep();
     test_signal_wakes_wait();
+    test_rt_setup_decision();
+    test_rt_setup_real();
     return test_report("test_rt_loop");
 }

@@ -1,9 +1,16 @@
 /* app.c - see app.h. */
 #include "app.h"
 
+#include <math.h>
 #include <string.h>
 
+#include "param_table.h"
+
 _Static_assert(LINK_NY <= RAC_P_MAX, "every link sensor must fit the core's y[]");
+_Static_assert(PRM_TYPE_UINT8 == MAV_PARAM_TYPE_UINT8 && PRM_TYPE_UINT16 == MAV_PARAM_TYPE_UINT16 &&
+                   PRM_TYPE_REAL32 == MAV_PARAM_TYPE_REAL32,
+               "param_table's types are MAV_PARAM_TYPE values");
+_Static_assert(PRM_NAME_MAX == MAV_PARAM_ID_LEN, "a table name is a param_id");
 
 #define HEARTBEAT_NS RT_NS_PER_S
 #define CAN_FRAMES_PER_DRAIN 64u /* bound one drain; the rest is read on the next wake-up */
@@ -49,11 +56,170 @@ static void on_mav_sensor(void *user, const link_sample *raw)
     offer(a, fg_mav_sample(&a->guard, raw, &s), &s);
 }
 
+/* ---- parameters (param_table.h when-rules; docs/linux_port.md) ------------------------ */
+
+/* The core's live mode: rac_get_report()'s is refreshed by rac_step only, so after
+   rac_engage it lags by one step. */
+static rac_mode core_mode(const app *a)
+{
+    return a->c->mode;
+}
+
+static uint16_t param_pending_index(void)
+{
+    return (uint16_t)(prm_count() + APP_PARAM_PENDING);
+}
+
+/* Recount the configured values not yet in force; a change of the count is a change of
+   the prm_pending parameter, which the ground station is told of (announce_params) once
+   the answer to the request that caused it has gone out. */
+static void update_pending(app *a)
+{
+    const unsigned n = prm_differences(&a->prm_cfg, &a->c->prm);
+    if (n != a->prm_pending) {
+        a->prm_pending = n;
+        a->prm_announce = true;
+    }
+}
+
+static void announce_params(app *a)
+{
+    if (a->prm_announce) {
+        a->prm_announce = false;
+        a->n.tx_errors += mav_udp_send_param(&a->mav, &a->mav_h, param_pending_index());
+    }
+}
+
+/* Held (switch-on) changes come into force as soon as the loop is not switched on. */
+static void params_sync(app *a)
+{
+    if (a->prm_pending != 0u && !prm_switched_on(core_mode(a))) {
+        const unsigned n = a->prm_pending;
+        a->c->prm = a->prm_cfg;
+        (void)fprintf(stderr, "ase_rac: %u held parameter change%s now in force\n", n,
+                      n == 1u ? "" : "s");
+        update_pending(a);
+    }
+}
+
+/* Restart the estimation histories (the MPE window, block 5's Fourier window) after a
+   window size changed: the core's own restart after a fault (rac_fault off resets the
+   histories), then block 5 re-initialised with the new stfa_window. Only called when
+   disengaged (mode OFF), so the mode stays OFF. */
+static void restart_histories(app *a)
+{
+    rac_fault(a->c, true);
+    rac_fault(a->c, false);
+    if (a->c->table != NULL) {
+        (void)rac_set_database(a->c, a->c->table, a->c->n_table);
+    }
+}
+
+static void put_id(char id[MAV_PARAM_ID_LEN], const char *name)
+{
+    const size_t n = strlen(name);
+    memset(id, 0, MAV_PARAM_ID_LEN);
+    memcpy(id, name, n < MAV_PARAM_ID_LEN ? n : MAV_PARAM_ID_LEN);
+}
+
+static uint16_t on_param_count(void *user)
+{
+    (void)user;
+    return (uint16_t)(prm_count() + APP_PARAM_EXTRA);
+}
+
+static bool on_param_get(void *user, uint16_t index, mav_param *out)
+{
+    const app *a = user;
+    if (index < prm_count()) {
+        const prm_info *e = prm_at(index);
+        double v = 0.0;
+        (void)prm_get_at(&a->prm_cfg, index, &v);
+        put_id(out->id, e->name);
+        out->value = (float)v;
+        out->type = e->type;
+        return true;
+    }
+    switch (index - prm_count()) {
+    case APP_PARAM_HIST_Q:
+        put_id(out->id, "hist_q");
+        out->value = (float)a->c->q;
+        out->type = MAV_PARAM_TYPE_UINT8;
+        return true;
+    case APP_PARAM_PENDING:
+        put_id(out->id, "prm_pending");
+        out->value = (float)a->prm_pending;
+        out->type = MAV_PARAM_TYPE_UINT16;
+        return true;
+    default:
+        return false;
+    }
+}
+
+static uint8_t refuse(app *a, uint8_t why)
+{
+    a->n.param_refused++;
+    return why;
+}
+
+static uint8_t on_param_set(void *user, uint16_t index, float value, uint8_t type)
+{
+    app *a = user;
+    const prm_info *e = prm_at(index);
+    if (e == NULL || e->when == PRM_WHEN_NEVER) {
+        return refuse(a, MAV_PARAM_ERROR_READ_ONLY);
+    }
+    /* MAV_PARAM_ERROR has no "wrong type": a value of another type does not fit the range */
+    if (type != e->type) {
+        return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    }
+    const double v = (double)value;
+    rac_params cfg = a->prm_cfg;
+    if (prm_set_at(&cfg, index, v) != PRM_OK || rac_params_check(&cfg) != RAC_OK) {
+        return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    }
+    rac_params force = a->c->prm;
+    const char *when = "in force";
+    switch (prm_decide(e->when, core_mode(a), a->neutral && !a->fault)) {
+    case PRM_APPLY_NOW:
+    case PRM_APPLY_RESTART:
+        (void)prm_set_at(&force, index, v);
+        if (rac_params_check(&force) != RAC_OK) { /* a cross-field rule with a held value */
+            return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+        }
+        a->c->prm = force;
+        if (e->when == PRM_WHEN_DISENGAGED) {
+            restart_histories(a);
+            when = "in force, estimation histories restarted";
+        }
+        break;
+    case PRM_APPLY_DEFER: {
+        double in_force = 0.0;
+        (void)prm_get_at(&force, index, &in_force);
+        if (in_force != v) {
+            when = "held until the loop is off: log-off, disengage or fault";
+        }
+        break;
+    }
+    case PRM_REFUSE_ENGAGED:
+        return refuse(a, MAV_PARAM_ERROR_PERMISSION_DENIED);
+    case PRM_REFUSE_READONLY:
+    default:
+        return refuse(a, MAV_PARAM_ERROR_READ_ONLY);
+    }
+    a->prm_cfg = cfg;
+    a->n.param_sets++;
+    (void)fprintf(stderr, "ase_rac: param %s=%g (%s)\n", e->name, v, when);
+    update_pending(a);
+    return MAV_PARAM_ERROR_NO_ERROR;
+}
+
 static uint8_t on_engage(void *user, bool engage)
 {
     app *a = user;
     rac_engage(a->c, engage);
     (void)fprintf(stderr, "ase_rac: %s by ground station\n", engage ? "engaged" : "disengaged");
+    params_sync(a);
     return MAV_RESULT_ACCEPTED;
 }
 
@@ -71,6 +237,7 @@ static bool hook_drain(void *ctx)
         }
     }
     (void)mav_udp_drain(&a->mav, &a->mav_h);
+    announce_params(a);
     return a->have_ready;
 }
 
@@ -108,30 +275,52 @@ static void send_command(app *a, const rac_real u[RAC_M])
     a->n.tx_errors += mav_udp_send_command(&a->mav, a->echo, uf);
 }
 
-static void send_status(app *a)
+void app_status(const app *a, mavlink_ase_ctrl_status_t *s)
 {
     const rac_report *r = rac_get_report(a->c);
+    memset(s, 0, sizeof *s);
+    s->sample = a->echo;
+    s->mode = (uint8_t)r->mode;
+    s->id_state = (uint8_t)r->id_state;
+    s->case_id = r->case_id;
+    s->id_error = (float)r->id_error;
+    /* measured around rac_step (hook_step); 0 before the first step */
+    s->step_time_us = (float)((double)a->step_time.last_ns / 1000.0);
+    s->step_time_max_us =
+        (float)((double)(a->step_time.count ? a->step_time.max_ns : 0) / 1000.0);
+    /* realtime: clock_nanosleep's lateness at this period's tick (rt_loop); lockstep has no
+       tick to be late for */
+    s->wakeup_error_us = (a->cfg->mode == RT_REALTIME)
+                             ? (float)((double)a->rt.wake_err_last_ns / 1000.0)
+                             : NAN;
+    /* realtime: periods that overran, up to the previous one (this step's is counted after
+       it ends); lockstep: 0, there is no deadline */
+    s->deadline_misses = a->rt.deadline_misses;
+    s->crc_errors = a->guard.n.crc_errors + a->mav.n.parse_errors;
+    s->counter_errors = a->guard.n.counter_errors;
+    s->rx_errors = a->guard.n.rx_errors + a->mav.n.truncated + a->mav.n.socket_errors +
+                   a->can.rx_errors;
+    s->sensor_timeouts = a->guard.n.sensor_timeouts;
+}
+
+void app_can_status(const mavlink_ase_ctrl_status_t *s, cmd_status_in *in)
+{
+    in->mode = s->mode;
+    in->id_state = s->id_state;
+    in->case_id = s->case_id;
+    in->deadline_misses = s->deadline_misses;
+    in->step_time_us = (double)s->step_time_us;
+}
+
+static void send_status(app *a)
+{
     mavlink_ase_ctrl_status_t s;
-    memset(&s, 0, sizeof s);
-    s.sample = a->echo;
-    s.mode = (uint8_t)r->mode;
-    s.id_state = (uint8_t)r->id_state;
-    s.case_id = r->case_id;
-    s.id_error = (float)r->id_error;
-    s.step_time_us = (float)((double)a->step_time.last_ns / 1000.0);
-    s.step_time_max_us = (float)((double)(a->step_time.count ? a->step_time.max_ns : 0) / 1000.0);
-    s.wakeup_error_us = (float)((double)a->rt.wake_err_last_ns / 1000.0);
-    s.deadline_misses = a->rt.deadline_misses;
-    s.crc_errors = a->guard.n.crc_errors + a->mav.n.parse_errors;
-    s.counter_errors = a->guard.n.counter_errors;
-    s.rx_errors = a->guard.n.rx_errors + a->mav.n.truncated + a->mav.n.socket_errors +
-                  a->can.rx_errors;
-    s.sensor_timeouts = a->guard.n.sensor_timeouts;
+    app_status(a, &s);
 
     if (a->use_can) {
         link_can_frame f;
-        const cmd_status_in in = {s.mode, s.id_state, s.case_id, s.deadline_misses,
-                                  (double)s.step_time_us};
+        cmd_status_in in;
+        app_can_status(&s, &in);
         cmd_status(&a->enc, &f, &in);
         if (can_socket_write(&a->can, &f) != 0) {
             a->n.tx_errors++;
@@ -163,6 +352,7 @@ static void hook_step(void *ctx, bool fresh)
         a->n.held_steps++;
     }
 
+    params_sync(a); /* e.g. after a fault that came in with this sample */
     const int64_t t0 = rt_now_ns();
     const rac_status st = rac_step(a->c, a->y_hold, u);
     hist_add(&a->step_time, rt_now_ns() - t0);
@@ -182,6 +372,12 @@ static void hook_step(void *ctx, bool fresh)
      * link), so the recorded controller mode is deterministic. */
     send_status(a);
     send_command(a, u);
+    a->neutral = true;
+    for (unsigned i = 0; i < RAC_M; ++i) {
+        a->neutral = a->neutral && u[i] == (rac_real)0;
+    }
+    params_sync(a); /* the step may have logged off */
+    announce_params(a);
 }
 
 static bool hook_timeout(void *ctx, unsigned consecutive)
@@ -258,6 +454,8 @@ int app_open(app *a, const args_config *cfg, rac_controller *c, char *err, size_
     a->can.fd = -1;
     a->mav.fd = -1;
     a->use_can = (cfg->link == ARGS_LINK_CAN);
+    a->neutral = true;
+    a->prm_cfg = c->prm; /* as rac_init took them (defaults + --param) */
     fg_init(&a->guard, fg_used_mask(c->design != NULL ? c->design->p : RAC_P_MAX));
     cmd_init(&a->enc);
     rt_stats_init(&a->rt);
@@ -281,6 +479,9 @@ int app_open(app *a, const args_config *cfg, rac_controller *c, char *err, size_
     a->mav_h.user = a;
     a->mav_h.on_sensor = a->use_can ? NULL : on_mav_sensor;
     a->mav_h.on_engage = on_engage;
+    a->mav_h.param_count = on_param_count;
+    a->mav_h.param_get = on_param_get;
+    a->mav_h.param_set = on_param_set;
     a->t_start_ns = rt_now_ns();
     a->next_hb_ns = a->t_start_ns; /* first heartbeat at once */
     return 0;
@@ -313,6 +514,15 @@ static double us(int64_t ns)
     return (double)ns / 1000.0;
 }
 
+/* Wake-up error quantile in us; NaN without ticks (lockstep: no own clock). */
+static double wake_us(const hist *h, double q)
+{
+    if (h->count == 0u) {
+        return (double)NAN;
+    }
+    return us(q >= 1.0 ? h->max_ns : hist_quantile_ns(h, q));
+}
+
 void app_print_summary(const app *a, FILE *f, const char *reason)
 {
     const fg_counters *g = &a->guard.n;
@@ -322,6 +532,7 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   "crc_errors=%u counter_errors=%u rx_errors=%u sensor_timeouts=%u "
                   "repeated=%u stale=%u skipped=%u bad_length=%u unknown_id=%u error_frames=%u "
                   "bad_value=%u sensor_invalid=%u mav_parse_errors=%u tx_errors=%llu "
+                  "param_sets=%llu param_refused=%llu "
                   "deadline_misses=%u ticks_skipped=%u "
                   "wake_err_us_p50=%.1f wake_err_us_p99=%.1f wake_err_us_max=%.1f "
                   "step_us_p50=%.2f step_us_p99=%.2f step_us_max=%.2f\n",
@@ -332,9 +543,9 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   g->rx_errors, g->sensor_timeouts, g->repeated, g->stale, g->skipped,
                   g->bad_length, g->unknown_id, g->error_frames, g->bad_value, g->sensor_invalid,
                   a->mav.n.parse_errors, (unsigned long long)a->n.tx_errors,
-                  a->rt.deadline_misses, a->rt.ticks_skipped,
-                  us(hist_quantile_ns(&a->rt.wake, 0.5)), us(hist_quantile_ns(&a->rt.wake, 0.99)),
-                  us(a->rt.wake.count ? a->rt.wake.max_ns : 0),
+                  (unsigned long long)a->n.param_sets, (unsigned long long)a->n.param_refused,
+                  a->rt.deadline_misses, a->rt.ticks_skipped, wake_us(&a->rt.wake, 0.5),
+                  wake_us(&a->rt.wake, 0.99), wake_us(&a->rt.wake, 1.0),
                   us(hist_quantile_ns(&a->step_time, 0.5)),
                   us(hist_quantile_ns(&a->step_time, 0.99)),
                   us(a->step_time.count ? a->step_time.max_ns : 0));

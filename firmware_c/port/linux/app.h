@@ -2,6 +2,9 @@
  * app.h - the controller application: glue between the links (CAN socket, MAVLink/UDP),
  * the frame guard, the RAC core and the encoders. It provides the hooks rt_loop calls:
  * what "a sample is ready" and "step" mean. Timing policy stays in rt_loop.
+ * It is also the MAVLink parameter protocol's backend: the param_table entries, then the
+ * read-only APP_PARAM_EXTRA entries, with the when-rules of param_table.h
+ * (docs/linux_port.md).
  */
 #ifndef RAC_PORT_APP_H
 #define RAC_PORT_APP_H
@@ -23,6 +26,10 @@
 #define APP_MAV_SYSID 1u  /* our MAVLink system id */
 #define APP_MAV_COMPID 1u /* MAV_COMP_ID_AUTOPILOT1 */
 #define APP_CAN_NODE_ID 1u
+/* Read-only parameters after the param_table entries (index prm_count() + k). */
+#define APP_PARAM_HIST_Q 0u     /* "hist_q": the design's I/O history length q */
+#define APP_PARAM_PENDING 1u    /* "prm_pending": configured values not yet in force */
+#define APP_PARAM_EXTRA 2u
 
 typedef struct {
     uint64_t steps;        /* rac_step calls */
@@ -33,6 +40,8 @@ typedef struct {
     uint64_t clipped;      /* commands clipped to the wire range */
     uint64_t faults_raised;
     uint64_t tx_errors;    /* CAN or UDP sends that failed */
+    uint64_t param_sets;   /* PARAM_SETs accepted */
+    uint64_t param_refused; /* PARAM_SETs refused (value, type, read-only, engaged) */
 } app_counters;
 
 typedef struct {
@@ -54,6 +63,12 @@ typedef struct {
     bool have_sample;      /* the plant has been heard (timeouts count only after) */
     bool fault;            /* rac_fault(c, true) asserted by us */
     bool in_timeout;
+    bool neutral;          /* the last command sent was 0 on every surface */
+
+    rac_params prm_cfg;    /* parameters as configured (what PARAM_VALUE reports); those in
+                              force are c->prm, behind by the held (switch-on) changes */
+    unsigned prm_pending;  /* entries where they differ */
+    bool prm_announce;     /* prm_pending changed: PARAM_VALUE to the ground station due */
 
     int64_t t_start_ns;
     int64_t next_hb_ns;
@@ -68,5 +83,10 @@ void app_hooks(app *a, rt_hooks *h);
 void app_close(app *a);
 /* One key=value line about the run (counters, timing quantiles). */
 void app_print_summary(const app *a, FILE *f, const char *reason);
+/* The status of the last step as ASE_CTRL_STATUS carries it (realtime: wakeup_error_us of
+   the last tick; lockstep: NaN, the plant paces the loop and there is no wake-up). */
+void app_status(const app *a, mavlink_ase_ctrl_status_t *s);
+/* ... and as CTRL_STATUS on CAN carries it (no wake-up error field there). */
+void app_can_status(const mavlink_ase_ctrl_status_t *s, cmd_status_in *in);
 
 #endif

@@ -22,6 +22,7 @@ void args_usage(FILE *f)
         "               --gcs-peer 127.0.0.1:PORT [--plant-peer 127.0.0.1:PORT]\n"
         "               [--engage] [--param NAME=VALUE ...] [--duration-s N]\n"
         "               [--idle-timeout-s N] [--rx-window-ms N] [--timeout-fault-periods N]\n"
+        "               [--rt-priority N | --no-rt]\n"
         "  --case NAME        design case of the generated table, or auto (block 5 picks\n"
         "                     it at switch-on from the wing-tip signature)\n"
         "  --link             sensor/command lane: SocketCAN or MAVLink/UDP\n"
@@ -31,12 +32,17 @@ void args_usage(FILE *f)
         "  --gcs-peer         ground station: HEARTBEAT, ASE_CTRL_STATUS\n"
         "  --plant-peer       plant (required with --link mavlink): ASE_HIL_COMMAND\n"
         "  --engage           engage at start, as MAV_CMD_ASE_ENGAGE param1=1\n"
-        "  --param NAME=VALUE set a controller parameter (repeatable)\n"
+        "  --param NAME=VALUE set a controller parameter (repeatable; the MAVLink parameter\n"
+        "                     names, docs/linux_port.md; read-only ones are refused)\n"
         "  --duration-s N     exit 0 after N s of wall time (default: until SIGINT/SIGTERM)\n"
         "  --idle-timeout-s N lockstep: exit 3 after N s without a sample (default 30, 0=never)\n"
         "  --rx-window-ms N   realtime: wait up to N ms after a tick for the sample (default 10)\n"
         "  --timeout-fault-periods N  realtime: fault after N periods without a sample "
         "(default 2)\n"
+        "  --rt-priority N    realtime: SCHED_FIFO priority 1..99 (default 49), with mlockall;\n"
+        "                     what the system refuses is named in one warning line and the\n"
+        "                     loop runs on without it\n"
+        "  --no-rt            realtime: stay SCHED_OTHER, no mlockall (lockstep never asks)\n"
         "exit: 0 clean stop, 1 runtime/system failure, 2 bad arguments, 3 lockstep idle timeout\n",
         f);
 }
@@ -97,9 +103,21 @@ static args_status apply_param(const char *nv, rac_params *prm, char *err, size_
         }
         return bad(err, errlen, "--param: unknown parameter '%s' (known: %s)", name, known);
     }
+    case PRM_E_READONLY:
+        return bad(err, errlen, "--param %s: read-only", name);
     case PRM_E_VALUE:
-    default:
-        return bad(err, errlen, "--param %s: bad value '%s' for its type", name, eq + 1);
+    default: {
+        const int i = prm_index(strcmp(name, "u_limit_deg") == 0 ? "u_limit_ail_deg" : name);
+        const prm_info *e = prm_at(i < 0 ? 0u : (unsigned)i);
+        const char *kind = "a number";
+        if (e->type == PRM_TYPE_UINT8) {
+            kind = "0 or 1";
+        } else if (e->type == PRM_TYPE_UINT16) {
+            kind = "an integer";
+        }
+        return bad(err, errlen, "--param %s: bad value '%s' (%s in %c%g, %g%c)", name, eq + 1,
+                   kind, e->lo_open ? '(' : '[', e->lo, e->hi, e->hi_open ? ')' : ']');
+    }
     }
 }
 
@@ -111,11 +129,13 @@ static void defaults(args_config *cfg)
     cfg->idle_timeout_s = DEFAULT_IDLE_TIMEOUT_S;
     cfg->rx_window_ms = DEFAULT_RX_WINDOW_MS;
     cfg->timeout_fault_periods = DEFAULT_TIMEOUT_FAULT_PERIODS;
+    cfg->rt = true;
+    cfg->rt_priority = ARGS_DEFAULT_RT_PRIORITY;
 }
 
 /* Options seen, to check the required ones at the end. */
 typedef struct {
-    bool link, mode, bind, gcs;
+    bool link, mode, bind, gcs, rt_priority;
 } seen_set;
 
 static args_status one_option(const char *opt, const char *val, args_config *cfg,
@@ -195,6 +215,12 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
             return bad(err, errlen, "%s: '%s' is not an integer 1..10000", opt, val);
         }
         cfg->timeout_fault_periods = (unsigned)d;
+    } else if (strcmp(opt, "--rt-priority") == 0) {
+        if (parse_double(val, &d) != 0 || d < 1.0 || d > 99.0 || floor(d) != d) {
+            return bad(err, errlen, "%s: '%s' is not an integer 1..99", opt, val);
+        }
+        cfg->rt_priority = (int)d;
+        seen->rt_priority = true;
     } else {
         return bad(err, errlen, "unknown option '%s'", opt);
     }
@@ -203,13 +229,14 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
 
 static bool takes_value(const char *opt)
 {
-    return strcmp(opt, "--engage") != 0 && strcmp(opt, "--help") != 0 && strcmp(opt, "-h") != 0;
+    return strcmp(opt, "--engage") != 0 && strcmp(opt, "--no-rt") != 0 &&
+           strcmp(opt, "--help") != 0 && strcmp(opt, "-h") != 0;
 }
 
 args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_params *prm,
                        char *err, size_t errlen)
 {
-    seen_set seen = {false, false, false, false};
+    seen_set seen = {false, false, false, false, false};
     defaults(cfg);
     err[0] = '\0';
 
@@ -235,11 +262,14 @@ args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_param
             if (val != NULL) {
                 return bad(err, errlen, "%s takes no value", opt);
             }
-            if (strcmp(opt, "--engage") != 0) { /* --help or -h */
+            if (strcmp(opt, "--engage") == 0) {
+                cfg->engage = true;
+            } else if (strcmp(opt, "--no-rt") == 0) {
+                cfg->rt = false;
+            } else { /* --help or -h */
                 cfg->help = true;
                 return ARGS_OK;
             }
-            cfg->engage = true;
             continue;
         }
         if (val == NULL) {
@@ -270,6 +300,9 @@ args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_param
     }
     if (cfg->link == ARGS_LINK_MAVLINK && !cfg->has_plant_peer) {
         return bad(err, errlen, "--plant-peer is required with --link mavlink");
+    }
+    if (!cfg->rt && seen.rt_priority) {
+        return bad(err, errlen, "--no-rt and --rt-priority exclude each other");
     }
     return ARGS_OK;
 }

@@ -15,6 +15,10 @@
 
 typedef enum { ARGS_LINK_CAN = 0, ARGS_LINK_MAVLINK = 1 } args_link;
 
+/* Default SCHED_FIFO priority: below the kernel's threaded interrupt handlers (50 on
+   PREEMPT_RT), so the CAN and network receive path that feeds the loop is not starved. */
+#define ARGS_DEFAULT_RT_PRIORITY 49
+
 typedef struct {
     const char *case_name;
     args_link link;
@@ -29,6 +33,8 @@ typedef struct {
     double idle_timeout_s;      /* lockstep: exit 3 after this long without a sample; 0 = never */
     double rx_window_ms;        /* realtime: wait after a tick for the sample */
     unsigned timeout_fault_periods; /* realtime: consecutive timeouts before rac_fault */
+    bool rt;                    /* realtime: ask for SCHED_FIFO + mlockall (--no-rt: false) */
+    int rt_priority;            /* SCHED_FIFO priority, 1..99 */
     bool help;
 } args_config;
 

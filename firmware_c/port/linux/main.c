@@ -67,7 +67,8 @@ static void ep_str(char *buf, size_t n, const mav_endpoint *ep)
                    (ep->addr >> 8) & 0xFFu, ep->addr & 0xFFu, ep->port);
 }
 
-static void print_start(const args_config *cfg, const app *a, const rac_design *d)
+static void print_start(const args_config *cfg, const app *a, const rac_design *d,
+                        const char *rt)
 {
     char bind[32];
     char gcs[32];
@@ -83,13 +84,13 @@ static void print_start(const args_config *cfg, const app *a, const rac_design *
     }
     (void)fprintf(stderr,
                   "ase_rac: start case=%s case_id=%u p=%u link=%s%s%s mode=%s mav_bind=%s "
-                  "gcs_peer=%s plant_peer=%s engage=%d\n",
+                  "gcs_peer=%s plant_peer=%s engage=%d rt=%s\n",
                   cfg->case_name, d->case_id, d->p,
                   cfg->link == ARGS_LINK_CAN ? "can" : "mavlink",
                   cfg->link == ARGS_LINK_CAN ? " iface=" : "",
                   cfg->link == ARGS_LINK_CAN ? cfg->iface : "",
                   cfg->mode == RT_REALTIME ? "realtime" : "lockstep", bind, gcs, plant,
-                  cfg->engage ? 1 : 0);
+                  cfg->engage ? 1 : 0, rt);
 }
 
 int main(int argc, char **argv)
@@ -151,7 +152,14 @@ int main(int argc, char **argv)
         (void)fprintf(stderr, "ase_rac: %s\n", err);
         return EXIT_RUNTIME;
     }
-    print_start(&cfg, &g_app, d);
+    /* realtime: SCHED_FIFO + mlockall where permitted (one warning line where not); the
+       lockstep lane is paced by the plant and asks for neither */
+    char rt[32] = "off";
+    if (cfg.mode == RT_REALTIME && cfg.rt) {
+        const rt_setup_result rr = rt_setup(cfg.rt_priority, NULL, stderr);
+        rt_setup_describe(&rr, rt, sizeof rt);
+    }
+    print_start(&cfg, &g_app, d, rt);
 
     rt_config rc;
     rt_hooks hooks;

@@ -178,6 +178,138 @@ static void on_command_int(mav_udp *m, const mavlink_message_t *msg,
     ack(m, from, msg, c.command, result);
 }
 
+/* ---- parameter protocol (see mav_udp.h) ---------------------------------------------- */
+
+static bool same_peer(const struct sockaddr_in *a, const mav_endpoint *b)
+{
+    return ntohl(a->sin_addr.s_addr) == b->addr && ntohs(a->sin_port) == b->port;
+}
+
+static bool param_get(const mav_udp_handlers *h, uint16_t index, mav_param *p)
+{
+    memset(p, 0, sizeof *p);
+    return index < h->param_count(h->user) && h->param_get(h->user, index, p);
+}
+
+/* PARAM_VALUE of entry index to the requester and, if that is someone else, the ground
+   station too (the protocol broadcasts it so every GCS keeps an up-to-date cache). */
+static void param_value(mav_udp *m, const mav_udp_handlers *h, const struct sockaddr_in *to,
+                        uint16_t index)
+{
+    mav_param p;
+    mavlink_message_t msg;
+    if (!param_get(h, index, &p)) {
+        return;
+    }
+    (void)mavlink_msg_param_value_pack_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                            p.id, p.value, p.type, h->param_count(h->user),
+                                            index);
+    (void)send_msg(m, to, &msg);
+    m->n.param_values++;
+    if (!same_peer(to, &m->cfg.gcs)) {
+        const struct sockaddr_in gcs = to_sockaddr(&m->cfg.gcs);
+        (void)send_msg(m, &gcs, &msg);
+    }
+}
+
+static void param_error(mav_udp *m, const struct sockaddr_in *to, const mavlink_message_t *req,
+                        const char id[MAV_PARAM_ID_LEN], int16_t index, uint8_t error)
+{
+    mavlink_message_t msg;
+    (void)mavlink_msg_param_error_pack_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                            req->sysid, req->compid, id, index, error);
+    (void)send_msg(m, to, &msg);
+    m->n.param_errors++;
+}
+
+/* The entry named by a param_id (16 bytes, NUL-terminated only when shorter); -1 if none. */
+static int param_find(const mav_udp_handlers *h, const char id[MAV_PARAM_ID_LEN])
+{
+    const uint16_t n = h->param_count(h->user);
+    for (uint16_t i = 0; i < n; ++i) {
+        mav_param p;
+        if (param_get(h, i, &p) && memcmp(p.id, id, MAV_PARAM_ID_LEN) == 0) {
+            return (int)i; /* both zero-padded: equal bytes is equal names */
+        }
+    }
+    return -1;
+}
+
+/* A received param_id, zero-padded after its first NUL (senders may leave garbage there). */
+static void clean_id(char out[MAV_PARAM_ID_LEN], const char in[MAV_PARAM_ID_LEN])
+{
+    bool ended = false;
+    for (unsigned i = 0; i < MAV_PARAM_ID_LEN; ++i) {
+        ended = ended || in[i] == '\0';
+        if (ended) {
+            out[i] = '\0';
+        } else {
+            out[i] = in[i];
+        }
+    }
+}
+
+static void on_param(mav_udp *m, const mav_udp_handlers *h, const mavlink_message_t *msg,
+                     const struct sockaddr_in *from)
+{
+    char id[MAV_PARAM_ID_LEN];
+    switch (msg->msgid) {
+    case MAVLINK_MSG_ID_PARAM_REQUEST_LIST: {
+        mavlink_param_request_list_t r;
+        mavlink_msg_param_request_list_decode(msg, &r);
+        if (!for_us(m, r.target_system, r.target_component)) {
+            m->n.not_for_us++;
+            return;
+        }
+        m->n.param_requests++;
+        const uint16_t n = h->param_count(h->user);
+        for (uint16_t i = 0; i < n; ++i) {
+            param_value(m, h, from, i);
+        }
+        return;
+    }
+    case MAVLINK_MSG_ID_PARAM_REQUEST_READ: {
+        mavlink_param_request_read_t r;
+        mavlink_msg_param_request_read_decode(msg, &r);
+        if (!for_us(m, r.target_system, r.target_component)) {
+            m->n.not_for_us++;
+            return;
+        }
+        m->n.param_requests++;
+        clean_id(id, r.param_id);
+        const int i = (r.param_index == -1) ? param_find(h, id) : (int)r.param_index;
+        if (i < 0 || i >= (int)h->param_count(h->user)) {
+            param_error(m, from, msg, id, r.param_index, MAV_PARAM_ERROR_DOES_NOT_EXIST);
+            return;
+        }
+        param_value(m, h, from, (uint16_t)i);
+        return;
+    }
+    case MAVLINK_MSG_ID_PARAM_SET:
+    default: {
+        mavlink_param_set_t r;
+        mavlink_msg_param_set_decode(msg, &r);
+        if (!for_us(m, r.target_system, r.target_component)) {
+            m->n.not_for_us++;
+            return;
+        }
+        m->n.param_requests++;
+        clean_id(id, r.param_id);
+        const int i = param_find(h, id);
+        if (i < 0) {
+            param_error(m, from, msg, id, -1, MAV_PARAM_ERROR_DOES_NOT_EXIST);
+            return;
+        }
+        const uint8_t err = h->param_set(h->user, (uint16_t)i, r.param_value, r.param_type);
+        param_value(m, h, from, (uint16_t)i); /* the value now held, set or not */
+        if (err != (uint8_t)MAV_PARAM_ERROR_NO_ERROR) {
+            param_error(m, from, msg, id, (int16_t)i, err);
+        }
+        return;
+    }
+    }
+}
+
 static void on_sensor(const mav_udp_handlers *h, const mavlink_message_t *msg)
 {
     mavlink_ase_hil_sensor_t s;
@@ -212,6 +344,15 @@ static void dispatch(mav_udp *m, const mav_udp_handlers *h, const mavlink_messag
         break;
     case MAVLINK_MSG_ID_COMMAND_INT:
         on_command_int(m, msg, from);
+        break;
+    case MAVLINK_MSG_ID_PARAM_REQUEST_LIST:
+    case MAVLINK_MSG_ID_PARAM_REQUEST_READ:
+    case MAVLINK_MSG_ID_PARAM_SET:
+        if (h->param_count == NULL || h->param_get == NULL || h->param_set == NULL) {
+            m->n.unhandled++;
+        } else {
+            on_param(m, h, msg, from);
+        }
         break;
     case MAVLINK_MSG_ID_HEARTBEAT:
         m->n.heartbeats++;
@@ -306,4 +447,18 @@ unsigned mav_udp_send_command(mav_udp *m, uint32_t sample_echo, const float u_de
                                                 sample_echo, u_deg[0], u_deg[1], u_deg[2],
                                                 u_deg[3]);
     return send_dest(m, MAV_TO_PLANT, &msg);
+}
+
+unsigned mav_udp_send_param(mav_udp *m, const mav_udp_handlers *h, uint16_t index)
+{
+    mav_param p;
+    mavlink_message_t msg;
+    if (h->param_count == NULL || h->param_get == NULL || !param_get(h, index, &p)) {
+        return 1u;
+    }
+    (void)mavlink_msg_param_value_pack_chan(m->cfg.sysid, m->cfg.compid, m->cfg.chan, &msg,
+                                            p.id, p.value, p.type, h->param_count(h->user),
+                                            index);
+    m->n.param_values++;
+    return send_dest(m, MAV_TO_GCS, &msg);
 }

@@ -1,7 +1,8 @@
 /*
  * mav_udp.h - MAVLink 2 over UDP on the loopback: the ground-station link in both lanes
- * (HEARTBEAT, COMMAND_LONG MAV_CMD_ASE_ENGAGE -> COMMAND_ACK, ASE_CTRL_STATUS) and, in
- * the mavlink lane, the HIL loop itself (ASE_HIL_SENSOR in, ASE_HIL_COMMAND out).
+ * (HEARTBEAT, COMMAND_LONG MAV_CMD_ASE_ENGAGE -> COMMAND_ACK, ASE_CTRL_STATUS, the parameter
+ * protocol) and, in the mavlink lane, the HIL loop itself (ASE_HIL_SENSOR in,
+ * ASE_HIL_COMMAND out).
  * One non-blocking socket bound to --mav-bind; every received byte goes through
  * mavlink_parse_char; what the messages mean is left to the caller's handlers.
  */
@@ -17,6 +18,7 @@
 
 #define MAV_TO_GCS 0x1u
 #define MAV_TO_PLANT 0x2u
+#define MAV_PARAM_ID_LEN 16u /* param_id: NUL-terminated only when shorter */
 
 typedef struct {
     uint32_t addr; /* IPv4, host byte order */
@@ -33,6 +35,13 @@ typedef struct {
     uint8_t chan;   /* mavlink parser/sequence channel (MAVLINK_COMM_n) */
 } mav_udp_config;
 
+/* One parameter as the protocol carries it (value: C cast to float). */
+typedef struct {
+    char id[MAV_PARAM_ID_LEN]; /* zero-padded, not NUL-terminated at 16 chars */
+    float value;
+    uint8_t type; /* MAV_PARAM_TYPE */
+} mav_param;
+
 typedef struct {
     void *user;
     /* ASE_HIL_SENSOR decoded to a sample (not yet checked). NULL: counted as unhandled. */
@@ -40,6 +49,25 @@ typedef struct {
     /* MAV_CMD_ASE_ENGAGE with param1 1 (engage) or 0 (disengage); returns a MAV_RESULT.
        NULL: the command is answered MAV_RESULT_UNSUPPORTED. */
     uint8_t (*on_engage)(void *user, bool engage);
+    /*
+     * Parameter protocol (https://mavlink.io/en/services/parameter.html), the wire rules
+     * here, what the values mean in the handlers. param_count NULL: PARAM_* messages are
+     * counted as unhandled. The set of parameters must not change while running (count,
+     * order, names, types): param_index is the position in it.
+     * PARAM_REQUEST_LIST -> every PARAM_VALUE; PARAM_REQUEST_READ (param_index -1: by
+     * param_id, else by index, the id ignored) -> PARAM_VALUE, or PARAM_ERROR
+     * DOES_NOT_EXIST; PARAM_SET (by param_id) -> param_set, then PARAM_VALUE with the value
+     * now held (the new one, or the unchanged one when refused: the GCS sees the set failed)
+     * plus PARAM_ERROR with param_set's reason when refused; an unknown param_id gets
+     * PARAM_ERROR DOES_NOT_EXIST only (there is no value to report). PARAM_VALUE goes to
+     * the requester and to the ground-station peer (the protocol's broadcast); PARAM_ERROR
+     * to the requester. Requests for another system or component are ignored.
+     */
+    uint16_t (*param_count)(void *user);
+    /* Entry index (index < param_count); false if there is none. */
+    bool (*param_get)(void *user, uint16_t index, mav_param *out);
+    /* Try to set entry index; MAV_PARAM_ERROR_NO_ERROR or why it was refused. */
+    uint8_t (*param_set)(void *user, uint16_t index, float value, uint8_t type);
 } mav_udp_handlers;
 
 typedef struct {
@@ -52,6 +80,9 @@ typedef struct {
     uint32_t heartbeats;    /* HEARTBEATs received (GCS or plant alive) */
     uint32_t not_for_us;    /* commands addressed to another system/component */
     uint32_t commands;      /* COMMAND_LONG/INT answered */
+    uint32_t param_requests; /* PARAM_REQUEST_LIST/READ and PARAM_SET for us, handled */
+    uint32_t param_values;  /* PARAM_VALUE sent */
+    uint32_t param_errors;  /* PARAM_ERROR sent */
     uint32_t tx_messages;
     uint32_t tx_errors;
 } mav_udp_counters;
@@ -78,5 +109,8 @@ unsigned mav_udp_send_heartbeat(mav_udp *m, unsigned dest, uint8_t base_mode,
                                 uint32_t custom_mode, uint8_t system_status);
 unsigned mav_udp_send_status(mav_udp *m, unsigned dest, const mavlink_ase_ctrl_status_t *st);
 unsigned mav_udp_send_command(mav_udp *m, uint32_t sample_echo, const float u_deg[4]);
+/* PARAM_VALUE of entry index to the ground-station peer (a value that changed on its own).
+   Returns the number of datagrams that failed; 1 also when there is no such entry. */
+unsigned mav_udp_send_param(mav_udp *m, const mav_udp_handlers *h, uint16_t index);
 
 #endif

@@ -3,7 +3,13 @@
 
 #include <errno.h>
 #include <poll.h>
+#include <sched.h>
+#include <string.h>
+#include <sys/mman.h>
 #include <time.h>
+
+#define RT_STACK_PREFAULT (128u * 1024u) /* stack the loop may use, faulted in once */
+#define RT_PAGE 4096u
 
 int64_t rt_now_ns(void)
 {
@@ -198,4 +204,76 @@ rt_exit rt_run(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
         return run_realtime(cfg, h, st, stop, end_ns);
     }
     return run_lockstep(cfg, h, st, stop, end_ns);
+}
+
+/* ---- real-time scheduling and memory locking (see rt_loop.h) ------------------------- */
+
+static int linux_set_fifo(int priority)
+{
+    struct sched_param sp;
+    memset(&sp, 0, sizeof sp);
+    sp.sched_priority = priority;
+    /* RESET_ON_FORK: a child (none today) would not inherit the real-time class */
+    return sched_setscheduler(0, SCHED_FIFO | SCHED_RESET_ON_FORK, &sp) == 0 ? 0 : errno;
+}
+
+/* Touch the stack the loop will use, so its pages are resident (and locked) before the
+   first period rather than faulted in during one. */
+static void prefault_stack(void)
+{
+    volatile unsigned char buf[RT_STACK_PREFAULT];
+    for (size_t i = 0; i < sizeof buf; i += RT_PAGE) {
+        buf[i] = 0;
+    }
+}
+
+static int linux_lock_memory(void)
+{
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+        return errno;
+    }
+    prefault_stack();
+    return 0;
+}
+
+const rt_sys rt_sys_linux = {linux_set_fifo, linux_lock_memory};
+
+rt_setup_result rt_setup(int priority, const rt_sys *sys, FILE *warn)
+{
+    rt_setup_result r;
+    const rt_sys *s = (sys != NULL) ? sys : &rt_sys_linux;
+
+    memset(&r, 0, sizeof r);
+    r.priority = priority;
+    r.fifo_errno = s->set_fifo(priority);
+    r.fifo = (r.fifo_errno == 0);
+    r.lock_errno = s->lock_memory();
+    r.locked = (r.lock_errno == 0);
+    if (!r.fifo || !r.locked) {
+        char fifo_why[96] = "";
+        char lock_why[96] = "";
+        if (!r.fifo) {
+            (void)snprintf(fifo_why, sizeof fifo_why, "SCHED_FIFO priority %d: %s", priority,
+                           strerror(r.fifo_errno));
+        }
+        if (!r.locked) {
+            (void)snprintf(lock_why, sizeof lock_why, "mlockall: %s", strerror(r.lock_errno));
+        }
+        (void)fprintf(warn != NULL ? warn : stderr,
+                      "ase_rac: warning: running without %s%s%s (%s%s%s); the loop goes on "
+                      "with more jitter (--no-rt: do not ask)\n",
+                      r.fifo ? "" : "real-time scheduling", (!r.fifo && !r.locked) ? " and " : "",
+                      r.locked ? "" : "locked memory", fifo_why,
+                      (!r.fifo && !r.locked) ? "; " : "", lock_why);
+    }
+    return r;
+}
+
+void rt_setup_describe(const rt_setup_result *r, char *buf, size_t n)
+{
+    if (r->fifo) {
+        (void)snprintf(buf, n, "fifo:%d%s", r->priority, r->locked ? "+mlock" : "");
+    } else {
+        (void)snprintf(buf, n, "%s", r->locked ? "mlock" : "refused");
+    }
 }

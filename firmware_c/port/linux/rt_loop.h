@@ -7,6 +7,7 @@
  *   resynchronises to the next future tick instead of catching up in a burst.
  * lockstep: block (ppoll with timeout) until a sample is ready and step at once; the plant
  *   paces the loop. Exits when no sample came for idle_timeout.
+ * rt_setup: SCHED_FIFO and mlockall for the realtime lane, where the system permits them.
  *
  * What "ready" and "step" mean is the caller's business (hooks), so this is testable with
  * a pipe and fake hooks.
@@ -16,7 +17,9 @@
 
 #include <signal.h>
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "hist.h"
 
@@ -61,8 +64,10 @@ typedef struct {
 typedef struct {
     uint64_t ticks;           /* realtime ticks, or lockstep steps */
     uint64_t steps;
-    uint32_t deadline_misses; /* steps that ended after the next tick began */
-    uint32_t ticks_skipped;   /* ticks dropped to resynchronise after an overrun */
+    uint32_t deadline_misses; /* realtime periods whose work (wait + step) ended after the
+                                 next tick began: one per overrun, however long */
+    uint32_t ticks_skipped;   /* ticks dropped to resynchronise after an overrun (an overrun
+                                 of n.x periods skips n ticks; none is caught up) */
     uint32_t timeouts;        /* realtime ticks without a sample in the window */
     int64_t wake_err_last_ns;
     hist wake;                /* wake-up error (realtime), 1 us bins */
@@ -82,5 +87,35 @@ int64_t rt_next_tick(int64_t due_ns, int64_t period_ns, int64_t now_ns, uint32_t
 
 rt_exit rt_run(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
                volatile sig_atomic_t *stop);
+
+/* ---- real-time scheduling and memory locking ----------------------------------------- */
+
+/* The two system calls, behind a hook so the decision and its warning are testable whether
+   or not this host permits them. Each returns 0 or the errno value. */
+typedef struct {
+    int (*set_fifo)(int priority); /* sched_setscheduler(0, SCHED_FIFO | RESET_ON_FORK) */
+    int (*lock_memory)(void);      /* mlockall(MCL_CURRENT | MCL_FUTURE), stack prefaulted */
+} rt_sys;
+
+typedef struct {
+    int priority;
+    bool fifo;      /* SCHED_FIFO in force */
+    bool locked;    /* memory locked */
+    int fifo_errno; /* why not, 0 if granted */
+    int lock_errno;
+} rt_setup_result;
+
+/* The real system calls. */
+extern const rt_sys rt_sys_linux;
+
+/*
+ * Ask for SCHED_FIFO at priority (1..99) and for locked memory. Whatever is refused (EPERM
+ * without CAP_SYS_NICE / RLIMIT_RTPRIO, ENOMEM or EPERM over RLIMIT_MEMLOCK) is named in
+ * ONE line on warn and the process goes on without it: the loop still runs, with more
+ * jitter. sys NULL: rt_sys_linux.
+ */
+rt_setup_result rt_setup(int priority, const rt_sys *sys, FILE *warn);
+/* "fifo:49+mlock", "fifo:49", "mlock" or "refused", for the start line. */
+void rt_setup_describe(const rt_setup_result *r, char *buf, size_t n);
 
 #endif

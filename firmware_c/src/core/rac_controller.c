@@ -261,6 +261,7 @@ void rac_engage(rac_controller *c, bool engage)
         }
         c->mode = RAC_MODE_OFF;
     }
+    c->rep.mode = c->mode; /* the report is current at once, not one step late */
 }
 
 void rac_fault(rac_controller *c, bool active)
@@ -276,6 +277,7 @@ void rac_fault(rac_controller *c, bool active)
         reset_histories(c);
         c->mode = c->engaged ? RAC_MODE_ARMED : RAC_MODE_OFF;
     }
+    c->rep.mode = c->mode;
 }
 
 const rac_report *rac_get_report(const rac_controller *c)

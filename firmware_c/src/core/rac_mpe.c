@@ -14,6 +14,12 @@ static uint16_t win_index(const rac_controller *c, uint16_t j)
 void rac_mpe_push(rac_controller *c, const rac_real *phi_prev, const rac_real *y)
 {
     const uint16_t cap = c->prm.window;
+    if (c->win_count > cap || c->win_head >= cap) {
+        /* the window was resized under us (a parameter change): restart it rather than
+           index the ring outside its new size */
+        c->win_head = 0u;
+        c->win_count = 0u;
+    }
     for (uint16_t i = 0u; i < c->nphi; ++i) {
         c->win_phi[c->win_head][i] = phi_prev[i];
     }

@@ -1,150 +1,256 @@
-/* param_table.c - see param_table.h. Names are the rac_params field names: a field added
-   to rac_params needs its line here to be settable. */
+/* param_table.c - see param_table.h. A field added to rac_params needs its line here to be
+   settable (append it: the order is the MAVLink param_index). */
 #include "param_table.h"
 
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
 
-typedef enum { PT_REAL, PT_U16, PT_BOOL, PT_ULIMIT_ALL } prm_type;
+typedef enum { K_REAL, K_U16, K_BOOL } prm_kind;
 
 typedef struct {
-    const char *name;
-    prm_type type;
+    prm_info info;
+    prm_kind kind;
     size_t offset;
 } prm_entry;
 
-#define ENTRY(field, type) {#field, type, offsetof(rac_params, field)}
-#define ULIMIT(label, idx) \
-    {"u_limit_" label "_deg", PT_REAL, offsetof(rac_params, u_limit_deg) + (idx) * sizeof(rac_real)}
+#define DT_80HZ (1.0 / 80.0)
+/* Wing-tip accelerometer range on the wire (contracts/ase_hil.dbc, TipAccelLE/TE): a
+   threshold above it could never be crossed. */
+#define TIP_G_MAX 32.767
+/* rac_params_check: growth_window_s + 0.25 s (block 8's peak window) <= RAC_ENV_HIST * dt */
+#define GROWTH_WINDOW_MAX_S ((double)RAC_ENV_HIST * DT_80HZ - 0.25)
+#define BIG 1e6 /* sanity bound of the unbounded weights (float-safe) */
 
-/* dt is left out on purpose: the loop period is fixed at 80 Hz by the plant. */
+#define OPEN true
+#define SHUT false
+#define REAL(field, when, lo, lo_open, hi, hi_open)                                     \
+    {{#field, NULL, PRM_TYPE_REAL32, when, lo, hi, lo_open, hi_open}, K_REAL,             \
+     offsetof(rac_params, field)}
+#define U16(name, alias, field, when, lo, hi)                                           \
+    {{name, alias, PRM_TYPE_UINT16, when, lo, hi, SHUT, SHUT}, K_U16, offsetof(rac_params, field)}
+#define FLAG(name, alias, field, when)                                                  \
+    {{name, alias, PRM_TYPE_UINT8, when, 0.0, 1.0, SHUT, SHUT}, K_BOOL,                   \
+     offsetof(rac_params, field)}
+#define ULIMIT(label, idx)                                                              \
+    {{"u_limit_" label "_deg", NULL, PRM_TYPE_REAL32, PRM_WHEN_NOW, 0.0, 30.0, OPEN, SHUT},  \
+     K_REAL, offsetof(rac_params, u_limit_deg) + (idx) * sizeof(rac_real)}
+
+/* The ranges are rac_params_check's single-field rules (the same open/closed ends), with an
+   upper sanity bound where the core has none; its cross-field rules (osc_g <= switch_on_g,
+   select_min_samp <= stfa_window) stay with it. test_param_table checks both agree. */
 static const prm_entry table[] = {
-    ENTRY(kappa, PT_REAL),
-    ENTRY(window, PT_U16),
-    ENTRY(mpe_lambda, PT_REAL),
-    ENTRY(q_weight, PT_REAL),
-    ENTRY(r_weight, PT_REAL),
-    ENTRY(switch_on_g, PT_REAL),
-    ENTRY(osc_g, PT_REAL),
-    ENTRY(growth_ratio, PT_REAL),
-    ENTRY(growth_window_s, PT_REAL),
-    ENTRY(osc_hold_s, PT_REAL),
-    ENTRY(logoff_g, PT_REAL),
-    ENTRY(logoff_time_s, PT_REAL),
-    {"u_limit_deg", PT_ULIMIT_ALL, offsetof(rac_params, u_limit_deg)},
+    REAL(kappa, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, OPEN),
+    U16("window", NULL, window, PRM_WHEN_DISENGAGED, 4.0, (double)RAC_S_MAX),
+    REAL(mpe_lambda, PRM_WHEN_SWITCH_ON, 0.0, SHUT, BIG, SHUT),
+    REAL(q_weight, PRM_WHEN_SWITCH_ON, 0.0, OPEN, BIG, SHUT),
+    REAL(r_weight, PRM_WHEN_SWITCH_ON, 0.0, OPEN, BIG, SHUT),
+    REAL(switch_on_g, PRM_WHEN_NOW, 0.0, OPEN, TIP_G_MAX, SHUT),
+    REAL(osc_g, PRM_WHEN_NOW, 0.0, OPEN, TIP_G_MAX, SHUT),
+    REAL(growth_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
+    REAL(growth_window_s, PRM_WHEN_NOW, DT_80HZ, SHUT, GROWTH_WINDOW_MAX_S, SHUT),
+    REAL(osc_hold_s, PRM_WHEN_NOW, 0.0, OPEN, 60.0, SHUT),
+    REAL(logoff_g, PRM_WHEN_NOW, 0.0, SHUT, TIP_G_MAX, SHUT),
+    REAL(logoff_time_s, PRM_WHEN_NOW, 0.0, OPEN, 600.0, SHUT),
     ULIMIT("ail", 0u),
     ULIMIT("tef", 1u),
     ULIMIT("ilef", 2u),
     ULIMIT("olef", 3u),
-    ENTRY(guard_regularise, PT_BOOL),
-    ENTRY(guard_bound_adaptation, PT_BOOL),
-    ENTRY(theta_trust, PT_REAL),
-    ENTRY(guard_input_reference, PT_BOOL),
-    ENTRY(fade_time_s, PT_REAL),
-    ENTRY(guard_divergence, PT_BOOL),
-    ENTRY(diverge_ratio, PT_REAL),
-    ENTRY(diverge_grace_s, PT_REAL),
-    ENTRY(stfa_window, PT_U16),
-    ENTRY(select_min_samples, PT_U16),
-    ENTRY(select_threshold, PT_REAL),
+    FLAG("guard_regularise", NULL, guard_regularise, PRM_WHEN_SWITCH_ON),
+    FLAG("guard_trust", "guard_bound_adaptation", guard_bound_adaptation, PRM_WHEN_SWITCH_ON),
+    REAL(theta_trust, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 10.0, SHUT),
+    FLAG("guard_input_ref", "guard_input_reference", guard_input_reference,
+         PRM_WHEN_SWITCH_ON),
+    REAL(fade_time_s, PRM_WHEN_NOW, 0.0, OPEN, 10.0, SHUT),
+    FLAG("guard_divergence", NULL, guard_divergence, PRM_WHEN_SWITCH_ON),
+    REAL(diverge_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
+    REAL(diverge_grace_s, PRM_WHEN_NOW, 0.0, SHUT, 60.0, SHUT),
+    /* >= 4: the core's 3 with select_min_samp (>= 4) <= stfa_window */
+    U16("stfa_window", NULL, stfa_window, PRM_WHEN_DISENGAGED, 4.0, (double)RAC_STFA_N_MAX),
+    U16("select_min_samp", "select_min_samples", select_min_samples, PRM_WHEN_SWITCH_ON, 4.0,
+        (double)RAC_STFA_N_MAX),
+    REAL(select_threshold, PRM_WHEN_NOW, 0.0, SHUT, BIG, SHUT),
+    /* the loop period is fixed at 80 Hz by the plant: listed, not settable */
+    REAL(dt, PRM_WHEN_NEVER, DT_80HZ, SHUT, DT_80HZ, SHUT),
 };
 
 #define TABLE_LEN (sizeof table / sizeof table[0])
-
-static const prm_entry *find(const char *name)
-{
-    for (size_t i = 0; i < TABLE_LEN; ++i) {
-        if (strcmp(table[i].name, name) == 0) {
-            return &table[i];
-        }
-    }
-    return NULL;
-}
-
-prm_status prm_set(rac_params *prm, const char *name, double value)
-{
-    const prm_entry *e = find(name);
-    unsigned char *base = (unsigned char *)prm;
-
-    if (e == NULL) {
-        return PRM_E_NAME;
-    }
-    if (!isfinite(value)) {
-        return PRM_E_VALUE;
-    }
-    switch (e->type) {
-    case PT_REAL: {
-        const rac_real v = (rac_real)value;
-        memcpy(base + e->offset, &v, sizeof v);
-        return PRM_OK;
-    }
-    case PT_U16: {
-        if (value < 0.0 || value > 65535.0 || floor(value) != value) {
-            return PRM_E_VALUE;
-        }
-        const uint16_t v = (uint16_t)value;
-        memcpy(base + e->offset, &v, sizeof v);
-        return PRM_OK;
-    }
-    case PT_BOOL: {
-        if (value != 0.0 && value != 1.0) {
-            return PRM_E_VALUE;
-        }
-        const bool v = (value == 1.0);
-        memcpy(base + e->offset, &v, sizeof v);
-        return PRM_OK;
-    }
-    case PT_ULIMIT_ALL:
-    default:
-        for (unsigned i = 0; i < RAC_M; ++i) {
-            prm->u_limit_deg[i] = (rac_real)value;
-        }
-        return PRM_OK;
-    }
-}
-
-prm_status prm_get(const rac_params *prm, const char *name, double *value)
-{
-    const prm_entry *e = find(name);
-    const unsigned char *base = (const unsigned char *)prm;
-
-    if (e == NULL) {
-        return PRM_E_NAME;
-    }
-    switch (e->type) {
-    case PT_REAL: {
-        rac_real v;
-        memcpy(&v, base + e->offset, sizeof v);
-        *value = (double)v;
-        break;
-    }
-    case PT_U16: {
-        uint16_t v;
-        memcpy(&v, base + e->offset, sizeof v);
-        *value = (double)v;
-        break;
-    }
-    case PT_BOOL: {
-        bool v;
-        memcpy(&v, base + e->offset, sizeof v);
-        *value = v ? 1.0 : 0.0;
-        break;
-    }
-    case PT_ULIMIT_ALL:
-    default:
-        *value = (double)prm->u_limit_deg[0];
-        break;
-    }
-    return PRM_OK;
-}
 
 unsigned prm_count(void)
 {
     return (unsigned)TABLE_LEN;
 }
 
+const prm_info *prm_at(unsigned i)
+{
+    return (i < TABLE_LEN) ? &table[i].info : NULL;
+}
+
 const char *prm_name(unsigned i)
 {
-    return (i < TABLE_LEN) ? table[i].name : NULL;
+    return (i < TABLE_LEN) ? table[i].info.name : NULL;
+}
+
+int prm_index(const char *name)
+{
+    for (size_t i = 0; name != NULL && i < TABLE_LEN; ++i) {
+        const prm_info *e = &table[i].info;
+        if (strcmp(e->name, name) == 0 || (e->alias != NULL && strcmp(e->alias, name) == 0)) {
+            return (int)i;
+        }
+    }
+    return -1;
+}
+
+int prm_index_id(const char id[PRM_NAME_MAX])
+{
+    for (size_t i = 0; id != NULL && i < TABLE_LEN; ++i) {
+        const char *name = table[i].info.name;
+        const size_t n = strlen(name); /* <= PRM_NAME_MAX: test_param_table */
+        if (n <= PRM_NAME_MAX && memcmp(id, name, n) == 0 &&
+            (n == PRM_NAME_MAX || id[n] == '\0')) {
+            return (int)i;
+        }
+    }
+    return -1;
+}
+
+prm_status prm_check(unsigned i, double v)
+{
+    if (i >= TABLE_LEN) {
+        return PRM_E_NAME;
+    }
+    const prm_info *e = &table[i].info;
+    if (!isfinite(v)) {
+        return PRM_E_VALUE;
+    }
+    if (e->type != PRM_TYPE_REAL32 && floor(v) != v) {
+        return PRM_E_VALUE;
+    }
+    const bool lo_ok = e->lo_open ? v > e->lo : v >= e->lo;
+    const bool hi_ok = e->hi_open ? v < e->hi : v <= e->hi;
+    return (lo_ok && hi_ok) ? PRM_OK : PRM_E_VALUE;
+}
+
+prm_status prm_set_at(rac_params *prm, unsigned i, double v)
+{
+    if (i >= TABLE_LEN) {
+        return PRM_E_NAME;
+    }
+    const prm_entry *e = &table[i];
+    if (e->info.when == PRM_WHEN_NEVER) {
+        return PRM_E_READONLY;
+    }
+    const prm_status st = prm_check(i, v);
+    if (st != PRM_OK) {
+        return st;
+    }
+    unsigned char *base = (unsigned char *)prm;
+    switch (e->kind) {
+    case K_U16: {
+        const uint16_t x = (uint16_t)v;
+        memcpy(base + e->offset, &x, sizeof x);
+        break;
+    }
+    case K_BOOL: {
+        const bool x = (v == 1.0);
+        memcpy(base + e->offset, &x, sizeof x);
+        break;
+    }
+    case K_REAL:
+    default: {
+        const rac_real x = (rac_real)v;
+        memcpy(base + e->offset, &x, sizeof x);
+        break;
+    }
+    }
+    return PRM_OK;
+}
+
+prm_status prm_get_at(const rac_params *prm, unsigned i, double *v)
+{
+    if (i >= TABLE_LEN) {
+        return PRM_E_NAME;
+    }
+    const prm_entry *e = &table[i];
+    const unsigned char *base = (const unsigned char *)prm;
+    switch (e->kind) {
+    case K_U16: {
+        uint16_t x;
+        memcpy(&x, base + e->offset, sizeof x);
+        *v = (double)x;
+        break;
+    }
+    case K_BOOL: {
+        bool x;
+        memcpy(&x, base + e->offset, sizeof x);
+        *v = x ? 1.0 : 0.0;
+        break;
+    }
+    case K_REAL:
+    default: {
+        rac_real x;
+        memcpy(&x, base + e->offset, sizeof x);
+        *v = (double)x;
+        break;
+    }
+    }
+    return PRM_OK;
+}
+
+prm_status prm_set(rac_params *prm, const char *name, double value)
+{
+    if (name != NULL && strcmp(name, "u_limit_deg") == 0) {
+        const int first = prm_index("u_limit_ail_deg");
+        for (unsigned k = 0; k < RAC_M; ++k) { /* all or nothing: one range */
+            if (prm_check((unsigned)first + k, value) != PRM_OK) {
+                return PRM_E_VALUE;
+            }
+        }
+        for (unsigned k = 0; k < RAC_M; ++k) {
+            (void)prm_set_at(prm, (unsigned)first + k, value);
+        }
+        return PRM_OK;
+    }
+    const int i = prm_index(name);
+    return (i < 0) ? PRM_E_NAME : prm_set_at(prm, (unsigned)i, value);
+}
+
+prm_status prm_get(const rac_params *prm, const char *name, double *value)
+{
+    const int i = prm_index(name);
+    return (i < 0) ? PRM_E_NAME : prm_get_at(prm, (unsigned)i, value);
+}
+
+bool prm_switched_on(rac_mode mode)
+{
+    return mode == RAC_MODE_IDENTIFYING || mode == RAC_MODE_ACTIVE;
+}
+
+prm_action prm_decide(prm_when when, rac_mode mode, bool neutral)
+{
+    switch (when) {
+    case PRM_WHEN_NOW:
+        return PRM_APPLY_NOW;
+    case PRM_WHEN_SWITCH_ON:
+        return prm_switched_on(mode) ? PRM_APPLY_DEFER : PRM_APPLY_NOW;
+    case PRM_WHEN_DISENGAGED:
+        return (mode == RAC_MODE_OFF && neutral) ? PRM_APPLY_RESTART : PRM_REFUSE_ENGAGED;
+    case PRM_WHEN_NEVER:
+    default:
+        return PRM_REFUSE_READONLY;
+    }
+}
+
+unsigned prm_differences(const rac_params *a, const rac_params *b)
+{
+    unsigned n = 0;
+    for (unsigned i = 0; i < TABLE_LEN; ++i) {
+        double va;
+        double vb;
+        (void)prm_get_at(a, i, &va);
+        (void)prm_get_at(b, i, &vb);
+        n += (va != vb) ? 1u : 0u;
+    }
+    return n;
 }

@@ -2,8 +2,11 @@
  * fake_rac_core.c (TEST FAKE) - a stand-in for the RAC core with the API of
  * rac_controller.h and a two-case design table, so the Linux port (links, loop, main)
  * is tested end to end without the real algorithm. Behaviour, chosen to be checkable
- * from outside: when engaged and not faulted, u[i] = -(i+1) * y[0] degrees (mode ACTIVE);
- * otherwise u = 0. Faulted: mode FAULT. Non-finite y: RAC_E_NONFINITE.
+ * from outside: when engaged and not faulted, u[i] = -(i+1) * r_weight * y[0] degrees,
+ * clipped to +-u_limit_deg[i] (mode ACTIVE); otherwise u = 0. Faulted: mode FAULT.
+ * Non-finite y: RAC_E_NONFINITE. r_weight (a switch-on parameter) and u_limit_deg (an
+ * immediate one) make it visible on the wire when a parameter change takes effect; the
+ * restart of the histories (rac_fault on, then off) sets rep.samples back to 0.
  */
 #include <math.h>
 #include <string.h>
@@ -34,27 +37,40 @@ const rac_design *rac_design_find(const char *name)
     return NULL;
 }
 
+/* Inside the ranges of param_table, different from the real core's (kappa, window). */
 void rac_params_default(rac_params *prm)
 {
     memset(prm, 0, sizeof *prm);
     prm->kappa = 0.5;
     prm->window = 24u;
+    prm->mpe_lambda = 10.0;
     prm->q_weight = 1.0;
     prm->r_weight = 1.0;
     prm->switch_on_g = 0.1;
+    prm->osc_g = 0.05;
+    prm->growth_ratio = 1.5;
+    prm->growth_window_s = 0.5;
+    prm->osc_hold_s = 1.0;
     prm->logoff_g = 0.01;
     prm->logoff_time_s = 1.0;
     for (unsigned i = 0; i < RAC_M; ++i) {
-        prm->u_limit_deg[i] = 10.0;
+        prm->u_limit_deg[i] = 30.0; /* wider than the wire range: the port's clip shows */
     }
     prm->dt = 1.0 / 80.0;
+    prm->guard_regularise = true;
     prm->theta_trust = 0.5;
+    prm->fade_time_s = 0.25;
+    prm->diverge_ratio = 2.0;
+    prm->stfa_window = 40u;
+    prm->select_min_samples = 16u;
+    prm->select_threshold = 10.0;
 }
 
+/* The real core's rules for kappa and window, and one of its cross-field rules. */
 rac_status rac_params_check(const rac_params *prm)
 {
     if (!(prm->kappa > 0.0 && prm->kappa < 1.0) || prm->window == 0u ||
-        prm->window > RAC_S_MAX) {
+        prm->window > RAC_S_MAX || prm->osc_g > prm->switch_on_g) {
         return RAC_E_RANGE;
     }
     return RAC_OK;
@@ -99,6 +115,7 @@ void rac_fault(rac_controller *c, bool active)
         c->mode = RAC_MODE_FAULT;
     } else if (c->mode == RAC_MODE_FAULT) {
         c->mode = c->engaged ? RAC_MODE_ARMED : RAC_MODE_OFF;
+        c->rep.samples = 0u; /* as the real core restarts its histories */
     }
     refresh_report(c);
 }
@@ -120,7 +137,9 @@ rac_status rac_step(rac_controller *c, const rac_real *y, rac_real *u_deg)
     c->mode = RAC_MODE_ACTIVE;
     refresh_report(c);
     for (unsigned i = 0; i < RAC_M; ++i) {
-        u_deg[i] = -(rac_real)(i + 1u) * y[0];
+        const rac_real lim = c->prm.u_limit_deg[i];
+        const rac_real u = -(rac_real)(i + 1u) * c->prm.r_weight * y[0];
+        u_deg[i] = u > lim ? lim : (u < -lim ? -lim : u);
     }
     return RAC_OK;
 }
