@@ -66,6 +66,7 @@ class Params:
     theta_trust: float = 0.2
     fade_time_s: float = 0.25
     guard_divergence: bool = True
+    mpe_qr: bool = False      # eq 2.33 by QR on the window instead of Cholesky on Phi Phi^T
     diverge_ratio: float = 2.0
     diverge_grace_s: float = 0.5
     stfa_window: int = 40
@@ -311,13 +312,28 @@ class RacReference:
         resid = Yw - self.theta @ Phi
         G = Phi @ Phi.T
         rhs = resid @ Phi.T
-        if self.prm.guard_regularise:
-            lam = self.prm.mpe_lambda * (np.trace(G) / G.shape[0] + 1e-12)
-            G = G + lam * np.eye(G.shape[0])
-            rhs = rhs - lam * (self.theta - self.d.theta0)
-        if not _chol_ok(G, 1e-12):
-            return False
-        dtheta = np.linalg.solve(G, rhs.T).T  # G symmetric positive definite
+        lam = self.prm.mpe_lambda * (np.trace(G) / G.shape[0] + 1e-12)
+        if self.prm.mpe_qr:
+            # the same problem on the data: min ||A dtheta' - B|| with A = [Phi'; sqrt(lam) I],
+            # B = [resid'; -sqrt(lam) (theta - theta0)'], A by QR (the C core's Givens rows);
+            # skipped when min |R_ii| < 1e-6 max |R_ii|
+            a, b = Phi.T, resid.T
+            if self.prm.guard_regularise:
+                sl = np.sqrt(lam)
+                a = np.vstack([a, sl * np.eye(G.shape[0])])
+                b = np.vstack([b, -sl * (self.theta - self.d.theta0).T])
+            qm, rm = np.linalg.qr(a)
+            dr = np.abs(np.diag(rm))
+            if not (dr.max() > 0 and dr.min() >= 1e-6 * dr.max()):
+                return False
+            dtheta = np.linalg.solve(rm, qm.T @ b).T
+        else:
+            if self.prm.guard_regularise:
+                G = G + lam * np.eye(G.shape[0])
+                rhs = rhs - lam * (self.theta - self.d.theta0)
+            if not _chol_ok(G, 1e-12):
+                return False
+            dtheta = np.linalg.solve(G, rhs.T).T  # G symmetric positive definite
         theta = self.theta + self.prm.kappa * dtheta
         if self.prm.guard_bound_adaptation:
             dev = theta - self.d.theta0

@@ -424,3 +424,33 @@ def test_block5_selection_agrees(name: str) -> None:
         assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
     assert picked is not None and names[ref.selected] == vec.case
     assert ctl.case_id == CASE_IDS[vec.case]
+
+
+# --- the QR solve of eq 2.33 (prm.mpe_qr) --------------------------------------------------
+
+@pytest.mark.parametrize("name", ["rac_damage_case2", "rac_logoff"])
+def test_qr_solve_c_and_reference_agree(name: str) -> None:
+    """State-synchronised replay with mpe_qr on: the C core's Givens rows and numpy's
+    Householder QR solve the same regularised least squares; every sample agrees, and the
+    updates are the Cholesky path's to rounding (the problem is the same)."""
+    vec = load_vector(VECTORS[name])
+    prm = dataclasses.replace(vec.params, mpe_qr=True)
+    design = load_design(vec.case)
+    ctl = RacC(design, prm, vec.c_params)
+    ref = RacReference(design, prm)
+    ref_chol = RacReference(design, vec.params)
+    tol_u = U_REL * _scale(vec.u) + U_ABS
+    updates = 0
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        ctl.load_into(ref)
+        ctl.load_into(ref_chol)
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        ref_chol.step(vec.y[k])
+        _assert_step_agrees(k, ctl, ref, u_c, u_r, tol_u)
+        tol_th = U_REL * float(np.abs(ref.theta).max()) + U_ABS
+        assert float(np.abs(ctl.theta - ref.theta).max()) <= tol_th, f"sample {k}"
+        assert float(np.abs(ref_chol.theta - ref.theta).max()) <= 1e3 * tol_th, f"sample {k}"
+        updates += ref.mode in (MODE_IDENTIFYING, MODE_ACTIVE) and \
+            len(ref.win_phi) >= design.nphi // 2
+    assert updates >= MIN_UPDATES

@@ -64,6 +64,7 @@ static const pt_entry params[] = {
     SCALAR(theta_trust),
     SCALAR(fade_time_s),
     SCALAR(guard_divergence),
+    SCALAR(mpe_qr),
     SCALAR(diverge_ratio),
     SCALAR(diverge_grace_s),
     SCALAR(stfa_window),

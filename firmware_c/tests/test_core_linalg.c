@@ -1,7 +1,9 @@
 /*
  * test_core_linalg.c - the core's dense linear algebra (src/core/rac_linalg.h): Cholesky
  * solve residuals and known solutions, leading dimensions, singular / non-finite
- * detection, argument checks; matvec with and without accumulation; rac_all_finite.
+ * detection, argument checks; the Givens QR least squares (exact and against the normal
+ * equations, rank deficiency, bad rows, arguments); matvec with and without accumulation;
+ * rac_all_finite.
  */
 #include <math.h>
 #include <stdint.h>
@@ -232,6 +234,154 @@ static void test_all_finite(void)
     CHECK(!rac_all_finite(v, 4u));
 }
 
+/* ---- Givens QR least squares ------------------------------------------------------- */
+
+#define QM 20u   /* rows of the tall system */
+#define LDR 8u   /* padded: the solver must honour ldr / ldz */
+#ifdef RAC_USE_FLOAT
+#define QR_TOL 2e-3
+#else
+#define QR_TOL 1e-10
+#endif
+
+static void qr_build(rac_real r[N][LDR], rac_real z[N][LDB], rac_real a[QM][N],
+                     rac_real b[QM][NRHS])
+{
+    for (unsigned i = 0; i < N; ++i) {
+        for (unsigned j = 0; j < LDR; ++j) {
+            r[i][j] = (rac_real)-999.0; /* padding: never written by reset or rotations */
+        }
+        for (unsigned j = 0; j < LDB; ++j) {
+            z[i][j] = (rac_real)-999.0;
+        }
+    }
+    rac_qr_reset(&r[0][0], N, LDR, &z[0][0], NRHS, LDB);
+    for (unsigned k = 0; k < QM; ++k) {
+        rac_real row[N];
+        rac_real rhs[NRHS];
+        memcpy(row, a[k], sizeof row);
+        memcpy(rhs, b[k], sizeof rhs);
+        CHECK(rac_qr_add_row(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, row, rhs) == RAC_OK);
+    }
+}
+
+static void test_qr_known_and_normal_equations(void)
+{
+    rac_real a[QM][N];
+    rac_real b[QM][NRHS];
+    rac_real x_true[N][NRHS];
+    for (unsigned k = 0; k < QM; ++k) {
+        for (unsigned j = 0; j < N; ++j) {
+            a[k][j] = (rac_real)urand();
+        }
+    }
+    for (unsigned j = 0; j < N; ++j) {
+        for (unsigned c = 0; c < NRHS; ++c) {
+            x_true[j][c] = (rac_real)urand();
+        }
+    }
+    /* consistent system: the exact solution back */
+    for (unsigned k = 0; k < QM; ++k) {
+        for (unsigned c = 0; c < NRHS; ++c) {
+            double s = 0.0;
+            for (unsigned j = 0; j < N; ++j) {
+                s += (double)a[k][j] * (double)x_true[j][c];
+            }
+            b[k][c] = (rac_real)s;
+        }
+    }
+    rac_real r[N][LDR];
+    rac_real z[N][LDB];
+    qr_build(r, z, a, b);
+    CHECK(rac_qr_solve(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, (rac_real)1e-6) == RAC_OK);
+    for (unsigned j = 0; j < N; ++j) {
+        for (unsigned c = 0; c < NRHS; ++c) {
+            CHECK_NEAR(z[j][c], x_true[j][c], QR_TOL);
+        }
+        CHECK(r[j][N] == (rac_real)-999.0 && z[j][NRHS] == (rac_real)-999.0);
+        CHECK(r[j][j] >= (rac_real)0); /* rotations keep the diagonal non-negative */
+    }
+    /* inconsistent system: the normal equations' solution (Cholesky), to rounding */
+    for (unsigned k = 0; k < QM; ++k) {
+        for (unsigned c = 0; c < NRHS; ++c) {
+            b[k][c] = (rac_real)(b[k][c] + 0.3 * urand());
+        }
+    }
+    qr_build(r, z, a, b);
+    CHECK(rac_qr_solve(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, (rac_real)1e-6) == RAC_OK);
+    rac_real g[N][LDA];
+    rac_real x[N][LDB];
+    for (unsigned i = 0; i < N; ++i) {
+        for (unsigned j = 0; j < N; ++j) {
+            double s = 0.0;
+            for (unsigned k = 0; k < QM; ++k) {
+                s += (double)a[k][i] * (double)a[k][j];
+            }
+            g[i][j] = (rac_real)s;
+        }
+        for (unsigned c = 0; c < NRHS; ++c) {
+            double s = 0.0;
+            for (unsigned k = 0; k < QM; ++k) {
+                s += (double)a[k][i] * (double)b[k][c];
+            }
+            x[i][c] = (rac_real)s;
+        }
+    }
+    CHECK(rac_chol_solve(&g[0][0], N, LDA, &x[0][0], NRHS, LDB, (rac_real)1e-12) == RAC_OK);
+    for (unsigned j = 0; j < N; ++j) {
+        for (unsigned c = 0; c < NRHS; ++c) {
+            CHECK_NEAR(z[j][c], x[j][c], QR_TOL * 10.0);
+        }
+    }
+}
+
+static void test_qr_rank_and_bad_rows(void)
+{
+    rac_real a[QM][N];
+    rac_real b[QM][NRHS];
+    for (unsigned k = 0; k < QM; ++k) {
+        for (unsigned j = 0; j < N; ++j) {
+            a[k][j] = (rac_real)urand();
+        }
+        a[k][3] = a[k][1]; /* two equal columns: rank N - 1 */
+        for (unsigned c = 0; c < NRHS; ++c) {
+            b[k][c] = (rac_real)urand();
+        }
+    }
+    rac_real r[N][LDR];
+    rac_real z[N][LDB];
+    qr_build(r, z, a, b);
+    CHECK(rac_qr_solve(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, (rac_real)1e-6) == RAC_E_SINGULAR);
+    /* fewer rows than unknowns: singular too */
+    rac_qr_reset(&r[0][0], N, LDR, &z[0][0], NRHS, LDB);
+    rac_real row[N] = {1, 2, 3, 4, 5, 6};
+    rac_real rhs[NRHS] = {1, 0, 0};
+    CHECK(rac_qr_add_row(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, row, rhs) == RAC_OK);
+    CHECK(rac_qr_solve(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, (rac_real)1e-6) == RAC_E_SINGULAR);
+    /* a non-finite row is refused and leaves R and Z as they were */
+    rac_real r0[N][LDR];
+    rac_real z0[N][LDB];
+    memcpy(r0, r, sizeof r);
+    memcpy(z0, z, sizeof z);
+    rac_real bad[N] = {1, (rac_real)NAN, 0, 0, 0, 0};
+    rac_real bad_rhs[NRHS] = {0, 0, (rac_real)INFINITY};
+    CHECK(rac_qr_add_row(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, bad, rhs) == RAC_E_NONFINITE);
+    CHECK(rac_qr_add_row(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, row, bad_rhs) == RAC_E_NONFINITE);
+    CHECK(memcmp(r0, r, sizeof r) == 0 && memcmp(z0, z, sizeof z) == 0);
+    /* arguments */
+    CHECK(rac_qr_add_row(NULL, N, LDR, &z[0][0], NRHS, LDB, row, rhs) == RAC_E_ARG);
+    CHECK(rac_qr_add_row(&r[0][0], N, (uint16_t)(N - 1u), &z[0][0], NRHS, LDB, row, rhs) ==
+          RAC_E_ARG);
+    CHECK(rac_qr_add_row(&r[0][0], 0u, LDR, &z[0][0], NRHS, LDB, row, rhs) == RAC_E_ARG);
+    CHECK(rac_qr_solve(NULL, N, LDR, &z[0][0], NRHS, LDB, (rac_real)1e-6) == RAC_E_ARG);
+    CHECK(rac_qr_solve(&r[0][0], N, LDR, &z[0][0], (uint16_t)(LDB + 1u), LDB, (rac_real)1e-6) ==
+          RAC_E_ARG);
+    /* a non-finite factor (a caller's corruption) is reported, not solved */
+    r[2][2] = (rac_real)NAN;
+    CHECK(rac_qr_solve(&r[0][0], N, LDR, &z[0][0], NRHS, LDB, (rac_real)1e-6) == RAC_E_NONFINITE);
+    rac_qr_reset(NULL, N, LDR, &z[0][0], NRHS, LDB); /* no-op, no crash */
+}
+
 int main(void)
 {
     test_solve_known_solution();
@@ -241,5 +391,7 @@ int main(void)
     test_args();
     test_matvec();
     test_all_finite();
+    test_qr_known_and_normal_equations();
+    test_qr_rank_and_bad_rows();
     return test_report("test_core_linalg");
 }

@@ -298,6 +298,43 @@ static void test_window_ring(void)
     CHECK(rac_mpe_error(&g_c) > 0.1);
 }
 
+/* prm.mpe_qr: the same update by Givens QR on the window, plain and regularised, to
+ * rounding; the under-determined plain window is singular for QR too. */
+static void test_qr_solve_is_the_same_update(void)
+{
+    for (int regularise = 0; regularise <= 1; ++regularise) {
+        make_design(0.05);
+        init(32u, regularise != 0, false, 0.2);
+        g_c.prm.mpe_lambda = (rac_real)1; /* a regularisation that lets theta move */
+        fill_window(5u, 32u);
+        static rac_controller chol;
+        chol = g_c;
+        g_c.prm.mpe_qr = true;
+        for (unsigned it = 0; it < 5u; ++it) {
+            CHECK(rac_mpe_update(&chol) == RAC_OK);
+            CHECK(rac_mpe_update(&g_c) == RAC_OK);
+        }
+        const double scale = dist(chol.theta, g_design.theta0);
+        CHECK(scale > 1e-3);                                  /* theta did move */
+        CHECK(dist(g_c.theta, chol.theta) < 1e-9 * scale);    /* to the same place */
+        CHECK_NEAR(g_c.rep.id_error, chol.rep.id_error, 1e-12);
+    }
+    make_design(0.05);
+    init(8u, false, false, 0.2);
+    g_c.prm.mpe_qr = true;
+    fill_window(0u, 8u);
+    CHECK(rac_mpe_update(&g_c) == RAC_E_SINGULAR);
+    /* a non-finite regressor in the window is reported, theta kept */
+    init(32u, true, false, 0.2);
+    g_c.prm.mpe_qr = true;
+    fill_window(0u, 32u);
+    g_c.win_phi[3][2] = (rac_real)NAN;
+    rac_real before[RAC_P_MAX][RAC_NPHI_MAX];
+    memcpy(before, g_c.theta, sizeof before);
+    CHECK(rac_mpe_update(&g_c) == RAC_E_NONFINITE);
+    CHECK(same_values(&before[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
+}
+
 int main(void)
 {
     make_true_model();
@@ -314,5 +351,6 @@ int main(void)
     test_underdetermined_window();
     test_bounded_adaptation();
     test_window_ring();
+    test_qr_solve_is_the_same_update();
     return test_report("test_core_mpe");
 }

@@ -87,7 +87,7 @@ static void test_types_and_when(void)
     static const char *const at_on[] = {"kappa", "mpe_lambda", "q_weight", "r_weight",
                                         "guard_regularise", "guard_trust", "theta_trust",
                                         "guard_input_ref", "guard_divergence",
-                                        "select_min_samp"};
+                                        "select_min_samp", "mpe_qr"};
     static const char *const disengaged[] = {"window", "stfa_window"};
     unsigned seen = 0;
     for (unsigned i = 0; i < sizeof now / sizeof now[0]; ++i, ++seen) {

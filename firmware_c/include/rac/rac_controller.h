@@ -57,6 +57,9 @@ typedef struct {
     rac_real u_limit_deg[RAC_M]; /* command saturation, degrees about trim */
     rac_real dt;               /* sample time, s (1/80) */
     bool guard_regularise;     /* use mpe_lambda */
+    bool mpe_qr;               /* MPE solve by Givens QR on the window (rac_qr_*), not by
+                                  Cholesky on Phi Phi^T: rounding sees cond(Phi), not its
+                                  square; about 8x the flops (off by default) */
     bool guard_bound_adaptation; /* clip theta to a trust region around theta0 */
     rac_real theta_trust;      /* relative trust radius for the bounded adaptation */
     bool guard_input_reference; /* weight u - u* instead of u in eq 2.27 (see rac_mmfr.h) */
@@ -105,6 +108,7 @@ typedef struct {
     /* Work buffers (no stack arrays, no heap). */
     rac_real work_g[RAC_NPHI_MAX][RAC_NPHI_MAX];
     rac_real work_x[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real work_row[RAC_NPHI_MAX];          /* one row of the QR solve (prm.mpe_qr) */
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
     /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */
     rac_real sel_sig[RAC_DESIGN_MAX][RAC_SIG_MAX];

@@ -52,6 +52,7 @@ void rac_params_default(rac_params *prm)
        switch-on (which holds an impact's own transient and the switch-on overshoot, 1.35x on
        lco_case1) is well above anything a working loop reaches (scenarios/faults/). */
     prm->guard_divergence = true;
+    prm->mpe_qr = false;
     prm->diverge_ratio = (rac_real)2.0;
     prm->diverge_grace_s = (rac_real)0.5;
     prm->stfa_window = 40u;            /* the report's N = 40 at 80 Hz */

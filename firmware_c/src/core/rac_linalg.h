@@ -32,6 +32,28 @@
 rac_status rac_chol_solve(rac_real *a, uint16_t n, uint16_t lda, rac_real *b, uint16_t nrhs,
                           uint16_t ldb, rac_real min_pivot_rel);
 
+/*
+ * Least squares min ||A X - B|| by Givens rotations, one row of [A | B] at a time (the
+ * square-root information form): the caller owns R (n x n, upper triangle used, leading
+ * dimension ldr) and Z (n x nrhs, leading dimension ldz), zeroed by rac_qr_reset;
+ * rac_qr_add_row rotates the row a (n values) with right-hand side b (nrhs values) into them,
+ * overwriting a and b; rac_qr_solve overwrites Z by X.
+ * Why, beside Cholesky: the same solution as the normal equations A'A X = A'B in exact
+ * arithmetic, but it works on A, so rounding sees cond(A) and not cond(A)^2 (the MPE's
+ * closed-loop window, where Phi Phi' is close to singular). No memory beyond R and Z, rows in
+ * any number and order.
+ * Conditioning check: min |R_ii| below min_diag_rel * max |R_ii| (an estimate of 1/cond(A))
+ * is RAC_E_SINGULAR, and X is not formed.
+ * O(3 n^2 + 4 n nrhs) flops per row (n square roots), O(n^2 nrhs / 2) for the solve.
+ */
+void rac_qr_reset(rac_real *r, uint16_t n, uint16_t ldr, rac_real *z, uint16_t nrhs,
+                  uint16_t ldz);
+/* RAC_E_NONFINITE (R and Z untouched) when a or b holds a NaN or an infinity. */
+rac_status rac_qr_add_row(rac_real *r, uint16_t n, uint16_t ldr, rac_real *z, uint16_t nrhs,
+                          uint16_t ldz, rac_real *a, rac_real *b);
+rac_status rac_qr_solve(const rac_real *r, uint16_t n, uint16_t ldr, rac_real *z, uint16_t nrhs,
+                        uint16_t ldz, rac_real min_diag_rel);
+
 /* y = M x (+ y if accumulate); M is rows x cols with leading dimension ld. */
 void rac_matvec(const rac_real *m, uint16_t rows, uint16_t cols, uint16_t ld,
                 const rac_real *x, rac_real *y, bool accumulate);

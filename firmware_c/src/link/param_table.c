@@ -70,6 +70,7 @@ static const prm_entry table[] = {
     U16("select_min_samp", "select_min_samples", select_min_samples, PRM_WHEN_SWITCH_ON, 4.0,
         (double)RAC_STFA_N_MAX),
     REAL(select_threshold, PRM_WHEN_NOW, 0.0, SHUT, BIG, SHUT),
+    FLAG("mpe_qr", NULL, mpe_qr, PRM_WHEN_SWITCH_ON),
     /* the loop period is fixed at 80 Hz by the plant: listed, not settable */
     REAL(dt, PRM_WHEN_NEVER, DT_80HZ, SHUT, DT_80HZ, SHUT),
 };
