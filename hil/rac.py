@@ -374,8 +374,9 @@ class RacC:
     # --- internal state (read only) -------------------------------------------------
     def state_vec(self, which: str) -> Array:
         """Y, Yhat, W, phi_prev, win_phi, win_y, u_last, env_hist, engaged, fault, fade,
-        env, stable_samples, osc_samples, since_on, env_ref, diverged (see rac_py_state_vec
-        in rac_py.h); win_* as (count, n) arrays."""
+        env, stable_samples, osc_samples, since_on, env_ref, diverged, hist_fill, logoff_sq,
+        logoff_mat, mpe_pending (see rac_py_state_vec in rac_py.h); win_* as (count, n)
+        arrays."""
         lib = self._lib
         n = lib.rac_py_state_vec(self._buf, which.encode(), None, 0)
         if n < 0:
@@ -412,6 +413,18 @@ class RacC:
         ref.since_on = int(self.state_vec("since_on")[0])
         ref.env_ref = float(self.state_vec("env_ref")[0])
         ref.diverged = bool(self.state_vec("diverged")[0])
+        ref.hist_fill = int(self.state_vec("hist_fill")[0])
+        ref.logoff_sq = int(self.state_vec("logoff_sq")[0])
+        pq = ref.d.p * ref.d.q
+        ref.logoff_mat = self.state_vec("logoff_mat").reshape(pq, pq)
+        # an MPE update under way: its window is the one the C core holds now (the next step
+        # pushes a sample before it finishes), so the reference redoes the solve on it
+        ref.mpe_snap = None
+        if self.state_vec("mpe_pending")[0]:
+            phi, yw = np.array(ref.win_phi).T, np.array(ref.win_y).T
+            dtheta = ref.dtheta_of(phi, yw)
+            if dtheta is not None:
+                ref.mpe_snap = (phi, yw, dtheta)
         # block 8 (switch-on) state, where the reference has it
         if hasattr(ref, "peaks"):
             ref.peaks = [float(v) for v in self.state_vec("env_hist")]

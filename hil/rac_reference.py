@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 
 SWITCH_NONE, SWITCH_IMPACT, SWITCH_GROWING, SWITCH_SUSTAINED = range(4)
+LOGOFF_SQUARINGS = 6  # block 9: (J_p + I_p alpha)^(2^6), one squaring per step
 PEAK_WINDOW_S = 0.25  # block 8's peak windows for the growth test
 ENV_HIST = 80  # samples of |wing-tip accel| block 8 keeps
 MODE_OFF, MODE_ARMED, MODE_IDENTIFYING, MODE_ACTIVE, MODE_LOGGED_OFF, MODE_FAULT = range(6)
@@ -129,6 +130,7 @@ class RacReference:
         self.win_y: list[Array] = []
         self.phi_prev: Array | None = None
         self.hist_fill = 0
+        self.mpe_snap: tuple[Array, Array, Array] | None = None  # block 6 update under way
         self.mode = MODE_OFF
         self.id_state = ID_NONE
         self.id_error = 1.0
@@ -146,6 +148,8 @@ class RacReference:
         self.fade = 0.0           # 1 -> 0: the last command faded out (fault, disengage, log-off)
         self.u_last = np.zeros(design.m)
         self.stable_samples = 0   # block 9
+        self.logoff_sq = 0        # ... squarings done of the stability test under way
+        self.logoff_mat = np.zeros((0, 0))
         self.n_nonfinite = 0
         self.env_ref = 0.0        # guard_divergence: envelope peak over the grace
         self.since_on = 0
@@ -186,6 +190,7 @@ class RacReference:
         self.u_last = np.zeros(d.m)
         self.win_phi, self.win_y = [], []
         self.phi_prev = None
+        self.mpe_snap = None
         self.hist_fill = 0  # samples in Y since the reset; phi enters the window at q
         self.env = 0.0
         self.peaks = []
@@ -198,19 +203,26 @@ class RacReference:
         return self.u_last * self.fade
 
     # --- block 9: log-off -------------------------------------------------------------
-    def identified_open_loop_stable(self) -> bool:
-        """||(J_p + I_p alpha)^64||_F^2 < 0.25, by six squarings (overflow guard 1e12)."""
+    def open_loop_test_step(self) -> bool:
+        """One step of block 9's test ||(J_p + I_p alpha)^64||_F^2 < 0.25: one of its six
+        squarings per control step (the C core's cost split), the first on theta as it is
+        then; True only on the sixth with a stable result; norm^2 >= 1e12 ends it unstable."""
         d = self.d
         p, pq = d.p, d.p * d.q
-        mat = np.zeros((pq, pq))
-        mat[:p] = self.theta[:, :pq]
-        mat[p:, :pq - p] = np.eye(pq - p)
-        norm2 = 0.0
-        for _ in range(6):
-            mat = mat @ mat
-            norm2 = float(np.sum(mat * mat))
-            if not norm2 < 1e12:
-                return False
+        if self.logoff_sq == 0:
+            mat = np.zeros((pq, pq))
+            mat[:p] = self.theta[:, :pq]
+            mat[p:, :pq - p] = np.eye(pq - p)
+            self.logoff_mat = mat
+        self.logoff_mat = self.logoff_mat @ self.logoff_mat
+        norm2 = float(np.sum(self.logoff_mat * self.logoff_mat))
+        self.logoff_sq += 1
+        if not norm2 < 1e12:
+            self.logoff_sq = 0
+            return False
+        if self.logoff_sq < LOGOFF_SQUARINGS:
+            return False
+        self.logoff_sq = 0
         return norm2 < 0.25
 
     # --- block 5: initial model from the wing-tip signature (rac_set_database) ---------
@@ -247,6 +259,7 @@ class RacReference:
         if d is not self.d:
             self.d = d
             self.theta = d.theta0.copy()
+            self.mpe_snap = None  # an update under way was for the theta replaced here
             self.Yhat = self.Y.copy()
 
     # --- block 8: switch-on ----------------------------------------------------------
@@ -295,7 +308,13 @@ class RacReference:
 
     # --- block 6: MPE (eqs 2.31-2.34) -------------------------------------------------
     def mpe_update(self) -> bool:
-        """Eq 2.34, theta += kappa * dtheta, with dtheta from eq 2.33.
+        """Eq 2.34, theta += kappa * dtheta, with dtheta from eq 2.33: mpe_begin then
+        mpe_finish at once. Returns whether it ran."""
+        return self.mpe_begin() and self.mpe_finish()
+
+    def dtheta_of(self, Phi: Array, Yw: Array) -> Array | None:
+        """dtheta of eq 2.33 on the window (Phi, Yw) at the current theta, or None when the
+        C core's solve would refuse it.
 
         Guard (guard_regularise): dtheta minimises ||Y - theta Phi||^2 + lam ||theta - theta0||^2
         over the step, i.e. dtheta = [(Y - theta Phi) Phi^T - lam (theta - theta0)]
@@ -305,10 +324,8 @@ class RacReference:
         this is the report's plain eq 2.33.
         The solve is the C core's: a Cholesky factor whose pivots must stay above 1e-12 of
         the largest diagonal entry; otherwise (plain eq 2.33 on closed-loop data, where
-        Phi Phi^T is singular) the update is skipped and theta kept. Returns whether it ran.
+        Phi Phi^T is singular) the update is skipped and theta kept.
         """
-        Phi = np.array(self.win_phi).T  # (nphi, s)
-        Yw = np.array(self.win_y).T  # (p, s)
         resid = Yw - self.theta @ Phi
         G = Phi @ Phi.T
         rhs = resid @ Phi.T
@@ -325,15 +342,34 @@ class RacReference:
             qm, rm = np.linalg.qr(a)
             dr = np.abs(np.diag(rm))
             if not (dr.max() > 0 and dr.min() >= 1e-6 * dr.max()):
-                return False
-            dtheta = np.linalg.solve(rm, qm.T @ b).T
-        else:
-            if self.prm.guard_regularise:
-                G = G + lam * np.eye(G.shape[0])
-                rhs = rhs - lam * (self.theta - self.d.theta0)
-            if not _chol_ok(G, 1e-12):
-                return False
-            dtheta = np.linalg.solve(G, rhs.T).T  # G symmetric positive definite
+                return None
+            return np.linalg.solve(rm, qm.T @ b).T
+        if self.prm.guard_regularise:
+            G = G + lam * np.eye(G.shape[0])
+            rhs = rhs - lam * (self.theta - self.d.theta0)
+        if not _chol_ok(G, 1e-12):
+            return None
+        return np.linalg.solve(G, rhs.T).T  # G symmetric positive definite
+
+    def mpe_begin(self) -> bool:
+        """The first step of an update (the C core's rac_mpe_begin, the factor): the window
+        as it is now is the update's; with mpe_qr the whole solve is made now. False when
+        the solve is refused (nothing pending)."""
+        Phi = np.array(self.win_phi).T  # (nphi, s)
+        Yw = np.array(self.win_y).T  # (p, s)
+        dtheta = self.dtheta_of(Phi, Yw)
+        if dtheta is None:
+            return False
+        self.mpe_snap = (Phi, Yw, dtheta)
+        return True
+
+    def mpe_finish(self) -> bool:
+        """The second step (rac_mpe_finish): theta += kappa dtheta from the snapshot window
+        (theta has not changed since mpe_begin), the trust region, and id_error over the
+        snapshot window (with mpe_qr over the window as it is now, like the C core)."""
+        assert self.mpe_snap is not None
+        Phi, Yw, dtheta = self.mpe_snap
+        self.mpe_snap = None
         theta = self.theta + self.prm.kappa * dtheta
         if self.prm.guard_bound_adaptation:
             dev = theta - self.d.theta0
@@ -342,6 +378,8 @@ class RacReference:
             if nd > rad:
                 theta = self.d.theta0 + dev * (rad / nd)
         self.theta = theta
+        if self.prm.mpe_qr:
+            Phi, Yw = np.array(self.win_phi).T, np.array(self.win_y).T
         pred = self.theta @ Phi
         self.id_error = float(np.linalg.norm(Yw - pred) / max(np.linalg.norm(Yw), 1e-9))
         return True
@@ -403,6 +441,8 @@ class RacReference:
             self.select_pending = self.stfa is not None
             self.since_on, self.env_ref = 0, 0.0
             self.stable_samples = 0
+            self.logoff_sq = 0
+            self.mpe_snap = None  # left over from an earlier switched-on period
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d
@@ -411,7 +451,11 @@ class RacReference:
         u = np.zeros(m)
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             if len(self.win_phi) >= d.nphi // 2:
-                if self.mpe_update():
+                # block 6 over two steps, like the C core: the solve begun on one (from its
+                # window), theta updated on the next: 40 Hz updates
+                if self.mpe_snap is None:
+                    self.mpe_begin()
+                elif self.mpe_finish():
                     self.id_state = ID_CONVERGED if self.id_error < 0.05 else ID_CONVERGING
                     if self.id_error < 0.05:
                         self.mode = MODE_ACTIVE
@@ -420,8 +464,9 @@ class RacReference:
             self.estimator_update(u)
             # block 9: log off when stable long enough and the identified open loop is stable
             self.stable_samples = self.stable_samples + 1 if self.env < self.prm.logoff_g else 0
-            if self.stable_samples * self.prm.dt >= self.prm.logoff_time_s \
-                    and self.identified_open_loop_stable():
+            if self.stable_samples * self.prm.dt < self.prm.logoff_time_s:
+                self.logoff_sq = 0  # a test under way is void once the wing is not quiet
+            elif self.open_loop_test_step():
                 self.mode = MODE_LOGGED_OFF
                 self.fade = 1.0
             self.u_last = u.copy()

@@ -545,6 +545,8 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
         count = nw * p;
     } else if (strcmp(which, "env_hist") == 0) {
         count = c->env_count;
+    } else if (strcmp(which, "logoff_mat") == 0) {
+        count = pq * pq; /* block 9's test under way: the matrix after logoff_sq squarings */
     } else {
         count = 1u;
         if (strcmp(which, "engaged") == 0) {
@@ -565,6 +567,12 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
             scalar = (double)c->env_ref;
         } else if (strcmp(which, "diverged") == 0) {
             scalar = c->diverged ? 1.0 : 0.0;
+        } else if (strcmp(which, "hist_fill") == 0) {
+            scalar = (double)c->hist_fill;
+        } else if (strcmp(which, "logoff_sq") == 0) {
+            scalar = (double)c->logoff_sq;
+        } else if (strcmp(which, "mpe_pending") == 0) {
+            scalar = c->mpe_pending ? 1.0 : 0.0;
         } else {
             return RAC_PY_E_NAME;
         }
@@ -585,6 +593,12 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
         for (unsigned j = 0u; j < nw; ++j) {
             for (unsigned i = 0u; i < p; ++i) {
                 out[j * p + i] = (double)c->win_y[win_slot(c, j)][i];
+            }
+        }
+    } else if (strcmp(which, "logoff_mat") == 0) {
+        for (unsigned i = 0u; i < pq; ++i) {
+            for (unsigned j = 0u; j < pq; ++j) {
+                out[i * pq + j] = (double)c->work_m[0][i][j];
             }
         }
     } else if (strcmp(which, "env_hist") == 0) {

@@ -91,8 +91,9 @@ int rac_py_design_matrix(const void *buf, const char *which, double *out, unsign
  * reference: "Y", "Yhat" (pq), "W" (m(q-1)), "phi_prev" (nphi, or empty before the first
  * regressor), "win_phi" (count x nphi) and "win_y" (count x p), the MPE window oldest
  * column first, "u_last" (m), "env_hist" (block 8's per-sample wing-tip peaks, oldest
- * first), and the scalars "engaged", "fault", "fade", "env", "stable_samples",
- * "osc_samples", "since_on", "env_ref", "diverged". Returns the element count (with
+ * first), "logoff_mat" (pq x pq: block 9's test under way), and the scalars "engaged",
+ * "fault", "fade", "env", "stable_samples", "osc_samples", "since_on", "env_ref",
+ * "diverged", "hist_fill", "logoff_sq", "mpe_pending". Returns the element count (with
  * out == NULL: the count only); RAC_E_ARG if n is smaller, RAC_PY_E_NAME for another name.
  */
 int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n);

@@ -582,8 +582,9 @@ static void test_logoff(void)
     CHECK(g_modes[5] == RAC_MODE_IDENTIFYING || g_modes[5] == RAC_MODE_ACTIVE);
     /* the envelope decays with 0.25 s: 2 g -> 0.05 g in 0.25 ln(40) s = 74 samples */
     CHECK(quiet >= 5u + 72u && quiet <= 5u + 76u);
-    /* log-off after logoff_time_s = 2 s (160 samples) below logoff_g */
-    CHECK(logoff >= quiet + 158u && logoff <= quiet + 160u);
+    /* log-off after logoff_time_s = 2 s (160 samples) below logoff_g, and the 5 more steps
+       block 9's stability test takes (one of its six squarings per step) */
+    CHECK(logoff >= quiet + 163u && logoff <= quiet + 165u);
     for (unsigned k = 6; k < logoff; ++k) {
         CHECK(g_modes[k] == RAC_MODE_IDENTIFYING || g_modes[k] == RAC_MODE_ACTIVE);
     }

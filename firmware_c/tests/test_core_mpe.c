@@ -176,12 +176,17 @@ static void test_plain_converges_geometrically(void)
         if (e_prev > 1e-9) {
             CHECK_NEAR(e / e_prev, 0.7, 1e-4); /* theta += kappa (theta_true - theta) */
         }
-        CHECK((double)g_c.rep.id_error <= id_prev * (1.0 + 1e-9));
-        CHECK_NEAR(g_c.rep.id_error, rac_mpe_error(&g_c), 1e-15);
-        id_prev = (double)g_c.rep.id_error;
+        /* the reported error comes from the window's running sums (a difference of sums:
+           in double its floor is sqrt(1e-16 sum|y|^2 / sum|y|^2) ~ 1e-8); the direct pass
+           rac_mpe_error is the definition */
+        const double direct = (double)rac_mpe_error(&g_c);
+        CHECK_NEAR(g_c.rep.id_error, direct, 1e-7);
+        CHECK(direct <= id_prev * (1.0 + 1e-9));
+        id_prev = direct;
         e_prev = e;
     }
     CHECK(e_prev < 1e-6 * e_start); /* 0.7^40 = 6.4e-7 */
+    CHECK(rac_mpe_error(&g_c) < 1e-6);
     CHECK(g_c.rep.id_error < 1e-6);
     CHECK(g_c.rep.id_error < (rac_real)0.05); /* the controller's ACTIVE threshold */
 }
@@ -335,6 +340,56 @@ static void test_qr_solve_is_the_same_update(void)
     CHECK(same_values(&before[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
 }
 
+/* The running sums rac_mpe_push keeps equal the window's own sums: after every push, and
+ * after a transient 1e4 times larger has left the window (the accumulator's refresh bounds
+ * the sliding sums' rounding to one window). */
+static void test_running_sums(void)
+{
+    make_design(0.05);
+    init(16u, true, false, 0.2);
+    double worst = 0.0;
+    for (unsigned k = 0; k < NSAMP; ++k) {
+        rac_real phi[NPHI];
+        rac_real y[P];
+        const double scale = (k >= 8u && k < 12u) ? 1e4 : 1.0; /* a transient */
+        for (unsigned i = 0; i < NPHI; ++i) {
+            phi[i] = (rac_real)(scale * (double)g_phi[k][i]);
+        }
+        for (unsigned r = 0; r < P; ++r) {
+            y[r] = (rac_real)(scale * (double)g_y[k][r]);
+        }
+        rac_mpe_push(&g_c, phi, y);
+        if (k < 40u) {
+            continue; /* the transient left the window at k = 27; refreshed by k = 32 */
+        }
+        double yy = 0.0;
+        for (unsigned j = 0; j < g_c.win_count; ++j) {
+            for (unsigned r = 0; r < P; ++r) {
+                yy += (double)g_c.win_y[j][r] * (double)g_c.win_y[j][r];
+            }
+        }
+        worst = fmax(worst, fabs((double)g_c.mpe_yy - yy) / yy);
+        for (unsigned i = 0; i < NPHI; ++i) {
+            for (unsigned jj = 0; jj <= i; ++jj) {
+                double gs = 0.0;
+                for (unsigned j = 0; j < g_c.win_count; ++j) {
+                    gs += (double)g_c.win_phi[j][i] * (double)g_c.win_phi[j][jj];
+                }
+                const double got = (double)g_c.mpe_g[i * (i + 1u) / 2u + jj];
+                worst = fmax(worst, fabs(got - gs) / (fabs(gs) + 1e-3));
+            }
+            for (unsigned r = 0; r < P; ++r) {
+                double sy = 0.0;
+                for (unsigned j = 0; j < g_c.win_count; ++j) {
+                    sy += (double)g_c.win_phi[j][i] * (double)g_c.win_y[j][r];
+                }
+                worst = fmax(worst, fabs((double)g_c.mpe_sy[i][r] - sy) / (fabs(sy) + 1e-3));
+            }
+        }
+    }
+    CHECK(worst < 1e-12); /* without the refresh: the transient's 1e8 x eps would stay */
+}
+
 int main(void)
 {
     make_true_model();
@@ -352,5 +407,6 @@ int main(void)
     test_bounded_adaptation();
     test_window_ring();
     test_qr_solve_is_the_same_update();
+    test_running_sums();
     return test_report("test_core_mpe");
 }

@@ -100,6 +100,19 @@ typedef struct {
     rac_real win_phi[RAC_S_MAX][RAC_NPHI_MAX];
     rac_real win_y[RAC_S_MAX][RAC_P_MAX];
     rac_real phi_prev[RAC_NPHI_MAX];        /* phi_{k-1}, pairs with y_k */
+    /* The window's running sums (rac_mpe_push): G = sum phi phi^T (packed lower triangle),
+       Sy = sum phi y^T; and the accumulator that rebuilds them from scratch every s columns. */
+    rac_real mpe_g[RAC_TRI_MAX];
+    rac_real mpe_sy[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real acc_g[RAC_TRI_MAX];
+    rac_real acc_sy[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real mpe_yy, acc_yy;                /* sum |y|^2 over the window / the accumulator */
+    /* An MPE update under way (rac_mpe_begin -> rac_mpe_finish on the next step): the sums
+       it works on, lam, G's diagonal, G theta^T. */
+    rac_real snap_sy[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real snap_yy, snap_lam;
+    rac_real work_diag[RAC_NPHI_MAX];
+    rac_real work_gt[RAC_NPHI_MAX][RAC_P_MAX];
     rac_real env_now;                       /* decaying peak of |wing-tip accel| (blocks 8, 9) */
     rac_real env_hist[RAC_ENV_HIST];        /* max |wing-tip accel| of the last samples */
     rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
@@ -121,14 +134,17 @@ typedef struct {
     rac_id_state id_state;
     uint16_t nphi;
     uint16_t win_head, win_count;
+    uint16_t acc_count;                     /* columns in acc_g / acc_sy */
     uint16_t env_head, env_count;
     uint16_t n_table;
     uint16_t n_sel;                         /* designs with this controller's p and q */
     uint16_t sel_index[RAC_DESIGN_MAX];     /* block 5 row -> index into table */
     uint8_t p, q;
     uint8_t hist_fill;                      /* samples in Y since the last reset (<= q) */
+    uint8_t logoff_sq;                      /* block 9: squarings done of the test under way */
     bool engaged;                           /* pilot engage (MAVLink) */
     bool have_phi_prev;                     /* phi_prev holds q samples of history */
+    bool mpe_pending;                       /* rac_mpe_begin done, rac_mpe_finish next step */
     bool fault;
     bool select_pending;                    /* switched on, case not picked yet */
     bool diverged;                          /* guard_divergence fired: no switch-on until

@@ -21,6 +21,7 @@ typedef double rac_real;
 #define RAC_Q_MAX 4u   /* I/O history length (pq >= n for every case) */
 /* Regressor phi_k = [Y_k; u_k; W_k]: p*q + m + m*(q-1) = (p+m)*q. */
 #define RAC_NPHI_MAX ((RAC_P_MAX + RAC_M) * RAC_Q_MAX)
+#define RAC_TRI_MAX (RAC_NPHI_MAX * (RAC_NPHI_MAX + 1) / 2) /* packed symmetric nphi x nphi */
 #define RAC_S_MAX 32u  /* MPE data window (samples) */
 #define RAC_ENV_HIST 80u /* block 8's envelope history (samples): 1 s at 80 Hz */
 

@@ -17,6 +17,7 @@
 #include "rac_mpe.h"
 
 #define RAC_ID_CONVERGED_ERR ((rac_real)0.05)
+#define RAC_LOGOFF_SQUARINGS 6u /* block 9: (J_p + I_p alpha)^(2^6) */
 #define RAC_PEAK_WINDOW_S ((rac_real)0.25) /* block 8's peak windows for the growth test */
 /* Block 5: noise variance of the wing-tip accelerometers, subtracted in the frequency
    regression: 0.003 g white noise and the 0.001 g quantum of the DBC (uniform, q^2/12). */
@@ -107,8 +108,8 @@ static void reset_histories(rac_controller *c)
     for (uint16_t i = 0u; i < RAC_M; ++i) {
         c->u_last[i] = (rac_real)0;
     }
-    c->win_head = 0u;
-    c->win_count = 0u;
+    rac_mpe_reset(c); /* the window and its running sums */
+    c->mpe_pending = false;
     c->have_phi_prev = false;
     c->hist_fill = 0u;
     c->env_now = (rac_real)0;
@@ -120,6 +121,7 @@ static void reset_histories(rac_controller *c)
 /* theta = the design in use's theta0 (init, block 5's pick, the MMFR divergence guard). */
 static void theta_from_database(rac_controller *c)
 {
+    c->mpe_pending = false; /* an update under way was for the theta replaced here */
     for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
         for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
             c->theta[r][i] = c->design->theta0[r][i];
@@ -160,6 +162,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->fault = false;
     c->fade = (rac_real)0;
     c->stable_samples = 0u;
+    c->logoff_sq = 0u;
     c->rep.switch_cause = RAC_SWITCH_NONE;
     c->rep.selected = RAC_SELECT_NO_MATCH;
     c->rep.select_residual = (rac_real)0;
@@ -286,39 +289,53 @@ const rac_report *rac_get_report(const rac_controller *c)
     return &c->rep;
 }
 
-/* Block 9's stability test of the identified open loop: ||(J_p + I_p alpha)^64||_F < 0.5. */
-static bool identified_open_loop_stable(rac_controller *c)
+/*
+ * Block 9's stability test of the identified open loop, ||(J_p + I_p alpha)^64||_F^2 < 0.25,
+ * by six squarings, one per control step: a whole test (6 x (pq)^3 multiply-adds) in one
+ * step would cost more than the rest of the step together (35k instructions on a Cortex-M7,
+ * docs/firmware.md). The first squaring takes theta as it is then; the verdict comes with the
+ * sixth, 5 samples (62 ms) later, against a log-off time of seconds. Returns true only on the
+ * step that completes a test with a stable result; an overflow (norm^2 >= 1e12) ends a test
+ * as unstable at once. The next test starts from the theta of its own first step.
+ */
+static bool open_loop_test_step(rac_controller *c)
 {
     const uint16_t pq = (uint16_t)(c->p * c->q);
     rac_real(*m)[RAC_P_MAX * RAC_Q_MAX] = c->work_m[0];
     rac_real(*t)[RAC_P_MAX * RAC_Q_MAX] = c->work_m[1];
-    for (uint16_t i = 0u; i < pq; ++i) {
-        for (uint16_t j = 0u; j < pq; ++j) {
-            m[i][j] = (i < c->p) ? c->theta[i][j] : ((j + c->p == i) ? (rac_real)1 : (rac_real)0);
+    if (c->logoff_sq == 0u) {
+        for (uint16_t i = 0u; i < pq; ++i) {
+            for (uint16_t j = 0u; j < pq; ++j) {
+                m[i][j] = (i < c->p) ? c->theta[i][j]
+                                     : ((j + c->p == i) ? (rac_real)1 : (rac_real)0);
+            }
         }
     }
     rac_real norm2 = (rac_real)0;
-    for (uint16_t sq = 0u; sq < 6u; ++sq) {
-        norm2 = (rac_real)0;
-        for (uint16_t i = 0u; i < pq; ++i) {
-            for (uint16_t j = 0u; j < pq; ++j) {
-                rac_real s = (rac_real)0;
-                for (uint16_t k = 0u; k < pq; ++k) {
-                    s += m[i][k] * m[k][j];
-                }
-                t[i][j] = s;
-                norm2 += s * s;
+    for (uint16_t i = 0u; i < pq; ++i) {
+        for (uint16_t j = 0u; j < pq; ++j) {
+            rac_real s = (rac_real)0;
+            for (uint16_t k = 0u; k < pq; ++k) {
+                s += m[i][k] * m[k][j];
             }
-        }
-        if (!(norm2 < (rac_real)1e12)) {
-            return false;
-        }
-        for (uint16_t i = 0u; i < pq; ++i) {
-            for (uint16_t j = 0u; j < pq; ++j) {
-                m[i][j] = t[i][j];
-            }
+            t[i][j] = s;
+            norm2 += s * s;
         }
     }
+    for (uint16_t i = 0u; i < pq; ++i) {
+        for (uint16_t j = 0u; j < pq; ++j) {
+            m[i][j] = t[i][j];
+        }
+    }
+    c->logoff_sq++;
+    if (!(norm2 < (rac_real)1e12)) {
+        c->logoff_sq = 0u;
+        return false;
+    }
+    if (c->logoff_sq < RAC_LOGOFF_SQUARINGS) {
+        return false;
+    }
+    c->logoff_sq = 0u;
     return norm2 < (rac_real)0.25;
 }
 
@@ -467,6 +484,8 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->id_state = RAC_ID_INITIAL_MODEL;
         c->rep.switch_on_sample = c->rep.samples;
         c->stable_samples = 0u;
+        c->logoff_sq = 0u;
+        c->mpe_pending = false; /* left over from an earlier switched-on period */
         estimator_from_data(c);
         c->select_pending = c->n_table > 0u;
         c->since_on = 0u;
@@ -483,8 +502,17 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     rac_status st = RAC_OK;
     if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
         if (c->win_count >= c->nphi / 2u) {
-            st = rac_mpe_update(c);
-            if (st == RAC_OK) {
+            /* Block 6 over two steps (rac_mpe.h): the factor on one, the solve and the
+               update of theta on the next, so that no step carries a whole update: the MPE
+               updates theta at 40 Hz, each from the window of the step before. */
+            if (!c->mpe_pending) {
+                st = rac_mpe_begin(c);
+                c->mpe_pending = st == RAC_OK;
+            } else {
+                c->mpe_pending = false;
+                st = rac_mpe_finish(c);
+            }
+            if (st == RAC_OK && !c->mpe_pending) {
                 const bool conv = c->rep.id_error < RAC_ID_CONVERGED_ERR;
                 c->id_state = conv ? RAC_ID_CONVERGED : RAC_ID_CONVERGING;
                 if (conv) {
@@ -509,8 +537,9 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         rac_mmfr_estimator(c, u);
         /* Block 9: log off when stable long enough and the identified open loop is stable. */
         c->stable_samples = (c->env_now < c->prm.logoff_g) ? c->stable_samples + 1u : 0u;
-        if ((rac_real)c->stable_samples * c->prm.dt >= c->prm.logoff_time_s &&
-            identified_open_loop_stable(c)) {
+        if ((rac_real)c->stable_samples * c->prm.dt < c->prm.logoff_time_s) {
+            c->logoff_sq = 0u; /* a test under way is void once the wing is not quiet */
+        } else if (open_loop_test_step(c)) {
             c->mode = RAC_MODE_LOGGED_OFF;
             c->fade = (rac_real)1;
         }

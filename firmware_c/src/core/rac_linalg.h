@@ -31,6 +31,12 @@
  */
 rac_status rac_chol_solve(rac_real *a, uint16_t n, uint16_t lda, rac_real *b, uint16_t nrhs,
                           uint16_t ldb, rac_real min_pivot_rel);
+/* The two halves of rac_chol_solve, for a caller that spreads a solve over two control
+   steps: the factor (lower triangle of a overwritten, strict upper triangle untouched;
+   O(n^3/6), the same checks) and the substitutions with it (O(n^2 nrhs)). */
+rac_status rac_chol_factor(rac_real *a, uint16_t n, uint16_t lda, rac_real min_pivot_rel);
+rac_status rac_chol_subst(const rac_real *a, uint16_t n, uint16_t lda, rac_real *b,
+                          uint16_t nrhs, uint16_t ldb);
 
 /*
  * Least squares min ||A X - B|| by Givens rotations, one row of [A | B] at a time (the
