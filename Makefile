@@ -7,7 +7,8 @@ PY := $(VENV)/bin/python
 HIL := $(VENV)/bin/hil
 BUILD := build/firmware_c
 APT_PACKAGES := can-utils cmake clang iproute2 kmod qemu-system-x86 linux-image-amd64 busybox-static \
-                cppcheck clang-tidy gcc-multilib libc6-dev-i386
+                cppcheck clang-tidy gcc-multilib libc6-dev-i386 \
+                gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 STAMP := build/.stamps
 
 .PHONY: all setup deps venv build generate check-generated test test-c test-py test-vm demo clean \
@@ -144,7 +145,7 @@ test-c-cov: setup
 
 test-c-quality: lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 
-test: check-generated test-c test-c-quality test-py test-vm
+test: check-generated test-c test-c-quality test-py test-vm firmware-test
 
 demo: build
 	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="
@@ -152,3 +153,5 @@ demo: build
 
 clean:
 	rm -rf build runs
+
+include mk/firmware.mk

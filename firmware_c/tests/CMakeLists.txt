@@ -80,3 +80,6 @@ if(RAC_HAVE_CORE)
     target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/src/core)
   endforeach()
 endif()
+
+# STM32H743 board code against a register model, the flight image's application (docs/firmware.md)
+add_subdirectory(${CMAKE_SOURCE_DIR}/port/stm32h743/test ${CMAKE_CURRENT_BINARY_DIR}/stm32h743)
