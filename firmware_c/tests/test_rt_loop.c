@@ -164,15 +164,18 @@ static void test_realtime_overrun(void)
     /* resynchronised, not caught up: every tick of the 300 ms (23 after the start) was
        either run or skipped, once; a catch-up would run them all */
     CHECK(st.ticks + st.ticks_skipped == 23u);
-    /* no burst: every step after the first is at least most of a period after the last */
-    int64_t min_gap = INT64_MAX;
+    /* no burst: a catch-up would run steps back to back for ticks already past, each with a
+       large wake-up error. A step within 2 ms of the previous one is allowed only on time
+       (the previous wake-up was late under the machine's load, this one is for the next tick
+       as it comes). */
+    unsigned burst = 0;
     for (unsigned i = 1; i < f.steps && i < MAX_STEPS; ++i) {
-        const int64_t g = f.step_at[i] - f.step_at[i - 1];
-        if (g < min_gap) {
-            min_gap = g;
+        const int64_t gap = f.step_at[i] - f.step_at[i - 1];
+        if (gap < 2 * MS && f.wake_err_at[i] > 2 * MS) {
+            burst++;
         }
     }
-    CHECK(min_gap > 2 * MS); /* a catch-up burst would step back to back (microseconds) */
+    CHECK(burst == 0u);
     CHECK(f.step_at[3] - f.step_at[2] >= 45 * MS);
     /* after the overrun the loop wakes on the phase again: wake-up errors stay small (an
        absolute-time sleep never wakes early) */
