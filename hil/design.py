@@ -125,6 +125,13 @@ NPHI_MAX = (P_MAX + M) * Q_MAX
 
 DESIGN_DECAY = 3.0  # 1/s: prescribed decay rate of the closed loop (discount of the LQ design)
 LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing tips
+# Per design point, the surface weight where the common one is too cheap. lco_case4 switches
+# on at the smallest peak of the report's cases (0.44 g), and with the common weight its
+# gains drove the 0.003 g tip-sensor noise into a 0.015 g RMS, 0.08 g peak residual: more
+# than 10 % of that peak (measured on the rig; the loop's linear noise response predicts
+# 0.023-0.029 g RMS). 30x the weight: 0.004 g RMS, suppressed in 0.74 s (docs/
+# controller_design.md, measured over weights 1, 3, 10, 30 and 100).
+LQ_R_SCALE = {"lco_case4": 30.0}
 
 
 def design_case(name: str) -> dict[str, object]:
@@ -146,7 +153,8 @@ def design_case(name: str) -> dict[str, object]:
         loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
                  for a, b, c in design_lq.friction_variants(name, DT)]
         k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT, DESIGN_DECAY,
-                                           np.diag(LQ_R_SURFACES), rdu)
+                                           np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0)),
+                                           rdu)
         method = "lq_full_order"
     # 12 significant digits: the committed table must not depend on the last bits a given
     # BLAS produces, so that `make check-generated` compares like with like.

@@ -4,9 +4,8 @@ pytest plugin: block 8 switches on by itself, then the wing-tip envelope falls b
 its peak within 1.0 s (LCO) or 2.0 s (damage) and stays there.
 
 With the full-order LQ design (hil/design_lq.py, docs/controller_design.md) the wing-tip
-budget holds on every flexible case but LCO case 4, identification (the MPE error below 5 %)
-on every report case; the mid-flight hit is not identified, and the rigid-body case has no
-design yet. Those are strict
+budget and identification (the MPE error below 5 %) hold on every flexible report case; the
+mid-flight hit is not identified, and the rigid-body case has no design yet. Those are strict
 xfails with the measured numbers, so that a better controller turns them into failures to be
 removed (XPASS), and a worse one shows up at once on the cases that pass.
 """
@@ -32,8 +31,7 @@ CASES: dict[str, tuple[float, str | None]] = {
     "lco_case1": (1.0, None),
     "lco_case2": (1.0, None),
     "lco_case3": (1.0, None),
-    "lco_case4": (1.0, "never below 10 % of its 0.44 g switch-on peak: the gains amplify "
-                       "the 0.003 g sensor noise into a 0.015 g RMS, 0.08 g peak residual"),
+    "lco_case4": (1.0, None),      # its own surface weight (hil/design.py LQ_R_SCALE)
     "lco_case5": (1.0, None),
     "lco_rbf": (1.0, "no full-order design for the rigid-body case yet (eq 2.17 LQR): not "
                      "suppressed, roll response 22 % RMS off the FCS-only run"),
