@@ -12,7 +12,8 @@
  * Default mpe_lambda = 1000: the MMFR loop closed on the full plant tolerates little change
  * of theta (a random 1 % change of alpha still destabilises lco_case3 and lco_case4's loops,
  * docs/controller_design.md); with mpe_lambda = 1 the adaptation on closed-loop data
- * destabilised six of the eight report cases, with 100 still two (lco_case1, lco_case4). At
+ * destabilised six of the eight report cases (with the MPE at 80 Hz; at 40 Hz four are never
+ * suppressed, bench/bench_guards.py), with 100 still two (lco_case1, lco_case4). At
  * 1000 theta stays next to theta0: adaptation is all but frozen, the robustness is the
  * offline design's, and the one-step error reports how well the database model predicts.
  * Guard (prm.guard_bound_adaptation): theta is kept within theta_trust * ||theta0||_F of
