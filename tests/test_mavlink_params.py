@@ -349,7 +349,7 @@ def test_changes_while_the_loop_is_switched_on(rig: Rig) -> None:
     assert e is None and v.param_value == 16
     st, _ = rig.step()
     assert st.mode == mav.ASE_CTRL_MODE_OFF              # restarted histories, still off
-    assert "param window=16 (in force, estimation histories restarted)" in rig.stderr()
+    assert "param window=16 (in force, its estimation window restarted)" in rig.stderr()
     # engaged again, the loop switches on with the new parameters and the limit still holds
     rig.engage(True)
     rig.ail.clear()

@@ -575,7 +575,7 @@ static void test_params_session(void)
     CHECK(child_wait(&c, 5000) == 0);
     CHECK(strstr(c.text, "param r_weight=2 (held until the loop is off") != NULL);
     CHECK(strstr(c.text, "1 held parameter change now in force") != NULL);
-    CHECK(strstr(c.text, "param window=8 (in force, estimation histories restarted)"));
+    CHECK(strstr(c.text, "param window=8 (in force, its estimation window restarted)"));
     CHECK(strstr(c.text, " param_sets=3 param_refused=1 ") != NULL);
     peer_close(&gcs);
     peer_close(&plant);

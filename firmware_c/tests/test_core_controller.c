@@ -808,6 +808,41 @@ static void test_report_current_and_window_resize(void)
     CHECK(g_c.win_count == g_c.prm.window && g_c.win_head < g_c.prm.window);
 }
 
+/* rac_set_params: checked as a set (nothing changed on a refusal), dt fixed, a resized
+ * MPE or Fourier window restarted and nothing else, other values in force at once. */
+static void test_set_params(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
+    rac_engage(&g_c, true);
+    const rac_real y[RAC_P_MAX] = {(rac_real)0.01, (rac_real)-0.01};
+    rac_real u[RAC_M];
+    for (unsigned k = 0u; k < 60u; ++k) {
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    }
+    CHECK(g_c.win_count == prm.window && g_c.stfa.count > 0u);
+    rac_params bad = prm;
+    bad.kappa = (rac_real)1.5;
+    CHECK(rac_set_params(&g_c, &bad) == RAC_E_RANGE && g_c.prm.kappa == prm.kappa);
+    bad = prm;
+    bad.dt = (rac_real)0.01;
+    CHECK(rac_set_params(&g_c, &bad) == RAC_E_RANGE && g_c.prm.dt == prm.dt);
+    CHECK(rac_set_params(NULL, &prm) == RAC_E_ARG && rac_set_params(&g_c, NULL) == RAC_E_ARG);
+    rac_params next = prm;
+    next.r_weight = (rac_real)2;
+    CHECK(rac_set_params(&g_c, &next) == RAC_OK && g_c.prm.r_weight == (rac_real)2);
+    CHECK(g_c.win_count == prm.window && g_c.stfa.count > 0u); /* nothing restarted */
+    next.window = 20u;
+    CHECK(rac_set_params(&g_c, &next) == RAC_OK);
+    CHECK(g_c.win_count == 0u && g_c.stfa.count > 0u && !g_c.mpe_pending);
+    next.stfa_window = 30u;
+    CHECK(rac_set_params(&g_c, &next) == RAC_OK);
+    CHECK(g_c.stfa.count == 0u && g_c.stfa.n_window == 30u);
+    CHECK(rac_step(&g_c, y, u) == RAC_OK && g_c.win_count == 1u && g_c.stfa.count == 1u);
+}
+
 int main(void)
 {
     g_lco = rac_design_find("lco_case1");
@@ -831,5 +866,6 @@ int main(void)
     test_divergence_guard_logs_off();
     test_window_waits_for_history();
     test_report_current_and_window_resize();
+    test_set_params();
     return test_report("test_core_controller");
 }

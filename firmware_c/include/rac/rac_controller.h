@@ -169,6 +169,14 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
  * n = 0 or > RAC_DESIGN_MAX, no design with this p. Cost O(n).
  */
 rac_status rac_set_database(rac_controller *c, const rac_design *table, uint16_t n);
+/*
+ * New parameters at run time (the port's parameter protocol decides when: see
+ * docs/linux_port.md). Checked as a whole (rac_params_check: RAC_E_RANGE, nothing changed);
+ * dt cannot change (RAC_E_RANGE). A new MPE window size restarts the MPE window (and drops an
+ * update under way), a new stfa_window restarts block 5's Fourier window; every other value
+ * is in force from the next step. O(1), plus O(nphi^2) for a window restart.
+ */
+rac_status rac_set_params(rac_controller *c, const rac_params *prm);
 /* Pilot engage (true: arm, switch-on logic active; clears a divergence latch) or
    disengage (false: commands neutral). */
 void rac_engage(rac_controller *c, bool engage);

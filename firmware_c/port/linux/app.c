@@ -95,23 +95,11 @@ static void params_sync(app *a)
 {
     if (a->prm_pending != 0u && !prm_switched_on(core_mode(a))) {
         const unsigned n = a->prm_pending;
-        a->c->prm = a->prm_cfg;
+        /* held values passed rac_params_check as a set when they were accepted */
+        (void)rac_set_params(a->c, &a->prm_cfg);
         (void)fprintf(stderr, "ase_rac: %u held parameter change%s now in force\n", n,
                       n == 1u ? "" : "s");
         update_pending(a);
-    }
-}
-
-/* Restart the estimation histories (the MPE window, block 5's Fourier window) after a
-   window size changed: the core's own restart after a fault (rac_fault off resets the
-   histories), then block 5 re-initialised with the new stfa_window. Only called when
-   disengaged (mode OFF), so the mode stays OFF. */
-static void restart_histories(app *a)
-{
-    rac_fault(a->c, true);
-    rac_fault(a->c, false);
-    if (a->c->table != NULL) {
-        (void)rac_set_database(a->c, a->c->table, a->c->n_table);
     }
 }
 
@@ -187,10 +175,11 @@ static uint8_t on_param_set(void *user, uint16_t index, float value, uint8_t typ
         if (rac_params_check(&force) != RAC_OK) { /* a cross-field rule with a held value */
             return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
         }
-        a->c->prm = force;
+        if (rac_set_params(a->c, &force) != RAC_OK) { /* the core's own check, as a set */
+            return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+        }
         if (e->when == PRM_WHEN_DISENGAGED) {
-            restart_histories(a);
-            when = "in force, estimation histories restarted";
+            when = "in force, its estimation window restarted";
         }
         break;
     case PRM_APPLY_DEFER: {

@@ -213,6 +213,30 @@ rac_status rac_set_database(rac_controller *c, const rac_design *table, uint16_t
     return RAC_OK;
 }
 
+rac_status rac_set_params(rac_controller *c, const rac_params *prm)
+{
+    if (c == NULL || prm == NULL || c->design == NULL) {
+        return RAC_E_ARG;
+    }
+    if (rac_params_check(prm) != RAC_OK || prm->dt != c->prm.dt) {
+        return RAC_E_RANGE;
+    }
+    const bool window = prm->window != c->prm.window;
+    const bool stfa = prm->stfa_window != c->prm.stfa_window;
+    c->prm = *prm;
+    if (window) {
+        rac_mpe_reset(c);
+        c->mpe_pending = false;
+    }
+    if (stfa && c->n_table > 0u) {
+        const rac_real nv[RAC_TIP_P] = {RAC_TIP_NOISE_VAR, RAC_TIP_NOISE_VAR};
+        /* its range is rac_params_check's: this cannot fail */
+        (void)rac_stfa_init(&c->stfa, RAC_TIP_P, prm->stfa_window, prm->dt, nv);
+        c->select_pending = false;
+    }
+    return RAC_OK;
+}
+
 /*
  * Block 5 at (or after) switch-on: once the window holds select_min_samples samples of an
  * oscillation, pick the design by least-norm match of the signature; a different design

@@ -100,6 +100,21 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     return RAC_OK;
 }
 
+rac_status rac_set_params(rac_controller *c, const rac_params *prm)
+{
+    if (c == NULL || prm == NULL) {
+        return RAC_E_ARG;
+    }
+    if (rac_params_check(prm) != RAC_OK || prm->dt != c->prm.dt) {
+        return RAC_E_RANGE;
+    }
+    if (prm->window != c->prm.window || prm->stfa_window != c->prm.stfa_window) {
+        c->rep.samples = 0u; /* as the real core restarts a resized window */
+    }
+    c->prm = *prm;
+    return RAC_OK;
+}
+
 void rac_engage(rac_controller *c, bool engage)
 {
     c->engaged = engage;
