@@ -129,7 +129,7 @@ LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing
 # on at the smallest peak of the report's cases (0.44 g), and with the common weight its
 # gains drove the 0.003 g tip-sensor noise into a 0.015 g RMS, 0.08 g peak residual: more
 # than 10 % of that peak (measured on the rig; the loop's linear noise response predicts
-# 0.023-0.029 g RMS). 30x the weight: 0.004 g RMS, suppressed in 0.74 s (docs/
+# 0.023-0.029 g RMS). 30x the weight: on the rig 0.0027 g RMS, suppressed in 0.75 s (docs/
 # controller_design.md, measured over weights 1, 3, 10, 30 and 100).
 LQ_R_SCALE = {"lco_case4": 30.0}
 
