@@ -26,7 +26,9 @@ typedef struct {
     size_t len;
 } child;
 
-static inline int child_start(child *c, char *const argv[])
+/* Start the binary with argv, its stderr captured; in_child (may be NULL) runs in the child
+   just before exec (e.g. to take rights away from it). */
+static inline int child_start_with(child *c, char *const argv[], void (*in_child)(void))
 {
     int p[2];
     memset(c, 0, sizeof *c);
@@ -38,6 +40,9 @@ static inline int child_start(child *c, char *const argv[])
         return -1;
     }
     if (c->pid == 0) {
+        if (in_child != NULL) {
+            in_child();
+        }
         (void)dup2(p[1], 2);
         (void)close(p[0]);
         (void)close(p[1]);
@@ -48,6 +53,11 @@ static inline int child_start(child *c, char *const argv[])
     c->err_fd = p[0];
     (void)fcntl(c->err_fd, F_SETFL, O_NONBLOCK);
     return 0;
+}
+
+static inline int child_start(child *c, char *const argv[])
+{
+    return child_start_with(c, argv, NULL);
 }
 
 static inline void child_read(child *c, int timeout_ms)

@@ -337,36 +337,16 @@ static void check_rt_granted_or_warned(const child *c)
     (void)printf("realtime start: %.*s\n", (int)strcspn(rt + 1, "\n"), rt + 1);
 }
 
-/* As child_start, with SCHED_FIFO and mlockall taken away from the child: no real-time or
-   locked-memory allowance (rlimits 0), and for root no CAP_SYS_NICE / CAP_IPC_LOCK (dropped
-   from the bounding set, so exec does not give them back). */
-static int child_start_denied(child *c, char *const argv[])
+/* In the child before exec: SCHED_FIFO and mlockall taken away (no real-time or
+   locked-memory allowance, rlimits 0; for root no CAP_SYS_NICE / CAP_IPC_LOCK, dropped from
+   the bounding set, so exec does not give them back). */
+static void deny_rt(void)
 {
-    int p[2];
-    memset(c, 0, sizeof *c);
-    if (pipe(p) != 0) {
-        return -1;
-    }
-    c->pid = fork();
-    if (c->pid < 0) {
-        return -1;
-    }
-    if (c->pid == 0) {
-        const struct rlimit zero = {0, 0};
-        (void)setrlimit(RLIMIT_RTPRIO, &zero);
-        (void)setrlimit(RLIMIT_MEMLOCK, &zero);
-        (void)prctl(PR_CAPBSET_DROP, CAP_SYS_NICE, 0, 0, 0);
-        (void)prctl(PR_CAPBSET_DROP, CAP_IPC_LOCK, 0, 0, 0);
-        (void)dup2(p[1], 2);
-        (void)close(p[0]);
-        (void)close(p[1]);
-        execv(g_bin, argv);
-        _exit(127);
-    }
-    (void)close(p[1]);
-    c->err_fd = p[0];
-    (void)fcntl(c->err_fd, F_SETFL, O_NONBLOCK);
-    return 0;
+    const struct rlimit zero = {0, 0};
+    (void)setrlimit(RLIMIT_RTPRIO, &zero);
+    (void)setrlimit(RLIMIT_MEMLOCK, &zero);
+    (void)prctl(PR_CAPBSET_DROP, CAP_SYS_NICE, 0, 0, 0);
+    (void)prctl(PR_CAPBSET_DROP, CAP_IPC_LOCK, 0, 0, 0);
 }
 
 /* Refused: one warning line, SCHED_OTHER, and the loop runs on. --no-rt: not asked. */
@@ -385,7 +365,7 @@ static void test_rt_paths(void)
 
     /* root can only be denied with CAP_SETPCAP (to drop from the bounding set) */
     if (geteuid() != 0 || prctl(PR_CAPBSET_READ, CAP_SETPCAP, 0, 0, 0) == 1) {
-        CHECK(child_start_denied(&c, argv) == 0);
+        CHECK(child_start_with(&c, argv, deny_rt) == 0);
         CHECK(child_expect(&c, "ase_rac: start", 5000));
         const uint16_t port = bound_port(&c);
 #ifdef UNDER_ASAN /* ASan's mlockall interceptor returns 0 whatever the limits */

@@ -128,10 +128,29 @@ static void test_heartbeat(void)
     CHECK(m.heartbeat_counter == 255u && e.heartbeat_counter == 0u);
 }
 
+/* The health bits both ports put in CTRL_HEARTBEAT, and the engage rule of the dialect. */
+static void test_health_and_engage(void)
+{
+    CHECK(cmd_health(false, false, 0u, 0u) == 0u);
+    CHECK(cmd_health(true, false, 0u, 0u) == CMD_HEALTH_FAULT);
+    CHECK(cmd_health(false, true, 0u, 0u) == CMD_HEALTH_SENSOR_TIMEOUT);
+    CHECK(cmd_health(false, false, 3u, 0u) == CMD_HEALTH_CRC_SEEN);
+    CHECK(cmd_health(true, true, 1u, 9u) ==
+          (CMD_HEALTH_FAULT | CMD_HEALTH_SENSOR_TIMEOUT | CMD_HEALTH_CRC_SEEN |
+           CMD_HEALTH_COUNTER_SEEN));
+    bool on = false;
+    CHECK(link_engage_param(1.0f, &on) && on);
+    CHECK(link_engage_param(0.0f, &on) && !on);
+    on = true;
+    CHECK(!link_engage_param(0.5f, &on) && !link_engage_param(2.0f, &on) &&
+          !link_engage_param(NAN, &on) && on); /* refused: nothing written */
+}
+
 int main(void)
 {
     test_surface();
     test_status();
     test_heartbeat();
+    test_health_and_engage();
     return test_report("test_cmd_encode");
 }

@@ -384,24 +384,6 @@ static bool hook_timeout(void *ctx, unsigned consecutive)
     return false;
 }
 
-static uint8_t health_bits(const app *a)
-{
-    uint8_t h = 0;
-    if (a->fault) {
-        h |= CMD_HEALTH_FAULT;
-    }
-    if (a->in_timeout) {
-        h |= CMD_HEALTH_SENSOR_TIMEOUT;
-    }
-    if (a->guard.n.crc_errors != 0u) {
-        h |= CMD_HEALTH_CRC_SEEN;
-    }
-    if (a->guard.n.counter_errors != 0u) {
-        h |= CMD_HEALTH_COUNTER_SEEN;
-    }
-    return h;
-}
-
 static void hook_service(void *ctx, int64_t now_ns)
 {
     app *a = ctx;
@@ -426,7 +408,9 @@ static void hook_service(void *ctx, int64_t now_ns)
     if (a->use_can) {
         link_can_frame f;
         const int64_t up_ms = (now_ns - a->t_start_ns) / 1000000;
-        cmd_heartbeat(&a->enc, &f, (uint32_t)up_ms, APP_CAN_NODE_ID, health_bits(a));
+        const uint8_t health = cmd_health(a->fault, a->in_timeout, a->guard.n.crc_errors,
+                                          a->guard.n.counter_errors);
+        cmd_heartbeat(&a->enc, &f, (uint32_t)up_ms, APP_CAN_NODE_ID, health);
         if (can_socket_write(&a->can, &f) != 0) {
             a->n.tx_errors++;
         }

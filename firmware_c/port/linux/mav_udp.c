@@ -140,13 +140,9 @@ static uint8_t engage_result(const mav_udp_handlers *h, float param1)
     if (h->on_engage == NULL) {
         return MAV_RESULT_UNSUPPORTED;
     }
-    if (param1 == 1.0f) {
-        return h->on_engage(h->user, true);
-    }
-    if (param1 == 0.0f) {
-        return h->on_engage(h->user, false);
-    }
-    return MAV_RESULT_DENIED; /* NaN, 0.5, 2: the dialect allows only 0 and 1 */
+    bool engage = false;
+    return link_engage_param(param1, &engage) ? h->on_engage(h->user, engage)
+                                              : MAV_RESULT_DENIED;
 }
 
 static void on_command_long(mav_udp *m, const mav_udp_handlers *h, const mavlink_message_t *msg,

@@ -96,16 +96,6 @@ static float cycles_us(const fw_app *a, uint32_t cyc)
     return per_us != 0u ? (float)cyc / (float)per_us : 0.0f;
 }
 
-static uint8_t health_bits(const fw_app *a)
-{
-    uint8_t h = 0u;
-    h |= a->fault ? CMD_HEALTH_FAULT : 0u;
-    h |= a->in_timeout ? CMD_HEALTH_SENSOR_TIMEOUT : 0u;
-    h |= a->guard.n.crc_errors != 0u ? CMD_HEALTH_CRC_SEEN : 0u;
-    h |= a->guard.n.counter_errors != 0u ? CMD_HEALTH_COUNTER_SEEN : 0u;
-    return h;
-}
-
 static void send_status(fw_app *a, const rac_report *r)
 {
     link_can_frame f;
@@ -164,7 +154,9 @@ static void send_heartbeats(fw_app *a, const rac_report *r)
     link_can_frame f;
     const uint32_t p = a->n.periods; /* 32-bit arithmetic: no 64-bit division in the image */
     const uint32_t up_ms = (p / FW_CONTROL_HZ) * 1000u + ((p % FW_CONTROL_HZ) * 1000u) / FW_CONTROL_HZ;
-    cmd_heartbeat(&a->enc, &f, up_ms, FW_CAN_NODE_ID, health_bits(a));
+    cmd_heartbeat(&a->enc, &f, up_ms, FW_CAN_NODE_ID,
+                  cmd_health(a->fault, a->in_timeout, a->guard.n.crc_errors,
+                             a->guard.n.counter_errors));
     (void)can_send(a, &f);
 }
 

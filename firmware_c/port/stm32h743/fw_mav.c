@@ -4,6 +4,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "link_types.h"
+
 /* The reduced MAVLINK_MESSAGE_CRCS of fw_mav.h, against the dialect (one assertion per
    number, so a stale entry names itself). */
 #define FW_MAV_STALE "fw_mav.h's CRC_EXTRA table is stale: update it from the dialect"
@@ -66,13 +68,9 @@ static uint8_t engage_result(const fw_mav *m, float param1)
     if (m->on_engage == NULL) {
         return MAV_RESULT_UNSUPPORTED;
     }
-    if (param1 == 1.0f) {
-        return m->on_engage(m->user, true);
-    }
-    if (param1 == 0.0f) {
-        return m->on_engage(m->user, false);
-    }
-    return MAV_RESULT_DENIED; /* NaN, 0.5, 2: the dialect allows only 0 and 1 */
+    bool engage = false;
+    return link_engage_param(param1, &engage) ? m->on_engage(m->user, engage)
+                                              : MAV_RESULT_DENIED;
 }
 
 static void dispatch(fw_mav *m)

@@ -102,3 +102,13 @@ void cmd_heartbeat(cmd_encoder *e, link_can_frame *f, uint32_t uptime_ms, uint8_
     (void)ase_hil_can_ctrl_heartbeat_pack(f->data, &m, sizeof f->data);
     finish(f, ASE_HIL_CAN_CTRL_HEARTBEAT_FRAME_ID);
 }
+
+uint8_t cmd_health(bool fault, bool sensor_timeout, uint32_t crc_errors, uint32_t counter_errors)
+{
+    uint8_t h = 0u;
+    h |= fault ? CMD_HEALTH_FAULT : 0u;
+    h |= sensor_timeout ? CMD_HEALTH_SENSOR_TIMEOUT : 0u;
+    h |= crc_errors != 0u ? CMD_HEALTH_CRC_SEEN : 0u;
+    h |= counter_errors != 0u ? CMD_HEALTH_COUNTER_SEEN : 0u;
+    return h;
+}

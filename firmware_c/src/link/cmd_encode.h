@@ -52,6 +52,8 @@ double cmd_clip_deg(double deg, bool *clipped);
 unsigned cmd_surface(link_can_frame *f, const double u_deg[CMD_NSURF], uint32_t sample_counter);
 /* CTRL_STATUS; advances the status counter. */
 void cmd_status(cmd_encoder *e, link_can_frame *f, const cmd_status_in *in);
+/* The CMD_HEALTH_* bits from the port's state (both ports report the same way). */
+uint8_t cmd_health(bool fault, bool sensor_timeout, uint32_t crc_errors, uint32_t counter_errors);
 /* CTRL_HEARTBEAT; advances the heartbeat counter. health: CMD_HEALTH_* bits. */
 void cmd_heartbeat(cmd_encoder *e, link_can_frame *f, uint32_t uptime_ms, uint8_t node_id,
                    uint8_t health);

@@ -39,4 +39,16 @@ typedef struct {
     uint32_t gap;       /* samples missing just before this one (0 = consecutive) */
 } link_sample;
 
+/* MAV_CMD_ASE_ENGAGE's param1 (contracts/ase_hil.xml): exactly 1 engages, exactly 0
+   disengages; anything else (NaN, 0.5, 2) is no command (the caller answers DENIED).
+   One rule for every port. */
+static inline bool link_engage_param(float param1, bool *engage)
+{
+    if (param1 == 1.0f || param1 == 0.0f) {
+        *engage = param1 == 1.0f;
+        return true;
+    }
+    return false;
+}
+
 #endif
