@@ -48,12 +48,15 @@ set(GEN ${CMAKE_CURRENT_SOURCE_DIR}/generated)
 add_library(rac_mavlink INTERFACE)
 target_include_directories(rac_mavlink SYSTEM INTERFACE ${GEN}/mavlink)
 
-# --- link layer: CRC, frame guard, encoders, parameter table (+ cantools codec) --------
+# --- link layer: CRC, frame guard, encoders, parameter table, the ports' control step ----
+# (+ cantools codec). control_step.c calls the core's API: whoever links rac_link links a
+# core too (rac_core, or tests/fakes' stand-in).
 add_library(rac_link STATIC
     src/link/crc8.c
     src/link/frame_guard.c
     src/link/cmd_encode.c
     src/link/param_table.c
+    src/link/control_step.c
     ${GEN}/can/ase_hil_can.c)
 target_include_directories(rac_link PUBLIC src/link include)
 target_include_directories(rac_link SYSTEM PUBLIC ${GEN}/can)

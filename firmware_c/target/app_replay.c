@@ -277,12 +277,12 @@ int main(void)
     (void)printf("%u periods: max |u_wire - u_host| %.5f deg (half step %.5f), %u heartbeats "
                  "(expected %u), %lu MAVLink bytes sent, guard accepted %lu, steps %lu\n",
                  v->n, dmax, 0.5 * SURFACE_LSB_DEG, g_heartbeats, want_hb,
-                 (unsigned long)g_mav_bytes, (unsigned long)g_app.guard.n.accepted,
-                 (unsigned long)g_app.n.steps);
+                 (unsigned long)g_mav_bytes, (unsigned long)g_app.loop.guard.n.accepted,
+                 (unsigned long)g_app.loop.n.steps);
     if (g_heartbeats != want_hb) {
         fail("CTRL_HEARTBEAT not at 1 Hz");
     }
-    if (g_app.n.steps != v->n || g_app.guard.n.accepted != v->n) {
+    if (g_app.loop.n.steps != v->n || g_app.loop.guard.n.accepted != v->n) {
         fail("not every sample accepted and stepped on");
     }
     if (rac_get_report(&g_c)->selected != t->selected) {

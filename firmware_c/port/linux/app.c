@@ -6,7 +6,6 @@
 
 #include "param_table.h"
 
-_Static_assert(LINK_NY <= RAC_P_MAX, "every link sensor must fit the core's y[]");
 _Static_assert(PRM_TYPE_UINT8 == MAV_PARAM_TYPE_UINT8 && PRM_TYPE_UINT16 == MAV_PARAM_TYPE_UINT16 &&
                    PRM_TYPE_REAL32 == MAV_PARAM_TYPE_REAL32,
                "param_table's types are MAV_PARAM_TYPE values");
@@ -15,45 +14,10 @@ _Static_assert(PRM_NAME_MAX == MAV_PARAM_ID_LEN, "a table name is a param_id");
 #define HEARTBEAT_NS RT_NS_PER_S
 #define CAN_FRAMES_PER_DRAIN 64u /* bound one drain; the rest is read on the next wake-up */
 
-static void set_fault(app *a, bool on)
-{
-    if (on != a->fault) {
-        a->fault = on;
-        rac_fault(a->c, on);
-        if (on) {
-            a->n.faults_raised++;
-        }
-    }
-}
-
-static void offer(app *a, fg_result r, const link_sample *s)
-{
-    switch (r) {
-    case FG_SAMPLE:
-    case FG_FAULTED:
-        if (a->have_ready) {
-            a->n.overwritten++;
-        }
-        a->ready = *s;
-        a->ready_kind = r;
-        a->have_ready = true;
-        break;
-    case FG_DROPPED:
-        /* Counted by the guard, but no fault: a stale, repeated or lone corrupt frame
-           leaves the stepped data stream intact, and rac_fault(false) restarts the core's
-           histories, so one replayed frame must not be able to interrupt suppression.
-           If fresh data stops, the realtime timeout raises the fault. */
-    case FG_NONE:
-    default:
-        break;
-    }
-}
-
 static void on_mav_sensor(void *user, const link_sample *raw)
 {
     app *a = user;
-    link_sample s;
-    offer(a, fg_mav_sample(&a->guard, raw, &s), &s);
+    cs_mav_sample(&a->loop, raw);
 }
 
 /* ---- parameters (param_table.h when-rules; docs/linux_port.md) ------------------------ */
@@ -168,7 +132,7 @@ static uint8_t on_param_set(void *user, uint16_t index, float value, uint8_t typ
     }
     rac_params force = a->c->prm;
     const char *when = "in force";
-    switch (prm_decide(e->when, core_mode(a), a->neutral && !a->fault)) {
+    switch (prm_decide(e->when, core_mode(a), a->loop.neutral && !a->loop.fault)) {
     case PRM_APPLY_NOW:
     case PRM_APPLY_RESTART:
         (void)prm_set_at(&force, index, v);
@@ -218,16 +182,15 @@ static bool hook_drain(void *ctx)
     if (a->use_can) {
         for (unsigned k = 0; k < CAN_FRAMES_PER_DRAIN; ++k) {
             link_can_frame f;
-            link_sample s;
             if (can_socket_read(&a->can, &f) <= 0) {
                 break;
             }
-            offer(a, fg_can_frame(&a->guard, &f, &s), &s);
+            cs_can_frame(&a->loop, &f);
         }
     }
     (void)mav_udp_drain(&a->mav, &a->mav_h);
     announce_params(a);
-    return a->have_ready;
+    return cs_ready(&a->loop);
 }
 
 static unsigned mav_dest(const app *a)
@@ -235,7 +198,7 @@ static unsigned mav_dest(const app *a)
     return a->use_can ? MAV_TO_GCS : (MAV_TO_GCS | MAV_TO_PLANT);
 }
 
-static void send_command(app *a, const rac_real u[RAC_M])
+static void send_command(app *a, const rac_real u[RAC_M], uint32_t echo)
 {
     double ud[CMD_NSURF];
     for (unsigned i = 0; i < CMD_NSURF; ++i) {
@@ -243,7 +206,7 @@ static void send_command(app *a, const rac_real u[RAC_M])
     }
     if (a->use_can) {
         link_can_frame f;
-        if (cmd_surface(&f, ud, a->echo) != 0u) {
+        if (cmd_surface(&f, ud, echo) != 0u) {
             a->n.clipped++;
         }
         if (can_socket_write(&a->can, &f) != 0) {
@@ -261,14 +224,14 @@ static void send_command(app *a, const rac_real u[RAC_M])
     if (any) {
         a->n.clipped++;
     }
-    a->n.tx_errors += mav_udp_send_command(&a->mav, a->echo, uf);
+    a->n.tx_errors += mav_udp_send_command(&a->mav, echo, uf);
 }
 
 void app_status(const app *a, mavlink_ase_ctrl_status_t *s)
 {
     const rac_report *r = rac_get_report(a->c);
     memset(s, 0, sizeof *s);
-    s->sample = a->echo;
+    s->sample = a->loop.echo;
     s->mode = (uint8_t)r->mode;
     s->id_state = (uint8_t)r->id_state;
     s->case_id = r->case_id;
@@ -285,11 +248,11 @@ void app_status(const app *a, mavlink_ase_ctrl_status_t *s)
     /* realtime: periods that overran, up to the previous one (this step's is counted after
        it ends); lockstep: 0, there is no deadline */
     s->deadline_misses = a->rt.deadline_misses;
-    s->crc_errors = a->guard.n.crc_errors + a->mav.n.parse_errors;
-    s->counter_errors = a->guard.n.counter_errors;
-    s->rx_errors = a->guard.n.rx_errors + a->mav.n.truncated + a->mav.n.socket_errors +
+    s->crc_errors = a->loop.guard.n.crc_errors + a->mav.n.parse_errors;
+    s->counter_errors = a->loop.guard.n.counter_errors;
+    s->rx_errors = a->loop.guard.n.rx_errors + a->mav.n.truncated + a->mav.n.socket_errors +
                    a->can.rx_errors;
-    s->sensor_timeouts = a->guard.n.sensor_timeouts;
+    s->sensor_timeouts = a->loop.guard.n.sensor_timeouts;
 }
 
 void app_can_status(const mavlink_ase_ctrl_status_t *s, cmd_status_in *in)
@@ -318,70 +281,46 @@ static void send_status(app *a)
     a->n.tx_errors += mav_udp_send_status(&a->mav, mav_dest(a), &s);
 }
 
+/* ---- the control step's port side (cs_sink; the policy is control_step.c's) ---------- */
+
+static void step_pre(void *ctx)
+{
+    app *a = ctx;
+    params_sync(a); /* e.g. after a fault that came in with this sample */
+    a->step_t0_ns = rt_now_ns();
+}
+
+static void step_post(void *ctx)
+{
+    app *a = ctx;
+    hist_add(&a->step_time, rt_now_ns() - a->step_t0_ns);
+}
+
+static void step_status(void *ctx)
+{
+    send_status(ctx);
+}
+
+static void step_command(void *ctx, const rac_real u[RAC_M], uint32_t echo)
+{
+    send_command(ctx, u, echo);
+}
+
 static void hook_step(void *ctx, bool fresh)
 {
     app *a = ctx;
-    rac_real u[RAC_M] = {0};
-
-    if (fresh) {
-        a->have_ready = false;
-        a->have_sample = true;
-        a->in_timeout = false;
-        a->echo = a->ready.counter;
-        if (a->ready_kind == FG_SAMPLE) {
-            set_fault(a, false);
-            for (unsigned i = 0; i < LINK_NY; ++i) {
-                a->y_hold[i] = (rac_real)a->ready.y[i];
-            }
-        } else {
-            set_fault(a, true); /* step on held data so the core's fade proceeds */
-            a->n.fault_steps++;
-        }
-    } else {
-        a->n.held_steps++;
-    }
-
-    params_sync(a); /* e.g. after a fault that came in with this sample */
-    const int64_t t0 = rt_now_ns();
-    const rac_status st = rac_step(a->c, a->y_hold, u);
-    hist_add(&a->step_time, rt_now_ns() - t0);
-    a->n.steps++;
-    if (st != RAC_OK) {
-        a->n.step_errors++;
-        /* The core writes a safe command whatever the status (rac_controller.h): the last
-           command faded on a non-finite input, neutral when MMFR fails, the normal one
-           when only the MPE update was skipped (RAC_E_SINGULAR). Only a bad argument
-           leaves it undefined. */
-        if (st == RAC_E_ARG) {
-            memset(u, 0, sizeof u);
-        }
-    }
-    /* Status first: a lockstep plant that has the command then also has the status of
-     * the same sample queued before it (frames and datagrams keep their order on one
-     * link), so the recorded controller mode is deterministic. */
-    send_status(a);
-    send_command(a, u);
-    a->neutral = true;
-    for (unsigned i = 0; i < RAC_M; ++i) {
-        a->neutral = a->neutral && u[i] == (rac_real)0;
-    }
+    cs_step(&a->loop, fresh); /* status, then command */
     params_sync(a); /* the step may have logged off */
     announce_params(a);
 }
 
+/* rt_loop's consecutive count equals the control step's own: both restart at a fresh
+   sample, and before the plant is heard none counts. */
 static bool hook_timeout(void *ctx, unsigned consecutive)
 {
     app *a = ctx;
-    if (!a->have_sample) {
-        return false; /* plant not started yet: nothing has timed out */
-    }
-    fg_sensor_timeout(&a->guard);
-    a->in_timeout = true;
-    if (consecutive >= a->cfg->timeout_fault_periods) {
-        set_fault(a, true);
-        return true; /* keep stepping (and commanding) while faulted */
-    }
-    return false;
+    (void)consecutive;
+    return cs_timeout(&a->loop);
 }
 
 static void hook_service(void *ctx, int64_t now_ns)
@@ -400,7 +339,7 @@ static void hook_service(void *ctx, int64_t now_ns)
     const uint8_t base = (uint8_t)(MAV_MODE_FLAG_CUSTOM_MODE_ENABLED |
                                    (armed ? MAV_MODE_FLAG_SAFETY_ARMED : 0));
     uint8_t state = armed ? MAV_STATE_ACTIVE : MAV_STATE_STANDBY;
-    if (r->mode == RAC_MODE_FAULT || a->fault) {
+    if (r->mode == RAC_MODE_FAULT || a->loop.fault) {
         state = MAV_STATE_CRITICAL;
     }
     a->n.tx_errors += mav_udp_send_heartbeat(&a->mav, mav_dest(a), base, (uint32_t)r->mode, state);
@@ -408,8 +347,9 @@ static void hook_service(void *ctx, int64_t now_ns)
     if (a->use_can) {
         link_can_frame f;
         const int64_t up_ms = (now_ns - a->t_start_ns) / 1000000;
-        const uint8_t health = cmd_health(a->fault, a->in_timeout, a->guard.n.crc_errors,
-                                          a->guard.n.counter_errors);
+        const uint8_t health = cmd_health(a->loop.fault, a->loop.in_timeout,
+                                          a->loop.guard.n.crc_errors,
+                                          a->loop.guard.n.counter_errors);
         cmd_heartbeat(&a->enc, &f, (uint32_t)up_ms, APP_CAN_NODE_ID, health);
         if (can_socket_write(&a->can, &f) != 0) {
             a->n.tx_errors++;
@@ -427,9 +367,9 @@ int app_open(app *a, const args_config *cfg, rac_controller *c, char *err, size_
     a->can.fd = -1;
     a->mav.fd = -1;
     a->use_can = (cfg->link == ARGS_LINK_CAN);
-    a->neutral = true;
     a->prm_cfg = c->prm; /* as rac_init took them (defaults + --param) */
-    fg_init(&a->guard, fg_used_mask(c->design != NULL ? c->design->p : RAC_P_MAX));
+    const cs_sink sink = {a, step_pre, step_post, step_status, step_command};
+    cs_init(&a->loop, c, cfg->timeout_fault_periods, &sink);
     cmd_init(&a->enc);
     rt_stats_init(&a->rt);
     hist_init(&a->step_time, 100);
@@ -498,7 +438,8 @@ static double wake_us(const hist *h, double q)
 
 void app_print_summary(const app *a, FILE *f, const char *reason)
 {
-    const fg_counters *g = &a->guard.n;
+    const fg_counters *g = &a->loop.guard.n;
+    const cs_counters *n = &a->loop.n;
     (void)fprintf(f,
                   "ase_rac: stop reason=%s steps=%llu fault_steps=%llu held_steps=%llu "
                   "step_errors=%llu overwritten=%llu clipped=%llu faults_raised=%llu "
@@ -509,10 +450,10 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   "deadline_misses=%u ticks_skipped=%u "
                   "wake_err_us_p50=%.1f wake_err_us_p99=%.1f wake_err_us_max=%.1f "
                   "step_us_p50=%.2f step_us_p99=%.2f step_us_max=%.2f\n",
-                  reason, (unsigned long long)a->n.steps, (unsigned long long)a->n.fault_steps,
-                  (unsigned long long)a->n.held_steps, (unsigned long long)a->n.step_errors,
-                  (unsigned long long)a->n.overwritten, (unsigned long long)a->n.clipped,
-                  (unsigned long long)a->n.faults_raised, g->crc_errors, g->counter_errors,
+                  reason, (unsigned long long)n->steps, (unsigned long long)n->fault_steps,
+                  (unsigned long long)n->held_steps, (unsigned long long)n->step_errors,
+                  (unsigned long long)n->overwritten, (unsigned long long)a->n.clipped,
+                  (unsigned long long)n->faults_raised, g->crc_errors, g->counter_errors,
                   g->rx_errors, g->sensor_timeouts, g->repeated, g->stale, g->skipped,
                   g->bad_length, g->unknown_id, g->error_frames, g->bad_value, g->sensor_invalid,
                   a->mav.n.parse_errors, (unsigned long long)a->n.tx_errors,

@@ -1,7 +1,9 @@
 /*
  * app.h - the controller application: glue between the links (CAN socket, MAVLink/UDP),
- * the frame guard, the RAC core and the encoders. It provides the hooks rt_loop calls:
- * what "a sample is ready" and "step" mean. Timing policy stays in rt_loop.
+ * the control step (src/link/control_step.h: frame guard, sample hand-off, fault and
+ * timeout policy, rac_step, status before command, shared with the STM32 image) and the
+ * encoders. It provides the hooks rt_loop calls: what "a sample is ready" and "step" mean.
+ * Timing policy stays in rt_loop.
  * It is also the MAVLink parameter protocol's backend: the param_table entries, then the
  * read-only APP_PARAM_EXTRA entries, with the when-rules of param_table.h
  * (docs/linux_port.md).
@@ -17,6 +19,7 @@
 #include "args.h"
 #include "can_socket.h"
 #include "cmd_encode.h"
+#include "control_step.h"
 #include "frame_guard.h"
 #include "hist.h"
 #include "mav_udp.h"
@@ -31,14 +34,10 @@
 #define APP_PARAM_PENDING 1u    /* "prm_pending": configured values not yet in force */
 #define APP_PARAM_EXTRA 2u
 
+/* The step's own counters (steps, fault/held steps, step errors, overwritten samples,
+   faults raised) are the control step's: loop.n (control_step.h). */
 typedef struct {
-    uint64_t steps;        /* rac_step calls */
-    uint64_t fault_steps;  /* steps on a faulted sample (held data, fault asserted) */
-    uint64_t held_steps;   /* steps after sensor timeouts (held data) */
-    uint64_t step_errors;  /* rac_step returned non-OK (its command is still sent, see app.c) */
-    uint64_t overwritten;  /* a ready sample replaced before it was stepped on */
     uint64_t clipped;      /* commands clipped to the wire range */
-    uint64_t faults_raised;
     uint64_t tx_errors;    /* CAN or UDP sends that failed */
     uint64_t param_sets;   /* PARAM_SETs accepted */
     uint64_t param_refused; /* PARAM_SETs refused (value, type, read-only, engaged) */
@@ -47,23 +46,13 @@ typedef struct {
 typedef struct {
     const args_config *cfg;
     rac_controller *c;
-    fg_state guard;
+    cs_state loop;         /* frame guard, sample hand-off, fault/timeout policy, the step */
     cmd_encoder enc;
     can_socket can;
     bool use_can;
     mav_udp mav;
     mav_udp_handlers mav_h;
     rt_stats rt;
-
-    link_sample ready;     /* newest checked sample not yet stepped on */
-    fg_result ready_kind;  /* FG_SAMPLE or FG_FAULTED */
-    bool have_ready;
-    rac_real y_hold[RAC_P_MAX]; /* last good sensor values (held through faults) */
-    uint32_t echo;         /* counter of the sample last stepped on */
-    bool have_sample;      /* the plant has been heard (timeouts count only after) */
-    bool fault;            /* rac_fault(c, true) asserted by us */
-    bool in_timeout;
-    bool neutral;          /* the last command sent was 0 on every surface */
 
     rac_params prm_cfg;    /* parameters as configured (what PARAM_VALUE reports); those in
                               force are c->prm, behind by the held (switch-on) changes */
@@ -72,6 +61,7 @@ typedef struct {
 
     int64_t t_start_ns;
     int64_t next_hb_ns;
+    int64_t step_t0_ns;    /* rac_step's start (the step timer, cs_sink hooks) */
     hist step_time;        /* rac_step execution time, 100 ns bins */
     app_counters n;
 } app;

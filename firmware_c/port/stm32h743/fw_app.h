@@ -1,6 +1,8 @@
 /*
  * fw_app.h - the flight image's application: the same glue as the Linux port's app.c
- * (port/linux/app.c), on a timer instead of a poll loop. Per control period: the newest
+ * (port/linux/app.c), on a timer instead of a poll loop; the rules the two share (sample
+ * hand-off, fault and timeout policy, the step's safe command, status before command) are
+ * one module, src/link/control_step.c. Per control period: the newest
  * sample the frame guard accepted (CAN lane), one rac_step, CTRL_STATUS then SURFACE_CMD;
  * on a missing sample the held data after FW_TIMEOUT_FAULT_PERIODS periods, with the input
  * fault raised (the core fades the command out); CTRL_HEARTBEAT and the MAVLink heartbeat
@@ -17,6 +19,7 @@
 #include <stdint.h>
 
 #include "cmd_encode.h"
+#include "control_step.h"
 #include "frame_guard.h"
 #include "fw_mav.h"
 #include "link_types.h"
@@ -30,15 +33,11 @@ typedef struct {
     uint32_t cpu_hz;
 } fw_io;
 
+/* The step's own counters (steps, fault/held steps, step errors, overwritten samples,
+   faults raised) are the control step's: loop.n (control_step.h). */
 typedef struct {
     uint32_t periods;         /* control periods (timer ticks) seen */
-    uint32_t steps;           /* rac_step calls */
-    uint32_t fault_steps;     /* steps on a faulted sample (held data, fault asserted) */
-    uint32_t held_steps;      /* steps after sensor timeouts (held data) */
-    uint32_t step_errors;     /* rac_step returned non-OK (its command is still sent) */
-    uint32_t overwritten;     /* a ready sample replaced before it was stepped on */
     uint32_t clipped;         /* commands clipped to the wire range */
-    uint32_t faults_raised;
     uint32_t tx_errors;       /* CAN frames or MAVLink messages refused */
     uint32_t deadline_misses; /* periods that began before the previous one was done */
     uint32_t can_errors;      /* bus-off / error-passive events of the controller */
@@ -47,18 +46,10 @@ typedef struct {
 typedef struct {
     rac_controller *c;
     const fw_io *io;
-    fg_state guard;
+    cs_state loop;              /* frame guard, sample hand-off, fault/timeout policy, the step */
     cmd_encoder enc;
     fw_mav mav;
-    link_sample ready;          /* newest checked sample not yet stepped on */
-    fg_result ready_kind;       /* FG_SAMPLE or FG_FAULTED */
-    bool have_ready;
-    bool have_sample;           /* the plant has been heard */
-    bool fault;                 /* rac_fault(c, true) asserted by us */
-    bool in_timeout;
-    rac_real y_hold[RAC_P_MAX]; /* last good sensor values (held through faults) */
-    uint32_t echo;              /* counter of the sample last stepped on */
-    uint32_t timeout_periods;   /* consecutive periods without a fresh sample */
+    uint32_t step_t0;           /* cycle counter at rac_step's start */
     uint32_t step_cycles_last;
     uint32_t step_cycles_max;
     uint32_t next_status;       /* period of the next ASE_CTRL_STATUS */

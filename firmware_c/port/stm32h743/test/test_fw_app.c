@@ -245,7 +245,8 @@ static void test_engage_and_commands(void)
         CHECK(cs.mode == (uint8_t)RAC_MODE_ARMED && cs.case_id == rac_design_find("lco_case1")->case_id);
         CHECK(crc8_can_frame(g_sent[1].id, g_sent[1].data) == g_sent[1].data[7]);
     }
-    CHECK(g_a.n.steps == 10u && g_a.guard.n.accepted == 10u && g_a.step_cycles_last == 4000u);
+    CHECK(g_a.loop.n.steps == 10u && g_a.loop.guard.n.accepted == 10u &&
+          g_a.step_cycles_last == 4000u);
 }
 
 static void test_timeouts_and_fault(void)
@@ -257,15 +258,17 @@ static void test_timeouts_and_fault(void)
         period(0u);
         CHECK(g_n_sent == 0u);
     }
-    CHECK(g_a.n.steps == 0u && g_a.guard.n.sensor_timeouts == 0u);
+    CHECK(g_a.loop.n.steps == 0u && g_a.loop.guard.n.sensor_timeouts == 0u);
     sample(1u, 0.01);
     period(0u);
-    CHECK(g_a.n.steps == 1u && !g_a.fault);
+    CHECK(g_a.loop.n.steps == 1u && !g_a.loop.fault);
     period(0u); /* first missing sample: counted, no step yet */
-    CHECK(g_a.n.steps == 1u && g_a.guard.n.sensor_timeouts == 1u && g_n_sent == 0u && !g_a.fault);
+    CHECK(g_a.loop.n.steps == 1u && g_a.loop.guard.n.sensor_timeouts == 1u && g_n_sent == 0u &&
+          !g_a.loop.fault);
     period(0u); /* FW_TIMEOUT_FAULT_PERIODS: the input fault, stepping on held data */
     CHECK(FW_TIMEOUT_FAULT_PERIODS == 2u);
-    CHECK(g_a.fault && g_a.n.faults_raised == 1u && g_a.n.held_steps == 1u && g_n_sent == 2u);
+    CHECK(g_a.loop.fault && g_a.loop.n.faults_raised == 1u && g_a.loop.n.held_steps == 1u &&
+          g_n_sent == 2u);
     CHECK(rac_get_report(&g_c)->mode == RAC_MODE_FAULT);
     for (unsigned i = 0u; i < 80u; ++i) {
         period(0u); /* a heartbeat comes in this second */
@@ -274,11 +277,11 @@ static void test_timeouts_and_fault(void)
           (CMD_HEALTH_FAULT | CMD_HEALTH_SENSOR_TIMEOUT));
     sample(2u, 0.01); /* data again: fault cleared, histories restarted, armed */
     period(0u);
-    CHECK(!g_a.fault && rac_get_report(&g_c)->mode == RAC_MODE_ARMED);
+    CHECK(!g_a.loop.fault && rac_get_report(&g_c)->mode == RAC_MODE_ARMED);
     /* a stale sample is dropped (counted), no fault */
     sample(2u, 0.01);
     period(0u);
-    CHECK(g_a.guard.n.repeated >= 1u && g_a.guard.n.counter_errors >= 1u);
+    CHECK(g_a.loop.guard.n.repeated >= 1u && g_a.loop.guard.n.counter_errors >= 1u);
 }
 
 static void test_counters_and_rates(void)
@@ -293,7 +296,7 @@ static void test_counters_and_rates(void)
     CHECK(s.heartbeats == 2u && g_can_heartbeats == 2u);          /* 1 Hz */
     CHECK(s.statuses == 160u / FW_MAV_STATUS_PERIODS);              /* 10 Hz */
     fw_app_can_error(&g_a);
-    CHECK(g_a.guard.n.error_frames == 1u && g_a.n.can_errors == 1u);
+    CHECK(g_a.loop.guard.n.error_frames == 1u && g_a.n.can_errors == 1u);
     sample(160u, 0.0);
     period(3u); /* three periods passed unserved */
     CHECK(g_a.n.deadline_misses == 3u && g_a.n.periods == 164u);
