@@ -29,6 +29,7 @@ def _fmt(v: Any) -> str:
 
 def print_summary(summary: dict[str, Any], out: Path) -> None:
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
     con = Console(stderr=False)
@@ -41,7 +42,8 @@ def print_summary(summary: dict[str, Any], out: Path) -> None:
     tab.add_column("measured", justify="right")
     tab.add_column("result")
     for row in summary.get("expectations", []):
-        tab.add_row(row["name"], _fmt(row["limit"]), _fmt(row["measured"]),
+        # escaped: a window "t in [2, end] s" is text, not rich markup
+        tab.add_row(escape(row["name"]), escape(_fmt(row["limit"])), _fmt(row["measured"]),
                     "[green]pass[/]" if row["passed"] else "[red]FAIL[/]")
     con.print(tab)
     m = summary.get("metrics", {})

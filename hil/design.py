@@ -139,23 +139,20 @@ def design_case(name: str) -> dict[str, object]:
     from hil import design_lq
     from hil.stfa_reference import case_signature
     from plant_server.case import load_case
-    from plant_server.dynamics import discrete_design_model
 
     case = load_case(name)
-    ad, bd, cd = discrete_design_model(case, DT)
+    ad, bd, cd = design_lq.design_model(case, DT)
     p, m, q = cd.shape[0], bd.shape[1], DEFAULT_Q
     theta0, fit_err = arx_fit(ad, bd, cd, q)
-    k1, k2, l0 = io_design(theta0, p, m, q)
-    method = "lqr_io_history"
-    if int(case.flight.get("n_rigid", 0)) == 0:
-        rates = np.array([a.rate_limit_deg_s for a in case.actuators])
-        rdu = np.diag(1.0 / (rates * DT) ** 2)   # a rate-limited step per sample costs 1 g^2
-        loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
-                 for a, b, c in design_lq.friction_variants(name, DT)]
-        k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT, DESIGN_DECAY,
-                                           np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0)),
-                                           rdu)
-        method = "lq_full_order"
+    _, _, l0 = io_design(theta0, p, m, q)
+    rates = np.array([a.rate_limit_deg_s for a in case.actuators])
+    rdu = np.diag(1.0 / (rates * DT) ** 2)   # a rate-limited step per sample costs 1 g^2
+    loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
+             for a, b, c in design_lq.friction_variants(name, DT)]
+    k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT, DESIGN_DECAY,
+                                       np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0)),
+                                       rdu)
+    method = "lq_full_order"
     # 12 significant digits: the committed table must not depend on the last bits a given
     # BLAS produces, so that `make check-generated` compares like with like.
     theta0, k1, k2, l0 = (np.array([[float(f"{v:.12g}") for v in row] for row in a])

@@ -162,19 +162,61 @@ def design_gains(loops: list[Loop], p: int, m: int, q: int, dt: float, sigma: fl
     return k[:, :pq].copy(), k[:, pq:].copy(), float(-np.log(radius(k)) / dt)
 
 
-def friction_variants(name: str, dt: float) -> list[tuple[Array, Array, Array]]:
-    """The case's discrete design model with extra damping on its friction mode."""
-    from plant_server.case import load_case
+TIP_SENSORS = 2  # the ASE law of the rigid-body case sees the wing tips only (design_model)
+
+
+def design_model(case: object, dt: float, friction_zeta: float = 0.0, fcs: bool = True
+                 ) -> tuple[Array, Array, Array]:
+    """(A, B, C) at the sample rate from the ASE controller's surface commands [deg] to the
+    sensors it uses: the exact ZOH model with the actuators' linear dynamics, and
+    `friction_zeta` extra damping ratio on the friction mode.
+
+    The rigid-body case (n_rigid > 0, report section 9) is the modular RBF + ASE design:
+    - with `fcs`, the baseline FCS (case.fcs_k) is closed as the plant closes it, on the
+      state at the sample, held over it, in parallel with the ASE command: it is part of the
+      plant the ASE law flies (its roll-rate feedback moves the hump mode from +0.3 /s to
+      +1.9 /s). Without it: the report's ASE-alone run (section 9.1);
+    - the ASE law sees the two wing-tip accelerometers only. The fuselage attitudes are the
+      FCS's: fed back by the ASE law the commanded bank angle would be fought, and the
+      heading is an integrator no discounted design can meet;
+    - the heading psi is dropped: no state derivative depends on it, nor do the tips.
+    """
     from plant_server.dynamics import DEG, linear_plant, zoh
 
-    case = load_case(name)
     lin = linear_plant(case)
     nm = case.n_modes
-    out = []
-    for zeta in FRICTION_VARIANTS:
-        f = lin.f.copy()
-        for fr in case.friction:
-            f[nm + fr.mode, nm + fr.mode] -= 2 * zeta * fr.omega_rad_s
-        ad, bd = zoh(f, lin.g_u, dt)
-        out.append((ad, bd * DEG, lin.c))
-    return out
+    f = lin.f.copy()
+    for fr in case.friction:
+        f[nm + fr.mode, nm + fr.mode] -= 2 * friction_zeta * fr.omega_rad_s
+    ad, bd = zoh(f, lin.g_u, dt)
+    bd = bd * DEG
+    if int(case.flight.get("n_rigid", 0)) == 0:
+        return ad, bd, lin.c
+    n = case.n_states
+    if case.fcs_k is None:
+        raise ValueError(f"case {case.name}: a rigid-body case needs its baseline FCS")
+    k_fcs = np.zeros((bd.shape[1], ad.shape[0]))
+    k_fcs[:, :n] = case.fcs_k / DEG                  # deg of surface command per state unit
+    if fcs:
+        ad = ad + bd @ k_fcs
+    psi = n - 1                                      # rigid states (beta, p, r, phi, psi)
+    c_tip = lin.c[:TIP_SENSORS]
+    if not np.allclose(ad[:, psi], np.eye(ad.shape[0])[:, psi], rtol=0, atol=1e-12) \
+            or np.any(c_tip[:, psi]):
+        raise ValueError(f"case {case.name}: the heading state is not decoupled")
+    keep = np.flatnonzero(np.arange(ad.shape[0]) != psi)
+    return ad[np.ix_(keep, keep)], bd[keep], c_tip[:, keep]
+
+
+def friction_variants(name: str, dt: float) -> list[tuple[Array, Array, Array]]:
+    """The plants one design must fly: the case's discrete design model with extra damping
+    on its friction mode; for the rigid-body case each of them with the baseline FCS on and
+    off, so that one ASE law suppresses the LCO both in parallel with the FCS and alone
+    (report sections 9.2 and 9.1; a law designed for one of them diverged on the other on
+    the rig)."""
+    from plant_server.case import load_case
+
+    case = load_case(name)
+    fcs_settings = (True, False) if int(case.flight.get("n_rigid", 0)) else (True,)
+    return [design_model(case, dt, zeta, fcs) for fcs in fcs_settings
+            for zeta in FRICTION_VARIANTS]

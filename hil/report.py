@@ -56,7 +56,8 @@ _PLOT_CAPTIONS = {
     "controller.png": "The controller: wing-tip envelope against 10 % of its peak (the "
                       "suppression criterion), the MPE one-step prediction error against 5 % "
                       "(identification), and the mode.",
-    "fuselage.png": "Fuselage roll and yaw attitude, open vs closed loop (report Figures "
+    "fuselage.png": "Fuselage roll and yaw attitude, open vs closed loop, and the baseline "
+                    "rigid-body flight where the FCS flies (report Figures "
                     "9.x, the rigid-body case).",
 }
 
@@ -291,13 +292,17 @@ def _fuselage_columns(closed: Arrays, open_: Arrays | None) -> list[str]:
 
 
 def plot_fuselage(closed: Arrays, open_: Arrays | None, events: Sequence[Mapping[str, Any]],
-                  path: Path, cols: Sequence[str]) -> Path:
-    """Fuselage roll and yaw attitude, open vs closed loop (the rigid-body case)."""
+                  path: Path, cols: Sequence[str], baseline: Arrays | None = None) -> Path:
+    """Fuselage roll and yaw attitude, open vs closed loop (the rigid-body case), and the
+    baseline rigid-body flight without the flexible states (report Figure 9.6) if given."""
     with matplotlib.rc_context(_RC):
         fig, axes = _figure(len(cols), 1.9 * len(cols) + 0.6)
         for ax, col in zip(axes, cols, strict=True):
             if open_ is not None and col in open_:
                 ax.plot(open_["t"], open_[col], color="0.55", lw=0.8, label="open loop")
+            if baseline is not None and col in baseline:
+                ax.plot(baseline["t"], baseline[col], color="tab:blue", lw=0.9, ls="--",
+                        label="baseline RBF (no flexible states)")
             ax.plot(closed["t"], closed[col], color="black", lw=0.9, label="closed loop")
             ax.set_ylabel(f"{col[6:]} [deg]")
             ax.grid(True, lw=0.3, color="0.85")
@@ -313,6 +318,7 @@ def write_plots(
     events: Sequence[Mapping[str, Any]],
     out_dir: str | Path,
     marks: Mapping[str, float] | None = None,
+    baseline: Arrays | None = None,
 ) -> list[Path]:
     """Write ``<out_dir>/plots/``: ``tip_accel.png``, ``surfaces.png``, ``controller.png``
     (when the closed-loop run recorded the controller) and ``fuselage.png`` (when the
@@ -321,7 +327,9 @@ def write_plots(
     ``closed`` / ``open_`` are column dicts as from :func:`hil.timeseries.read_timeseries_csv`
     (``open_`` None when no open-loop run was made); ``events`` are event payloads, every
     one of kind ``switch_on``/``engage`` drawn as a switch-on line; ``marks`` are named
-    plant times (:func:`key_instants`: identified, suppressed) drawn as lines too.
+    plant times (:func:`key_instants`: identified, suppressed) drawn as lines too;
+    ``baseline`` the baseline rigid-body flight's fuselage columns (hil.rbf_baseline) for
+    ``fuselage.png``.
     """
     plots = Path(out_dir) / "plots"
     out = [
@@ -332,7 +340,7 @@ def write_plots(
         out.append(plot_controller(closed, open_, events, plots / "controller.png", marks))
     fus = _fuselage_columns(closed, open_)
     if fus:
-        out.append(plot_fuselage(closed, open_, events, plots / "fuselage.png", fus))
+        out.append(plot_fuselage(closed, open_, events, plots / "fuselage.png", fus, baseline))
     return out
 
 

@@ -423,6 +423,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             "case": scn.scenario.case, "duration_s": scn.scenario.duration_s, "seed": seed,
             "initial_modal_m": scn.initial.modal_amplitude_m,
             "initial_critical_m": scn.initial.critical_mode_m, "mode": mode,
+            "fcs": scn.plant.fcs,
             "run_id": run_id, "zenoh_connect": tcp_endpoint(zport),
             "lockstep_timeout_s": 2.0 * slow, "controller_lost_grace_s": 0.5,
             "status_wait_s": 0.05 * slow, "slow_factor": slow,
@@ -580,8 +581,15 @@ def judge(scn: Scenario, m: dict[str, float], closed: bool,
             rows.append(_after_event(e, ts, events))
         elif e.kind == "suppressed_within":
             meas = m.get("suppression_time_s")
-            rows.append(_within_row(e, f"suppressed below {e.ratio:.0%} of peak within (s)",
-                                    meas))
+            t_on = m.get("switch_on_t_s")
+            if ts is not None and t_on is not None and (e.to_s is not None or e.ratio != 0.1):
+                # the expectation's own ratio, and staying below until to_s (not the end)
+                sel = metrics.window_mask(ts["t"], None, e.to_s)
+                t_sup = metrics.suppression_time(ts["t"][sel], column(ts, "tip_env")[sel],
+                                                 t_on, ratio=e.ratio)
+                meas = None if t_sup is None else t_sup - t_on
+            rows.append(_within_row(e, f"suppressed below {e.ratio:.0%} of peak within (s)"
+                                       f"{_window_text(e)}", meas))
         elif e.kind == "identified_within":
             rows.append(_within_row(e, "identified (MPE error < 5 %) within (s)",
                                     m.get("identification_time_s")))
@@ -602,7 +610,7 @@ def judge(scn: Scenario, m: dict[str, float], closed: bool,
                          and (e.low is None or meas >= e.low)
                          and (e.high is None or meas <= e.high)})
         elif e.kind == "rigid_body_match":
-            rows.append(_rigid_body_row(e, ts, ref, win))
+            rows.append(_rigid_body_row(e, ts, ref, win, scn))
         elif e.kind == "signal":
             rows.append(_signal_row(e, ts, win))
     return rows
@@ -644,12 +652,29 @@ def _surface_row(e: Any, m: Mapping[str, float], ts: Mapping[str, np.ndarray] | 
             "passed": meas is not None and e.limit is not None and meas <= e.limit}
 
 
+def _rbf_baseline_series(scn: Scenario, ts: Mapping[str, np.ndarray]
+                         ) -> dict[str, np.ndarray] | None:
+    """The baseline rigid-body flight on this run's stick (hil.rbf_baseline), for the plots:
+    None unless the case flies its baseline FCS."""
+    from hil import rbf_baseline
+    from hil.scenario import _load_case_ref
+
+    if not scn.plant.fcs or "pilot.stick_in" not in ts:
+        return None
+    case = _load_case_ref(scn.case_ref(scn.scenario.case))
+    if case.fcs_k is None:
+        return None
+    out = rbf_baseline.response(case, ts["pilot.stick_in"])
+    out["t"] = np.asarray(ts["t"], dtype=float)
+    return out
+
+
 def _rigid_body_row(e: Any, ts: Mapping[str, np.ndarray] | None,
-                    ref: Mapping[str, np.ndarray] | None, win: np.ndarray | None
-                    ) -> dict[str, Any]:
-    label = (f"rigid-body response {e.signal}: RMS difference from "
-             f"{'the open-loop reference' if e.reference == 'open_loop' else e.reference}"
-             f" (ratio){_window_text(e)}")
+                    ref: Mapping[str, np.ndarray] | None, win: np.ndarray | None,
+                    scn: Scenario | None = None) -> dict[str, Any]:
+    what = {"open_loop": "the open-loop reference",
+            "rbf_baseline": "the baseline rigid-body flight"}.get(e.reference, e.reference)
+    label = f"rigid-body response {e.signal}: RMS difference from {what} (ratio){_window_text(e)}"
     row: dict[str, Any] = {"name": label, "limit": e.limit, "measured": None, "passed": False}
     if ts is None:
         row["note"] = "no time series"
@@ -660,6 +685,15 @@ def _rigid_body_row(e: Any, ts: Mapping[str, np.ndarray] | None,
             row["note"] = "no open-loop reference run (flown without --no-reference only)"
             return row
         r = column(ref, e.signal)
+    elif e.reference == "rbf_baseline":
+        if scn is None:
+            row["note"] = "no scenario to take the case from"
+            return row
+        from hil import rbf_baseline
+        from hil.scenario import _load_case_ref
+
+        case = _load_case_ref(scn.case_ref(scn.scenario.case))
+        r = rbf_baseline.response(case, column(ts, "pilot.stick_in"))[e.signal]
     else:
         r = column(ts, e.reference)
     n = min(y.size, r.size)
@@ -790,6 +824,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
         "controller_params": scn.controller.params, "controller_cmd": raw["controller_cmd"],
         "initial_modal_amplitude_m": scn.initial.modal_amplitude_m,
         "initial_critical_mode_m": scn.initial.critical_mode_m,
+        "baseline_fcs": scn.plant.fcs,
     }
     if scn.event:
         settings["timeline"] = _timeline_settings(scn)
@@ -800,7 +835,8 @@ def run_scenario(opts: RunOptions) -> RunResult:
         "events": raw["events"],
     })
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
-    plots = write_plots(series, ref_series, raw["events"], out, key_instants(summary))
+    plots = write_plots(series, ref_series, raw["events"], out, key_instants(summary),
+                        baseline=_rbf_baseline_series(scn, series))
     write_report_html(summary, plots, out / "report.html")
     return RunResult(out=out, summary=summary, series=series, events=raw["events"],
                      reference=ref_series, scenario=scn)

@@ -17,7 +17,8 @@ impulse, doublet       ``surface``, ``amplitude_deg``, ``duration_s``: a pulse (
                        the controller's command at the actuator input.
 gust                   Dryden vertical gust, ``intensity_m_s`` (RMS), ``scale_length_m``,
                        optional ``duration_s``. Needs a case with a gust input column
-                       (``b_gust``); the provisional cases have none, so it is rejected.
+                       (``b_gust``): every flexible database case has one; ``lco_rbf``
+                       (anti-symmetric half-aircraft) has none, so it is rejected there.
 stick                  roll stick command ``amplitude_in`` (inches), optional ``duration_s``:
                        recorded (``pilot.stick_in``); it acts on cases with a rigid-body
                        stick input only.
@@ -42,6 +43,9 @@ pilot_engage           exactly sample ``t`` (acknowledged before that sample goe
 =====================  ==================================================================
 
 Durations are optional where shown (absent: to the end of the run).
+
+``[plant] fcs = false`` switches the case's baseline flight-control law off (the rigid-body
+case's roll/yaw FCS; the report's section 9.1 ASE-alone run). A ``stick`` event needs it on.
 """
 
 from __future__ import annotations
@@ -105,6 +109,14 @@ class Initial(_Strict):
         if any(abs(x) > 1.0 for x in v):
             raise ValueError("modal amplitudes above 1 m are not an initial disturbance")
         return v
+
+
+class Plant(_Strict):
+    """Plant-side settings beyond the case itself."""
+
+    fcs: bool = Field(default=True, description="fly the case's baseline flight-control law "
+                      "(the rigid-body case's roll/yaw FCS) in parallel with the ASE "
+                      "controller; false: the report's section 9.1 ASE-alone run")
 
 
 class Controller(_Strict):
@@ -289,10 +301,15 @@ class Expectation(_Strict):
     surface: Surface | None = Field(default=None, description="max_surface_*: one surface")
     signal: str | None = Field(default=None, description="a time-series column")
     reference: str = Field(default="open_loop", description="rigid_body_match: 'open_loop' "
-                           "(the same column of the open-loop reference run) or a column")
+                           "(the same column of the open-loop reference run), 'rbf_baseline' "
+                           "(the baseline rigid-body flight without the flexible states, "
+                           "report Figure 9.6: hil.rbf_baseline) or a column")
     stat: Literal["max", "min", "max_abs", "mean", "rms", "span", "final"] = "max"
-    from_s: float | None = Field(default=None, ge=0.0)
-    to_s: float | None = Field(default=None, gt=0.0)
+    from_s: float | None = Field(default=None, ge=0.0, description="window start (plant s) "
+                                 "of max_*, signal and rigid_body_match")
+    to_s: float | None = Field(default=None, gt=0.0, description="window end (plant s); for "
+                               "suppressed_within after switch_on: the envelope stays below "
+                               "until to_s instead of to the end of the record")
 
     @model_validator(mode="after")
     def _complete(self) -> Expectation:
@@ -309,6 +326,7 @@ class Expectation(_Strict):
 class Scenario(_Strict):
     scenario: ScenarioHeader
     initial: Initial = Field(default_factory=Initial)
+    plant: Plant = Field(default_factory=Plant)
     controller: Controller = Field(default_factory=Controller)
     event: list[Event] = Field(default_factory=list, max_length=200)
     expect: list[Expectation] = Field(default_factory=list)
@@ -514,7 +532,17 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
             if getattr(base, "b_gust", None) is None:
                 yield ("event", i, "kind"), (
                     f"gust: case {base.name!r} has no gust input column (b_gust); Dryden gusts "
-                    "need a case built with one (not supported by the provisional cases)")
+                    "need a case built with one (every flexible database case; see "
+                    "docs/model.md)")
+        elif ev.kind == "stick":
+            if getattr(base, "fcs_k", None) is None:
+                yield ("event", i, "kind"), (
+                    f"stick: the pilot's stick acts through the baseline flight-control law, "
+                    f"and case {base.name!r} has none (only the rigid-body case does)")
+            elif not scn.plant.fcs:
+                yield ("event", i, "kind"), ("stick: the pilot's stick acts through the "
+                                             "baseline flight-control law, which [plant] fcs = "
+                                             "false switches off")
         elif ev.kind in CAN_ONLY_EVENT_KINDS and hdr.link != "can":
             yield ("event", i, "kind"), (f"'{ev.kind}' needs the can link; this scenario's "
                                          f"link is {hdr.link!r}")
@@ -536,10 +564,17 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
         if e.signal is not None and e.signal not in _columns():
             yield ("expect", i, "signal"), (f"no column {e.signal!r} in the time series (see "
                                             "hil.run.known_columns())")
-        if e.kind == "rigid_body_match" and e.reference != "open_loop" \
+        if e.kind == "rigid_body_match" and e.reference == "rbf_baseline":
+            if getattr(base, "fcs_k", None) is None:
+                yield ("expect", i, "reference"), (
+                    f"rbf_baseline: case {base.name!r} has no rigid-body states and baseline FCS")
+            elif e.signal not in ("y.fus_roll", "y.fus_yaw"):
+                yield ("expect", i, "signal"), ("rbf_baseline has the fuselage attitudes only: "
+                                                "'y.fus_roll' or 'y.fus_yaw'")
+        elif e.kind == "rigid_body_match" and e.reference != "open_loop" \
                 and e.reference not in _columns():
-            yield ("expect", i, "reference"), (f"'{e.reference}' is neither 'open_loop' nor a "
-                                               "column of the time series")
+            yield ("expect", i, "reference"), (f"'{e.reference}' is neither 'open_loop', "
+                                               "'rbf_baseline' nor a column of the time series")
 
 
 def _columns() -> tuple[str, ...]:

@@ -10,7 +10,10 @@ timeseries.csv, recording.mcap, report.html, plots/. The suite writes ``OUT/inde
 (linking every run's report), ``OUT/junit.xml`` (or --junit FILE) and ``OUT/results.json``.
 
 Runs on the can link where the host has no SocketCAN go together into one virtme-ng VM (this
-same command inside it, see hil/vmlane.py) while the others run natively. A scenario whose
+same command inside it, see hil/vmlane.py) after the native runs, one after another: the VM
+is emulated (TCG, about 30x slower), and sharing the host's cores with other runs, or two
+runs inside it, starved lockstep runs into the plant's stall watchdog (measured: "controller
+stopped answering" with --jobs 2). A scenario whose
 timeline needs the can link (CAN error frames) is skipped when --link mavlink forces another
 link. Exit codes: 0 every run passed (or was skipped), 1 an expectation failed, 2 bad input
 or a rig failure in any run.
@@ -304,20 +307,15 @@ def run_specs(specs: list[Spec], ns: argparse.Namespace, out: Path) -> list[Spec
     with _Display(specs) as disp, ctx.Manager() as mgr:
         progress_q = mgr.Queue()
         vm_result: list[Spec] = []
-        vm_thread = None
-        if in_vm:
-            for s in in_vm:
-                disp.update(s.id, "in the VM", 0.0)
-            vm_thread = threading.Thread(target=lambda: vm_result.extend(
-                _run_vm_group(in_vm, ns, out, jobs)), daemon=True)
-            vm_thread.start()
+        for s in in_vm:
+            disp.update(s.id, "waits for the VM", 0.0)
         futures: dict[Future[Spec], Spec] = {}
         if native:
             with ProcessPoolExecutor(max_workers=min(jobs, len(native)), mp_context=ctx) as ex:
                 for s in native:
                     futures[ex.submit(_run_one, s, progress_q)] = s
                 pending = set(futures)
-                while pending or (vm_thread is not None and vm_thread.is_alive()):
+                while pending:
                     _drain(progress_q, disp)
                     for f in [f for f in pending if f.done()]:
                         pending.discard(f)
@@ -328,13 +326,16 @@ def run_specs(specs: list[Spec], ns: argparse.Namespace, out: Path) -> list[Spec
                             done.status, done.message = "error", f"worker died: {exc}"
                         _merge(specs, done)
                         disp.finished(done)
-                    if vm_thread is not None and not vm_thread.is_alive() and vm_result:
-                        for s in vm_result:
-                            _merge(specs, s)
-                            disp.finished(s)
-                        vm_result.clear()
                     time.sleep(0.1)
-        if vm_thread is not None:
+        if in_vm:   # after the native runs, one run at a time (module docstring)
+            for s in in_vm:
+                disp.update(s.id, "in the VM", 0.0)
+            vm_thread = threading.Thread(target=lambda: vm_result.extend(
+                _run_vm_group(in_vm, ns, out, 1)), daemon=True)
+            vm_thread.start()
+            while vm_thread.is_alive():
+                _drain(progress_q, disp)
+                time.sleep(0.2)
             vm_thread.join()
             for s in vm_result:
                 _merge(specs, s)

@@ -8,7 +8,9 @@ simulator never holds model numbers of its own: it loads a case through `load_ca
 
 State ordering of the ASE part: [eta (n_modes), eta_dot (n_modes), x_aero (n_lag), (x_rigid)].
 The surfaces enter through their position delta and rate delta_dot (in radians), so the
-actuators stay outside the ASE matrices and keep their own limits.
+actuators stay outside the ASE matrices and keep their own limits. A case may also carry a
+vertical-gust input (`b_gust`, `d_gust`: one column per m/s of gust velocity), which a
+scenario's Dryden gust event drives.
 """
 
 from __future__ import annotations
@@ -100,9 +102,18 @@ class AseCase:
     # how a scenario's initial disturbance in metres becomes a modal state.
     mode_tip_m: Array = field(default_factory=lambda: np.ones(0))
     # The existing flight-control system (rigid-body cases): surface commands (rad) added to
-    # the ASE controller's, u_fcs = fcs_k @ x + fcs_stick * stick_in, on the true state.
+    # the ASE controller's, u_fcs = fcs_k @ x + fcs_stick * stick_f, on the true state, where
+    # stick_f is the pilot's stick through a first-order command prefilter (time constant
+    # fcs_stick_prefilter_s; 0: none).
     fcs_k: Array | None = None
     fcs_stick: Array | None = None
+    # Vertical-gust input (optional; aeroelastic/gust.py): the ASE state derivative per m/s of
+    # vertical gust velocity w_g (positive up), and the sensors' direct feedthrough of w_g
+    # (their unit per m/s: the accelerations feel the gust force at once). A case without
+    # b_gust has no gust input; d_gust needs b_gust.
+    b_gust: Array | None = None
+    d_gust: Array | None = None
+    fcs_stick_prefilter_s: float = 0.0
 
     def __post_init__(self) -> None:
         if self.mode_tip_m.size == 0:
@@ -129,6 +140,10 @@ class AseCase:
             "state_space": {
                 "a": arr(self.a), "b_pos": arr(self.b_pos), "b_rate": arr(self.b_rate),
                 "c": arr(self.c), "d_pos": arr(self.d_pos), "d_rate": arr(self.d_rate),
+                **({"b_gust": [float(v) for v in self.b_gust]} if self.b_gust is not None
+                   else {}),
+                **({"d_gust": [float(v) for v in self.d_gust]} if self.d_gust is not None
+                   else {}),
             },
             "sensors": [s.__dict__ for s in self.sensors],
             "actuators": [a.__dict__ for a in self.actuators],
@@ -136,8 +151,9 @@ class AseCase:
             "flight": self.flight,
             "lco_amplitude_g": self.lco_amplitude_g,
             "mode_tip_m": [float(v) for v in self.mode_tip_m],
-            **({"fcs": {"k": arr(self.fcs_k), "stick_rad_per_in": [float(v) for v in
-                                                                 self.fcs_stick]}}
+            **({"fcs": {"k": arr(self.fcs_k),
+                        "stick_rad_per_in": [float(v) for v in self.fcs_stick],
+                        "stick_prefilter_s": float(self.fcs_stick_prefilter_s)}}
                if self.fcs_k is not None and self.fcs_stick is not None else {}),
             "provenance": self.provenance,
         }
@@ -168,6 +184,10 @@ class AseCase:
             fcs_k=np.array(doc["fcs"]["k"], dtype=float) if "fcs" in doc else None,
             fcs_stick=(np.array(doc["fcs"]["stick_rad_per_in"], dtype=float) if "fcs" in doc
                        else None),
+            b_gust=np.array(ss["b_gust"], dtype=float) if "b_gust" in ss else None,
+            d_gust=np.array(ss["d_gust"], dtype=float) if "d_gust" in ss else None,
+            fcs_stick_prefilter_s=(float(doc["fcs"].get("stick_prefilter_s", 0.0))
+                                   if "fcs" in doc else 0.0),
         )
         case.validate()
         return case
@@ -192,6 +212,15 @@ class AseCase:
         if self.fcs_k is not None and (self.fcs_k.shape != (4, n) or self.fcs_stick is None
                                        or self.fcs_stick.shape != (4,)):
             raise ValueError(f"case {self.name}: fcs needs k (4 x {n}) and stick_rad_per_in (4)")
+        if self.b_gust is not None and (self.b_gust.shape != (n,)
+                                        or not np.all(np.isfinite(self.b_gust))):
+            raise ValueError(f"case {self.name}: b_gust must hold {n} finite numbers")
+        if self.d_gust is not None and (self.b_gust is None or self.d_gust.shape != (p,)
+                                        or not np.all(np.isfinite(self.d_gust))):
+            raise ValueError(f"case {self.name}: d_gust needs b_gust and {p} finite numbers")
+        if not (np.isfinite(self.fcs_stick_prefilter_s) and 0.0 <= self.fcs_stick_prefilter_s
+                <= 5.0):
+            raise ValueError(f"case {self.name}: fcs stick_prefilter_s must be in [0, 5] s")
         if self.mode_tip_m.shape != (self.n_modes,) or not np.all(np.abs(self.mode_tip_m) > 0):
             raise ValueError(f"case {self.name}: mode_tip_m must hold {self.n_modes} non-zero "
                              "tip displacements per unit modal coordinate")

@@ -14,7 +14,10 @@ command computed from sample k acts on the interval [k*dt, (k+1)*dt).
 Fault injection (the scenario timeline): `set_case` switches the model with the state kept
 (damage, store change); `set_stuck` freezes one surface's actuator; a vertical gust velocity
 (from `DrydenGust`) enters through the case's gust input column `b_gust` where the case has
-one (an optional attribute of the case: the state derivative per m/s of gust velocity).
+one (an optional attribute of the case: the state derivative per m/s of gust velocity), held
+over the sample period like the commands. The accelerometers also feel the gust force at once:
+the case's optional `d_gust` (sensor units per m/s) adds the gust held over the period that
+ends at the sample (the same instant as the state the sample is taken from).
 """
 
 from __future__ import annotations
@@ -99,8 +102,10 @@ class PlantDynamics:
         self.noise = noise
         self.case = case
         self._stuck: dict[int, float] = {}
+        self._gust_held = 0.0           # the gust (m/s) held over the last sample period
         self._prepare(case)
         self.z = np.zeros(self.lin.f.shape[0])
+        self.stick_filtered = 0.0   # the FCS's stick prefilter state (fcs_step), inches
 
     def _prepare(self, case: AseCase) -> None:
         self.lin = linear_plant(case)
@@ -117,6 +122,8 @@ class PlantDynamics:
         self._gam_f = gam[:, m:m + nm]
         self._gam_g = gam[:, m + nm]
         self.gust_supported = g_gust is not None
+        d_gust = gust_feedthrough(case)
+        self._d_gust = d_gust if d_gust is not None and g_gust is not None else None
         self._m = m
         self._n = case.n_states
         self._pos_lim = np.array([a.pos_limit_deg for a in case.actuators]) * DEG
@@ -194,20 +201,26 @@ class PlantDynamics:
         """Stuck surfaces: index -> position in degrees."""
         return {i: p / DEG for i, p in self._stuck.items()}
 
-    def fcs_command_deg(self, stick_in: float = 0.0) -> Array:
-        """The case's existing flight-control law (if any): its surface commands, degrees."""
+    def fcs_step(self, stick_in: float = 0.0) -> Array:
+        """The case's existing flight-control law (if any) for this sample: its surface
+        commands in degrees, from the state now and the pilot's stick (inches) through the
+        command prefilter, which this call advances by one sample (call it once per step)."""
         c = self.case
         if c.fcs_k is None or c.fcs_stick is None:
             return np.zeros(self._m)
-        return (c.fcs_k @ self.z[:self._n] + c.fcs_stick * float(stick_in)) / DEG
+        tau = c.fcs_stick_prefilter_s
+        a = float(np.exp(-self.dt / tau)) if tau > 0 else 0.0
+        self.stick_filtered = a * self.stick_filtered + (1.0 - a) * float(stick_in)
+        return (c.fcs_k @ self.z[:self._n] + c.fcs_stick * self.stick_filtered) / DEG
 
     def step(self, u_cmd_deg: Array, limits: bool = True, gust_mps: float = 0.0) -> None:
         """Advance one sample period with the surface commands (and the gust) held."""
         u = np.clip(np.asarray(u_cmd_deg, dtype=float) * DEG, -self._pos_lim, self._pos_lim) \
             if limits else np.asarray(u_cmd_deg, dtype=float) * DEG
         gu = self._gam_u @ u
-        if gust_mps and self.gust_supported:
-            gu = gu + self._gam_g * float(gust_mps)
+        self._gust_held = float(gust_mps) if self.gust_supported else 0.0
+        if self._gust_held:
+            gu = gu + self._gam_g * self._gust_held
         n, m = self._n, self._m
         z = self.z
         for _ in range(self.n_sub):
@@ -228,7 +241,10 @@ class PlantDynamics:
         self.z = z
 
     def outputs_true(self) -> Array:
-        return self.lin.c @ self.z
+        y = self.lin.c @ self.z
+        if self._d_gust is not None and self._gust_held:
+            y = y + self._d_gust * self._gust_held
+        return y
 
     def sense(self) -> Array:
         """Sensor readings now: true outputs + bias + white noise, quantised."""
@@ -248,6 +264,17 @@ def gust_column(case: AseCase) -> Array | None:
     if col.shape != (case.n_states,) or not np.all(np.isfinite(col)):
         raise ValueError(f"case {case.name}: b_gust must be {case.n_states} finite numbers")
     return col
+
+
+def gust_feedthrough(case: AseCase) -> Array | None:
+    """The sensors' direct feedthrough of the gust (sensor units per m/s), if the case has one."""
+    d = getattr(case, "d_gust", None)
+    if d is None:
+        return None
+    row = np.asarray(d, dtype=float).reshape(-1)
+    if row.shape != (case.n_outputs,) or not np.all(np.isfinite(row)):
+        raise ValueError(f"case {case.name}: d_gust must be {case.n_outputs} finite numbers")
+    return row
 
 
 class DrydenGust:

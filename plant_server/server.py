@@ -257,6 +257,7 @@ class PlantServer:
         self.n_samples = round(float(cfg["duration_s"]) / DT)
         self.mode = cfg["mode"]
         self.open_loop = bool(cfg.get("open_loop", False))
+        self.fcs = bool(cfg.get("fcs", True))   # the case's baseline FCS (if it has one)
         self.link_kind = cfg["link"]["kind"]
         self.timeout = float(cfg.get("lockstep_timeout_s", 2.0))
         self.events = self._parse_events(cfg.get("events", []))
@@ -302,6 +303,11 @@ class PlantServer:
                 ev["_case"] = target
             if kind == "gust" and not self.dyn.gust_supported:
                 raise ValueError(f"event {i}: gust: case {self.case.name} has no gust input")
+            if kind == "stick" and (not self.fcs or self.case.fcs_k is None):
+                why = "is off ([plant] fcs = false)" if self.case.fcs_k is not None else \
+                    f"case {self.case.name} does not have"
+                raise ValueError(f"event {i}: stick: the pilot's stick acts through the "
+                                 f"baseline FCS, which {why}")
             if kind in CONTROLLER_KINDS and not self.open_loop:
                 need = "rig_fd" if kind.startswith("controller_") else "gcs"
                 if self.cfg.get(need) is None:
@@ -641,7 +647,8 @@ class PlantServer:
                     else:
                         self.stats.commands_stale += 1
             u_in, gust, stick = self._actuator_input(k, u)
-            u_in = u_in + self.dyn.fcs_command_deg(stick)   # the existing FCS, in parallel
+            if self.fcs:
+                u_in = u_in + self.dyn.fcs_step(stick)   # the existing FCS, in parallel
             self._publish(k, y_wire, u, u_in, got is not None, latency, not silent, valid,
                           gust, stick)
             self.dyn.step(u_in, gust_mps=gust)

@@ -100,8 +100,6 @@ def test_field_errors(tmp_path: Path, body: str, field: str, needle: str) -> Non
     ('t = 9.0\nkind = "pilot_disengage"\n', "t = 9.0", "not inside the run (duration_s = 8 s)"),
     ('t = 1.0\nkind = "damage"\ncase = "no_such_case"\n', 'case = "no_such',
      "no model case 'no_such_case'"),
-    ('t = 1.0\nkind = "gust"\nintensity_m_s = 3.0\n', 'kind = "gust"',
-     "has no gust input column"),
     ('t = 1.0\nkind = "controller_restart"\n', 'kind = "controller_restart"',
      "without an earlier controller_kill"),
 ])
@@ -110,6 +108,16 @@ def test_semantic_errors(tmp_path: Path, body: str, key: str, needle: str) -> No
     msg = error_of(p)
     assert needle in msg
     assert msg.startswith(f"{p}:{line_of(p, key)}: field 'event[0].")
+
+
+def test_gust_is_rejected_on_a_case_without_a_gust_input(tmp_path: Path) -> None:
+    # lco_rbf (the anti-symmetric half-aircraft) has no vertical-gust input column
+    p = write(tmp_path, '\n[[event]]\nt = 1.0\nkind = "gust"\nintensity_m_s = 3.0\n',
+              HEAD.replace('case = "lco_case1"', 'case = "lco_rbf"'))
+    msg = error_of(p)
+    assert "has no gust input column" in msg
+    line = line_of(p, 'kind = "gust"')
+    assert msg.startswith(f"{p}:{line}: field 'event[0].kind'")
 
 
 def test_can_error_frames_are_rejected_on_the_mavlink_link(tmp_path: Path) -> None:
@@ -129,7 +137,7 @@ def test_damage_case_must_keep_the_state_dimension(tmp_path: Path) -> None:
     n = case.n_states
     small = dataclasses.replace(
         case, name="small", n_lag=0, a=case.a[:n - 1, :n - 1], b_pos=case.b_pos[:n - 1],
-        b_rate=case.b_rate[:n - 1], c=case.c[:, :n - 1])
+        b_rate=case.b_rate[:n - 1], c=case.c[:, :n - 1], b_gust=None, d_gust=None)
     save_case(small, tmp_path)
     p = write(tmp_path, '\n[[event]]\nt = 1.0\nkind = "store_change"\ncase = "small.json"\n')
     msg = error_of(p)
@@ -174,9 +182,10 @@ surface = "ail"
 amplitude_deg = 1.0
 duration_s = 0.2
 [[event]]
-t = 1.2
-kind = "stick"
-amplitude_in = 0.2
+t = 1.25
+kind = "gust"
+intensity_m_s = 2.0
+duration_s = 0.5
 [[event]]
 t = 1.3
 kind = "sensor_dropout"
@@ -232,10 +241,26 @@ after = "bus_silence_end"
 """
     scn = load_scenario(write(tmp_path, body))
     kinds = {e.kind for e in scn.event}
-    assert kinds == set(EVENT_KINDS) - {"gust"}
+    assert kinds == set(EVENT_KINDS) - {"stick"}   # stick: test_stick_needs_the_fcs
     ev = scn.plant_events()
     assert [e["t"] for e in ev] == sorted(e["t"] for e in ev)
     assert Path(next(e["case"] for e in ev if e["kind"] == "store_change")).is_absolute()
+
+
+def test_stick_needs_the_fcs(tmp_path: Path) -> None:
+    """The pilot's stick acts through the baseline FCS: on a case without one, or with it
+    switched off, a stick event is an error naming the event, not a silent no-op."""
+    stick = '\n[[event]]\nt = 1.0\nkind = "stick"\namplitude_in = 0.2\n'
+    msg = error_of(write(tmp_path, stick))
+    assert "field 'event[0].kind': stick:" in msg and "'lco_case1' has none" in msg
+    rbf = (ROOT / "scenarios" / "lco_rbf.toml").read_text().split("[[event]]")[0]
+    scn = load_scenario(write(tmp_path, stick, head=rbf))
+    assert scn.plant.fcs and [e.kind for e in scn.event] == ["stick"]
+    off = rbf.replace("[controller]", "[plant]\nfcs = false\n\n[controller]")
+    assert "which [plant] fcs = false switches off" in error_of(write(tmp_path, stick, off))
+    p = write(tmp_path, '\n[[expect]]\nkind = "rigid_body_match"\nsignal = "y.fus_roll"\n'
+                        'limit = 0.1\nreference = "rbf_baseline"\n')
+    assert "rbf_baseline: case 'lco_case1' has no rigid-body states" in error_of(p)
 
 
 def test_overrides_are_validated_like_the_file(tmp_path: Path) -> None:
@@ -318,7 +343,9 @@ def test_dryden_gust_has_its_intensity_and_drives_a_gust_column() -> None:
     g = DrydenGust(2.0, 533.4, 306.0, DT, np.random.default_rng(3))
     w = np.array([g.step() for _ in range(80 * 600)])
     assert abs(w.std() / 2.0 - 1) < 0.1 and abs(w.mean()) < 0.3
-    case = load_case("lco_case1")
+    assert PlantDynamics(load_case("lco_case1"), DT).gust_supported
+    assert not PlantDynamics(load_case("lco_rbf"), DT).gust_supported
+    case = dataclasses.replace(load_case("lco_case1"), b_gust=None, d_gust=None)
     assert not PlantDynamics(case, DT).gust_supported
     col = np.zeros(case.n_states)
     col[case.n_modes + 1] = 0.05                             # the hump mode's acceleration
@@ -371,6 +398,21 @@ def _series(n: int = 800) -> dict[str, np.ndarray]:
         ts[f"u.{s}.rate"] = np.where((t > 5) & (t < 5.1), 30.0, 0.0) if s == "tef" \
             else np.zeros(n)
     return ts
+
+
+def test_suppression_window_and_ratio() -> None:
+    """suppressed_within after switch-on: `to_s` ends the "staying there" (a later event's
+    own response does not undo it), and the expectation's ratio is the one judged."""
+    ts = _series()     # switched on from t = 0; quiet from 2 s, again 1 g in 4..6 s, then quiet
+    whole, until, strict = _judge([
+        {"kind": "suppressed_within", "seconds": 3.0},
+        {"kind": "suppressed_within", "seconds": 3.0, "to_s": 3.9},
+        {"kind": "suppressed_within", "seconds": 3.0, "to_s": 3.9, "ratio": 0.04}], ts)
+    assert whole["measured"] > 6.0 and not whole["passed"]          # the second burst
+    assert 2.0 < until["measured"] < 3.0 and until["passed"] and "t in [start, 3.9]" in \
+        until["name"]
+    # the quiet part is 5 % of the peak: below 10 %, not below 4 %
+    assert strict["measured"] is None and not strict["passed"] and "below 4%" in strict["name"]
 
 
 def test_signal_expectations_use_windows_and_statistics() -> None:

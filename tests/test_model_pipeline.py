@@ -218,12 +218,12 @@ def test_rbf_case_couples_five_lateral_states_and_carries_the_fcs() -> None:
     plant = PlantDynamics(case, DT, noise=False)
     p_max = 0.0
     for _ in range(int(2.0 / DT)):
-        plant.step(plant.fcs_command_deg(0.2))
+        plant.step(plant.fcs_step(0.2))
         p_max = max(p_max, plant.z[7 + 1])
     phi_held = plant.z[7 + 3]
     assert p_max > np.deg2rad(3.0) and phi_held > np.deg2rad(3.0)
     for _ in range(int(1.0 / DT)):
-        plant.step(plant.fcs_command_deg(0.0))
+        plant.step(plant.fcs_step(0.0))
     assert plant.z[7 + 3] < 0.6 * phi_held
     # the flexible and rigid blocks are coupled both ways (report eq 7.10)
     assert np.any(np.abs(case.a[:7, 7:]) > 0) and np.any(np.abs(case.a[7:, :7]) > 0)
@@ -234,10 +234,12 @@ def test_database_build_is_deterministic(tmp_path: Path) -> None:
     assert res.returncode == 0, res.stderr
     new = json.loads((tmp_path / "lco_case4.json").read_text())
     old = json.loads((DATA_DIR / "lco_case4.json").read_text())
-    for key in ("a", "b_pos", "b_rate", "c", "d_pos", "d_rate"):
+    for key in ("a", "b_pos", "b_rate", "c", "d_pos", "d_rate", "b_gust", "d_gust"):
         np.testing.assert_allclose(new["state_space"][key], old["state_space"][key],
                                    rtol=1e-6, atol=1e-9)
     assert new["lco_amplitude_g"] == pytest.approx(old["lco_amplitude_g"], rel=1e-6)
+    assert new["provenance"]["gust"]["band_error"] == pytest.approx(
+        old["provenance"]["gust"]["band_error"], rel=1e-6)
 
 
 def test_screening_rows_and_map(tmp_path: Path) -> None:

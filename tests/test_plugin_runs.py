@@ -128,18 +128,31 @@ def test_excitations_add_at_the_actuator_input(hil_run: RunScenario) -> None:
          "duration_s": 0.1},
         {"t": 1.0, "kind": "impulse", "surface": "tef", "amplitude_deg": -3.0,
          "duration_s": 0.05},
-        {"t": 1.5, "kind": "loss_of_effectiveness", "surface": "olef", "factor": 0.25},
-        {"t": 1.2, "kind": "stick", "amplitude_in": 0.2, "duration_s": 0.1}])
+        {"t": 1.5, "kind": "loss_of_effectiveness", "surface": "olef", "factor": 0.25}])
     exc = res.column("u.ail.in") - res.column("u.ail.cmd")   # controller is armed: cmd 0
     k = np.arange(exc.size)
     np.testing.assert_array_equal(exc, np.where((k >= 40) & (k < 44), 2.0,
                                                 np.where((k >= 44) & (k < 48), -2.0, 0.0)))
     tef = res.column("u.tef.in") - res.column("u.tef.cmd")
     np.testing.assert_array_equal(tef, np.where((k >= 80) & (k < 84), -3.0, 0.0))
-    stick = res.column("pilot.stick_in")
-    np.testing.assert_array_equal(stick, np.where((k >= 96) & (k < 104), 0.2, 0.0))
     assert np.max(np.abs(res.column("u.ail.pos"))) > 0.3     # the surface moved
-    np.testing.assert_array_equal(res.column("ev.count")[[40, 48, 80, 84, 96, 104, 120]], 1)
+    np.testing.assert_array_equal(res.column("ev.count")[[40, 48, 80, 84, 120]], 1)
+
+
+def test_the_stick_rolls_the_aircraft_through_the_fcs(hil_run: RunScenario) -> None:
+    """lco_rbf: a 0.1 s stick pulse at 1.2 s, then the scenario's own 0.2-inch step at 2 s;
+    the pilot's stick is recorded sample-exactly and rolls the aircraft (a stick on a case
+    without the FCS is refused: tests/test_events.py)."""
+    res = hil_run(ROOT / "scenarios" / "lco_rbf.toml", link="mavlink", duration=3.0,
+                  reference=False, events=[
+                      {"t": 1.2, "kind": "stick", "amplitude_in": 0.2, "duration_s": 0.1}])
+    k = np.arange(res.column("t").size)
+    stick = res.column("pilot.stick_in")
+    np.testing.assert_array_equal(stick, np.where((k >= 96) & (k < 104), 0.2,
+                                                  np.where(k >= 160, 0.2, 0.0)))
+    roll = res.column("y.fus_roll")
+    assert np.max(np.abs(roll[:96])) < 0.3                   # LCO-induced roll only
+    assert roll[-1] > 2.0                                    # 1 s into the bank command
 
 
 def test_same_seed_same_series_with_random_faults(hil_run: RunScenario,

@@ -336,8 +336,9 @@ def test_disengage_c_and_reference_agree() -> None:
     np.testing.assert_allclose(u_c, u_r, atol=1e-12)
 
 
-def test_switch_on_uses_the_wing_tips_only_for_p4() -> None:
-    # block 8 looks at y[0], y[1] (wing tips, g); the fuselage channels of p = 4 are in deg
+def test_switch_on_uses_the_wing_tips_only() -> None:
+    # block 8 looks at y[0], y[1] (wing tips, g); the rigid-body case's frames also carry the
+    # fuselage attitudes (deg), which its p = 2 law and block 8 leave alone
     ctl, ref = RacC("lco_rbf"), RacReference(load_design("lco_rbf"), Params())
     ctl.engage(True)
     ref.engage(True)

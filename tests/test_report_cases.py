@@ -4,9 +4,10 @@ pytest plugin: block 8 switches on by itself, then the wing-tip envelope falls b
 its peak within 1.0 s (LCO) or 2.0 s (damage) and stays there.
 
 With the full-order LQ design (hil/design_lq.py, docs/controller_design.md) the wing-tip
-budget and identification (the MPE error below 5 %) hold on every flexible report case; the
-mid-flight hit is not identified, and the rigid-body case has no design yet. Those are strict
-xfails with the measured numbers, so that a better controller turns them into failures to be
+budget and identification (the MPE error below 5 %) hold on every report case, the rigid-body
+case with and without its baseline FCS included; after a mid-flight hit the MPE error never
+falls below 5 % (the scenario expects block 5's pick instead). That is a strict xfail with the
+measured numbers, so that a better controller turns them into failures to be
 removed (XPASS), and a worse one shows up at once on the cases that pass.
 """
 
@@ -18,7 +19,7 @@ import pytest
 
 from hil.design import CASE_IDS
 from hil.pytest_plugin import RunScenario
-from hil.query import MODE, TIP_ENV, ExpectationFailedError
+from hil.query import MODE, TIP_ENV, ExpectationFailedError, sig
 
 ROOT = Path(__file__).resolve().parents[1]
 DT = 1 / 80
@@ -33,11 +34,9 @@ CASES: dict[str, tuple[float, str | None]] = {
     "lco_case3": (1.0, None),
     "lco_case4": (1.0, None),      # its own surface weight (hil/design.py LQ_R_SCALE)
     "lco_case5": (1.0, None),
-    "lco_rbf": (1.0, "no full-order design for the rigid-body case yet (eq 2.17 LQR): not "
-                     "suppressed, roll response 22 % RMS off the FCS-only run"),
-    "damage_midflight": (2.0, "suppressed in 0.42 s after switch-on, but the MPE error never "
-                              "below 5 %: the hit's aileron impulse is an input the model "
-                              "does not see, then closed-loop data it predicts to 15-50 %"),
+    "lco_rbf": (1.0, None),        # with the baseline FCS; the pilot's stick at t = 2 s
+    "lco_rbf_ase_alone": (1.0, None),  # the FCS off (report section 9.1)
+    "damage_midflight": (2.0, None),  # its scenario expects no MPE identification (below)
 }
 
 
@@ -60,10 +59,29 @@ def test_report_case_within_budget(hil_run: RunScenario, name: str, budget: floa
     assert peak > 0
     # block 5 (scenario model = "auto"): the design case it flies is the plant's, picked
     # from the wing-tip signature alone (the damage scenario's plant ends on damage_case1)
-    flown = {"damage_midflight": "damage_case1"}.get(name, name)
+    flown = {"damage_midflight": "damage_case1", "lco_rbf_ase_alone": "lco_rbf"}.get(name, name)
     case_id = res.column("ctrl.case_id")
     assert int(case_id[-1]) == CASE_IDS[flown], \
         f"{name}: block 5 flies case id {int(case_id[-1])}, the plant is {flown}"
     hit = res.within(budget, TIP_ENV < 0.1 * peak, after=on)
-    res.never(TIP_ENV >= 0.1 * peak, after=hit)
+    # staying there: to the end, or to the pilot's stick (the tips feel the roll it commands)
+    stick = [e.t for e in res.events_of("stick")]
+    res.never(TIP_ENV >= 0.1 * peak, after=hit, until=stick[0] if stick else None)
     res.assert_expectations()
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="measured 13-16 % at best (0.13 s after the hit): the window holds the "
+                          "hit's aileron kick, an input the model does not see, then closed-loop "
+                          "data the q = 4 form predicts to 20-50 % even on the linear plant")
+def test_damage_midflight_mpe_identifies_the_damaged_wing(hil_run: RunScenario) -> None:
+    """The report's identification after a hit (about 1 s): the MPE error of the picked
+    model below 5 % within 0.5 s of switch-on. Not met (docs/controller_design.md)."""
+    res = hil_run(ROOT / "scenarios" / "damage_midflight.toml", link="mavlink",
+                  reference=False)
+    on = res.first_time(MODE >= 2)
+    assert on is not None
+    try:
+        res.within(0.5, sig("ctrl.id_error") < 0.05, after=on)
+    except ExpectationFailedError as exc:   # the xfail's reason is this assertion
+        raise AssertionError(str(exc)) from exc

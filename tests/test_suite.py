@@ -157,7 +157,9 @@ def test_fault_scenarios_pass_with_the_present_controller(tmp_path: Path) -> Non
     status = {r["id"]: (r["status"], r["message"]) for r in results["runs"]}
     assert res.returncode == 0, status
     assert status.pop("can_error_frames")[0] == "skipped"
-    assert len(status) == 8 and all(s == "passed" for s, _ in status.values()), status
+    files = sorted((ROOT / "scenarios" / "faults").glob("*.toml"))
+    assert len(status) == len(files) - 1 and all(s == "passed" for s, _ in status.values()), \
+        status
     for rid in status:                       # the open-loop reference was flown for each
         assert (out / rid / "open_loop" / "timeseries.csv").is_file()
         summary = json.loads((out / rid / "summary.json").read_text())

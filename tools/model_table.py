@@ -5,7 +5,7 @@
 Reads plant_server/data/models/*.json (built by `hil models build`) and prints, per case, the
 flight condition, the 40-mode and 7-state flutter results, the reduction check, the critical
 mode at the flight condition, the LCO amplitude and, for damage, the pseudo-hole / actual-hole
-comparison.
+comparison; then the vertical-gust input of each case.
 """
 
 from __future__ import annotations
@@ -69,9 +69,37 @@ def main() -> None:
             f"| {fmt(chk and 100 * chk['speed_error'], '+.1f')} %, "
             f"{fmt(chk and 100 * chk['frequency_error'], '+.1f')} % "
             f"| {crit} | {fmt(c.lco_amplitude_g, '.2f')} | {report} |")
+    lines += gust_table()
     OUT.parent.mkdir(exist_ok=True)
     OUT.write_text("\n".join(lines) + "\n")
     print(f"wrote {OUT}")
+
+
+def gust_table() -> list[str]:
+    """The vertical-gust input of each case (plant_server/aeroelastic/gust.py)."""
+    lines = ["", "## Gust input", "",
+             "The vertical-gust column of each case (docs/model.md, \"Gust input\"): the fit's "
+             "relative errors of the force per unit gust velocity Q_g(ik)/(ik) of the flown "
+             "column (band: k <= 2 k_c; overall: the whole grid; quasi-steady: k -> 0), the "
+             "share of the apparent mass (not flown) in the gust force at k_c, the steady "
+             "wing-tip deflection per m/s of upward gust (LE sensor) and the accelerometers' "
+             "direct feedthrough.", "",
+             "| case | band error | overall error | quasi-steady error | apparent mass at k_c "
+             "| steady tip (mm per m/s) | d_gust LE, TE (g per m/s) |",
+             "|---|---|---|---|---|---|---|"]
+    for name in available_cases():
+        c = load_case(name)
+        g = c.provenance.get("gust")
+        if c.b_gust is None or g is None or c.d_gust is None:
+            why = (g or {}).get("reason", "no gust input")
+            lines.append(f"| {name} | - | - | - | - | - | none: {why} |")
+            continue
+        lines.append(
+            f"| {name} | {100 * g['band_error']:.0f} % | {100 * g['overall_error']:.0f} % "
+            f"| {100 * g['quasi_steady_error']:.0f} % | {100 * g['a2_share_at_kc']:.0f} % "
+            f"| {1000 * g['steady_tip_m_per_m_s'][0]:.1f} "
+            f"| {c.d_gust[0]:+.3f}, {c.d_gust[1]:+.3f} |")
+    return lines
 
 
 if __name__ == "__main__":

@@ -22,7 +22,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 OUT_MD = ROOT / "docs" / "results.md"
 SCENARIOS = ("damage_case1", "damage_case2", "damage_case3", "lco_case1", "lco_case2",
-             "lco_case3", "lco_case4", "lco_case5", "lco_rbf", "damage_midflight")
+             "lco_case3", "lco_case4", "lco_case5", "lco_rbf", "lco_rbf_ase_alone",
+             "damage_midflight")
 # The report's numbers (sections 8 and 9; DESIGN.md section 6 quotes them): identification
 # and suppression after switch-on, without actuator limits.
 REPORT = {"damage": ("≈1 s", "4-5 s"), "lco": ("0.2 s", "≈2 s")}
@@ -47,6 +48,17 @@ def flown_case(run_dir: Path) -> str:
     return names.get(cid, str(cid))
 
 
+def suppression(summary: dict) -> tuple[object, str]:
+    """The scenario's own suppression verdict after switch-on (its window, e.g. up to the
+    pilot's stick in lco_rbf) if it has one, else the whole-record metric; and a note."""
+    for row in summary.get("expectations", []):
+        name = str(row.get("name", ""))
+        if name.startswith("suppressed below") and " after " not in name:
+            note = name.split(", t in ")[1] if ", t in " in name else ""
+            return row.get("measured"), (f" (t in {note})" if note else "")
+    return summary.get("metrics", {}).get("suppression_time_s"), ""
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", help="suite output folder (default: a temporary one)")
@@ -61,7 +73,9 @@ def main() -> int:
         "",
         "Lockstep over MAVLink, sensor noise and actuator limits on, each scenario's seed; "
         "times after switch-on. Identification: MPE one-step prediction error below 5 %. "
-        "Suppression: wing-tip envelope below 10 % of its peak, and staying there. "
+        "Suppression: wing-tip envelope below 10 % of its peak, and staying there (to the "
+        "end, or to the end of the scenario's window where it states one: lco_rbf's pilot "
+        "stick at 2 s, whose roll the tip accelerometers feel). "
         "The report's numbers are for its NASTRAN/ZAERO model without actuator limits; ours "
         "for the F/A-18-class model of docs/model.md (see docs/controller_design.md).",
         "",
@@ -78,10 +92,11 @@ def main() -> int:
             continue
         m = s.get("metrics", {})
         k = _kind(name)
+        sup, note = suppression(s)
         lines.append(
             f"| {name} | {flown_case(run)} | {_fmt(m.get('switch_on_t_s'))} | "
             f"{_fmt(m.get('identification_time_s'))} ({BUDGET[k][0]} / {REPORT[k][0]}) | "
-            f"{_fmt(m.get('suppression_time_s'))} ({BUDGET[k][1]} / {REPORT[k][1]}) | "
+            f"{_fmt(sup)}{note} ({BUDGET[k][1]} / {REPORT[k][1]}) | "
             f"{'pass' if s.get('passed') else 'FAIL'} |")
     OUT_MD.write_text("\n".join(lines) + "\n")
     print(f"wrote {OUT_MD.relative_to(ROOT)} (runs in {out})")

@@ -732,11 +732,12 @@ static void test_block5_selection(void)
     feed_sine(&g_c, d3, (rac_real)3.0, 40u);
     CHECK(!g_c.select_pending && g_c.rep.selected == RAC_SELECT_NO_MATCH);
     CHECK(g_c.design == start && g_c.rep.select_residual > prm.select_threshold);
-    /* a database without a design of this p is refused */
-    const rac_design *rbf = rac_design_find("lco_rbf");
-    if (rbf != NULL) {
-        CHECK(rac_set_database(&g_c, rbf, 1u) == RAC_E_ARG);
-    }
+    /* a database without a design of this p is refused (the table's designs are all
+       p = 2 now, so a p = 4 copy stands for one) */
+    static rac_design p4;
+    p4 = *start;
+    p4.p = 4u;
+    CHECK(rac_set_database(&g_c, &p4, 1u) == RAC_E_ARG);
     /* block 5's parameters are range-checked */
     rac_params bad = prm;
     bad.select_min_samples = (uint16_t)(prm.stfa_window + 1u);

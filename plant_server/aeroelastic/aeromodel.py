@@ -3,7 +3,8 @@
 An `AeroelasticModel` holds a wing's structure (WingFE), a set of structural coordinates
 (normal modes, or any basis of them such as the POD basis), the aerodynamic strips and the
 control inputs. Its `gaf` gives the generalised aerodynamic forces Q(ik) on the columns
-[structural coordinates..., inputs...] so that the generalised force is q_dyn * Q @ [xi; delta].
+[structural coordinates..., inputs...] so that the generalised force is q_dyn * Q @ [xi; delta];
+`gust_gaf` the column of a vertical gust (a uniform plunge of the strips, gust.py).
 
 Control inputs:
 * a trailing-edge surface (aileron, flap): the actuator position delta rotates it
@@ -177,6 +178,26 @@ class AeroelasticModel:
                 q_le = self._strip_sum(self.strips_le, le, k_grid, mach, correction)
                 q[:, :self.n, le_cols] = q_le[:, :self.n, le_cols]
         return q
+
+    def gust_gaf(self, k_grid: Array, mach: float = 0.0,
+                 correction: object | None = None) -> CArray:
+        """(nk, n): Q(ik) of the gust input column on the structural rows, per metre of h.
+
+        The gust column is a uniform plunge h (metres, positive up) of every strip with no
+        structural motion: shape [w/b, alpha, beta] = [1/b_s, 0, 0]. A vertical gust w_g
+        (positive up) uniform along the chord is, in strip theory, the section plunging with
+        h' = -w_g (the same downwash, the same apparent-mass acceleration). Computed by the
+        same strip sum as the structural columns (TE strips, transonic mask), so it shares
+        their conventions. Q(0) is zero: a displaced plunge has no force.
+        """
+        k_grid = np.atleast_1d(np.asarray(k_grid, dtype=float))
+        te, _ = self.shapes()
+        n = self.n
+        cols = np.zeros((te.shape[0], 3, n + 1))
+        cols[:, :, :n] = te[:, :, :n]
+        cols[:, 0, n] = 1.0 / self.strips_te.b
+        q = self._strip_sum(self.strips_te, cols, k_grid, mach, correction)
+        return np.asarray(q[:, :n, n], dtype=complex)
 
     # --- sensors -------------------------------------------------------------------------
     def point_rows(self, points: dict[str, tuple[float, float]]) -> Array:

@@ -4,7 +4,9 @@ For each case: the F/A-18-class wing with its stores (aircraft.py) -> 40 normal 
 strip-theory GAF at the case's Mach number (build.py, strip.py) -> 40-mode flutter analysis
 (p-k, flutter.py) -> POD reduction to 3 structural coordinates (reduction.py) -> minimum-state
 fit with one lag -> the 7-state plant at the flight speed (statespace.py) -> amplitude-dependent
-friction on the critical mode -> an `ase-hil-case/1` JSON with its provenance.
+friction on the critical mode -> the vertical-gust input column b_gust / d_gust (gust.py: the
+gust column fitted with the case's D and lag fixed, so the plant's matrices are untouched) ->
+an `ase-hil-case/1` JSON with its provenance. lco_rbf has no gust input (rbf.GUST_NOTE).
 
 Cases (report sections 3, 4, 8, 9):
 * baseline: the undamaged wing (tip launcher + missile) at M 0.9, sea level;
@@ -39,9 +41,11 @@ from plant_server.aeroelastic.aeromodel import AeroelasticModel
 from plant_server.aeroelastic.analysis import analyse_model
 from plant_server.aeroelastic.atmosphere import isa, speed_of_sound
 from plant_server.aeroelastic.build import STRUCTURAL_DAMPING, aircraft_model, model_for
+from plant_server.aeroelastic.gust import GustFit, fit_gust, gust_columns, steady_state
 from plant_server.aeroelastic.reduction import (
     critical_root,
     fit_aero,
+    fit_weights,
     plant,
     reduce,
 )
@@ -222,8 +226,12 @@ def _reduce_and_fit(model40: AeroelasticModel, mach: float, corr: object | None,
     ref_f = critical_root(model7, DENSITY, v_f, mach, corr)
     ref_op = critical_root(model7, DENSITY, v_op, mach, corr)
     fit, match = fit_aero(model7, mach, corr, k_c, DENSITY, (v_f, ref_f.s), (v_op, ref_op.s))
+    # The gust input column, fitted with the case's D and lag fixed (gust.py).
+    gust = fit_gust(model7, fit, fit_weights(fit.k, k_c, match["weight_width_kc"]), k_c, mach,
+                    corr)
     return model7, fit, {"pod_singular_values": [float(x) for x in sv[:8]],
-                         "pod_basis_modal": basis.tolist(), "rfa_match": match, "k_c": k_c}
+                         "pod_basis_modal": basis.tolist(), "rfa_match": match, "k_c": k_c,
+                         "gust_fit": gust}
 
 
 def _flutter_of_plant(model7: AeroelasticModel, fit: object, speeds: Array
@@ -243,12 +251,20 @@ def _flutter_of_plant(model7: AeroelasticModel, fit: object, speeds: Array
 
 
 def _case_json(name: str, description: str, model7: AeroelasticModel, fit: object,
-               v_op: float, mach: float, friction: bool, provenance: dict[str, Any]
-               ) -> tuple[AseCase, float | None]:
+               v_op: float, mach: float, friction: bool, provenance: dict[str, Any],
+               gust: GustFit | None = None) -> tuple[AseCase, float | None]:
     pts = ac.sensor_points()
     ss = plant(model7, fit, DENSITY, v_op, pts)  # type: ignore[arg-type]
     rows = model7.point_rows(pts)
     fr, lco_g = friction_on_critical(ss, rows, model7)
+    b_gust = d_gust = None
+    if gust is not None:
+        b_gust, d_gust = gust_columns(model7, fit, gust, DENSITY, v_op,  # type: ignore[arg-type]
+                                      rows)
+        z = steady_state(ss.a, b_gust)
+        provenance = {**provenance, "gust": {
+            **gust.provenance(),
+            "steady_tip_m_per_m_s": [float(r @ z[:ss.n_struct]) for r in rows]}}
     flight = {"mach": mach, "altitude_m": ALTITUDE_M, "speed_mps": v_op,
               "density_kg_m3": DENSITY, "semi_chord_m": model7.b_ref, "n_rigid": 0}
     case = AseCase(name=name, description=description, n_modes=ss.n_struct, n_lag=ss.n_lag,
@@ -256,7 +272,7 @@ def _case_json(name: str, description: str, model7: AeroelasticModel, fit: objec
                    d_rate=ss.d_rate, sensors=TIP_SENSORS, actuators=ACTUATORS,
                    friction=(fr,) if friction else (), flight=flight,
                    lco_amplitude_g=lco_g if friction else None, provenance=provenance,
-                   mode_tip_m=rows[0].copy())
+                   mode_tip_m=rows[0].copy(), b_gust=b_gust, d_gust=d_gust)
     return case, lco_g
 
 
@@ -275,7 +291,8 @@ def build_lco_or_baseline(cd: CaseDef) -> Built:
     onset = hump_onset_mach(model40, cfg)
     cr = critical_root(model40, DENSITY, v_op, MACH, corr)
     prov = _provenance(cd, modes.freq_hz, ff40, ff7, red, fit, cr, {"hump_onset_mach": onset})
-    case, _ = _case_json(cd.name, cd.description, model7, fit, v_op, MACH, True, prov)
+    case, _ = _case_json(cd.name, cd.description, model7, fit, v_op, MACH, True, prov,
+                         red["gust_fit"])
     return Built(case, model40, model7, fit, {"result40": res40})
 
 
@@ -360,14 +377,15 @@ def build_damage(cd: CaseDef) -> tuple[Built, Built]:
              "flight_note": "non-matched: M 0.9 aerodynamics, sea-level density, speed where the "
                             f"open-loop amplitude doubles in {DAMAGE_DOUBLING_S} s"}
     prov = _provenance(cd, base_modes.freq_hz, ff_p, ff7, red, fit, cr, extra)
-    case, _ = _case_json(cd.name, cd.description, model7, fit, v_op, MACH, True, prov)
+    case, _ = _case_json(cd.name, cd.description, model7, fit, v_op, MACH, True, prov,
+                         red["gust_fit"])
     # The intact twin: the same POD coordinates and aerodynamics, the undamaged structure.
     intact7 = intact40.with_basis(model7.basis, model7.damping_ratio)
     twin_prov = {**prov, "twin_of": cd.name, "note": "undamaged structure in the coordinates of "
                  f"{cd.name}: a damage event switches to it with the state kept"}
     twin, _ = _case_json(f"{cd.name}_intact", f"undamaged wing flown as {cd.name} (same "
                          "coordinates, for a damage event mid-run)", intact7, fit, v_op, MACH,
-                         True, twin_prov)
+                         True, twin_prov, red["gust_fit"])
     return (Built(case, pseudo40, model7, fit, {"result40": res_p}),
             Built(twin, intact40, intact7, fit, {}))
 

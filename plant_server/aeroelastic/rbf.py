@@ -34,6 +34,15 @@ from plant_server.case import AseCase, SensorSpec
 Array = NDArray[np.float64]
 DEG = np.pi / 180.0
 
+# Why this case has no vertical-gust input (b_gust): its coordinates are the anti-symmetric
+# motions of the aircraft (the half wing with the anti-symmetric root condition, rolling), and
+# a vertical gust uniform across the span is symmetric: it does no work on any of them, so its
+# exact gust column is zero. A gust that rolls the aircraft is the anti-symmetric part of the
+# spanwise gust field (a rolling gust, another spectrum), which the rig does not model.
+GUST_NOTE = ("anti-symmetric half-aircraft: a vertical gust uniform across the span is "
+             "symmetric and does no work on its coordinates (its gust column is zero); a "
+             "rolling gust (the anti-symmetric part of the gust field) is not modelled")
+
 FUS_SENSORS = (SensorSpec("fus_roll", "deg", 0.01, 0.0, 0.005),
                SensorSpec("fus_yaw", "deg", 0.01, 0.0, 0.005))
 
@@ -90,13 +99,15 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
         "flutter_40_modes": {"speed_mps": ff40[0], "frequency_hz": ff40[1]} if ff40 else None,
         "pod_singular_values": [float(x) for x in sv[:8]], "rfa_match": match,
         "rigid_states": list(rb.STATES),
+        "gust": {"supported": False, "reason": GUST_NOTE},
     }
     return AseCase(name=name, description="LCO case 1 with the lateral-directional rigid-body "
                    "states and the baseline roll/yaw flight-control law (report section 9)",
                    n_modes=3, n_lag=1, a=a, b_pos=b_pos, b_rate=b_rate, c=c, d_pos=d_pos,
                    d_rate=d_rate, sensors=db.TIP_SENSORS + FUS_SENSORS, actuators=db.ACTUATORS,
                    friction=(fr,), flight=flight, lco_amplitude_g=lco_g, provenance=prov,
-                   mode_tip_m=elastic.point_rows(pts)[0].copy(), fcs_k=k_fcs, fcs_stick=stick)
+                   mode_tip_m=elastic.point_rows(pts)[0].copy(), fcs_k=k_fcs, fcs_stick=stick,
+                   fcs_stick_prefilter_s=fcs.stick_prefilter_s)
 
 
 def _damping_without_roll(model: Any) -> Array:

@@ -118,6 +118,11 @@ def _fit_with_lag(kg: Array, q: NDArray[np.complex128], w: Array, n: int,
                        cost_history=fs.cost_history, iterations=fs.iterations)
 
 
+def fit_weights(kg: Array, k_critical: float, width: float) -> Array:
+    """The fit's frequency weights: a Gaussian around k_c (width x k_c) on a floor of 0.05."""
+    return 0.05 + np.exp(-(((kg - k_critical) / (width * k_critical)) ** 2))
+
+
 LAG_CANDIDATES = np.geomspace(0.05, 2.0, 25)
 WIDTH_CANDIDATES = (0.25, 0.5, 1.0, 100.0)
 BAND_CANDIDATES = (2.0, 3.0, 5.0, 100.0)     # fitted band: k <= this x k_c
@@ -159,7 +164,7 @@ def fit_aero(model: AeroelasticModel, mach: float, correction: object | None,
                                for g in LAG_CANDIDATES):
         sel = kg_all <= band * k_critical
         kg, q = kg_all[sel], q_all[sel]
-        w = 0.05 + np.exp(-(((kg - k_critical) / (width * k_critical)) ** 2))
+        w = fit_weights(kg, k_critical, width)
         fit = _fit_with_lag(kg, q, w, n, [float(gamma)])
         s7 = _critical_growth(model, fit, density, v_op, s_op)
         # the 7-state model's growth at the reference flutter speed, as a speed error

@@ -109,6 +109,10 @@ class BaselineFcs:
     kp_deg_per_deg_s: float = 0.25          # aileron per roll-rate error
     kphi_deg_per_deg: float = 0.30          # bank-angle hold when the stick is neutral
     tef_share: float = 0.5                  # differential flap as a fraction of the aileron
+    # Command prefilter on the stick (first order): a stick step becomes a smooth aileron
+    # command instead of a surface step that rings the wing's modes, as production roll
+    # command paths do (representative value, not the F/A-18's).
+    stick_prefilter_s: float = 0.15
 
     def gains(self, n_states: int, i_p: int, i_phi: int, roll_sign: float
               ) -> tuple[Array, Array]:
