@@ -661,10 +661,13 @@ def _rbf_baseline_series(scn: Scenario, ts: Mapping[str, np.ndarray]
 
     if not scn.plant.fcs or "pilot.stick_in" not in ts:
         return None
-    case = _load_case_ref(scn.case_ref(scn.scenario.case))
-    if case.fcs_k is None:
+    try:
+        case = _load_case_ref(scn.case_ref(scn.scenario.case))
+        if case.fcs_k is None:
+            return None
+        out = rbf_baseline.response(case, ts["pilot.stick_in"])
+    except (OSError, ValueError, KeyError):   # a plot without it; the row says why
         return None
-    out = rbf_baseline.response(case, ts["pilot.stick_in"])
     out["t"] = np.asarray(ts["t"], dtype=float)
     return out
 
@@ -692,8 +695,12 @@ def _rigid_body_row(e: Any, ts: Mapping[str, np.ndarray] | None,
         from hil import rbf_baseline
         from hil.scenario import _load_case_ref
 
-        case = _load_case_ref(scn.case_ref(scn.scenario.case))
-        r = rbf_baseline.response(case, column(ts, "pilot.stick_in"))[e.signal]
+        try:
+            case = _load_case_ref(scn.case_ref(scn.scenario.case))
+            r = rbf_baseline.response(case, column(ts, "pilot.stick_in"))[e.signal]
+        except (OSError, ValueError, KeyError) as exc:   # judged failed, with the reason
+            row["note"] = f"no baseline rigid-body flight: {exc}"
+            return row
     else:
         r = column(ts, e.reference)
     n = min(y.size, r.size)

@@ -54,3 +54,21 @@ def test_the_response_is_linear_in_the_stick() -> None:
     np.testing.assert_allclose(b["y.fus_yaw"], -2.0 * a["y.fus_yaw"], atol=1e-9)
     with pytest.raises(ValueError, match="finite"):
         rbf_baseline.response(case, np.array([0.0, np.nan]))
+
+
+def test_a_record_without_the_stick_is_judged_failed_with_the_reason() -> None:
+    """rigid_body_match against rbf_baseline on a record that lacks the pilot's stick (an
+    older recording): a failed row naming the reason, not a crash of the judge."""
+    from pathlib import Path
+
+    from hil.run import judge
+    from hil.scenario import load_scenario
+
+    scn = load_scenario(Path(__file__).resolve().parents[1] / "scenarios" / "lco_rbf.toml")
+    scn = scn.model_copy(update={"expect": [e for e in scn.expect
+                                            if e.kind == "rigid_body_match"]})
+    n = 200
+    ts = {"t": np.arange(n) * DT, "y.fus_roll": np.zeros(n)}
+    rows = [r for r in judge(scn, {}, True, ts, [], None) if "baseline" in r["name"]]
+    assert len(rows) == 1 and not rows[0]["passed"] and rows[0]["measured"] is None
+    assert "pilot.stick_in" in rows[0]["note"]
