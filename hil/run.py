@@ -565,11 +565,14 @@ def _within_row(e: Any, label: str, meas: float | None, note: str | None = None
 def judge(scn: Scenario, m: dict[str, float], closed: bool,
           ts: Mapping[str, np.ndarray] | None = None,
           events: Sequence[Mapping[str, Any]] = (),
-          ref: Mapping[str, np.ndarray] | None = None) -> list[dict[str, Any]]:
+          ref: Mapping[str, np.ndarray] | None = None,
+          rbf: tuple[Mapping[str, np.ndarray] | None, str] | None = None
+          ) -> list[dict[str, Any]]:
     """One row per expectation that applies to this run (closed/open), with its verdict.
 
     `ts` is the run's series (needed by windows, events and signal expectations), `events`
-    its events, `ref` the open-loop reference series (rigid_body_match)."""
+    its events, `ref` the open-loop reference series, `rbf` the baseline rigid-body flight
+    (rigid_body_match; `rbf_baseline_series`, computed here if needed and not given)."""
     rows: list[dict[str, Any]] = []
     for e in scn.expect:
         if (e.when == "closed" and not closed) or (e.when == "open" and closed):
@@ -610,7 +613,9 @@ def judge(scn: Scenario, m: dict[str, float], closed: bool,
                          and (e.low is None or meas >= e.low)
                          and (e.high is None or meas <= e.high)})
         elif e.kind == "rigid_body_match":
-            rows.append(_rigid_body_row(e, ts, ref, win, scn))
+            if rbf is None and e.reference == "rbf_baseline" and ts is not None:
+                rbf = rbf_baseline_series(scn, ts)
+            rows.append(_rigid_body_row(e, ts, ref, win, rbf or (None, "")))
         elif e.kind == "signal":
             rows.append(_signal_row(e, ts, win))
     return rows
@@ -652,29 +657,29 @@ def _surface_row(e: Any, m: Mapping[str, float], ts: Mapping[str, np.ndarray] | 
             "passed": meas is not None and e.limit is not None and meas <= e.limit}
 
 
-def _rbf_baseline_series(scn: Scenario, ts: Mapping[str, np.ndarray]
-                         ) -> dict[str, np.ndarray] | None:
-    """The baseline rigid-body flight on this run's stick (hil.rbf_baseline), for the plots:
-    None unless the case flies its baseline FCS."""
+def rbf_baseline_series(scn: Scenario, ts: Mapping[str, np.ndarray]
+                        ) -> tuple[dict[str, np.ndarray] | None, str]:
+    """The baseline rigid-body flight on this run's stick (hil.rbf_baseline) with its time
+    column, or None and why: computed once per run, for rigid_body_match and the plots."""
     from hil import rbf_baseline
     from hil.scenario import _load_case_ref
 
-    if not scn.plant.fcs or "pilot.stick_in" not in ts:
-        return None
+    if not scn.plant.fcs:
+        return None, "the baseline FCS is off ([plant] fcs = false)"
     try:
         case = _load_case_ref(scn.case_ref(scn.scenario.case))
         if case.fcs_k is None:
-            return None
-        out = rbf_baseline.response(case, ts["pilot.stick_in"])
-    except (OSError, ValueError, KeyError):   # a plot without it; the row says why
-        return None
+            return None, f"case {case.name} has no baseline FCS"
+        out = rbf_baseline.response(case, column(ts, "pilot.stick_in"))
+    except (OSError, ValueError, KeyError) as exc:
+        return None, str(exc)
     out["t"] = np.asarray(ts["t"], dtype=float)
-    return out
+    return out, ""
 
 
 def _rigid_body_row(e: Any, ts: Mapping[str, np.ndarray] | None,
                     ref: Mapping[str, np.ndarray] | None, win: np.ndarray | None,
-                    scn: Scenario | None = None) -> dict[str, Any]:
+                    rbf: tuple[Mapping[str, np.ndarray] | None, str]) -> dict[str, Any]:
     what = {"open_loop": "the open-loop reference",
             "rbf_baseline": "the baseline rigid-body flight"}.get(e.reference, e.reference)
     label = f"rigid-body response {e.signal}: RMS difference from {what} (ratio){_window_text(e)}"
@@ -689,18 +694,11 @@ def _rigid_body_row(e: Any, ts: Mapping[str, np.ndarray] | None,
             return row
         r = column(ref, e.signal)
     elif e.reference == "rbf_baseline":
-        if scn is None:
-            row["note"] = "no scenario to take the case from"
+        base, why = rbf
+        if base is None or e.signal not in base:   # judged failed, with the reason
+            row["note"] = f"no baseline rigid-body flight: {why or e.signal}"
             return row
-        from hil import rbf_baseline
-        from hil.scenario import _load_case_ref
-
-        try:
-            case = _load_case_ref(scn.case_ref(scn.scenario.case))
-            r = rbf_baseline.response(case, column(ts, "pilot.stick_in"))[e.signal]
-        except (OSError, ValueError, KeyError) as exc:   # judged failed, with the reason
-            row["note"] = f"no baseline rigid-body flight: {exc}"
-            return row
+        r = base[e.signal]
     else:
         r = column(ts, e.reference)
     n = min(y.size, r.size)
@@ -825,7 +823,8 @@ def run_scenario(opts: RunOptions) -> RunResult:
     if ref_series is not None:
         ref_m = compute_metrics(ref_series, False)
         m["open_loop_lco_amplitude_g"] = ref_m["lco_amplitude_g"]
-    rows = judge(scn, m, closed, series, raw["events"], ref_series)
+    rbf = rbf_baseline_series(scn, series)
+    rows = judge(scn, m, closed, series, raw["events"], ref_series, rbf)
     settings: dict[str, Any] = {
         "case": scn.scenario.case, "duration_s": scn.scenario.duration_s,
         "controller_params": scn.controller.params, "controller_cmd": raw["controller_cmd"],
@@ -843,7 +842,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
     })
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
     plots = write_plots(series, ref_series, raw["events"], out, key_instants(summary),
-                        baseline=_rbf_baseline_series(scn, series))
+                        baseline=rbf[0])
     write_report_html(summary, plots, out / "report.html")
     return RunResult(out=out, summary=summary, series=series, events=raw["events"],
                      reference=ref_series, scenario=scn)

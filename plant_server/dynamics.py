@@ -255,26 +255,25 @@ class PlantDynamics:
         return np.where(q > 0, np.round(y / np.where(q > 0, q, 1.0)) * q, y)
 
 
+def _case_vector(case: AseCase, attr: str, size: int) -> Array | None:
+    """An optional per-case vector attribute, checked: None if absent."""
+    v = getattr(case, attr, None)
+    if v is None:
+        return None
+    vec = np.asarray(v, dtype=float).reshape(-1)
+    if vec.shape != (size,) or not np.all(np.isfinite(vec)):
+        raise ValueError(f"case {case.name}: {attr} must be {size} finite numbers")
+    return vec
+
+
 def gust_column(case: AseCase) -> Array | None:
     """The case's gust input column (state derivative per m/s of vertical gust), if any."""
-    b = getattr(case, "b_gust", None)
-    if b is None:
-        return None
-    col = np.asarray(b, dtype=float).reshape(-1)
-    if col.shape != (case.n_states,) or not np.all(np.isfinite(col)):
-        raise ValueError(f"case {case.name}: b_gust must be {case.n_states} finite numbers")
-    return col
+    return _case_vector(case, "b_gust", case.n_states)
 
 
 def gust_feedthrough(case: AseCase) -> Array | None:
     """The sensors' direct feedthrough of the gust (sensor units per m/s), if the case has one."""
-    d = getattr(case, "d_gust", None)
-    if d is None:
-        return None
-    row = np.asarray(d, dtype=float).reshape(-1)
-    if row.shape != (case.n_outputs,) or not np.all(np.isfinite(row)):
-        raise ValueError(f"case {case.name}: d_gust must be {case.n_outputs} finite numbers")
-    return row
+    return _case_vector(case, "d_gust", case.n_outputs)
 
 
 class DrydenGust:
