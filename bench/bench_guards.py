@@ -6,7 +6,8 @@
 Each case is flown in closed loop on the plant model (plant_server.dynamics: friction,
 actuator limits, sensor noise) with the Python reference of the controller (hil/rac_reference,
 the same algorithm as the C core, checked step by step in tests/test_rac_binding.py), from the
-scenario's start (2 mm of the critical mode at the wing tip), for three settings:
+scenario's start (its critical-mode wing-tip displacement, scenarios/<case>.toml), for
+three settings:
 * default: the guards on (regularised MPE with mpe_lambda = 1000, bounded adaptation, the
   input reference in eq 2.29, closed-loop divergence log-off);
 * adaptive: the same with mpe_lambda = 1 (the MPE refines theta on the closed-loop data);
@@ -19,12 +20,14 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 
 from hil import metrics
 from hil.design import load_design
 from hil.rac_reference import MODE_IDENTIFYING, Params, RacReference
+from hil.scenario import load_scenario
 from plant_server.case import load_case
 from plant_server.dynamics import PlantDynamics
 
@@ -41,7 +44,9 @@ SETTINGS = {
 
 def fly(name: str, prm: Params, seconds: float) -> dict[str, float | None]:
     plant = PlantDynamics(load_case(name), DT, rng=np.random.default_rng(1))
-    x0 = plant.critical_mode_state(0.002)
+    # the start of the case's own scenario (critical-mode wing-tip displacement)
+    scn = load_scenario(Path(__file__).resolve().parents[1] / "scenarios" / f"{name}.toml")
+    x0 = plant.critical_mode_state(scn.initial.critical_mode_m)
     plant.z[:len(x0)] = x0
     ctrl = RacReference(load_design(name), dataclasses.replace(prm))
     ctrl.engage(True)

@@ -125,13 +125,18 @@ NPHI_MAX = (P_MAX + M) * Q_MAX
 
 DESIGN_DECAY = 3.0  # 1/s: prescribed decay rate of the closed loop (discount of the LQ design)
 LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing tips
-# Per design point, the surface weight where the common one is too cheap. lco_case4 switches
-# on at the smallest peak of the report's cases (0.44 g), and with the common weight its
-# gains drove the 0.003 g tip-sensor noise into a 0.015 g RMS, 0.08 g peak residual: more
-# than 10 % of that peak (measured on the rig; the loop's linear noise response predicts
-# 0.023-0.029 g RMS). 30x the weight: on the rig 0.0027 g RMS, suppressed in 0.75 s (docs/
-# controller_design.md, measured over weights 1, 3, 10, 30 and 100).
-LQ_R_SCALE = {"lco_case4": 30.0}
+# Per design point, where the common settings do not give a working loop (measured on the rig;
+# docs/controller_design.md, "lco_case4"). lco_case4's 7-state plant has three lightly damped
+# modes in the band (5.2, 8.0, 8.8 Hz; issue 3's reduction fix brought back the 5 Hz one),
+# which the q = 4 form fits to 2.4 % at best with the common ridge. With that theta0 the
+# on-line law's estimator and input-reference term alone (K = 0) make a loop of spectral
+# radius 1.84 that no K could bring inside 1 (the design ended at 1.70; the rig diverged to
+# 150 g); a 100x ridge (fit 3.5 %) leaves 1.0003. Its prescribed decay is 1.5x the common
+# one: at 3 /s the rig took 1.075 s against the 1.0 s budget (surface weights 0.3, 1 and 30
+# made no difference), at 4.5 /s 0.95 s.
+LQ_R_SCALE: dict[str, float] = {}
+ARX_RIDGE_SCALE: dict[str, float] = {"lco_case4": 100.0}
+DESIGN_DECAY_SCALE: dict[str, float] = {"lco_case4": 1.5}
 
 
 def design_case(name: str) -> dict[str, object]:
@@ -143,13 +148,14 @@ def design_case(name: str) -> dict[str, object]:
     case = load_case(name)
     ad, bd, cd = design_lq.design_model(case, DT)
     p, m, q = cd.shape[0], bd.shape[1], DEFAULT_Q
-    theta0, fit_err = arx_fit(ad, bd, cd, q)
+    theta0, fit_err = arx_fit(ad, bd, cd, q, ridge=ARX_RIDGE * ARX_RIDGE_SCALE.get(name, 1.0))
     _, _, l0 = io_design(theta0, p, m, q)
     rates = np.array([a.rate_limit_deg_s for a in case.actuators])
     rdu = np.diag(1.0 / (rates * DT) ** 2)   # a rate-limited step per sample costs 1 g^2
     loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
              for a, b, c in design_lq.friction_variants(name, DT)]
-    k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT, DESIGN_DECAY,
+    k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT,
+                                       DESIGN_DECAY_SCALE.get(name, 1.0) * DESIGN_DECAY,
                                        np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0)),
                                        rdu)
     method = "lq_full_order"

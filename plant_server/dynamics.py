@@ -140,8 +140,10 @@ class PlantDynamics:
         self._prepare(case)
 
     def critical_mode_state(self, tip_m: float) -> Array:
-        """ASE state of the least-stable oscillatory eigenvector, at phase 0, scaled so that
-        the mode its friction acts on has this wing-tip LE displacement (m).
+        """ASE state of the least-stable oscillatory eigenvector, at the phase where the
+        wing-tip LE displacement of the whole mode shape is at its peak, scaled so that it is
+        this displacement (m): the same measure as the friction law's amplitude (database.py
+        friction_for), so a disturbance of the LCO's own tip amplitude starts on the LCO.
 
         A disturbance along the critical mode itself starts the run on the hump (or flutter)
         mode without the transient of a disturbance of one modal coordinate alone.
@@ -149,9 +151,10 @@ class PlantDynamics:
         c = self.case
         ev, vec = np.linalg.eig(c.a)
         v = vec[:, least_stable(ev)]
-        j = c.friction[0].mode if c.friction else int(np.argmax(np.abs(v[:c.n_modes])))
-        v = v / v[j]                                         # real, unit, on mode j
-        return np.real(v) * tip_m / float(c.mode_tip_m[j])
+        tip = complex(c.mode_tip_m @ v[:c.n_modes])
+        if abs(tip) < 1e-12 * float(np.linalg.norm(v)):
+            raise ValueError(f"{c.name}: the critical mode does not move the wing tip")
+        return np.real(v / tip) * tip_m                    # tip displacement: real, tip_m
 
     def set_modal_state(self, eta: Array, eta_dot: Array) -> None:
         nm = self.case.n_modes

@@ -151,9 +151,12 @@ def quasi_steady_tip(name: str) -> tuple[float, float]:
 # built around the critical mode, not for static loads, and the fit's quasi-steady error adds
 # to that; measured ratios 0.55 ... 0.93 (docs/model.md). Bound: 0.5 ... 1.5, the right sign
 # and size. Known misses, strict (a better basis shows up as a pass): the cases whose 3 POD
-# coordinates hold little of the static bending shape (ratios 0.16 ... 0.38).
+# coordinates hold little of the static bending shape (ratios 0.16 ... 0.38), among them
+# LCO cases 4 and 5, whose bases were chosen for their flutter (reduction.basis_candidates
+# does not rank the static response: 0.34 and 0.16).
 STEADY_RATIO = (0.5, 1.5)
-KNOWN_STATIC_MISS = {"damage_case3", "damage_case3_intact", "lco_case3"}
+KNOWN_STATIC_MISS = {"damage_case3", "damage_case3_intact", "lco_case3", "lco_case4",
+                     "lco_case5"}
 
 
 def _steady_tip(name: str) -> float:

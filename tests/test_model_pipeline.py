@@ -124,16 +124,7 @@ def test_a_hole_outside_the_box_and_joints_changes_nothing_structural() -> None:
 # --- the committed database -----------------------------------------------------------------
 # Known misses of the 7-state reduction, measured and documented (docs/model.md, "Where it
 # does not meet the report"); strict, so a fix shows up as an unexpected pass.
-KNOWN_REDUCTION_MISS = {"damage_case2", "lco_case4", "lco_case5"}
-
-
-def known(names: list[str], misses: set[str], why: str) -> list[object]:
-    mark = pytest.mark.xfail(strict=True, reason=why)
-    return [pytest.param(n, marks=mark) if n in misses else n for n in names]
-
-
-@pytest.mark.parametrize("name", known(FLEXIBLE, KNOWN_REDUCTION_MISS,
-                                       "3 POD modes + 1 lag miss this flutter mode"))
+@pytest.mark.parametrize("name", FLEXIBLE)
 def test_reduced_model_keeps_the_forty_mode_flutter(name: str) -> None:
     """Report Figure 5.1: 7 states within 2 % in speed and 3 % in frequency of 40 modes."""
     case = load_case(name)
@@ -144,6 +135,28 @@ def test_reduced_model_keeps_the_forty_mode_flutter(name: str) -> None:
     assert abs(chk["frequency_error"]) <= 0.03
     errs = np.array(case.provenance["rfa"]["per_term_error"])
     assert errs.shape == (3, 7) and np.all(np.isfinite(errs))
+
+
+@pytest.mark.parametrize("name", FLEXIBLE)
+def test_pod_selection_keeps_the_reference_unless_it_misses_the_check(name: str) -> None:
+    """The reference snapshots are flown wherever their plant meets Figure 5.1; a searched
+    weighting only where it does not, and then the best of those tried (database.py)."""
+    sel = load_case(name).provenance["pod_selection"]
+    tried, chosen = sel["tried"], sel["chosen"]
+    assert tried[0]["snapshots"] == "reference"
+    costs = [t["cost"] for t in tried]
+    assert chosen == int(np.argmin(costs))
+    if costs[0] == 0.0:
+        assert len(tried) == 1 and chosen == 0
+    else:           # the reference missed: its miss is on record, the flown one is better
+        assert len(tried) > 1 and costs[chosen] < costs[0]
+        assert max(abs(tried[0]["speed_error"]) / 0.02,
+                   abs(tried[0]["frequency_error"]) / 0.03,
+                   tried[0]["spurious_growth_per_s"] / 0.01 + 1) > 1.0
+    flown = tried[chosen]
+    chk = load_case(name).provenance["reduction_check"]
+    assert flown["speed_error"] == pytest.approx(chk["speed_error"], abs=1e-9)
+    assert flown["spurious_growth_per_s"] == 0.0      # no other root grows at the flight speed
 
 
 def _critical(case_name: str) -> complex:
@@ -163,8 +176,7 @@ def test_lco_cases_have_a_hump_mode_unstable_at_mach_point_nine(name: str) -> No
         0.88 if name in LCO[:3] else 0.89, abs=0.015)
 
 
-@pytest.mark.parametrize("name", known(LCO + DAMAGE, {"lco_case5"},
-                                       "lco_case5's 7-state hump is barely unstable: 0.25 g"))
+@pytest.mark.parametrize("name", LCO + DAMAGE)
 def test_friction_limited_amplitude_is_stated_and_in_range(name: str) -> None:
     case = load_case(name)
     assert case.friction and case.lco_amplitude_g is not None
@@ -187,6 +199,32 @@ def test_damage_flutter_speeds_fall_in_the_report_order() -> None:
     assert ratios[0] == pytest.approx(0.79, abs=0.02)
     assert ratios[1] == pytest.approx(0.68, abs=0.02)
     assert ratios[2] < ratios[1]           # case 3 is the most severe (report: 0.20; see docs)
+
+
+# DESIGN section 3 targets the model does not meet (docs/model.md, "Where it does not meet the
+# report"): strict xfails with the measured values, so a recalibration shows up as a pass.
+REPORT_LCO_HZ = {"lco_case1": 5.6, "lco_case2": 5.6, "lco_case3": 5.6, "lco_case4": 8.8,
+                 "lco_case5": 8.8}
+MEASURED_LCO_HZ = {"lco_case1": 6.45, "lco_case2": 6.45, "lco_case3": 5.90, "lco_case4": 8.00,
+                   "lco_case5": 8.42}
+
+
+@pytest.mark.parametrize("name", [
+    pytest.param(n, marks=pytest.mark.xfail(
+        strict=True, reason=f"measured {MEASURED_LCO_HZ[n]} Hz: the store and tip-launcher "
+        "estimates do not put the hump there (docs/model.md)")) for n in LCO])
+def test_lco_frequency_is_the_reports(name: str) -> None:
+    """DESIGN section 3: 5.6 Hz for cases 1-3 and 8.8 Hz for cases 4-5, within 0.3 Hz."""
+    f = abs(_critical(name).imag) / (2 * np.pi)
+    assert abs(f - REPORT_LCO_HZ[name]) <= 0.3, f"{f:.2f} Hz"
+
+
+@pytest.mark.xfail(strict=True, reason="measured 0.44: below about 0.5 % hinge stiffness a soft "
+                   "aileron mode flutters at 30-40 m/s instead (tools/calibrate_damage.py)")
+def test_damage_case3_flutter_speed_ratio_is_the_reports() -> None:
+    base = load_case("baseline").provenance["flutter_40_modes"]["speed_mps"]
+    ratio = load_case("damage_case3").provenance["flutter_40_modes"]["speed_mps"] / base
+    assert ratio == pytest.approx(0.20, rel=0.10)
 
 
 def test_lco_case1_open_loop_settles_at_the_stated_amplitude() -> None:

@@ -53,10 +53,11 @@ def test_mmfr_suppresses_the_lco_on_the_plant_model() -> None:
     design = load_design("lco_case1")
     for seed in (1, 2):
         plant = PlantDynamics(case, DT, rng=np.random.default_rng(seed))
-        # 4 mm: 4.7 g at once, above the open-loop LCO (2.75 g). From 8 mm (8.7 g) the
-        # surfaces saturate and the loop settles into a 3.4 g limit cycle (measured): the
-        # design is linear and holds within the actuators' authority, not beyond it.
-        plant.z[:case.n_states] = plant.critical_mode_state(0.004)
+        # 6.9 mm of wing-tip displacement: 4.7 g at once, above the open-loop LCO (1.6 g).
+        # From twice that (8.7 g) the surfaces saturate and the loop settles into a 3.4 g
+        # limit cycle (measured): the design is linear and holds within the actuators'
+        # authority, not beyond it.
+        plant.z[:case.n_states] = plant.critical_mode_state(0.0069)
         ctl = RacReference(design, Params())
         ctl.engage(True)
         tip, k_on = [], None

@@ -55,28 +55,29 @@ class Spec:
 SPECS = [
     Spec("rac_lco_case1", "lco_case1", 400,
          "LCO case 1, default params: armed, block 8 switches on as the LCO grows, "
-         "identification converges (ACTIVE), LCO suppressed."),
+         "identification converges (ACTIVE), LCO suppressed.", critical_mode_m=0.0035),
     Spec("rac_damage_case2", "damage_case2", 400,
          "Damage case 2 (flutter), default params: armed, switch-on, ACTIVE, suppressed. The "
          "adaptive loop is sensitive here: rounding-level differences grow by about 2.5x per "
-         "sample from a few samples after switch-on (see docs/rac_binding.md)."),
+         "sample from a few samples after switch-on (see docs/rac_binding.md).",
+         critical_mode_m=0.0015),
     Spec("rac_guards_off", "lco_case1", 300,
          "LCO case 1, guard_regularise and guard_bound_adaptation off (the report's plain "
          "MPE). Started large so that switch-on is at sample 0: with a later switch-on the "
          "reference's first MPE update raises LinAlgError (the window's u rows are all zero).",
-         critical_mode_m=0.008,
+         critical_mode_m=0.014,
          params={"guard_regularise": False, "guard_bound_adaptation": False}),
     Spec("rac_nan_fault", "lco_case1", 400,
          "LCO case 1, default params, switched on at sample 0; a NaN in y[0] at sample 80 "
          "(ACTIVE), an input fault from sample 200 to 229, cleared at 230.",
-         critical_mode_m=0.008,
+         critical_mode_m=0.014,
          events=[{"k": 0, "engage": True}, {"k": 80, "nan": [0]},
                  {"k": 200, "fault": True}, {"k": 230, "fault": False}]),
     Spec("rac_logoff", "lco_case5", 480,
          "LCO case 5, adaptive MPE (mpe_lambda 1: at the default 1000 theta stays at the "
          "unstable database model and block 9 never finds the identified open loop stable), "
          "switched on at sample 0 and suppressed; long enough for block 9 (log-off) of the "
-         "C core.", critical_mode_m=0.008, params={"mpe_lambda": 1.0}),
+         "C core.", critical_mode_m=0.01, params={"mpe_lambda": 1.0}),
 ]
 
 

@@ -40,9 +40,12 @@ def main() -> None:
              "`plant_server/aeroelastic/` (see docs/model.md). Flutter speeds: M 0.9 "
              "aerodynamics, sea-level density, speed swept (non-matched, as the report's). "
              "Critical root: the least-stable root of the 7-state plant at its flight speed.", "",
+             "POD: the reference snapshots, or the snapshot weighting searched where they missed "
+             "the check (forced / neighbours / low modes; docs/model.md, 'Reduction to 7 "
+             "states'), with the reference's check.", "",
              "| case | flight (m/s) | 40-mode flutter | 7-state flutter | check (speed, freq) "
-             "| critical root | LCO / limit amplitude (g) | report |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| POD | critical root | LCO / limit amplitude (g) | report |",
+             "|---|---|---|---|---|---|---|---|---|"]
     base = None
     for name in available_cases():
         c = load_case(name)
@@ -68,11 +71,27 @@ def main() -> None:
             f"| {fmt(f7 and f7['speed_mps'])} m/s, {fmt(f7 and f7['frequency_hz'], '.2f')} Hz "
             f"| {fmt(chk and 100 * chk['speed_error'], '+.1f')} %, "
             f"{fmt(chk and 100 * chk['frequency_error'], '+.1f')} % "
-            f"| {crit} | {fmt(c.lco_amplitude_g, '.2f')} | {report} |")
+            f"| {pod_cell(p)} | {crit} | {fmt(c.lco_amplitude_g, '.2f')} | {report} |")
     lines += gust_table()
     OUT.parent.mkdir(exist_ok=True)
     OUT.write_text("\n".join(lines) + "\n")
     print(f"wrote {OUT}")
+
+
+def pod_cell(p: dict[str, object]) -> str:
+    """Which snapshots the case flies (database._reduce_and_fit's record)."""
+    sel = p.get("pod_selection")
+    if not isinstance(sel, dict):
+        return "-"
+    tried, chosen = sel["tried"], sel["chosen"]
+    if chosen == 0:
+        return "reference"
+    w = tried[chosen]["snapshots"]
+    ref = tried[0]
+    miss = (f"{100 * ref['speed_error']:+.1f} %, {100 * ref['frequency_error']:+.1f} %"
+            if "speed_error" in ref else "no flutter")
+    return (f"searched {w['forced']:g} / {w['neighbours']:g} / {w['low_modes']:g} "
+            f"(reference: {miss})")
 
 
 def gust_table() -> list[str]:

@@ -43,6 +43,7 @@ from plant_server.aeroelastic.atmosphere import isa, speed_of_sound
 from plant_server.aeroelastic.build import STRUCTURAL_DAMPING, aircraft_model, model_for
 from plant_server.aeroelastic.gust import GustFit, fit_gust, gust_columns, steady_state
 from plant_server.aeroelastic.reduction import (
+    basis_candidates,
     critical_root,
     fit_aero,
     fit_weights,
@@ -63,7 +64,8 @@ DAMAGE_DOUBLING_S = 0.7
 MAX_DOUBLING_S = 1.2            # the flown plant's doubling time must not exceed this
 # Friction: the added damping ratio grows with the square of the critical mode's wing-tip
 # displacement amplitude d: zeta_f = FRICTION_ZETA_REF * (d / FRICTION_D_REF)^2. One law for
-# every case (a property of the structure's joints, not of the flight condition).
+# every case (a property of the structure's joints, not of the flight condition); d is the
+# whole critical mode shape's tip LE motion (friction_for).
 FRICTION_ZETA_REF = 0.01
 FRICTION_D_REF_M = 0.010
 N_SPEEDS = 60
@@ -160,6 +162,13 @@ def friction_for(ss: AseStateSpace, tip_rows: Array, omegas: Array, prefer: int
     coordinate with the largest share of the critical eigenvector) when that one can stop the
     growth, otherwise on the coordinate that needs the least added damping to do so. The LCO
     is where the added damping just neutralises the critical root (describing function).
+
+    The law's amplitude scale is the LCO's own wing-tip displacement: a_ref is the friction
+    coordinate's amplitude at which the critical mode shape moves the tip LE by
+    FRICTION_D_REF_M. So every case's LCO moves the tip by FRICTION_D_REF_M *
+    sqrt(zeta* / FRICTION_ZETA_REF), whatever share of the tip motion the friction coordinate
+    itself carries (a store-pitch coordinate barely moves the tip; scaled by its own tip
+    motion, LCO case 4's law engaged only at 5.9 g).
     """
     n = ss.n_struct
 
@@ -170,13 +179,16 @@ def friction_for(ss: AseStateSpace, tip_rows: Array, omegas: Array, prefer: int
         j = least_stable(ev, 1.0)
         return float(ev[j].real), vec[:, j], complex(ev[j])
 
-    def law(mode: int) -> Friction:
-        d_tip = abs(float(tip_rows[0, mode]))
-        return Friction(mode=mode, omega_rad_s=float(omegas[mode]), zeta_ref=FRICTION_ZETA_REF,
-                        a_ref=FRICTION_D_REF_M / max(d_tip, 1e-9))
+    def law(mode: int, zeta_add: float) -> tuple[Friction, NDArray[np.complex128], complex]:
+        _, vec, s = growth(mode, zeta_add)
+        eta_per_unit = vec[:n] / vec[mode]          # the shape per unit friction coordinate
+        d_tip = abs(complex(tip_rows[0] @ eta_per_unit))
+        fr = Friction(mode=mode, omega_rad_s=float(omegas[mode]), zeta_ref=FRICTION_ZETA_REF,
+                      a_ref=FRICTION_D_REF_M / max(d_tip, 1e-9))
+        return fr, eta_per_unit, s
 
     if growth(prefer, 0.0)[0] <= 0:
-        return law(prefer), None
+        return law(prefer, 0.0)[0], None
     candidates = []
     for mode in [prefer] + [m for m in range(n) if m != prefer]:
         if growth(mode, 2.0)[0] < 0:
@@ -185,11 +197,9 @@ def friction_for(ss: AseStateSpace, tip_rows: Array, omegas: Array, prefer: int
     if not candidates:
         raise RuntimeError("no single structural coordinate's friction limits this case")
     _, z_star, mode = min(candidates)
-    fr = law(mode)
+    fr, eta_per_unit, s = law(mode, z_star)
     amp = fr.a_ref * np.sqrt(z_star / FRICTION_ZETA_REF)   # modal amplitude in the LCO
-    _, vec, s = growth(mode, z_star)
-    eta = vec[:n] / vec[mode] * amp
-    tip_acc = abs(complex(tip_rows[0] @ eta)) * abs(s) ** 2 / G0
+    tip_acc = abs(complex(tip_rows[0] @ eta_per_unit)) * amp * abs(s) ** 2 / G0
     return fr, float(tip_acc)
 
 
@@ -214,15 +224,14 @@ class Built:
     extra: dict[str, Any]
 
 
-def _reduce_and_fit(model40: AeroelasticModel, mach: float, corr: object | None, v_op: float,
-                    v_f: float) -> tuple[AeroelasticModel, object, dict[str, Any]]:
-    cr_op = critical_root(model40, DENSITY, v_op, mach, corr)
-    shapes = [cr_op.shape, critical_root(model40, DENSITY, v_f, mach, corr).shape,
-              critical_root(model40, DENSITY, 0.9 * v_f, mach, corr).shape]
-    speeds = np.array(sorted({0.9 * v_f, v_f, v_op}))
-    basis, sv = reduce(model40, DENSITY, speeds, mach, corr, shapes, cr_op.freq_hz)
+POD_SPEED_TOL, POD_FREQUENCY_TOL = 0.02, 0.03     # report Figure 5.1
+
+
+def _reduced_from_basis(model40: AeroelasticModel, basis: Array, sv: Array, mach: float,
+                        corr: object | None, v_op: float, v_f: float, f_op_hz: float
+                        ) -> tuple[AeroelasticModel, object, dict[str, Any]]:
     model7 = model40.with_basis(model40.basis @ basis, np.full(basis.shape[1], STRUCTURAL_DAMPING))
-    k_c = 2 * np.pi * cr_op.freq_hz * model7.b_ref / v_op
+    k_c = 2 * np.pi * f_op_hz * model7.b_ref / v_op
     ref_f = critical_root(model7, DENSITY, v_f, mach, corr)
     ref_op = critical_root(model7, DENSITY, v_op, mach, corr)
     fit, match = fit_aero(model7, mach, corr, k_c, DENSITY, (v_f, ref_f.s), (v_op, ref_op.s))
@@ -232,6 +241,60 @@ def _reduce_and_fit(model40: AeroelasticModel, mach: float, corr: object | None,
     return model7, fit, {"pod_singular_values": [float(x) for x in sv[:8]],
                          "pod_basis_modal": basis.tolist(), "rfa_match": match, "k_c": k_c,
                          "gust_fit": gust}
+
+
+def _plant_check(model7: AeroelasticModel, fit: object, speeds: Array, v_op: float,
+                 flutter40: tuple[float, float] | None, s40_op: complex
+                 ) -> tuple[float, dict[str, Any]]:
+    """The 7-state plant against the 40-mode analysis: a cost (0 when within Figure 5.1's
+    tolerances and no other root grows at the flight speed) and what it measured."""
+    ff7 = _flutter_of_plant(model7, fit, speeds)
+    ev = plant(model7, fit, DENSITY, v_op, {}).eigenvalues()  # type: ignore[arg-type]
+    ev = ev[ev.imag > 2 * np.pi * 0.5]
+    hump = int(np.argmin(np.abs(ev - s40_op)))
+    others = float(np.sum(np.clip(np.delete(ev, hump).real, 0.0, None)))
+    info: dict[str, Any] = {"flutter_7_states": ff7, "spurious_growth_per_s": others}
+    if flutter40 is None or ff7 is None:
+        # a plant that does not flutter where the 40-mode wing does fails the check outright
+        return (0.0 if flutter40 is None and ff7 is None else 1e6), info
+    dv = (ff7[0] - flutter40[0]) / flutter40[0]
+    df = (ff7[1] - flutter40[1]) / flutter40[1]
+    info.update(speed_error=dv, frequency_error=df)
+    cost = max(abs(dv) / POD_SPEED_TOL, abs(df) / POD_FREQUENCY_TOL, 1.0) - 1.0 + others / 0.01
+    return float(cost), info
+
+
+def _reduce_and_fit(model40: AeroelasticModel, mach: float, corr: object | None, v_op: float,
+                    flutter40: tuple[float, float] | None, speeds: Array
+                    ) -> tuple[AeroelasticModel, object, dict[str, Any]]:
+    """POD + minimum-state fit; the reference snapshots first, other weightings if needed.
+
+    The reference POD (reduction.reduce) is kept wherever its 7-state plant meets the report's
+    Figure 5.1 check (flutter speed within 2 %, frequency within 3 % of the 40-mode analysis)
+    with no other root growing at the flight speed. Where it does not, the three best-ranked
+    weightings of reduction.basis_candidates are fitted too and the plant closest to the check
+    is flown; provenance["pod_selection"] records what was tried and why.
+    """
+    v_f = flutter40[0] if flutter40 else 1.3 * v_op
+    cr_op = critical_root(model40, DENSITY, v_op, mach, corr)
+    shapes = [cr_op.shape, critical_root(model40, DENSITY, v_f, mach, corr).shape,
+              critical_root(model40, DENSITY, 0.9 * v_f, mach, corr).shape]
+    basis, sv = reduce(model40, DENSITY, np.array(sorted({0.9 * v_f, v_f, v_op})), mach, corr,
+                       shapes, cr_op.freq_hz)
+    best = _reduced_from_basis(model40, basis, sv, mach, corr, v_op, v_f, cr_op.freq_hz)
+    cost, info = _plant_check(best[0], best[1], speeds, v_op, flutter40, cr_op.s)
+    tried: list[dict[str, Any]] = [{"snapshots": "reference", "cost": cost, **info}]
+    if cost > 0.0 and flutter40 is not None:
+        for cand in basis_candidates(model40, DENSITY, mach, corr, v_op, flutter40, shapes):
+            built = _reduced_from_basis(model40, cand.basis, cand.singular_values, mach, corr,
+                                        v_op, v_f, cr_op.freq_hz)
+            c, inf = _plant_check(built[0], built[1], speeds, v_op, flutter40, cr_op.s)
+            tried.append({"snapshots": cand.weights, "exact_gaf": cand.detail, "cost": c, **inf})
+            if c < cost:
+                best, cost = built, c
+    chosen = int(np.argmin([t["cost"] for t in tried]))
+    best[2]["pod_selection"] = {"chosen": chosen, "tried": tried}
+    return best
 
 
 def _flutter_of_plant(model7: AeroelasticModel, fit: object, speeds: Array
@@ -285,8 +348,7 @@ def build_lco_or_baseline(cd: CaseDef) -> Built:
     v_op = SPEED_M09
     ff40 = first_flutter(cross40, critical_root(model40, DENSITY, v_op, MACH, corr).freq_hz
                          if cd.kind == "lco" else None)
-    v_f = ff40[0] if ff40 else 1.3 * v_op
-    model7, fit, red = _reduce_and_fit(model40, MACH, corr, v_op, v_f)
+    model7, fit, red = _reduce_and_fit(model40, MACH, corr, v_op, ff40, speeds)
     ff7 = _flutter_of_plant(model7, fit, speeds)
     onset = hump_onset_mach(model40, cfg)
     cr = critical_root(model40, DENSITY, v_op, MACH, corr)
@@ -339,6 +401,7 @@ def _provenance(cd: CaseDef, freqs40: Array, ff40: tuple[float, float] | None,
                 "worst_error": errs.worst, "per_term_error": errs.per_element.tolist(),
                 "match": red["rfa_match"]},
         "pod_singular_values": red["pod_singular_values"],
+        "pod_selection": red["pod_selection"],
         **extra,
     }
 
@@ -365,7 +428,7 @@ def build_damage(cd: CaseDef) -> tuple[Built, Built]:
     # The flown (7-state) plant must double within the stated time too: where its flutter
     # speed lies above the 40-mode one (see reduction_check), fly a little faster.
     for _ in range(8):
-        model7, fit, red = _reduce_and_fit(pseudo40, MACH, None, v_op, ff_p[0])
+        model7, fit, red = _reduce_and_fit(pseudo40, MACH, None, v_op, ff_p, speeds)
         ev = plant(model7, fit, DENSITY, v_op, {}).eigenvalues()  # type: ignore[arg-type]
         if ev[least_stable(ev)].real >= np.log(2.0) / MAX_DOUBLING_S:
             break

@@ -4,12 +4,14 @@ reduce(): POD basis of the structural coordinates (3 kept), Galerkin projection,
 the reduced structure's normal modes. fit_aero(): Karpel's minimum-state fit with one lag of
 the reduced GAF. plant(): the continuous state space at the flight speed. critical_root():
 the least-stable aeroelastic root and its mode shape, used for the POD snapshots and to pick
-the mode that carries the friction.
+the mode that carries the friction. basis_candidates(): other snapshot weightings, ranked on
+the reduced model's exact-GAF flutter, for a case whose reference POD misses the check.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import itertools
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -49,10 +51,7 @@ def critical_root(model: AeroelasticModel, density: float, speed: float, mach: f
     The g-method's roots are exact at zero damping and first-order accurate near it, which is
     where the critical modes of every case live; the roots are tracked from half the speed.
     """
-    from plant_server.aeroelastic.analysis import analyse_model
-
-    res = analyse_model(model, density, np.linspace(0.5 * speed, speed, 6), mach=mach,
-                        method="g", correction=correction)
+    res = aeroelastic_roots(model, density, speed, mach, correction)
     f = res.freq_hz[-1]  # type: ignore[attr-defined]
     ok = (f > min_hz) & (f < max_hz) & ~res.extrapolated[-1]  # type: ignore[attr-defined]
     g = np.where(ok, res.damping[-1], -np.inf)  # type: ignore[attr-defined]
@@ -61,6 +60,16 @@ def critical_root(model: AeroelasticModel, density: float, speed: float, mach: f
     s = p * speed / model.b_ref
     shape = np.asarray(res.eigenvectors[-1, j], dtype=complex)  # type: ignore[attr-defined]
     return CriticalRoot(s, shape / np.linalg.norm(shape))
+
+
+def aeroelastic_roots(model: AeroelasticModel, density: float, speed: float, mach: float,
+                      correction: object | None) -> object:
+    """g-method roots of every mode at one speed (tracked from half the speed); the result's
+    last row is at `speed`."""
+    from plant_server.aeroelastic.analysis import analyse_model
+
+    return analyse_model(model, density, np.linspace(0.5 * speed, speed, 6), mach=mach,
+                         method="g", correction=correction)
 
 
 def reduce(model: AeroelasticModel, density: float, speeds: Array, mach: float,
@@ -80,6 +89,130 @@ def reduce(model: AeroelasticModel, density: float, speeds: Array, mach: float,
     basis, sv = pod_basis(np.hstack([snaps, extra]), model.mass(), n_keep)
     rotated, _ = to_normal_modes(basis, model.mass(), model.stiffness())
     return rotated, sv
+
+
+# --- other snapshot weightings, for a case the reference POD does not reduce well -------------
+# Three real coordinates cannot hold every complex aeroelastic shape of a crowded band: the
+# reference snapshots (forced responses around the hump, its shapes weighted heavily) can leave
+# out what keeps a neighbouring mode stable (LCO case 4: its 5 Hz mode turns unstable in the
+# reduced model though it is stable in the 40-mode one) or shift the flutter point (damage
+# case 2: +3.5 %). The family below adds, with weights from FAMILY_WEIGHTS, the neighbouring
+# aeroelastic modes' shapes at the flight speed and the lowest in-vacuo normal modes (modal
+# truncation's basis) to the critical shapes, and rescales the forced responses; each basis is
+# ranked by how well its reduced model, with the exact GAF, keeps the 40-mode flutter point,
+# the critical root at the flight speed and the stability of every other mode.
+FAMILY_WEIGHTS = (0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0)
+NEIGHBOUR_BAND = (0.5, 1.6)     # neighbouring modes: within this x the critical frequency
+N_LOW_MODES = 4                 # normal modes offered as snapshots
+N_RANK_SPEEDS = 16
+NEIGHBOUR_GROWTH_TOL = 0.3      # 1/s: how far another root's growth may stray from its 40-mode one
+
+
+@dataclass
+class BasisCandidate:
+    """One snapshot weighting, its basis (normal-mode rotated) and its exact-GAF score."""
+
+    weights: dict[str, float]
+    basis: Array
+    singular_values: Array
+    cost: float
+    detail: dict[str, object] = field(default_factory=dict)
+
+
+def _unit(x: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    return x / np.linalg.norm(x)
+
+
+def _score_basis(model: AeroelasticModel, basis: Array, density: float, mach: float,
+                 correction: object | None, speeds: Array, i_op: int,
+                 flutter40: tuple[float, float], roots40_op: NDArray[np.complex128],
+                 s40_op: complex) -> tuple[float, dict[str, object]]:
+    """How far the reduced model (exact GAF, g-method) is from the 40-mode analysis.
+
+    Cost terms (each 1 at its tolerance, squared): flutter speed error / 2 %, frequency
+    error / 3 % (report Figure 5.1), the critical root's growth at the flight speed / 0.1 per
+    s, every other root's growth against the 40-mode root nearest in frequency /
+    NEIGHBOUR_GROWTH_TOL; then penalties for every other root at the flight speed that grows
+    where that 40-mode root does not (/ 0.1 per s), and 100 for every crossing below the
+    critical one. A basis whose reduced model has no crossing of the critical mode is inf.
+    """
+    from plant_server.aeroelastic.analysis import analyse_model
+
+    v_f, f_f = flutter40
+    # The reduced coordinates get the structure's (uniform) modal damping, as in the build.
+    zeta = 0.0 if model.damping_ratio is None else float(np.mean(model.damping_ratio))
+    reduced = model.with_basis(model.basis @ basis, np.full(basis.shape[1], zeta))
+    res = analyse_model(reduced, density, speeds, mach=mach, method="g", correction=correction)
+    crossings = [c for c in res.crossings() if c[1] < 40.0]  # type: ignore[attr-defined]
+    hump = [c for c in crossings if abs(c[1] - f_f) < 0.25 * f_f]
+    if not hump:
+        return np.inf, {"reason": "no crossing of the critical mode"}
+    dv, df = (hump[0][0] - v_f) / v_f, (hump[0][1] - f_f) / f_f
+    s_op = np.asarray(res.p[i_op]) * speeds[i_op] / model.b_ref  # type: ignore[attr-defined]
+    j = int(np.argmin(np.abs(s_op - s40_op)))
+    cost = (dv / 0.02) ** 2 + (df / 0.03) ** 2 + ((s_op[j].real - s40_op.real) / 0.1) ** 2
+    spurious, neighbour = 0.0, 0.0
+    for i, s in enumerate(s_op):
+        if i == j:
+            continue
+        ref = roots40_op[int(np.argmin(np.abs(np.abs(roots40_op.imag) - abs(s.imag))))]
+        spurious += max(0.0, s.real - max(ref.real, 0.0))
+        neighbour += ((s.real - ref.real) / NEIGHBOUR_GROWTH_TOL) ** 2
+    early = sum(1 for c in crossings if c[0] < hump[0][0] - 1e-9)
+    cost += (spurious / 0.1) ** 2 + neighbour + 100.0 * early
+    return float(cost), {"speed_error": float(dv), "frequency_error": float(df),
+                         "growth_at_flight_per_s": float(s_op[j].real),
+                         "spurious_growth_per_s": float(spurious),
+                         "other_roots_per_s": [[float(x.real), float(abs(x.imag) / (2 * np.pi))]
+                                               for i, x in enumerate(s_op) if i != j],
+                         "early_crossings": early}
+
+
+def basis_candidates(model: AeroelasticModel, density: float, mach: float,
+                     correction: object | None, v_op: float, flutter40: tuple[float, float],
+                     critical_shapes: list[NDArray[np.complex128]], top: int = 3,
+                     n_keep: int = N_KEEP) -> list[BasisCandidate]:
+    """The `top` best snapshot weightings of the family above, best first.
+
+    Complexity: one 40-mode g-method solve at the flight speed, the forced snapshots once,
+    then per weighting an SVD and a g-method sweep of the n_keep-mode model
+    (len(FAMILY_WEIGHTS)^3 weightings; about 20 ms each).
+    """
+    v_f, _ = flutter40
+    r40 = aeroelastic_roots(model, density, v_op, mach, correction)
+    f40 = r40.freq_hz[-1]  # type: ignore[attr-defined]
+    roots40 = np.asarray(r40.p[-1]) * v_op / model.b_ref  # type: ignore[attr-defined]
+    ok = (f40 > 1.0) & (f40 < 40.0) & ~r40.extrapolated[-1]  # type: ignore[attr-defined]
+    jc = int(np.argmax(np.where(ok, r40.damping[-1], -np.inf)))  # type: ignore[attr-defined]
+    f_c = float(f40[jc])
+    shapes = r40.eigenvectors[-1]  # type: ignore[attr-defined]
+    neighbours = [_unit(shapes[j]) for j in range(len(f40)) if ok[j] and j != jc
+                  and NEIGHBOUR_BAND[0] * f_c < f40[j] < NEIGHBOUR_BAND[1] * f_c]
+    forced = forced_snapshots(model, np.array(sorted({0.9 * v_f, v_f, v_op})), density, mach,
+                              correction, f_c * np.linspace(*SNAPSHOT_BAND, N_SNAPSHOT_FREQS))
+    forced = forced / np.sqrt(forced.shape[1])          # the whole sweep weighs 1
+    crit = np.array([_unit(s) for s in critical_shapes]).T
+    low = np.eye(model.n)[:, :N_LOW_MODES].astype(complex)
+    speeds = np.linspace(0.5 * v_op, 1.15 * max(v_f, v_op), N_RANK_SPEEDS)
+    i_op = int(np.argmin(np.abs(speeds - v_op)))
+    speeds[i_op] = v_op
+    out: list[BasisCandidate] = []
+    for w_forced, w_neigh, w_low in itertools.product(FAMILY_WEIGHTS, repeat=3):
+        parts = [crit]
+        if w_forced:
+            parts.append(w_forced * forced)
+        if w_neigh and neighbours:
+            parts.append(w_neigh * np.array(neighbours).T)
+        if w_low:
+            parts.append(w_low * low)
+        basis, sv = pod_basis(np.hstack(parts), model.mass(), n_keep)
+        rotated, _ = to_normal_modes(basis, model.mass(), model.stiffness())
+        cost, detail = _score_basis(model, rotated, density, mach, correction, speeds, i_op,
+                                    flutter40, roots40, complex(roots40[jc]))
+        out.append(BasisCandidate({"forced": w_forced, "neighbours": w_neigh,
+                                   "low_modes": w_low}, rotated, sv, cost, detail))
+    out.sort(key=lambda c: c.cost)
+    return out[:top]
 
 
 def _fit_with_lag(kg: Array, q: NDArray[np.complex128], w: Array, n: int,
