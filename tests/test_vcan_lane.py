@@ -47,7 +47,10 @@ def test_report_cases_over_vcan(tmp_path: Path) -> None:
         t_on = metrics.first_time(ts["t"], ts["ctrl.mode"] >= 2)
         assert t_on is not None, name
         t_sup = metrics.suppression_time(ts["t"], env, t_on, ratio=0.1)
-        assert t_sup is not None and t_sup - t_on <= budget, (name, t_on, t_sup)
+        # in samples: plant time is k / 80, and a float difference of two such times can
+        # exceed an exactly met budget by an ulp (lco_case1: 4.4125 - 3.4125 > 1.0)
+        assert t_sup is not None and round((t_sup - t_on) * 80) <= round(budget * 80), \
+            (name, t_on, t_sup)
         assert int(ts["ctrl.case_id"][-1]) == case_id, name
     open_ts = read_timeseries_csv(out / "lco_case1" / "open_loop" / "timeseries.csv")
     env_open = metrics.envelope(np.abs(open_ts["y.tip_accel_le"]), 1 / 80, 0.25)
