@@ -71,6 +71,18 @@ def test_report_case_within_budget(hil_run: RunScenario, name: str, budget: floa
     res.assert_expectations()
 
 
+def _assert_identified_within(hil_run: RunScenario, name: str, seconds: float) -> None:
+    """The MPE error below 5 % within `seconds` of switch-on, as an AssertionError (the
+    strict xfails below state that assertion, not the plugin's expectation error)."""
+    res = hil_run(ROOT / "scenarios" / f"{name}.toml", link="mavlink", reference=False)
+    on = res.first_time(MODE >= 2)
+    assert on is not None
+    try:
+        res.within(seconds, sig("ctrl.id_error") < 0.05, after=on)
+    except ExpectationFailedError as exc:
+        raise AssertionError(str(exc)) from exc
+
+
 @pytest.mark.xfail(strict=True, raises=AssertionError,
                    reason="measured 13-16 % at best (0.13 s after the hit): the window holds the "
                           "hit's aileron kick, an input the model does not see, then closed-loop "
@@ -78,14 +90,7 @@ def test_report_case_within_budget(hil_run: RunScenario, name: str, budget: floa
 def test_damage_midflight_mpe_identifies_the_damaged_wing(hil_run: RunScenario) -> None:
     """The report's identification after a hit (about 1 s): the MPE error of the picked
     model below 5 % within 0.5 s of switch-on. Not met (docs/controller_design.md)."""
-    res = hil_run(ROOT / "scenarios" / "damage_midflight.toml", link="mavlink",
-                  reference=False)
-    on = res.first_time(MODE >= 2)
-    assert on is not None
-    try:
-        res.within(0.5, sig("ctrl.id_error") < 0.05, after=on)
-    except ExpectationFailedError as exc:   # the xfail's reason is this assertion
-        raise AssertionError(str(exc)) from exc
+    _assert_identified_within(hil_run, "damage_midflight", 0.5)
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError,
@@ -95,10 +100,4 @@ def test_damage_midflight_mpe_identifies_the_damaged_wing(hil_run: RunScenario) 
 def test_lco_case4_mpe_identifies_its_wing(hil_run: RunScenario) -> None:
     """The identification budget of an LCO case (MPE error below 5 % within 0.2 s of
     switch-on) on lco_case4. Not met (docs/controller_design.md, "lco_case4")."""
-    res = hil_run(ROOT / "scenarios" / "lco_case4.toml", link="mavlink", reference=False)
-    on = res.first_time(MODE >= 2)
-    assert on is not None
-    try:
-        res.within(0.2, sig("ctrl.id_error") < 0.05, after=on)
-    except ExpectationFailedError as exc:   # the xfail's reason is this assertion
-        raise AssertionError(str(exc)) from exc
+    _assert_identified_within(hil_run, "lco_case4", 0.2)
