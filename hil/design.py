@@ -4,9 +4,10 @@ the desired model u* = -K1 Y - K2 W (eq 2.23).
 
 - theta0: a ridge-regularised least-squares fit of the identified form on the exact design
   model (`arx_fit`). Unregularised, the q = 4 fit of a 15-state plant has near-cancelling
-  coefficients (||alpha0|| up to 72, lco_case4), and a 1 % change of alpha, which MPE makes
+  coefficients (||alpha0|| up to 62, lco_case3), and a 1 % change of alpha, which MPE makes
   on closed-loop data, destabilised the loop (measured); a relative ridge of 1e-5 keeps
-  ||alpha0|| below 8 for a one-step fit error of at most 1.4 %.
+  ||alpha0|| below 8 for a one-step fit error of at most 1.4 % (lco_case5 has its own,
+  0.1x: ||alpha0|| 14.6, fit 1.5 %).
 - K1, K2: the discounted LQ design on the full-order design model under the on-line law
   (hil/design_lq.py). The report's LQR on the I/O-history model (`io_design`, kept for the
   estimator gain and for lco_rbf, whose rigid-body heading mode no discount can meet) was slow
@@ -125,18 +126,19 @@ NPHI_MAX = (P_MAX + M) * Q_MAX
 
 DESIGN_DECAY = 3.0  # 1/s: prescribed decay rate of the closed loop (discount of the LQ design)
 LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing tips
-# Per design point, where the common settings do not give a working loop (measured on the rig;
-# docs/controller_design.md, "lco_case4"). lco_case4's 7-state plant has three lightly damped
-# modes in the band (5.2, 8.0, 8.8 Hz; issue 3's reduction fix brought back the 5 Hz one),
-# which the q = 4 form fits to 2.4 % at best with the common ridge. With that theta0 the
-# on-line law's estimator and input-reference term alone (K = 0) make a loop of spectral
-# radius 1.84 that no K could bring inside 1 (the design ended at 1.70; the rig diverged to
-# 150 g); a 100x ridge (fit 3.5 %) leaves 1.0003. Its prescribed decay is 1.5x the common
-# one: at 3 /s the rig took 1.075 s against the 1.0 s budget (surface weights 0.3, 1 and 30
-# made no difference), at 4.5 /s 0.95 s.
-LQ_R_SCALE: dict[str, float] = {}
-ARX_RIDGE_SCALE: dict[str, float] = {"lco_case4": 100.0}
-DESIGN_DECAY_SCALE: dict[str, float] = {"lco_case4": 1.5}
+# Per design point, where the common settings do not give a working loop (measured on the rig,
+# seeds 1-6; docs/controller_design.md, "Per-case settings"). lco_case4's 7-state plant has
+# the tip launcher's 8.9 Hz hump next to the outboard MK-83's 8.7 Hz pitch mode: with the
+# common ridge its theta0 drives the surfaces into their 25 deg limits (the MPE identifies it
+# in 12 ms, the loop does not hold); a 10x ridge suppresses in 0.71-0.73 s and still
+# identifies in 12 ms (100x: 0.61 s, but the MPE error never below 7 %). lco_case5 (8.8 Hz
+# hump among the two MK-83s' 8.4 and 9.6 Hz pitch modes) took 1.2 s with the common
+# settings; 3x the surface weight and 0.1x the ridge: 0.88-0.95 s on seeds 1-5, 1.08 s on
+# seed 6 (3x alone: 3 seeds of 6; 2x, 5x, 10x, or the ridge alone: fewer).
+# The prescribed decay is the common one for both (a 1.5x decay changed nothing that mattered).
+LQ_R_SCALE: dict[str, float] = {"lco_case5": 3.0}
+ARX_RIDGE_SCALE: dict[str, float] = {"lco_case4": 10.0, "lco_case5": 0.1}
+DESIGN_DECAY_SCALE: dict[str, float] = {}
 
 
 def design_case(name: str) -> dict[str, object]:

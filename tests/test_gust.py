@@ -151,9 +151,10 @@ def quasi_steady_tip(name: str) -> tuple[float, float]:
 # built around the critical mode, not for static loads, and the fit's quasi-steady error adds
 # to that; measured ratios 0.55 ... 0.93 (docs/model.md). Bound: 0.5 ... 1.5, the right sign
 # and size. Known misses, strict (a better basis shows up as a pass): the cases whose 3 POD
-# coordinates hold little of the static bending shape (ratios 0.16 ... 0.38), among them
-# LCO cases 4 and 5, whose bases were chosen for their flutter (reduction.basis_candidates
-# does not rank the static response: 0.34 and 0.16).
+# coordinates hold little of the static bending shape (ratios 0.035 ... 0.38), among them
+# LCO cases 4 and 5 (0.035 and 0.33): their bases hold the tip launcher's and the stores'
+# pitch modes around the hump, and neither the reference POD nor reduction.basis_candidates
+# ranks the static response.
 STEADY_RATIO = (0.5, 1.5)
 KNOWN_STATIC_MISS = {"damage_case3", "damage_case3_intact", "lco_case3", "lco_case4",
                      "lco_case5"}

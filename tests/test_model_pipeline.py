@@ -205,14 +205,15 @@ def test_damage_flutter_speeds_fall_in_the_report_order() -> None:
 # report"): strict xfails with the measured values, so a recalibration shows up as a pass.
 REPORT_LCO_HZ = {"lco_case1": 5.6, "lco_case2": 5.6, "lco_case3": 5.6, "lco_case4": 8.8,
                  "lco_case5": 8.8}
-MEASURED_LCO_HZ = {"lco_case1": 6.45, "lco_case2": 6.45, "lco_case3": 5.90, "lco_case4": 8.00,
-                   "lco_case5": 8.42}
+# Cases 4-5 (8.88 and 8.79 Hz) meet it; cases 1-3 not yet.
+KNOWN_LCO_HZ_MISS = {"lco_case1": 6.45, "lco_case2": 6.45, "lco_case3": 5.90}
 
 
 @pytest.mark.parametrize("name", [
     pytest.param(n, marks=pytest.mark.xfail(
-        strict=True, reason=f"measured {MEASURED_LCO_HZ[n]} Hz: the store and tip-launcher "
-        "estimates do not put the hump there (docs/model.md)")) for n in LCO])
+        strict=True, reason=f"measured {KNOWN_LCO_HZ_MISS[n]} Hz: the store estimates do not "
+        "put the missile cases' hump there (docs/model.md)")) if n in KNOWN_LCO_HZ_MISS else n
+    for n in LCO])
 def test_lco_frequency_is_the_reports(name: str) -> None:
     """DESIGN section 3: 5.6 Hz for cases 1-3 and 8.8 Hz for cases 4-5, within 0.3 Hz."""
     f = abs(_critical(name).imag) / (2 * np.pi)

@@ -5,10 +5,9 @@ its peak within 1.0 s (LCO) or 2.0 s (damage) and stays there.
 
 With the full-order LQ design (hil/design_lq.py, docs/controller_design.md) the wing-tip
 budget and identification (the MPE error below 5 %) hold on every report case, the rigid-body
-case with and without its baseline FCS included, but two: after a mid-flight hit the MPE error
-never falls below 5 % (the scenario expects block 5's pick instead), nor on lco_case4, whose
-three-mode wing the q = 4 form does not fit. Those are strict xfails with the
-measured numbers, so that a better controller turns them into failures to be
+case with and without its baseline FCS included, but one: after a mid-flight hit the MPE
+error never falls below 5 % (the scenario expects block 5's pick instead). That is a strict
+xfail with the measured numbers, so that a better controller turns it into a failure to be
 removed (XPASS), and a worse one shows up at once on the cases that pass.
 """
 
@@ -33,8 +32,8 @@ CASES: dict[str, tuple[float, str | None]] = {
     "lco_case1": (1.0, None),
     "lco_case2": (1.0, None),
     "lco_case3": (1.0, None),
-    "lco_case4": (1.0, None),      # its own ridge and decay (hil/design.py); no MPE expectation
-    "lco_case5": (1.0, None),
+    "lco_case4": (1.0, None),      # its own theta0 ridge (hil/design.py)
+    "lco_case5": (1.0, None),      # its own surface weight (hil/design.py)
     "lco_rbf": (1.0, None),        # with the baseline FCS; the pilot's stick at t = 2 s
     "lco_rbf_ase_alone": (1.0, None),  # the FCS off (report section 9.1)
     "damage_midflight": (2.0, None),  # its scenario expects no MPE identification (below)
@@ -91,13 +90,3 @@ def test_damage_midflight_mpe_identifies_the_damaged_wing(hil_run: RunScenario) 
     """The report's identification after a hit (about 1 s): the MPE error of the picked
     model below 5 % within 0.5 s of switch-on. Not met (docs/controller_design.md)."""
     _assert_identified_within(hil_run, "damage_midflight", 0.5)
-
-
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="measured 7.9 % at best (the first sample after switch-on), then "
-                          "66-90 % in closed loop: the q = 4 form fits lco_case4's three "
-                          "lightly damped modes (5.2, 8.0, 8.8 Hz) to 3.5 % with its ridge")
-def test_lco_case4_mpe_identifies_its_wing(hil_run: RunScenario) -> None:
-    """The identification budget of an LCO case (MPE error below 5 % within 0.2 s of
-    switch-on) on lco_case4. Not met (docs/controller_design.md, "lco_case4")."""
-    _assert_identified_within(hil_run, "lco_case4", 0.2)

@@ -199,7 +199,7 @@ def test_signature_and_selection_basics() -> None:
 
 DATABASE_FREQ_HZ = {  # docs/model_database.md, critical root
     "damage_case1": 9.91, "damage_case2": 7.92, "damage_case3": 9.59, "lco_case1": 6.45,
-    "lco_case2": 6.45, "lco_case3": 5.90, "lco_case4": 8.00, "lco_case5": 8.42,
+    "lco_case2": 6.45, "lco_case3": 5.90, "lco_case4": 8.88, "lco_case5": 8.79,
     "lco_rbf": 6.92,
 }
 

@@ -48,6 +48,7 @@ class Spec:
     description: str
     critical_mode_m: float = 0.002  # initial wing-tip LE displacement on the critical mode
     seed: int = 1
+    plant_case: str | None = None   # the wing flown, where it is not the design's own
     params: dict[str, object] = field(default_factory=dict)
     events: list[dict[str, object]] = field(default_factory=lambda: [{"k": 0, "engage": True}])
 
@@ -73,11 +74,14 @@ SPECS = [
          critical_mode_m=0.014,
          events=[{"k": 0, "engage": True}, {"k": 80, "nan": [0]},
                  {"k": 200, "fault": True}, {"k": 230, "fault": False}]),
-    Spec("rac_logoff", "lco_case5", 480,
-         "LCO case 5, adaptive MPE (mpe_lambda 1: at the default 1000 theta stays at the "
+    Spec("rac_logoff", "damage_case1", 480,
+         "A false alarm: damage case 1's design on its undamaged wing (damage_case1_intact, "
+         "stable), adaptive MPE (mpe_lambda 1: at the default 1000 theta stays at the "
          "unstable database model and block 9 never finds the identified open loop stable), "
-         "switched on at sample 0 and suppressed; long enough for block 9 (log-off) of the "
-         "C core.", critical_mode_m=0.01, params={"mpe_lambda": 1.0}),
+         "an impact on the wing's least-stable mode switches on at sample 0, the oscillation "
+         "decays; long enough for block 9 (log-off) of the C core. (Before the launcher-only "
+         "rail spring this vector flew lco_case5, whose hump was then neutral at M 0.9.)",
+         plant_case="damage_case1_intact", params={"mpe_lambda": 1.0}),
 ]
 
 
@@ -86,7 +90,7 @@ def _num(x: float) -> float | None:
 
 
 def generate(spec: Spec) -> dict[str, object]:
-    case = load_case(spec.case)
+    case = load_case(spec.plant_case or spec.case)
     design = load_design(spec.case)
     prm = Params(**spec.params)  # type: ignore[arg-type]
     plant = PlantDynamics(case, DT, rng=np.random.default_rng(spec.seed))
@@ -112,7 +116,8 @@ def generate(spec: Spec) -> dict[str, object]:
         "format": VECTOR_FORMAT, "name": spec.name, "description": spec.description,
         "generator": "tools/make_rac_vectors.py", "case": spec.case, "dt": DT,
         "params": params_to_json(prm), "c_params": {},
-        "plant": {"seed": spec.seed, "critical_mode_m": spec.critical_mode_m, "noise": True},
+        "plant": {"case": spec.plant_case or spec.case, "seed": spec.seed,
+                  "critical_mode_m": spec.critical_mode_m, "noise": True},
         "events": spec.events, "unsupported_by_reference": sorted(unsupported),
         "summary": {
             "reference_modes": sorted({int(r["mode"]) for r in rows}),  # type: ignore[call-overload]

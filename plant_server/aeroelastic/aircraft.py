@@ -115,7 +115,13 @@ INBOARD_PYLON_Y_M = 2.15
 OUTBOARD_PYLON_Y_M = 3.55
 PYLON_MASS_KG = 120.0
 PYLON_PITCH_STIFFNESS = 2.6e6       # N m/rad: store-pylon pitch attachment (estimate)
-TIP_PITCH_STIFFNESS = 1.0e5         # launcher rail pitch attachment (estimate; see docs)
+# The wing-tip body's pitch attachment: the launcher on its wing-tip rail, and the missile on
+# the launcher's hangers, two springs in series (estimates; see docs/model.md). With the missile
+# the body pitches on both (1.0e5 N m/rad); the launcher alone only on its rail, which is stiffer.
+# The two values are calibrated so that the launcher-only cases' hump is at the report's 8.8 Hz
+# while the missile cases keep theirs.
+LAUNCHER_RAIL_PITCH_STIFFNESS = 1.25e5
+MISSILE_HANGER_PITCH_STIFFNESS = 5.0e5
 
 
 @dataclass(frozen=True)
@@ -144,19 +150,20 @@ STORE_CONFIGS = {
                         shock_lag_semichords=3.4),
     "lco4": StoreConfig("lco4", ("lau7",), "mk83", None,
                         "tip launcher only; outboard MK-83; inboard none",
-                        shock_lag_semichords=4.5),
+                        shock_lag_semichords=3.8),
     "lco5": StoreConfig("lco5", ("lau7",), "mk83", "mk83",
                         "tip launcher only; outboard MK-83; inboard MK-83",
-                        shock_lag_semichords=5.2),
+                        shock_lag_semichords=2.9),
 }
 
 
 def _tip_body(cfg: StoreConfig) -> PointMass:
     """The wing-tip launcher (with its missile) as one rigid body pitching on the rail.
 
-    Its pitch attachment is flexible (TIP_PITCH_STIFFNESS): with the missile the body's pitch
-    inertia is several times the launcher's alone, which is what separates the 5.6 Hz and
-    8.8 Hz hump modes of the report's two families of store cases.
+    Its pitch attachment is flexible: with the missile the body's pitch inertia is several
+    times the launcher's alone and it pitches on the rail and the missile's hangers in series;
+    the launcher alone pitches on its rail only. That is what separates the hump modes of the
+    report's two families of store cases (5.6 Hz and 8.8 Hz).
     """
     tip_y = SEMI_SPAN_M - 0.05
     parts = [STORES[k] for k in cfg.tip]
@@ -165,8 +172,11 @@ def _tip_body(cfg: StoreConfig) -> PointMass:
     x_cg = sum(st.mass_kg * x for st, x in zip(parts, xs, strict=True)) / mass
     i_cg = sum(st.mass_kg * (st.length_m**2 / 12.0 + (x - x_cg) ** 2)
                for st, x in zip(parts, xs, strict=True))
+    k = LAUNCHER_RAIL_PITCH_STIFFNESS
+    if "aim9" in cfg.tip:
+        k = k * MISSILE_HANGER_PITCH_STIFFNESS / (k + MISSILE_HANGER_PITCH_STIFFNESS)
     return PointMass(" + ".join(st.name for st in parts), float(s_of_y(tip_y)), x_cg, mass,
-                     i_pitch_kgm2=i_cg, pitch_stiffness_nm_rad=TIP_PITCH_STIFFNESS)
+                     i_pitch_kgm2=i_cg, pitch_stiffness_nm_rad=k)
 
 
 def _store_masses(cfg: StoreConfig) -> tuple[PointMass, ...]:

@@ -297,6 +297,12 @@ def _reduce_and_fit(model40: AeroelasticModel, mach: float, corr: object | None,
     return best
 
 
+def _chosen_flutter(red: dict[str, Any]) -> tuple[float, float] | None:
+    """The flown 7-state plant's first flutter, as _plant_check measured it over the sweep."""
+    sel = red["pod_selection"]
+    return sel["tried"][sel["chosen"]]["flutter_7_states"]  # type: ignore[no-any-return]
+
+
 def _flutter_of_plant(model7: AeroelasticModel, fit: object, speeds: Array
                       ) -> tuple[float, float] | None:
     """First zero-damping crossing of the 7-state plant over a speed sweep (exact eigenvalues)."""
@@ -349,7 +355,7 @@ def build_lco_or_baseline(cd: CaseDef) -> Built:
     ff40 = first_flutter(cross40, critical_root(model40, DENSITY, v_op, MACH, corr).freq_hz
                          if cd.kind == "lco" else None)
     model7, fit, red = _reduce_and_fit(model40, MACH, corr, v_op, ff40, speeds)
-    ff7 = _flutter_of_plant(model7, fit, speeds)
+    ff7 = _chosen_flutter(red)
     onset = hump_onset_mach(model40, cfg)
     cr = critical_root(model40, DENSITY, v_op, MACH, corr)
     prov = _provenance(cd, modes.freq_hz, ff40, ff7, red, fit, cr, {"hump_onset_mach": onset})
@@ -433,7 +439,7 @@ def build_damage(cd: CaseDef) -> tuple[Built, Built]:
         if ev[least_stable(ev)].real >= np.log(2.0) / MAX_DOUBLING_S:
             break
         v_op *= 1.03
-    ff7 = _flutter_of_plant(model7, fit, speeds)
+    ff7 = _chosen_flutter(red)
     cr = critical_root(pseudo40, DENSITY, v_op, MACH, None)
     extra = {"flutter_actual_hole": _flutter_doc(ff_a), "flutter_undamaged": _flutter_doc(ff_base),
              "actual_hole_natural_frequencies_hz": [float(f) for f in actual_modes.freq_hz[:12]],
