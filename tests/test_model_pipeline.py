@@ -220,8 +220,9 @@ def test_lco_frequency_is_the_reports(name: str) -> None:
     assert abs(f - REPORT_LCO_HZ[name]) <= 0.3, f"{f:.2f} Hz"
 
 
-@pytest.mark.xfail(strict=True, reason="measured 0.44: below about 0.5 % hinge stiffness a soft "
-                   "aileron mode flutters at 30-40 m/s instead (tools/calibrate_damage.py)")
+@pytest.mark.xfail(strict=True, reason="measured 0.44: below about 0.7 % hinge stiffness a soft "
+                   "aileron mode's barely unstable hump comes first (31-88 m/s; "
+                   "tools/calibrate_damage.py, docs/model.md)")
 def test_damage_case3_flutter_speed_ratio_is_the_reports() -> None:
     base = load_case("baseline").provenance["flutter_40_modes"]["speed_mps"]
     ratio = load_case("damage_case3").provenance["flutter_40_modes"]["speed_mps"] / base

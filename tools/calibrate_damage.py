@@ -4,9 +4,11 @@ Case 1 sets GJ_LOSS_OPEN_BOX (open box only), case 2 then JOINT_LOSS (it reaches
 each the value whose pseudo-hole flutter speed (g-method, M 0.9 aerodynamics, sea level) is the
 report's ratio to the undamaged wing's. Case 3 (it reaches the aileron actuator) is scanned over
 HINGE_KEPT and printed: its flutter speed is not monotonic in the hinge stiffness (below about
-0.5 % a very soft aileron mode flutters at 30-40 m/s; above, the aileron-dominant 17 Hz mode
-sets it at 0.44-0.5 of the undamaged speed), so the report's 0.20 is not reached and the value
-in damage.py (2 %) is the one with the lowest speed on the aileron-dominant branch. The values
+0.7 % a soft 5.3-5.6 Hz aileron mode crosses zero first, at 31 m/s from 0.3 % rising to 88 m/s
+at 0.70 %, where it is a hump that barely crosses zero (peak g +0.001) and cannot be flown;
+above, the aileron-dominant 17 Hz mode sets it at 0.44-0.5 of the undamaged speed), so the
+report's 0.20 is only met on the edge of the soft branch and the value in damage.py (2 %) is
+the one with the lowest speed on the aileron-dominant branch (docs/model.md). The values
 are written by hand into damage.py (rounded).
 
     .venv/bin/python tools/calibrate_damage.py
@@ -50,7 +52,7 @@ def main() -> None:
         print(f"{case}: {param} = {x:.3f} (ratio {ratio_error(x) + RATIOS[case]:.3f})",
               flush=True)
     hole = dmg.CRITICAL_HOLES["damage_case3"]
-    for kept in (0.003, 0.005, 0.01, 0.02, 0.05, 0.1):
+    for kept in (0.003, 0.005, 0.006, 0.007, 0.0072, 0.01, 0.02, 0.05, 0.1):
         dmg.HINGE_KEPT = kept
         model, _ = model_for(dmg.damaged_spec(acft.spec(), dmg.hole_effect(hole, acft)), modes)
         print(f"damage_case3: HINGE_KEPT = {kept}: ratio {flutter_speed(model) / v0:.3f}",
