@@ -132,7 +132,7 @@ LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing
 # common ridge its theta0 drives the surfaces into their 25 deg limits (the MPE identifies it
 # in 12 ms, the loop does not hold); a 10x ridge suppresses in 0.71-0.73 s and still
 # identifies in 12 ms (100x: 0.61 s, but the MPE error never below 7 %). lco_case5 (8.8 Hz
-# hump among the two MK-83s' 8.4 and 9.6 Hz pitch modes) took 1.2 s with the common
+# hump among the two MK-83s' pitch modes, 8.4-9.6 Hz in vacuo) took 1.2 s with the common
 # settings; 3x the surface weight and 0.1x the ridge: 0.88-0.95 s on seeds 1-5, 1.08 s on
 # seed 6 (3x alone: 3 seeds of 6; 2x, 5x, 10x, or the ridge alone: fewer).
 # The prescribed decay is the common one for both (a 1.5x decay changed nothing that mattered).
