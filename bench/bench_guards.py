@@ -20,14 +20,13 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 
 from hil import metrics
 from hil.design import load_design
 from hil.rac_reference import MODE_IDENTIFYING, Params, RacReference
-from hil.scenario import load_scenario
+from hil.scenario import case_start_m
 from plant_server.case import load_case
 from plant_server.dynamics import PlantDynamics
 
@@ -44,9 +43,7 @@ SETTINGS = {
 
 def fly(name: str, prm: Params, seconds: float) -> dict[str, float | None]:
     plant = PlantDynamics(load_case(name), DT, rng=np.random.default_rng(1))
-    # the start of the case's own scenario (critical-mode wing-tip displacement)
-    scn = load_scenario(Path(__file__).resolve().parents[1] / "scenarios" / f"{name}.toml")
-    x0 = plant.critical_mode_state(scn.initial.critical_mode_m)
+    x0 = plant.critical_mode_state(case_start_m(name))   # the case's own scenario start
     plant.z[:len(x0)] = x0
     ctrl = RacReference(load_design(name), dataclasses.replace(prm))
     ctrl.engage(True)

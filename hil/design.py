@@ -138,7 +138,6 @@ LQ_R_SURFACES = 0.1 * LQR_R_SURFACES  # per deg^2, against 1 per g^2 on the wing
 # The prescribed decay is the common one for both (a 1.5x decay changed nothing that mattered).
 LQ_R_SCALE: dict[str, float] = {"lco_case5": 3.0}
 ARX_RIDGE_SCALE: dict[str, float] = {"lco_case4": 10.0, "lco_case5": 0.1}
-DESIGN_DECAY_SCALE: dict[str, float] = {}
 
 
 def design_case(name: str) -> dict[str, object]:
@@ -157,7 +156,7 @@ def design_case(name: str) -> dict[str, object]:
     loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
              for a, b, c in design_lq.friction_variants(name, DT)]
     k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT,
-                                       DESIGN_DECAY_SCALE.get(name, 1.0) * DESIGN_DECAY,
+                                       DESIGN_DECAY,
                                        np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0)),
                                        rdu)
     method = "lq_full_order"

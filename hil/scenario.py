@@ -614,6 +614,15 @@ def load_scenario(path: Path) -> Scenario:
     return parse_scenario(doc, text, path)
 
 
+SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
+
+
+def case_start_m(case_name: str) -> float:
+    """The initial critical-mode wing-tip displacement (m) of a report case's own scenario
+    (scenarios/<case>.toml): where the offline studies (tests, bench) start that case."""
+    return float(load_scenario(SCENARIO_DIR / f"{case_name}.toml").initial.critical_mode_m)
+
+
 def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int | None = None,
                    params: Mapping[str, float] | None = None,
                    events: Sequence[Mapping[str, Any]] | None = None,

@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 
 from hil import stfa_reference as sr
+from hil.scenario import case_start_m
 from plant_server.case import load_case
 from plant_server.dynamics import PlantDynamics
 
@@ -230,14 +231,6 @@ class Flight:
     samples: np.ndarray                         # the tip samples fed in (N, 2)
 
 
-def scenario_start_m(name: str) -> float:
-    """The initial critical-mode wing-tip displacement of the case's own scenario."""
-    from hil.scenario import load_scenario
-
-    root = Path(__file__).resolve().parents[1]
-    return float(load_scenario(root / "scenarios" / f"{name}.toml").initial.critical_mode_m)
-
-
 def fly_open_loop(name: str, seed: int, noise_scale: float = 1.0,
                   weights: np.ndarray | None = None, n_samples: int = N) -> Flight:
     case = load_case(name)
@@ -245,7 +238,7 @@ def fly_open_loop(name: str, seed: int, noise_scale: float = 1.0,
         case = dataclasses.replace(case, sensors=tuple(
             dataclasses.replace(s, noise_std=s.noise_std * noise_scale) for s in case.sensors))
     plant = PlantDynamics(case, DT, rng=np.random.default_rng(seed))
-    x0 = plant.critical_mode_state(scenario_start_m(name))
+    x0 = plant.critical_mode_state(case_start_m(name))
     plant.z[:len(x0)] = x0
     noise_var = (SIGMA * noise_scale) ** 2 + 0.001**2 / 12.0
     st = sr.Stfa(p=sr.P_TIP, n_window=N, dt=DT, noise_var=[noise_var] * sr.P_TIP)
