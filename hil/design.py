@@ -266,9 +266,12 @@ const rac_design *rac_design_find(const char *name);
 
 # How closely a regenerated design must reproduce the committed one (`--check`). theta0 and
 # L0 are linear algebra on fixed data: 1e-7 of the matrix's largest entry allows for another
-# BLAS. K1, K2 are the optimum of an iterative minimisation whose path depends on the last
-# bits; L-BFGS-B stops at a relative cost change of 2e-9, which leaves the gains reproducible
-# to about 1e-4 of their size: 2e-3 is the bound.
+# BLAS. K1, K2 are the end of an iterative minimisation (design_lq.design_gains) that is NOT
+# converged: its last round mostly stops at L-BFGS-B's iteration cap, and a 1e-12 change of
+# the design model moves the gains by 2-70 % of their size
+# (bench/bench_design_convergence.py, docs/controller_design.md "Known limits"). So the
+# check holds only because the pinned environment (constraints.txt) reproduces the inputs
+# bit for bit; 2e-3 is the bound it was written with, not a property of the design.
 CHECK_RTOL = {"theta0": 1e-7, "L0": 1e-7, "K1": 2e-3, "K2": 2e-3, "signature": 1e-9}
 
 

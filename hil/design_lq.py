@@ -12,7 +12,8 @@ over the closed loop of the full-order discrete design model (actuators included
 on-line law of block 7 at the database model (eqs 2.19-2.29, the estimator included, with the
 input-reference guard: u = u* for an exact model), from the critical mode's initial state.
 - rho = exp(-sigma dt) discounts the cost: a finite J needs every closed-loop root inside
-  |z| < rho, so the design guarantees a decay rate sigma (a prescribed degree of stability).
+  |z| < rho, so a design that reaches that rho guarantees a decay rate sigma (a prescribed
+  degree of stability) on its design loops.
 - du = u_k - u_{k-1} is weighted by 1/(rate limit * dt)^2 per surface, so that the design
   stays within the actuators' rate limits (the LEFs' 15 deg/s is what a plain design breaks).
 - v runs over plant variants with extra damping on the friction mode (0, 0.04, 0.08: the range
@@ -21,6 +22,15 @@ input-reference guard: u = u* for an exact model), from the critical mode's init
 J and its exact gradient come from two discrete Lyapunov equations; L-BFGS-B minimises it,
 starting from K = 0 with the discount relaxed to just above the open loop's spectral radius
 and tightened towards rho (continuation), since K = 0 is not stabilising.
+
+What this does not do (measured, bench/bench_design_convergence.py): the rounds are cut at
+300 iterations and the continuation makes progress only because they are; run to
+convergence, a round leaves some weakly weighted root at the edge of |z| < rho and the
+discount goes back up. So the committed gains are where a truncated path stopped: a 1e-12
+change of the design model moves them by 2-70 % of their size, and on lco_case3, lco_case5
+and lco_rbf the continuation never reaches the target in its 30 rounds (the slowest root of
+their design loops decays at 0.4, 0.8 and 0.01 /s, not 3 /s). The loops are judged on the
+rig (tests/test_report_cases.py), not by this optimisation.
 """
 
 from __future__ import annotations

@@ -5,13 +5,18 @@ For each LCO configuration, find the lag (semichords) at which the least-stable 
 level), and print the roots around it. The values found are written by hand into
 plant_server/aeroelastic/aircraft.py (rounded); rerun after changing the structure.
 
-    .venv/bin/python tools/calibrate_transonic.py [lco1,lco2,...]
+    .venv/bin/python tools/calibrate_transonic.py [lco1,lco2,...,rbf] [--gain G]
+
+`rbf` is LCO case 1's wing rolling freely (the anti-symmetric root condition of the lco_rbf
+case). `--gain G` replaces the correction's circulatory-load gain at M 0.90 (1 in the
+database) for an experiment: with G = 0.35 the tip missile cases' hump comes at 5.80, 5.81
+and 5.42 Hz (docs/model.md, "Where it does not meet the report", records what that costs).
 """
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
-import sys
 
 from scipy.optimize import brentq
 
@@ -20,17 +25,21 @@ from plant_server.aeroelastic.atmosphere import speed_of_sound
 from plant_server.aeroelastic.build import aircraft_model
 from plant_server.aeroelastic.reduction import critical_root
 
-ONSET_MACH = {"lco1": 0.88, "lco2": 0.88, "lco3": 0.88, "lco4": 0.89, "lco5": 0.89}
+ONSET_MACH = {"lco1": 0.88, "lco2": 0.88, "lco3": 0.88, "lco4": 0.89, "lco5": 0.89,
+              "rbf": 0.88}
 
 
-def calibrate(name: str) -> None:
+def calibrate(name: str, gain: float | None) -> None:
     a0 = speed_of_sound(0.0)
-    cfg = ac.STORE_CONFIGS[name]
-    model, _ = aircraft_model(ac.Aircraft(stores=cfg))
+    cfg = ac.STORE_CONFIGS["lco1" if name == "rbf" else name]
+    bc = "antisymmetric" if name == "rbf" else "clamped"
+    model, _ = aircraft_model(ac.Aircraft(stores=cfg, bc=bc))
 
     def root(lag: float, mach: float) -> tuple[float, float]:
-        c = dataclasses.replace(cfg, shock_lag_semichords=lag)
-        cr = critical_root(model, 1.225, mach * a0, mach, ac.transonic_correction(c))
+        corr = ac.transonic_correction(dataclasses.replace(cfg, shock_lag_semichords=lag))
+        if corr is not None and gain is not None:
+            corr = dataclasses.replace(corr, gain_peak=gain)
+        cr = critical_root(model, 1.225, mach * a0, mach, corr)
         return cr.s.real, cr.freq_hz
 
     lag = brentq(lambda x: root(x, ONSET_MACH[name])[0], 0.3, 8.0, xtol=0.02)
@@ -40,8 +49,12 @@ def calibrate(name: str) -> None:
 
 
 def main() -> None:
-    for name in sys.argv[1].split(",") if len(sys.argv) > 1 else list(ONSET_MACH):
-        calibrate(name)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("names", nargs="?", default=",".join(k for k in ONSET_MACH if k != "rbf"))
+    ap.add_argument("--gain", type=float, default=None)
+    args = ap.parse_args()
+    for name in args.names.split(","):
+        calibrate(name, args.gain)
 
 
 if __name__ == "__main__":
