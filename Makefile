@@ -48,8 +48,10 @@ generate: venv
 	$(PY) -m hil.design
 
 # CI: generated files must be fresh. The codecs are regenerated and compared byte for byte;
-# the design table (an optimisation's result) is recomputed and compared numerically within
-# the tolerances stated in hil/design.py (CHECK_RTOL), without rewriting it.
+# the design table (an optimisation's result) is recomputed without rewriting it: theta0, L0
+# and the signatures compared within hil/design.py's CHECK_RTOL, the gains by their cost and
+# decay on the design loops (gain_problems: the optimisation is not converged, docs/
+# controller_design.md "Known limits").
 check-generated: venv
 	$(PY) tools/generate_codecs.py
 	@if ! git diff --quiet -- firmware_c/generated/can firmware_c/generated/mavlink hil/generated; then \

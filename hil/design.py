@@ -16,6 +16,8 @@ the desired model u* = -K1 Y - K2 W (eq 2.23).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -140,10 +142,24 @@ LQ_R_SCALE: dict[str, float] = {"lco_case5": 3.0}
 ARX_RIDGE_SCALE: dict[str, float] = {"lco_case4": 10.0, "lco_case5": 0.1}
 
 
-def design_case(name: str) -> dict[str, object]:
-    """Block-4 design data of one model-database case."""
+@dataclass
+class DesignInputs:
+    """What the gain design of one case works on."""
+
+    p: int
+    m: int
+    q: int
+    theta0: Array
+    fit_err: float
+    l0: Array
+    loops: list  # type: ignore[type-arg]  # design_lq.Loop, one per friction variant
+    ru: Array
+    rdu: Array
+
+
+def design_inputs(name: str) -> DesignInputs:
+    """theta0 (and its fit error), L0, the design loops and the weights of one case."""
     from hil import design_lq
-    from hil.stfa_reference import case_signature
     from plant_server.case import load_case
 
     case = load_case(name)
@@ -155,10 +171,19 @@ def design_case(name: str) -> dict[str, object]:
     rdu = np.diag(1.0 / (rates * DT) ** 2)   # a rate-limited step per sample costs 1 g^2
     loops = [design_lq.loop(a, b, c, theta0, l0, p, m, q)
              for a, b, c in design_lq.friction_variants(name, DT)]
-    k1, k2, _ = design_lq.design_gains(loops, p, m, q, DT,
-                                       DESIGN_DECAY,
-                                       np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0)),
-                                       rdu)
+    ru = np.diag(LQ_R_SURFACES * LQ_R_SCALE.get(name, 1.0))
+    return DesignInputs(p, m, q, theta0, float(fit_err), l0, loops, ru, rdu)
+
+
+def design_case(name: str) -> dict[str, object]:
+    """Block-4 design data of one model-database case."""
+    from hil import design_lq
+    from hil.stfa_reference import case_signature
+
+    ins = design_inputs(name)
+    p, m, q, fit_err = ins.p, ins.m, ins.q, ins.fit_err
+    k1, k2, _ = design_lq.design_gains(ins.loops, p, m, q, DT, DESIGN_DECAY, ins.ru, ins.rdu)
+    theta0, l0 = ins.theta0, ins.l0
     method = "lq_full_order"
     # 12 significant digits: the committed table must not depend on the last bits a given
     # BLAS produces, so that `make check-generated` compares like with like.
@@ -264,20 +289,78 @@ const rac_design *rac_design_find(const char *name);
     return [DESIGN_JSON, DESIGN_C, DESIGN_H]
 
 
-# How closely a regenerated design must reproduce the committed one (`--check`). theta0 and
-# L0 are linear algebra on fixed data: 1e-7 of the matrix's largest entry allows for another
-# BLAS. K1, K2 are the end of an iterative minimisation (design_lq.design_gains) that is NOT
-# converged: its last round mostly stops at L-BFGS-B's iteration cap, and a 1e-12 change of
-# the design model moves the gains by 2-70 % of their size
-# (bench/bench_design_convergence.py, docs/controller_design.md "Known limits"). So the
-# check holds only because the pinned environment (constraints.txt) reproduces the inputs
-# bit for bit; 2e-3 is the bound it was written with, not a property of the design.
-CHECK_RTOL = {"theta0": 1e-7, "L0": 1e-7, "K1": 2e-3, "K2": 2e-3, "signature": 1e-9}
+# How closely a regenerated design must reproduce the committed one (`--check`). theta0,
+# L0 and the signature are linear algebra on fixed data: 1e-7 of the matrix's largest entry
+# (1e-9 for the signature) allows for another BLAS. K1, K2 are the end of an iterative
+# minimisation (design_lq.design_gains) that is NOT converged: its last round mostly stops at
+# L-BFGS-B's iteration cap, and a 1e-12 change of the design model moves the gains by 2-70 %
+# of their size (bench/bench_design_convergence.py, docs/controller_design.md "Known
+# limits"), and the committed table's gains and this project's next machine's differed by
+# 2-55 % on every case. So the gains are checked by what they do, not entry by entry
+# (`gain_problems`).
+CHECK_RTOL = {"theta0": 1e-7, "L0": 1e-7, "signature": 1e-9}
+# The committed gains, on the freshly built design loops at the discount the fresh design
+# ends on, must stabilise every loop, cost at most GAIN_COST_RTOL more than the fresh gains
+# and decay at least GAIN_DECAY_FRACTION as fast (against the fresh design's decay or the
+# prescribed one, the smaller). Measured between two machines' designs of every case: cost
+# ratios 0.995-1.008, decay ratios 0.80-1.08 (docs/controller_design.md); another case's
+# gains, zero gains or 0.8x the gains do not even hold the loops (tests/test_design_check.py).
+GAIN_COST_RTOL = 0.05
+GAIN_DECAY_FRACTION = 0.7
 
 
-def check_tables(root: object = None) -> list[str]:
+def gain_merit(ins: DesignInputs, k1: Array, k2: Array, rho: float) -> tuple[float, float]:
+    """(summed design cost at discount rho, decay rate 1/s of the slowest design-loop root)
+    of the gains K1, K2 on the design loops `ins.loops`; the cost is inf when a loop is not
+    stable at that discount."""
+    from hil import design_lq
+
+    k = np.hstack([np.asarray(k1, dtype=float), np.asarray(k2, dtype=float)])
+    radius = max(design_lq.spectral_radius(lp, k) for lp in ins.loops)
+    decay = float(-np.log(radius) / DT) if radius > 0 else np.inf
+    qy = np.eye(ins.p)
+    cost = 0.0
+    for lp in ins.loops:
+        j, _ = design_lq.cost(k.ravel(), lp, qy, ins.ru, ins.rdu, rho)
+        if j >= 1e12:
+            return np.inf, decay
+        cost += j
+    return cost, decay
+
+
+def gain_problems(name: str, ins: DesignInputs, committed: dict[str, object],
+                  fresh: dict[str, object]) -> list[str]:
+    """What is wrong with the committed K1, K2 against a fresh design on the same inputs."""
+    from hil import design_lq
+
+    target = float(np.exp(-DESIGN_DECAY * DT))
+    kc = (np.asarray(committed["K1"], dtype=float), np.asarray(committed["K2"], dtype=float))
+    kf = (np.asarray(fresh["K1"], dtype=float), np.asarray(fresh["K2"], dtype=float))
+    if kc[0].shape != kf[0].shape or kc[1].shape != kf[1].shape:
+        return [f"{name}.K1/K2: shapes {kc[0].shape}/{kc[1].shape} committed, "
+                f"{kf[0].shape}/{kf[1].shape} designed"]
+    k_fresh = np.hstack(kf)
+    rho = max(target, 1.002 * max(design_lq.spectral_radius(lp, k_fresh) for lp in ins.loops))
+    jc, dc = gain_merit(ins, *kc, rho)
+    jf, df = gain_merit(ins, *kf, rho)
+    if not np.isfinite(jc):
+        return [f"{name}.K1/K2: the committed gains do not hold the design loops at the fresh "
+                f"design's discount (decay {dc:.2f} /s, fresh {df:.2f} /s)"]
+    out = []
+    if jc > (1.0 + GAIN_COST_RTOL) * jf:
+        out.append(f"{name}.K1/K2: the committed gains cost {jc / jf:.3f}x the fresh design's "
+                   f"(allowed {1.0 + GAIN_COST_RTOL:.2f}x)")
+    if dc < GAIN_DECAY_FRACTION * min(df, DESIGN_DECAY):
+        out.append(f"{name}.K1/K2: the committed gains decay at {dc:.2f} /s, the fresh design "
+                   f"at {df:.2f} /s (at least {GAIN_DECAY_FRACTION:.0%} of it, or of "
+                   f"{DESIGN_DECAY:g} /s, needed)")
+    return out
+
+
+def check_tables(root: object = None, names: list[str] | None = None,
+                 verbose: bool = False) -> list[str]:
     """Regenerate every design in memory and compare it with the committed JSON; the list
-    of differences beyond CHECK_RTOL (empty: fresh)."""
+    of differences beyond CHECK_RTOL and of gain problems (empty: fresh)."""
     import json
     from pathlib import Path
 
@@ -285,10 +368,13 @@ def check_tables(root: object = None) -> list[str]:
     doc = json.loads((base / DESIGN_JSON).read_text())
     from plant_server.case import available_cases
 
-    names = [n for n in available_cases() if n in CASE_IDS]
+    all_names = [n for n in available_cases() if n in CASE_IDS]
     problems = []
-    if sorted(names) != sorted(doc["cases"]):
-        problems.append(f"cases {sorted(doc['cases'])} committed, {sorted(names)} in the database")
+    if names is None:
+        names = all_names
+        if sorted(names) != sorted(doc["cases"]):
+            problems.append(f"cases {sorted(doc['cases'])} committed, {sorted(names)} in the "
+                            "database")
     for name in names:
         if name not in doc["cases"]:
             continue
@@ -302,6 +388,17 @@ def check_tables(root: object = None) -> list[str]:
         for key in ("p", "m", "q", "case_id", "gain_design"):
             if new[key] != old.get(key):
                 problems.append(f"{name}.{key}: {new[key]!r} != committed {old.get(key)!r}")
+        ins = design_inputs(name)
+        problems += gain_problems(name, ins, old, new)
+        if verbose:
+            target = float(np.exp(-DESIGN_DECAY * DT))
+            from hil import design_lq
+            kf = np.hstack([np.asarray(new["K1"]), np.asarray(new["K2"])])
+            rho = max(target, 1.002 * max(design_lq.spectral_radius(lp, kf) for lp in ins.loops))
+            jc, dc = gain_merit(ins, np.asarray(old["K1"]), np.asarray(old["K2"]), rho)
+            jf, df = gain_merit(ins, np.asarray(new["K1"]), np.asarray(new["K2"]), rho)
+            print(f"{name}: cost committed/fresh {jc / jf:.3f}, decay {dc:.2f} / {df:.2f} /s",
+                  flush=True)
     return problems
 
 
@@ -309,13 +406,13 @@ def main() -> None:
     import sys
 
     if "--check" in sys.argv[1:]:
-        problems = check_tables()
+        problems = check_tables(verbose="-v" in sys.argv[1:])
         for p in problems:
             print(f"design table stale: {p}")
         if problems:
             print("run 'make generate' and commit")
             raise SystemExit(1)
-        print("design table fresh (within CHECK_RTOL)")
+        print("design table fresh (CHECK_RTOL; gains by cost and decay)")
         return
     for path in write_tables():
         print(f"wrote {path}")
