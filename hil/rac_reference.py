@@ -292,8 +292,9 @@ class RacReference:
 
     def check_divergence(self) -> None:
         """Guard (guard_divergence): the envelope above diverge_ratio times its peak over the
-        first diverge_grace_s after switch-on (and above osc_g) logs off and latches until
-        the pilot engages again (the C core also fades the last command out)."""
+        first diverge_grace_s after switch-on (and above osc_g) logs off, fades the last
+        command out over fade_time_s (as the C core does) and latches until the pilot engages
+        again."""
         prm = self.prm
         self.since_on += 1
         if self.since_on * prm.dt <= prm.diverge_grace_s:
@@ -303,6 +304,7 @@ class RacReference:
                 and self.env > prm.diverge_ratio * self.env_ref:
             self.mode = MODE_LOGGED_OFF
             self.id_state = ID_DIVERGED
+            self.fade = 1.0
             self.diverged = True
             self.divergences += 1
 

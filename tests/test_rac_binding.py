@@ -48,6 +48,7 @@ from hil.rac_reference import (
     MODE_ARMED,
     MODE_FAULT,
     MODE_IDENTIFYING,
+    MODE_LOGGED_OFF,
     Params,
     RacReference,
 )
@@ -57,7 +58,8 @@ ID_ERR_ABS = 1e-9
 HORIZON_FRACTION = 1e-2  # of the tolerance: where the reference stops being predictable
 MIN_UPDATES = 5  # MPE updates a free-running comparison must cover (see the docstring)
 
-REQUIRED = {"rac_lco_case1", "rac_damage_case2", "rac_guards_off", "rac_nan_fault"}
+REQUIRED = {"rac_lco_case1", "rac_damage_case2", "rac_guards_off", "rac_nan_fault",
+            "rac_logoff", "rac_divergence_logoff"}
 
 # Known C/Python mismatches of whole-vector replays (none left: the reference ported the
 # C core's fault, non-finite input, disengage fade and block 9 log-off).
@@ -254,6 +256,38 @@ def test_state_synchronised_replay_agrees(name: str) -> None:
         tol_th = U_REL * float(np.abs(th_r).max()) + U_ABS
         dth = float(np.abs(th_c - th_r).max())
         assert dth <= tol_th, f"sample {k}: |theta_C - theta_ref| = {dth:.3g}"
+
+
+def test_divergence_logoff_fades_the_last_command_in_c_and_reference() -> None:
+    """The divergence guard's log-off (rac_divergence_logoff): both controllers log off on
+    the same sample with id_state DIVERGED, then fade the last command to neutral over
+    fade_time_s, in equal steps, and stay logged off (latched) to the end."""
+    from hil.rac_reference import ID_DIVERGED
+
+    vec = load_vector(VECTORS["rac_divergence_logoff"])
+    ctl, ref = _controllers(vec)
+    off = None
+    u_before = np.zeros(4)
+    fade_n = round(vec.params.fade_time_s / vec.params.dt)
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        ctl.load_into(ref)
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        assert ctl.mode == ref.mode, f"sample {k}"
+        if off is None and ref.mode == MODE_LOGGED_OFF:
+            off = k
+            assert ref.id_state == ID_DIVERGED and ctl.id_state == ID_DIVERGED
+            assert np.max(np.abs(u_before)) > 1.0   # a real command is faded, not a zero one
+        if off is None:
+            u_before = u_r.copy()
+            continue
+        n = k - off + 1                              # samples since the log-off, this one too
+        expected = u_before * max(0.0, 1.0 - n / fade_n)
+        np.testing.assert_allclose(u_r, expected, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(u_c, expected, rtol=1e-9, atol=1e-12)
+        assert ref.mode == MODE_LOGGED_OFF
+    assert off is not None and len(vec) - off > fade_n
 
 
 # --- non-finite input and faults -----------------------------------------------------------

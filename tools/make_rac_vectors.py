@@ -82,6 +82,12 @@ SPECS = [
          "decays; long enough for block 9 (log-off) of the C core. (Before the launcher-only "
          "rail spring this vector flew lco_case5, whose hump was then neutral at M 0.9.)",
          plant_case="damage_case1_intact", params={"mpe_lambda": 1.0}),
+    Spec("rac_divergence_logoff", "lco_case5", 480,
+         "LCO case 5, adaptive MPE (mpe_lambda 1) from a large start (switch-on at sample 0): "
+         "the MPE refines theta on the closed-loop data away from the database model, the loop "
+         "makes the wing worse, and the divergence guard logs off (id_state DIVERGED), fades "
+         "the last command out over fade_time_s and latches.",
+         critical_mode_m=0.01, params={"mpe_lambda": 1.0}),
 ]
 
 
