@@ -17,9 +17,13 @@ the desired model u* = -K1 Y - K2 W (eq 2.23).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    from hil.design_lq import Loop
 
 Array = NDArray[np.float64]
 
@@ -152,7 +156,7 @@ class DesignInputs:
     theta0: Array
     fit_err: float
     l0: Array
-    loops: list  # type: ignore[type-arg]  # design_lq.Loop, one per friction variant
+    loops: list[Loop]  # one per friction variant (design_lq.friction_variants)
     ru: Array
     rdu: Array
 
@@ -295,9 +299,9 @@ const rac_design *rac_design_find(const char *name);
 # minimisation (design_lq.design_gains) that is NOT converged: its last round mostly stops at
 # L-BFGS-B's iteration cap, and a 1e-12 change of the design model moves the gains by 2-70 %
 # of their size (bench/bench_design_convergence.py, docs/controller_design.md "Known
-# limits"), and the committed table's gains and this project's next machine's differed by
-# 2-55 % on every case. So the gains are checked by what they do, not entry by entry
-# (`gain_problems`).
+# limits"); the gains designed on the machine of 2026-12-18 differed from the committed ones
+# (designed on an earlier machine) by 2-55 % on every case. So the gains are checked by what
+# they do, not entry by entry (`gain_problems`).
 CHECK_RTOL = {"theta0": 1e-7, "L0": 1e-7, "signature": 1e-9}
 # The committed gains, on the freshly built design loops at the discount the fresh design
 # ends on, must stabilise every loop, cost at most GAIN_COST_RTOL more than the fresh gains
@@ -328,21 +332,28 @@ def gain_merit(ins: DesignInputs, k1: Array, k2: Array, rho: float) -> tuple[flo
     return cost, decay
 
 
-def gain_problems(name: str, ins: DesignInputs, committed: dict[str, object],
-                  fresh: dict[str, object]) -> list[str]:
-    """What is wrong with the committed K1, K2 against a fresh design on the same inputs."""
+def gain_merits(ins: DesignInputs, committed: dict[str, object], fresh: dict[str, object]
+                ) -> tuple[float, float, float, float]:
+    """(cost, decay) of the committed and of the fresh gains, both at the discount the fresh
+    design ends on (its target, or just above its slowest root where it does not reach it)."""
     from hil import design_lq
 
     target = float(np.exp(-DESIGN_DECAY * DT))
     kc = (np.asarray(committed["K1"], dtype=float), np.asarray(committed["K2"], dtype=float))
     kf = (np.asarray(fresh["K1"], dtype=float), np.asarray(fresh["K2"], dtype=float))
-    if kc[0].shape != kf[0].shape or kc[1].shape != kf[1].shape:
-        return [f"{name}.K1/K2: shapes {kc[0].shape}/{kc[1].shape} committed, "
-                f"{kf[0].shape}/{kf[1].shape} designed"]
     k_fresh = np.hstack(kf)
     rho = max(target, 1.002 * max(design_lq.spectral_radius(lp, k_fresh) for lp in ins.loops))
-    jc, dc = gain_merit(ins, *kc, rho)
-    jf, df = gain_merit(ins, *kf, rho)
+    return (*gain_merit(ins, *kc, rho), *gain_merit(ins, *kf, rho))
+
+
+def gain_problems(name: str, ins: DesignInputs, committed: dict[str, object],
+                  fresh: dict[str, object]) -> list[str]:
+    """What is wrong with the committed K1, K2 against a fresh design on the same inputs."""
+    kc = [np.shape(committed[k]) for k in ("K1", "K2")]
+    kf = [np.shape(fresh[k]) for k in ("K1", "K2")]
+    if kc != kf:
+        return [f"{name}.K1/K2: shapes {kc[0]}/{kc[1]} committed, {kf[0]}/{kf[1]} designed"]
+    jc, dc, jf, df = gain_merits(ins, committed, fresh)
     if not np.isfinite(jc):
         return [f"{name}.K1/K2: the committed gains do not hold the design loops at the fresh "
                 f"design's discount (decay {dc:.2f} /s, fresh {df:.2f} /s)"]
@@ -357,8 +368,7 @@ def gain_problems(name: str, ins: DesignInputs, committed: dict[str, object],
     return out
 
 
-def check_tables(root: object = None, names: list[str] | None = None,
-                 verbose: bool = False) -> list[str]:
+def check_tables(root: object = None, verbose: bool = False) -> list[str]:
     """Regenerate every design in memory and compare it with the committed JSON; the list
     of differences beyond CHECK_RTOL and of gain problems (empty: fresh)."""
     import json
@@ -368,13 +378,10 @@ def check_tables(root: object = None, names: list[str] | None = None,
     doc = json.loads((base / DESIGN_JSON).read_text())
     from plant_server.case import available_cases
 
-    all_names = [n for n in available_cases() if n in CASE_IDS]
+    names = [n for n in available_cases() if n in CASE_IDS]
     problems = []
-    if names is None:
-        names = all_names
-        if sorted(names) != sorted(doc["cases"]):
-            problems.append(f"cases {sorted(doc['cases'])} committed, {sorted(names)} in the "
-                            "database")
+    if sorted(names) != sorted(doc["cases"]):
+        problems.append(f"cases {sorted(doc['cases'])} committed, {sorted(names)} in the database")
     for name in names:
         if name not in doc["cases"]:
             continue
@@ -391,12 +398,7 @@ def check_tables(root: object = None, names: list[str] | None = None,
         ins = design_inputs(name)
         problems += gain_problems(name, ins, old, new)
         if verbose:
-            target = float(np.exp(-DESIGN_DECAY * DT))
-            from hil import design_lq
-            kf = np.hstack([np.asarray(new["K1"]), np.asarray(new["K2"])])
-            rho = max(target, 1.002 * max(design_lq.spectral_radius(lp, kf) for lp in ins.loops))
-            jc, dc = gain_merit(ins, np.asarray(old["K1"]), np.asarray(old["K2"]), rho)
-            jf, df = gain_merit(ins, np.asarray(new["K1"]), np.asarray(new["K2"]), rho)
+            jc, dc, jf, df = gain_merits(ins, old, new)
             print(f"{name}: cost committed/fresh {jc / jf:.3f}, decay {dc:.2f} / {df:.2f} /s",
                   flush=True)
     return problems
