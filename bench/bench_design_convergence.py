@@ -10,8 +10,8 @@ below what another BLAS or a rebuilt database changes. Columns:
 * last stop: why L-BFGS-B stopped in the last round (its iteration cap, convergence, or an
   abnormal line search);
 * dK1, dK2: the largest change of the gains under the perturbation, relative to the largest
-  gain. A well-posed design moves by about the perturbation (1e-12); `make check-generated`
-  allows 2e-3 (hil/design.py CHECK_RTOL);
+  gain. A well-posed design moves by about the perturbation (1e-12). That the gains do not
+  is why `make check-generated` checks them by their cost and decay (hil.design.gain_problems);
 * decay: the prescribed decay rate reached on the design loops (1/s; the target is
   DESIGN_DECAY) for the committed and the perturbed run.
 """
@@ -39,7 +39,7 @@ def _run(name: str, perturb: bool) -> tuple[dict[str, Any], list[tuple[float, in
 
     def recording_min(*args: Any, **kw: Any) -> Any:
         res = minimize(*args, **kw)
-        rounds.append((float(kw["args"][0]), int(res.nit), str(res.message)))
+        rounds.append((float(kw["args"][-1]), int(res.nit), str(res.message)))
         return res
 
     def perturbed_model(*args: Any, **kw: Any) -> Any:

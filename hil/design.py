@@ -179,12 +179,13 @@ def design_inputs(name: str) -> DesignInputs:
     return DesignInputs(p, m, q, theta0, float(fit_err), l0, loops, ru, rdu)
 
 
-def design_case(name: str) -> dict[str, object]:
-    """Block-4 design data of one model-database case."""
+def design_case(name: str, ins: DesignInputs | None = None) -> dict[str, object]:
+    """Block-4 design data of one model-database case (on `ins`, its design_inputs, when
+    the caller has them already)."""
     from hil import design_lq
     from hil.stfa_reference import case_signature
 
-    ins = design_inputs(name)
+    ins = ins or design_inputs(name)
     p, m, q, fit_err = ins.p, ins.m, ins.q, ins.fit_err
     k1, k2, _ = design_lq.design_gains(ins.loops, p, m, q, DT, DESIGN_DECAY, ins.ru, ins.rdu)
     theta0, l0 = ins.theta0, ins.l0
@@ -320,29 +321,23 @@ def gain_merit(ins: DesignInputs, k1: Array, k2: Array, rho: float) -> tuple[flo
     from hil import design_lq
 
     k = np.hstack([np.asarray(k1, dtype=float), np.asarray(k2, dtype=float)])
-    radius = max(design_lq.spectral_radius(lp, k) for lp in ins.loops)
+    radius = design_lq.loops_radius(ins.loops, k)
     decay = float(-np.log(radius) / DT) if radius > 0 else np.inf
-    qy = np.eye(ins.p)
-    cost = 0.0
-    for lp in ins.loops:
-        j, _ = design_lq.cost(k.ravel(), lp, qy, ins.ru, ins.rdu, rho)
-        if j >= 1e12:
-            return np.inf, decay
-        cost += j
-    return cost, decay
+    cost, _ = design_lq.total_cost(k.ravel(), ins.loops, np.eye(ins.p), ins.ru, ins.rdu, rho)
+    return (np.inf if cost >= 1e12 else cost), decay
 
 
 def gain_merits(ins: DesignInputs, committed: dict[str, object], fresh: dict[str, object]
                 ) -> tuple[float, float, float, float]:
-    """(cost, decay) of the committed and of the fresh gains, both at the discount the fresh
-    design ends on (its target, or just above its slowest root where it does not reach it)."""
+    """(cost, decay) of the committed and of the fresh gains, both at the fresh gains'
+    continuation discount (design_lq.discount: the target, or just above their slowest root
+    where they do not reach it)."""
     from hil import design_lq
 
     target = float(np.exp(-DESIGN_DECAY * DT))
     kc = (np.asarray(committed["K1"], dtype=float), np.asarray(committed["K2"], dtype=float))
     kf = (np.asarray(fresh["K1"], dtype=float), np.asarray(fresh["K2"], dtype=float))
-    k_fresh = np.hstack(kf)
-    rho = max(target, 1.002 * max(design_lq.spectral_radius(lp, k_fresh) for lp in ins.loops))
+    rho = design_lq.discount(ins.loops, np.hstack(kf), target)
     return (*gain_merit(ins, *kc, rho), *gain_merit(ins, *kf, rho))
 
 
@@ -385,7 +380,8 @@ def check_tables(root: object = None, verbose: bool = False) -> list[str]:
     for name in names:
         if name not in doc["cases"]:
             continue
-        new, old = design_case(name), doc["cases"][name]
+        ins = design_inputs(name)
+        new, old = design_case(name, ins), doc["cases"][name]
         for key, rtol in CHECK_RTOL.items():
             a, b = np.asarray(new[key]), np.asarray(old[key])
             scale = float(np.max(np.abs(b))) or 1.0
@@ -395,7 +391,6 @@ def check_tables(root: object = None, verbose: bool = False) -> list[str]:
         for key in ("p", "m", "q", "case_id", "gain_design"):
             if new[key] != old.get(key):
                 problems.append(f"{name}.{key}: {new[key]!r} != committed {old.get(key)!r}")
-        ins = design_inputs(name)
         problems += gain_problems(name, ins, old, new)
         if verbose:
             jc, dc, jf, df = gain_merits(ins, old, new)

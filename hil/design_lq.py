@@ -149,27 +149,37 @@ def design_gains(loops: list[Loop], p: int, m: int, q: int, dt: float, sigma: fl
     qy = np.eye(p)
     target = float(np.exp(-sigma * dt))
     k = np.zeros((m, p * q + m * (q - 1)))
-
-    def total(kv: Array, rho: float) -> tuple[float, Array]:
-        j, g = 0.0, np.zeros_like(kv)
-        for lp in loops:
-            jj, gg = cost(kv, lp, qy, ru, rdu, rho)
-            j, g = j + jj, g + gg
-        return j, g
-
-    def radius(kk: Array) -> float:
-        return max(spectral_radius(lp, kk) for lp in loops)
-
-    rho = max(target, radius(k) * 1.002)
+    rho = discount(loops, k, target)
     for _ in range(max_rounds):
-        res = minimize(total, k.ravel(), args=(rho,), jac=True, method="L-BFGS-B",
-                       options={"maxiter": 300})
+        res = minimize(total_cost, k.ravel(), args=(loops, qy, ru, rdu, rho), jac=True,
+                       method="L-BFGS-B", options={"maxiter": 300})
         k = res.x.reshape(k.shape)
         if rho <= target:
             break
-        rho = max(target, radius(k) * 1.002)
+        rho = discount(loops, k, target)
     pq = p * q
-    return k[:, :pq].copy(), k[:, pq:].copy(), float(-np.log(radius(k)) / dt)
+    return k[:, :pq].copy(), k[:, pq:].copy(), float(-np.log(loops_radius(loops, k)) / dt)
+
+
+def total_cost(kvec: Array, loops: list[Loop], qy: Array, ru: Array, rdu: Array, rho: float
+               ) -> tuple[float, Array]:
+    """J summed over the design loops and its gradient (a loop not stable at rho adds 1e12)."""
+    j, g = 0.0, np.zeros_like(kvec)
+    for lp in loops:
+        jj, gg = cost(kvec, lp, qy, ru, rdu, rho)
+        j, g = j + jj, g + gg
+    return j, g
+
+
+def loops_radius(loops: list[Loop], k: Array) -> float:
+    """The largest closed-loop spectral radius over the design loops at gains k."""
+    return max(spectral_radius(lp, k) for lp in loops)
+
+
+def discount(loops: list[Loop], k: Array, target: float) -> float:
+    """The continuation's discount for gains k: just above their slowest design-loop root,
+    never below the target."""
+    return max(target, loops_radius(loops, k) * 1.002)
 
 
 TIP_SENSORS = 2  # the ASE law of the rigid-body case sees the wing tips only (design_model)

@@ -44,6 +44,7 @@ from hil import rac
 from hil.design import load_design
 from hil.rac import RacC, Vector, apply_events, load_vector, vector_paths
 from hil.rac_reference import (
+    ID_DIVERGED,
     MODE_ACTIVE,
     MODE_ARMED,
     MODE_FAULT,
@@ -262,8 +263,6 @@ def test_divergence_logoff_fades_the_last_command_in_c_and_reference() -> None:
     """The divergence guard's log-off (rac_divergence_logoff): both controllers log off on
     the same sample with id_state DIVERGED, then fade the last command to neutral over
     fade_time_s, in equal steps, and stay logged off (latched) to the end."""
-    from hil.rac_reference import ID_DIVERGED
-
     vec = load_vector(VECTORS["rac_divergence_logoff"])
     ctl, ref = _controllers(vec)
     off = None
