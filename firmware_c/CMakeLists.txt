@@ -48,21 +48,23 @@ set(GEN ${CMAKE_CURRENT_SOURCE_DIR}/generated)
 add_library(rac_mavlink INTERFACE)
 target_include_directories(rac_mavlink SYSTEM INTERFACE ${GEN}/mavlink)
 
-# --- link layer: CRC, frame guard, encoders, parameter table, the ports' control step ----
-# (+ cantools codec). control_step.c calls the core's API: whoever links rac_link links a
-# core too (rac_core, or tests/fakes' stand-in).
+# --- link layer: CRC, frame guard, encoders, parameter table, the ports' control step and
+# status fill (+ cantools codec). control_step.c and status_fill.c call the core's API:
+# whoever links rac_link links a core too (rac_core, or tests/fakes' stand-in).
 add_library(rac_link STATIC
     src/link/crc8.c
     src/link/frame_guard.c
     src/link/cmd_encode.c
     src/link/param_table.c
     src/link/control_step.c
+    src/link/status_fill.c
     ${GEN}/can/ase_hil_can.c)
 target_include_directories(rac_link PUBLIC src/link include)
 target_include_directories(rac_link SYSTEM PUBLIC ${GEN}/can)
 target_compile_options(rac_link PRIVATE ${RAC_WARNINGS})
 set_source_files_properties(${GEN}/can/ase_hil_can.c PROPERTIES COMPILE_OPTIONS "-Wno-error")
-target_link_libraries(rac_link PUBLIC m)
+# status_fill.h fills the generated ASE_CTRL_STATUS struct
+target_link_libraries(rac_link PUBLIC m rac_mavlink)
 
 # --- algorithm core (lead) + generated design table ------------------------------------
 file(GLOB RAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.c)

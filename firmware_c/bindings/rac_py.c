@@ -42,7 +42,7 @@ typedef struct {
     {#f, offsetof(rac_params, f), sizeof PT_FIELD(f)[0], PT_TYPE_OF(PT_FIELD(f)[0]),         \
      (unsigned)(sizeof PT_FIELD(f) / sizeof PT_FIELD(f)[0])}
 
-/* One line per rac_params field, in the order of hil.rac_reference.Params where it has it. */
+/* One line per rac_params field, in the order of rac.reference.Params where it has it. */
 static const pt_entry params[] = {
     SCALAR(kappa),
     SCALAR(window),
@@ -343,10 +343,12 @@ int rac_py_dims(const void *buf, unsigned *out)
     if (s == NULL || out == NULL || !s->ready) {
         return RAC_PY_E_STATE;
     }
-    out[0] = s->c.p;
+    const unsigned p = rac_get_p(&s->c);
+    const unsigned q = rac_get_q(&s->c);
+    out[0] = p;
     out[1] = RAC_M;
-    out[2] = s->c.q;
-    out[3] = s->c.nphi;
+    out[2] = q;
+    out[3] = (p + RAC_M) * q;
     return 4;
 }
 
@@ -360,8 +362,9 @@ int rac_py_step(void *buf, const double *y, double *u_out)
     }
     rac_real yr[RAC_P_MAX];
     rac_real ur[RAC_M];
+    const unsigned p = rac_get_p(&s->c);
     for (unsigned i = 0u; i < RAC_P_MAX; ++i) {
-        yr[i] = (y != NULL && i < s->c.p) ? (rac_real)y[i] : (rac_real)0;
+        yr[i] = (y != NULL && i < p) ? (rac_real)y[i] : (rac_real)0;
     }
     const rac_status st = rac_step(&s->c, y != NULL ? yr : NULL, ur);
     for (unsigned i = 0u; i < RAC_M; ++i) {
@@ -394,8 +397,9 @@ void rac_py_fault(void *buf, int on)
     }
 }
 
-/* mode and id_state are the controller's current ones (rac_engage and rac_fault change the
-   mode at once; rac_report's copy follows at the next rac_step): report_mode is that copy. */
+/* mode and id_state are the controller's current ones (rac_get_report: rac_engage and
+   rac_fault refresh it at once); report_mode, the same value, stays for the ABI (it was the
+   report's copy when that followed only at the next rac_step). */
 static const char *const report_names[] = {
     "mode",        "id_state",   "case_id",       "id_error",
     "samples",     "switch_on_sample", "last_status", "n_nonfinite",
@@ -418,7 +422,7 @@ int rac_py_report(const void *buf, double *out, unsigned n)
     }
     const rac_report *r = rac_get_report(&s->c);
     const double v[N_REPORT] = {
-        (double)s->c.mode,   (double)s->c.id_state,  (double)r->case_id,
+        (double)r->mode,     (double)r->id_state,    (double)r->case_id,
         (double)r->id_error, (double)r->samples,     (double)r->switch_on_sample,
         (double)s->last_status, (double)s->n_nonfinite, (double)s->n_singular,
         (double)s->n_other,  (double)r->mode,       (double)r->switch_cause,
@@ -436,14 +440,15 @@ int rac_py_theta(const void *buf, double *out, unsigned n)
     if (s == NULL || !s->ready) {
         return RAC_PY_E_STATE;
     }
-    const unsigned p = s->c.p;
-    const unsigned nphi = s->c.nphi;
+    const unsigned p = rac_get_p(&s->c);
+    const unsigned nphi = (p + RAC_M) * rac_get_q(&s->c);
+    const rac_real *theta = rac_get_theta(&s->c);
     if (out == NULL || n < p * nphi) {
         return RAC_E_ARG;
     }
     for (unsigned r = 0u; r < p; ++r) {
         for (unsigned i = 0u; i < nphi; ++i) {
-            out[r * nphi + i] = (double)s->c.theta[r][i];
+            out[r * nphi + i] = (double)theta[(size_t)r * (size_t)RAC_NPHI_MAX + i];
         }
     }
     return (int)(p * nphi);
@@ -458,15 +463,16 @@ int rac_py_design_matrix(const void *buf, const char *which, double *out, unsign
     if (which == NULL) {
         return RAC_PY_E_NAME;
     }
-    const rac_design *d = s->c.design;
-    const unsigned p = s->c.p;
-    const unsigned pq = (unsigned)s->c.p * s->c.q;
-    const unsigned mw = RAC_M * (s->c.q - 1u);
+    const rac_design *d = rac_get_design(&s->c);
+    const unsigned p = rac_get_p(&s->c);
+    const unsigned q = rac_get_q(&s->c);
+    const unsigned pq = p * q;
+    const unsigned mw = RAC_M * (q - 1u);
     unsigned rows;
     unsigned cols;
     if (strcmp(which, "theta0") == 0) {
         rows = p;
-        cols = s->c.nphi;
+        cols = (p + RAC_M) * q;
     } else if (strcmp(which, "L0") == 0) {
         rows = pq;
         cols = pq;
@@ -503,8 +509,8 @@ int rac_py_design_matrix(const void *buf, const char *which, double *out, unsign
 /* Column j (oldest first) of the MPE window ring: the layout of rac_mpe.c's win_index. */
 static unsigned win_slot(const rac_controller *c, unsigned j)
 {
-    const unsigned cap = c->prm.window;
-    return (c->win_head + cap - c->win_count + j) % cap;
+    const unsigned cap = rac_get_params(c)->window;
+    return (c->mpe.win_head + cap - c->mpe.win_count + j) % cap;
 }
 
 int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n)
@@ -516,11 +522,14 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
     if (which == NULL) {
         return RAC_PY_E_NAME;
     }
+    /* the one reader of the core's internal state (its struct fields): a view for the
+       Python reference's state-synchronised comparisons, nothing a port needs */
     const rac_controller *c = &s->c;
-    const unsigned p = c->p;
-    const unsigned pq = (unsigned)c->p * c->q;
-    const unsigned mw = RAC_M * (c->q - 1u);
-    const unsigned nw = c->win_count;
+    const unsigned p = rac_get_p(c);
+    const unsigned q = rac_get_q(c);
+    const unsigned pq = p * q;
+    const unsigned mw = RAC_M * (q - 1u);
+    const unsigned nw = c->mpe.win_count;
     double scalar = 0.0;
     const rac_real *vec = NULL;
     unsigned count;
@@ -528,19 +537,19 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
         vec = c->Y;
         count = pq;
     } else if (strcmp(which, "Yhat") == 0) {
-        vec = c->Yhat;
+        vec = c->mmfr.Yhat;
         count = pq;
     } else if (strcmp(which, "W") == 0) {
         vec = c->W;
         count = mw;
     } else if (strcmp(which, "phi_prev") == 0) {
         vec = c->phi_prev;
-        count = c->have_phi_prev ? c->nphi : 0u;
+        count = c->have_phi_prev ? c->mpe.nphi : 0u;
     } else if (strcmp(which, "u_last") == 0) {
         vec = c->u_last;
         count = RAC_M;
     } else if (strcmp(which, "win_phi") == 0) {
-        count = nw * c->nphi;
+        count = nw * c->mpe.nphi;
     } else if (strcmp(which, "win_y") == 0) {
         count = nw * p;
     } else if (strcmp(which, "env_hist") == 0) {
@@ -572,7 +581,7 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
         } else if (strcmp(which, "logoff_sq") == 0) {
             scalar = (double)c->logoff_sq;
         } else if (strcmp(which, "mpe_pending") == 0) {
-            scalar = c->mpe_pending ? 1.0 : 0.0;
+            scalar = c->mpe.pending ? 1.0 : 0.0;
         } else {
             return RAC_PY_E_NAME;
         }
@@ -585,14 +594,14 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
     }
     if (strcmp(which, "win_phi") == 0) {
         for (unsigned j = 0u; j < nw; ++j) {
-            for (unsigned i = 0u; i < c->nphi; ++i) {
-                out[j * c->nphi + i] = (double)c->win_phi[win_slot(c, j)][i];
+            for (unsigned i = 0u; i < c->mpe.nphi; ++i) {
+                out[j * c->mpe.nphi + i] = (double)c->mpe.win_phi[win_slot(c, j)][i];
             }
         }
     } else if (strcmp(which, "win_y") == 0) {
         for (unsigned j = 0u; j < nw; ++j) {
             for (unsigned i = 0u; i < p; ++i) {
-                out[j * p + i] = (double)c->win_y[win_slot(c, j)][i];
+                out[j * p + i] = (double)c->mpe.win_y[win_slot(c, j)][i];
             }
         }
     } else if (strcmp(which, "logoff_mat") == 0) {

@@ -68,8 +68,9 @@ void rac_py_fault(void *buf, int on);
  * Report: mode, id_state (the controller's current ones), case_id, id_error, samples,
  * switch_on_sample (rac_report), then the shim's counters: last_status, n_nonfinite,
  * n_singular, n_other_error (rac_step returns other than RAC_OK), then report_mode
- * (rac_report's mode, which follows a rac_engage or rac_fault only at the next rac_step)
- * and switch_cause (rac_report: why block 8 switched on last).
+ * (rac_report's mode: the same value as mode, since rac_engage and rac_fault refresh the
+ * report at once; kept for the ABI) and switch_cause (rac_report: why block 8 switched on
+ * last).
  * Writes min(n, count) values, returns count (or RAC_PY_E_STATE). rac_py_report_name(i)
  * names field i (NULL past the end).
  */

@@ -98,9 +98,10 @@ endif()
 # ==== the link layer and the generated codecs (flight image, fw_app replay) ===============
 add_library(rac_link_t STATIC EXCLUDE_FROM_ALL
     ${FW}/src/link/crc8.c ${FW}/src/link/frame_guard.c ${FW}/src/link/cmd_encode.c
-    ${FW}/src/link/control_step.c ${GEN}/can/ase_hil_can.c)
+    ${FW}/src/link/control_step.c ${FW}/src/link/status_fill.c ${GEN}/can/ase_hil_can.c)
 target_include_directories(rac_link_t PUBLIC ${FW}/src/link)
-target_include_directories(rac_link_t SYSTEM PUBLIC ${GEN}/can)
+# status_fill.h: the generated MAVLink struct it fills
+target_include_directories(rac_link_t SYSTEM PUBLIC ${GEN}/can ${GEN}/mavlink)
 target_compile_options(rac_link_t PRIVATE ${RAC_WARNINGS} -fno-math-errno)
 set_source_files_properties(${GEN}/can/ase_hil_can.c PROPERTIES COMPILE_OPTIONS "-Wno-error")
 # control_step.c steps the core: its rac_real (RAC_USE_FLOAT) and its symbols

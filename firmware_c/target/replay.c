@@ -338,7 +338,7 @@ static void run(const rv_vector *v, bool auto_case, bool perturb, bool count, co
         o->mode[k] = (uint8_t)r->mode;
         o->id_state[k] = (uint8_t)r->id_state;
         o->update[k] = (r->mode == RAC_MODE_IDENTIFYING || r->mode == RAC_MODE_ACTIVE) &&
-                       g_c.win_count >= g_c.nphi / 2u;
+                       g_c.mpe.win_count >= g_c.mpe.nphi / 2u;
 #ifndef RAC_REPLAY_HOST
         if (count && g_n_insn < RP_RUNS_MAX * RP_MAX_N) {
             g_insn[g_n_insn++] = insn;

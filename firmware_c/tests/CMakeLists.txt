@@ -24,6 +24,8 @@ rac_test(test_frame_guard rac_link)
 rac_test(test_cmd_encode rac_link)
 # the ports' control step against a scripted core of its own (defined in the test)
 rac_test(test_control_step rac_link)
+# the ports' status and heartbeat fill (src/link/status_fill.c), on the fake core
+rac_test(test_status_fill rac_link rac_fake_core)
 # the table against the real core's rac_params_check where there is one (else the fake's)
 if(RAC_HAVE_CORE)
   rac_test(test_param_table rac_link rac_core)

@@ -84,7 +84,7 @@ static void test_status(void)
     link_can_frame f;
     cmd_encoder enc;
     struct ase_hil_can_ctrl_status_t dec;
-    app_can_status(&s, &in);
+    app_can_status(&a, &in);
     CHECK(in.deadline_misses == 7u && in.step_time_us == (double)s.step_time_us);
     CHECK(in.mode == s.mode && in.case_id == s.case_id && in.id_state == s.id_state);
     cmd_init(&enc);

@@ -66,6 +66,11 @@ void rac_fault(rac_controller *c, bool active)
     c->mode = active ? RAC_MODE_FAULT : RAC_MODE_OFF;
 }
 
+uint8_t rac_get_p(const rac_controller *c)
+{
+    return c->design != NULL ? c->design->p : 0u;
+}
+
 /* ---- sink ------------------------------------------------------------------------------ */
 
 static cs_state g_s;

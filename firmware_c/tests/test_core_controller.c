@@ -218,8 +218,15 @@ static void test_init(void)
     CHECK(r->mode == RAC_MODE_OFF && r->id_state == RAC_ID_NONE);
     CHECK(r->case_id == g_lco->case_id && r->samples == 0u && r->switch_on_sample == 0u);
     CHECK(r->id_error == (rac_real)1);
-    CHECK(g_c.nphi == (uint16_t)((g_lco->p + RAC_M) * g_lco->q));
-    CHECK(same_values(&g_c.theta[0][0], &g_lco->theta0[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
+    CHECK(g_c.mpe.nphi == (uint16_t)((g_lco->p + RAC_M) * g_lco->q));
+    CHECK(same_values(&g_c.mpe.theta[0][0], &g_lco->theta0[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
+    /* the accessors the ports read the core through */
+    CHECK(rac_get_params(&g_c) == &g_c.prm && rac_get_params(&g_c)->kappa == prm.kappa);
+    CHECK(rac_get_params(&g_c)->window == prm.window);
+    CHECK(rac_get_p(&g_c) == g_lco->p && rac_get_q(&g_c) == g_lco->q);
+    CHECK(rac_get_design(&g_c) == g_lco);
+    CHECK(same_values(rac_get_theta(&g_c), &g_lco->theta0[0][0],
+                      (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
 
     /* rac_step refuses missing arguments and an uninitialised controller */
     rac_real y[RAC_P_MAX] = {0};
@@ -228,6 +235,7 @@ static void test_init(void)
     CHECK(rac_step(&g_c, y, NULL) == RAC_E_ARG);
     static rac_controller blank; /* zeroed: no design */
     CHECK(rac_step(&blank, y, u) == RAC_E_ARG);
+    CHECK(rac_get_p(&blank) == 0u && rac_get_q(&blank) == 0u && rac_get_design(&blank) == NULL);
 }
 
 /* ---- closed loop on lco_case1 ------------------------------------------------------- */
@@ -417,7 +425,7 @@ static void test_fault_fade(void)
     rac_real u_last[RAC_M];
     memcpy(u_last, u, sizeof u_last);
     rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
-    memcpy(theta, g_c.theta, sizeof theta);
+    memcpy(theta, g_c.mpe.theta, sizeof theta);
 
     rac_fault(&g_c, true);
     CHECK(g_c.mode == RAC_MODE_FAULT);
@@ -425,14 +433,14 @@ static void test_fault_fade(void)
     const uint32_t s0 = g_c.rep.samples;
     check_fade(&pl, u_last, RAC_MODE_FAULT);
     CHECK(g_c.rep.samples > s0);
-    CHECK(same_values(&theta[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* adaptation frozen */
+    CHECK(same_values(&theta[0][0], &g_c.mpe.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* adaptation frozen */
     /* engage/disengage do not leave FAULT */
     rac_engage(&g_c, true);
     CHECK(g_c.mode == RAC_MODE_FAULT);
 
     /* fault cleared: re-armed (engaged), histories restart from the new data */
     rac_fault(&g_c, false);
-    CHECK(g_c.mode == RAC_MODE_ARMED && g_c.win_count == 0u && !g_c.have_phi_prev);
+    CHECK(g_c.mode == RAC_MODE_ARMED && g_c.mpe.win_count == 0u && !g_c.have_phi_prev);
     CHECK(max_abs(g_c.Y, PQMAX) == 0.0 && max_abs(g_c.W, MWMAX) == 0.0);
     rac_fault(&g_c, false); /* no-op */
     CHECK(g_c.mode == RAC_MODE_ARMED);
@@ -471,7 +479,7 @@ static void test_nonfinite_input(void)
     rac_real u[RAC_M];
     to_active(&pl, u);
     rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
-    memcpy(theta, g_c.theta, sizeof theta);
+    memcpy(theta, g_c.mpe.theta, sizeof theta);
     rac_real hist[PQMAX];
     memcpy(hist, g_c.Y, sizeof hist);
     const uint32_t s0 = g_c.rep.samples;
@@ -485,7 +493,7 @@ static void test_nonfinite_input(void)
         CHECK(out[0] == 0 && out[1] == 0 && out[2] == 0 && out[3] == 0); /* neutral */
     }
     CHECK(g_c.rep.samples == s0 + 3u);
-    CHECK(same_values(&theta[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));   /* nothing learnt from it */
+    CHECK(same_values(&theta[0][0], &g_c.mpe.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));   /* nothing learnt from it */
     CHECK(same_values(hist, g_c.Y, PQMAX));         /* not in the history */
     CHECK(g_c.rep.mode == RAC_MODE_ACTIVE);
 
@@ -508,14 +516,14 @@ static void test_divergence_guard(void)
     rac_real u[RAC_M];
     to_active(&pl, u);
     const unsigned pq = (unsigned)g_lco->p * g_lco->q;
-    g_c.theta[0][pq] = (rac_real)NAN; /* a broken model (e.g. a corrupted estimate) */
+    g_c.mpe.theta[0][pq] = (rac_real)NAN; /* a broken model (e.g. a corrupted estimate) */
     rac_real y[RAC_P_MAX];
     plant_y(&pl, y);
     const rac_status st = rac_step(&g_c, y, u);
     CHECK(st == RAC_E_NONFINITE || st == RAC_E_SINGULAR);
     CHECK(g_c.rep.id_state == RAC_ID_DIVERGED);
     CHECK(max_abs(u, RAC_M) == 0.0);
-    CHECK(same_values(&g_c.theta[0][0], &g_lco->theta0[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* back to theta0 */
+    CHECK(same_values(&g_c.mpe.theta[0][0], &g_lco->theta0[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* back to theta0 */
     /* and the controller goes on from the database model */
     plant_step(&pl, u);
     plant_y(&pl, y);
@@ -713,13 +721,14 @@ static void test_block5_selection(void)
     CHECK(g_c.design == start);
     feed_sine(&g_c, d3, d3->signature[0], 2u);
     CHECK(!g_c.select_pending && g_c.design == d3 && g_c.rep.case_id == d3->case_id);
+    CHECK(rac_get_design(&g_c) == d3);
     CHECK(g_c.rep.selected >= 0 && &rac_design_table[g_c.rep.selected] == d3);
     CHECK(g_c.rep.select_residual < prm.select_threshold);
     /* theta restarted from its theta0 (MPE has refined it by one anchored step since) */
     double dev = 0.0, norm = 0.0;
     for (unsigned r = 0; r < RAC_P_MAX; ++r) {
         for (unsigned i = 0; i < RAC_NPHI_MAX; ++i) {
-            dev = fmax(dev, fabs((double)(g_c.theta[r][i] - d3->theta0[r][i])));
+            dev = fmax(dev, fabs((double)(g_c.mpe.theta[r][i] - d3->theta0[r][i])));
             norm = fmax(norm, fabs((double)d3->theta0[r][i]));
         }
     }
@@ -768,14 +777,14 @@ static void test_window_waits_for_history(void)
          * the window with sample q + 1 */
         CHECK(g_c.hist_fill == (k < q ? k : q));
         CHECK(g_c.have_phi_prev == (k >= q));
-        CHECK(g_c.win_count == (k > q ? k - q : 0u));
+        CHECK(g_c.mpe.win_count == (k > q ? k - q : 0u));
     }
     /* a fault's recovery restarts the count */
     rac_fault(&g_c, true);
     rac_fault(&g_c, false);
-    CHECK(g_c.hist_fill == 0u && !g_c.have_phi_prev && g_c.win_count == 0u);
+    CHECK(g_c.hist_fill == 0u && !g_c.have_phi_prev && g_c.mpe.win_count == 0u);
     CHECK(rac_step(&g_c, y, u) == RAC_OK);
-    CHECK(g_c.hist_fill == 1u && !g_c.have_phi_prev && g_c.win_count == 0u);
+    CHECK(g_c.hist_fill == 1u && !g_c.have_phi_prev && g_c.mpe.win_count == 0u);
 }
 
 /* The report follows engage and fault at once (the status frame is built from it), and a
@@ -786,7 +795,7 @@ static void test_report_current_and_window_resize(void)
     rac_params_default(&prm);
     CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
     rac_engage(&g_c, true);
-    CHECK(g_c.rep.mode == RAC_MODE_ARMED);
+    CHECK(g_c.rep.mode == RAC_MODE_ARMED && rac_get_report(&g_c)->mode == RAC_MODE_ARMED);
     rac_fault(&g_c, true);
     CHECK(g_c.rep.mode == RAC_MODE_FAULT);
     rac_fault(&g_c, false);
@@ -799,14 +808,14 @@ static void test_report_current_and_window_resize(void)
     for (unsigned k = 0u; k < 3u * prm.window; ++k) {
         CHECK(rac_step(&g_c, y, u) == RAC_OK);
     }
-    CHECK(g_c.win_count == prm.window);
+    CHECK(g_c.mpe.win_count == prm.window);
     g_c.prm.window = (uint16_t)(prm.window / 2u); /* what a port's parameter change does */
     CHECK(rac_step(&g_c, y, u) == RAC_OK);
-    CHECK(g_c.win_count == 1u && g_c.win_head == 1u);
+    CHECK(g_c.mpe.win_count == 1u && g_c.mpe.win_head == 1u);
     for (unsigned k = 0u; k < prm.window; ++k) {
         CHECK(rac_step(&g_c, y, u) == RAC_OK);
     }
-    CHECK(g_c.win_count == g_c.prm.window && g_c.win_head < g_c.prm.window);
+    CHECK(g_c.mpe.win_count == g_c.prm.window && g_c.mpe.win_head < g_c.prm.window);
 }
 
 /* rac_set_params: checked as a set (nothing changed on a refusal), dt fixed, a resized
@@ -823,7 +832,7 @@ static void test_set_params(void)
     for (unsigned k = 0u; k < 60u; ++k) {
         CHECK(rac_step(&g_c, y, u) == RAC_OK);
     }
-    CHECK(g_c.win_count == prm.window && g_c.stfa.count > 0u);
+    CHECK(g_c.mpe.win_count == prm.window && g_c.stfa.count > 0u);
     rac_params bad = prm;
     bad.kappa = (rac_real)1.5;
     CHECK(rac_set_params(&g_c, &bad) == RAC_E_RANGE && g_c.prm.kappa == prm.kappa);
@@ -834,14 +843,14 @@ static void test_set_params(void)
     rac_params next = prm;
     next.r_weight = (rac_real)2;
     CHECK(rac_set_params(&g_c, &next) == RAC_OK && g_c.prm.r_weight == (rac_real)2);
-    CHECK(g_c.win_count == prm.window && g_c.stfa.count > 0u); /* nothing restarted */
+    CHECK(g_c.mpe.win_count == prm.window && g_c.stfa.count > 0u); /* nothing restarted */
     next.window = 20u;
     CHECK(rac_set_params(&g_c, &next) == RAC_OK);
-    CHECK(g_c.win_count == 0u && g_c.stfa.count > 0u && !g_c.mpe_pending);
+    CHECK(g_c.mpe.win_count == 0u && g_c.stfa.count > 0u && !g_c.mpe.pending);
     next.stfa_window = 30u;
     CHECK(rac_set_params(&g_c, &next) == RAC_OK);
     CHECK(g_c.stfa.count == 0u && g_c.stfa.n_window == 30u);
-    CHECK(rac_step(&g_c, y, u) == RAC_OK && g_c.win_count == 1u && g_c.stfa.count == 1u);
+    CHECK(rac_step(&g_c, y, u) == RAC_OK && g_c.mpe.win_count == 1u && g_c.stfa.count == 1u);
 }
 
 int main(void)

@@ -6,7 +6,9 @@
  *   - in the report's plain form u solves the normal equations of eq 2.29,
  *     (R + CB^T Q CB) u = CB^T Q e, also for an adapted theta and Yhat != Y;
  *   - a singular normal matrix is reported and u is left alone;
- *   - the estimator (2.19) with the adapted gain L = I_p alpha - I_p alpha0 + L0 (2.21).
+ *   - the estimator (2.19) with the adapted gain L = I_p alpha - I_p alpha0 + L0 (2.21);
+ *   - all on the block's own state (rac_mmfr_state, reset and restart from Y) and explicit
+ *     inputs, without a controller.
  */
 #include <math.h>
 #include <stdint.h>
@@ -27,23 +29,46 @@ static double urand(void)
     return (double)(g_seed >> 8) / (double)(1u << 24) * 2.0 - 1.0;
 }
 
-static rac_controller g_c;
+/* Block 7 on its own: its state and the inputs it is given (no controller). */
+static rac_mmfr_state g_s;
+static rac_params g_prm;
+static rac_real g_theta[RAC_P_MAX][RAC_NPHI_MAX];
+static rac_real g_Y[PQMAX];
+static rac_real g_W[MWMAX];
 static const rac_design *g_d;
-static unsigned g_p, g_pq, g_mw;
+static unsigned g_p, g_pq, g_mw, g_nphi;
 
 static void init(bool input_reference)
 {
-    rac_params prm;
-    rac_params_default(&prm);
-    prm.guard_input_reference = input_reference;
-    CHECK(rac_init(&g_c, g_d, &prm) == RAC_OK);
+    rac_params_default(&g_prm);
+    g_prm.guard_input_reference = input_reference;
+    memcpy(g_theta, g_d->theta0, sizeof g_theta);
+    memset(g_Y, 0, sizeof g_Y);
+    memset(g_W, 0, sizeof g_W);
     for (unsigned i = 0; i < g_pq; ++i) {
-        g_c.Y[i] = (rac_real)(0.5 * urand());
-        g_c.Yhat[i] = g_c.Y[i];
+        g_Y[i] = (rac_real)(0.5 * urand());
     }
     for (unsigned i = 0; i < g_mw; ++i) {
-        g_c.W[i] = (rac_real)(0.5 * urand());
+        g_W[i] = (rac_real)(0.5 * urand());
     }
+    rac_mmfr_reset(&g_s);
+    for (unsigned i = 0; i < PQMAX; ++i) {
+        CHECK(g_s.Yhat[i] == (rac_real)0);
+    }
+    rac_mmfr_restart(&g_s, g_d, g_Y); /* Yhat = Y */
+    for (unsigned i = 0; i < g_pq; ++i) {
+        CHECK(g_s.Yhat[i] == g_Y[i]);
+    }
+}
+
+static rac_status control(rac_real u[RAC_M])
+{
+    return rac_mmfr_control(&g_s, g_d, &g_prm, &g_theta[0][0], g_Y, g_W, u);
+}
+
+static void estimate(const rac_real u[RAC_M])
+{
+    rac_mmfr_estimator(&g_s, g_d, &g_theta[0][0], g_Y, g_W, u);
 }
 
 static void lqr_ustar(double ustar[RAC_M])
@@ -51,10 +76,10 @@ static void lqr_ustar(double ustar[RAC_M])
     for (unsigned j = 0; j < RAC_M; ++j) {
         double s = 0.0;
         for (unsigned i = 0; i < g_pq; ++i) {
-            s -= (double)g_d->K1[j][i] * (double)g_c.Y[i];
+            s -= (double)g_d->K1[j][i] * (double)g_Y[i];
         }
         for (unsigned i = 0; i < g_mw; ++i) {
-            s -= (double)g_d->K2[j][i] * (double)g_c.W[i];
+            s -= (double)g_d->K2[j][i] * (double)g_W[i];
         }
         ustar[j] = s;
     }
@@ -70,34 +95,34 @@ static double normal_eq_residual(const rac_real u[RAC_M], bool input_reference)
     for (unsigned r = 0; r < g_p; ++r) {
         double ys = 0.0;
         for (unsigned i = 0; i < g_pq; ++i) {
-            ys += (double)g_d->theta0[r][i] * (double)g_c.Y[i];
+            ys += (double)g_d->theta0[r][i] * (double)g_Y[i];
         }
         for (unsigned i = 0; i < g_mw; ++i) {
-            ys += (double)g_d->theta0[r][ow + i] * (double)g_c.W[i];
+            ys += (double)g_d->theta0[r][ow + i] * (double)g_W[i];
         }
         for (unsigned j = 0; j < RAC_M; ++j) {
             ys += (double)g_d->theta0[r][g_pq + j] * ustar[j];
         }
         double pred = 0.0;
         for (unsigned i = 0; i < g_pq; ++i) {
-            pred += (double)g_c.theta[r][i] * (double)g_c.Yhat[i];
+            pred += (double)g_theta[r][i] * (double)g_s.Yhat[i];
         }
         for (unsigned i = 0; i < g_mw; ++i) {
-            pred += (double)g_c.theta[r][ow + i] * (double)g_c.W[i];
+            pred += (double)g_theta[r][ow + i] * (double)g_W[i];
         }
         e[r] = ys - pred;
     }
-    const double qw = (double)g_c.prm.q_weight;
-    const double rw = (double)g_c.prm.r_weight;
+    const double qw = (double)g_prm.q_weight;
+    const double rw = (double)g_prm.r_weight;
     double worst = 0.0;
     for (unsigned i = 0; i < RAC_M; ++i) {
         double lhs = rw * (double)u[i];
         double rhs = input_reference ? rw * ustar[i] : 0.0;
         for (unsigned r = 0; r < g_p; ++r) {
-            const double cbi = (double)g_c.theta[r][g_pq + i];
+            const double cbi = (double)g_theta[r][g_pq + i];
             rhs += cbi * qw * e[r];
             for (unsigned j = 0; j < RAC_M; ++j) {
-                lhs += cbi * qw * (double)g_c.theta[r][g_pq + j] * (double)u[j];
+                lhs += cbi * qw * (double)g_theta[r][g_pq + j] * (double)u[j];
             }
         }
         worst = fmax(worst, fabs(lhs - rhs));
@@ -109,7 +134,7 @@ static void test_exact_model_gives_lqr(void)
 {
     init(true);
     rac_real u[RAC_M] = {0};
-    CHECK(rac_mmfr_control(&g_c, u) == RAC_OK);
+    CHECK(control(u) == RAC_OK);
     double ustar[RAC_M];
     lqr_ustar(ustar);
     double unorm = 0.0;
@@ -125,7 +150,7 @@ static void test_plain_form_normal_equations(void)
 {
     init(false);
     rac_real u[RAC_M] = {0};
-    CHECK(rac_mmfr_control(&g_c, u) == RAC_OK);
+    CHECK(control(u) == RAC_OK);
     CHECK(normal_eq_residual(u, false) < 1e-10);
     /* p = 2 < m = 4: the plain form does not reproduce u* (see rac_mmfr.h) */
     double ustar[RAC_M];
@@ -138,17 +163,17 @@ static void test_plain_form_normal_equations(void)
 
     /* adapted model and an estimator state off the measurement */
     for (unsigned r = 0; r < g_p; ++r) {
-        for (unsigned i = 0; i < g_c.nphi; ++i) {
-            g_c.theta[r][i] = g_d->theta0[r][i] * (rac_real)(1.0 + 0.1 * urand());
+        for (unsigned i = 0; i < g_nphi; ++i) {
+            g_theta[r][i] = g_d->theta0[r][i] * (rac_real)(1.0 + 0.1 * urand());
         }
     }
     for (unsigned i = 0; i < g_pq; ++i) {
-        g_c.Yhat[i] = g_c.Y[i] + (rac_real)(0.1 * urand());
+        g_s.Yhat[i] = g_Y[i] + (rac_real)(0.1 * urand());
     }
-    CHECK(rac_mmfr_control(&g_c, u) == RAC_OK);
+    CHECK(control(u) == RAC_OK);
     CHECK(normal_eq_residual(u, false) < 1e-10);
-    g_c.prm.guard_input_reference = true;
-    CHECK(rac_mmfr_control(&g_c, u) == RAC_OK);
+    g_prm.guard_input_reference = true;
+    CHECK(control(u) == RAC_OK);
     CHECK(normal_eq_residual(u, true) < 1e-10);
 }
 
@@ -158,17 +183,17 @@ static void test_singular(void)
     /* no control effectiveness and no input weight: R + CB^T Q CB = 0 */
     for (unsigned r = 0; r < g_p; ++r) {
         for (unsigned j = 0; j < RAC_M; ++j) {
-            g_c.theta[r][g_pq + j] = (rac_real)0;
+            g_theta[r][g_pq + j] = (rac_real)0;
         }
     }
-    g_c.prm.r_weight = (rac_real)0;
+    g_prm.r_weight = (rac_real)0;
     rac_real u[RAC_M] = {1, 2, 3, 4};
-    CHECK(rac_mmfr_control(&g_c, u) == RAC_E_SINGULAR);
+    CHECK(control(u) == RAC_E_SINGULAR);
     CHECK(u[0] == 1 && u[1] == 2 && u[2] == 3 && u[3] == 4);
     /* a NaN in the model is not a number to command with */
-    g_c.prm.r_weight = (rac_real)1;
-    g_c.theta[0][g_pq] = (rac_real)NAN;
-    CHECK(rac_mmfr_control(&g_c, u) != RAC_OK);
+    g_prm.r_weight = (rac_real)1;
+    g_theta[0][g_pq] = (rac_real)NAN;
+    CHECK(control(u) != RAC_OK);
     CHECK(u[0] == 1 && u[1] == 2 && u[2] == 3 && u[3] == 4);
 }
 
@@ -178,23 +203,23 @@ static void expected_estimate(const rac_real u[RAC_M], double out[PQMAX])
     const unsigned ow = g_pq + RAC_M;
     double err[PQMAX] = {0};
     for (unsigned i = 0; i < g_pq; ++i) {
-        err[i] = (double)g_c.Y[i] - (double)g_c.Yhat[i];
+        err[i] = (double)g_Y[i] - (double)g_s.Yhat[i];
     }
     for (unsigned i = 0; i < g_pq; ++i) {
         double s = 0.0;
         if (i < g_p) {
             for (unsigned j = 0; j < g_pq; ++j) {
-                s += (double)g_c.theta[i][j] * (double)g_c.Yhat[j];
-                s += ((double)g_c.theta[i][j] - (double)g_d->theta0[i][j]) * err[j];
+                s += (double)g_theta[i][j] * (double)g_s.Yhat[j];
+                s += ((double)g_theta[i][j] - (double)g_d->theta0[i][j]) * err[j];
             }
             for (unsigned j = 0; j < RAC_M; ++j) {
-                s += (double)g_c.theta[i][g_pq + j] * (double)u[j];
+                s += (double)g_theta[i][g_pq + j] * (double)u[j];
             }
             for (unsigned j = 0; j < g_mw; ++j) {
-                s += (double)g_c.theta[i][ow + j] * (double)g_c.W[j];
+                s += (double)g_theta[i][ow + j] * (double)g_W[j];
             }
         } else {
-            s = (double)g_c.Yhat[i - g_p];
+            s = (double)g_s.Yhat[i - g_p];
         }
         for (unsigned j = 0; j < g_pq; ++j) {
             s += (double)g_d->L0[i][j] * err[j];
@@ -211,35 +236,35 @@ static void test_estimator(void)
     /* database model, estimator state off the measurement */
     init(false);
     for (unsigned i = 0; i < g_pq; ++i) {
-        g_c.Yhat[i] = g_c.Y[i] + (rac_real)(0.2 * urand());
+        g_s.Yhat[i] = g_Y[i] + (rac_real)(0.2 * urand());
     }
     expected_estimate(u, want);
-    rac_mmfr_estimator(&g_c, u);
+    estimate(u);
     for (unsigned i = 0; i < g_pq; ++i) {
-        CHECK_NEAR(g_c.Yhat[i], want[i], 1e-12);
+        CHECK_NEAR(g_s.Yhat[i], want[i], 1e-12);
     }
 
     /* adapted model: the gain carries alpha - alpha0 */
     for (unsigned r = 0; r < g_p; ++r) {
-        for (unsigned i = 0; i < g_c.nphi; ++i) {
-            g_c.theta[r][i] = g_d->theta0[r][i] * (rac_real)(1.0 + 0.05 * urand());
+        for (unsigned i = 0; i < g_nphi; ++i) {
+            g_theta[r][i] = g_d->theta0[r][i] * (rac_real)(1.0 + 0.05 * urand());
         }
     }
     expected_estimate(u, want);
-    rac_mmfr_estimator(&g_c, u);
+    estimate(u);
     for (unsigned i = 0; i < g_pq; ++i) {
-        CHECK_NEAR(g_c.Yhat[i], want[i], 1e-12);
+        CHECK_NEAR(g_s.Yhat[i], want[i], 1e-12);
     }
 
     /* exact measurement, exact model: the estimate is the model's one-step prediction */
     init(false);
     expected_estimate(u, want);
-    rac_mmfr_estimator(&g_c, u);
+    estimate(u);
     for (unsigned i = g_p; i < g_pq; ++i) {
-        CHECK(g_c.Yhat[i] == g_c.Y[i - g_p]); /* history shifted by one sample */
+        CHECK(g_s.Yhat[i] == g_Y[i - g_p]); /* history shifted by one sample */
     }
     for (unsigned i = 0; i < g_pq; ++i) {
-        CHECK_NEAR(g_c.Yhat[i], want[i], 1e-12);
+        CHECK_NEAR(g_s.Yhat[i], want[i], 1e-12);
     }
 }
 
@@ -253,6 +278,7 @@ int main(void)
     g_p = g_d->p;
     g_pq = (unsigned)g_d->p * g_d->q;
     g_mw = RAC_M * (g_d->q - 1u);
+    g_nphi = (g_p + RAC_M) * g_d->q;
     CHECK(g_p == 2u && g_pq <= PQMAX && g_mw <= MWMAX);
     test_exact_model_gives_lqr();
     test_plain_form_normal_equations();

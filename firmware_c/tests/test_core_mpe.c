@@ -8,7 +8,8 @@
  *     equations, between theta0 and the truth; an under-determined window (s < nphi) is
  *     singular in the plain form and solvable with the guard;
  *   - bounded adaptation: theta stays on the trust sphere around theta0;
- *   - the window ring buffer keeps the last s samples; rac_mpe_error's definition.
+ *   - the window ring buffer keeps the last s samples; rac_mpe_error's definition;
+ *   - the block's own state (rac_mpe_state, no controller): init, pending, cancel, restart.
  */
 #include <math.h>
 #include <stdint.h>
@@ -44,7 +45,9 @@ static bool same_values(const rac_real *a, const rac_real *b, unsigned n)
 }
 
 static rac_design g_design;
-static rac_controller g_c;
+/* Block 6 on its own: its state, the parameters and the design it is given (no controller). */
+static rac_mpe_state g_m;
+static rac_params g_prm;
 static rac_real g_theta_true[RAC_P_MAX][RAC_NPHI_MAX];
 static rac_real g_phi[NSAMP][RAC_NPHI_MAX]; /* phi_k */
 static rac_real g_y[NSAMP][RAC_P_MAX];      /* y_{k+1} = theta_true phi_k */
@@ -135,14 +138,19 @@ static void init(uint16_t window, bool regularise, bool bound, double trust)
     prm.guard_regularise = regularise;
     prm.guard_bound_adaptation = bound;
     prm.theta_trust = (rac_real)trust;
-    CHECK(rac_init(&g_c, &g_design, &prm) == RAC_OK);
-    CHECK(g_c.nphi == NPHI);
+    CHECK(rac_params_check(&prm) == RAC_OK);
+    g_prm = prm;
+    rac_mpe_init(&g_m, &g_design);
+    CHECK(g_m.nphi == NPHI && g_m.p == P && !g_m.pending && g_m.win_count == 0u);
+    CHECK(g_m.id_error == (rac_real)1);
+    CHECK(same_values(&g_m.theta[0][0], &g_design.theta0[0][0],
+                      (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
 }
 
 static void fill_window(unsigned first, unsigned count)
 {
     for (unsigned k = first; k < first + count; ++k) {
-        rac_mpe_push(&g_c, g_phi[k], g_y[k]);
+        rac_mpe_push(&g_m, &g_prm, g_phi[k], g_y[k]);
     }
 }
 
@@ -163,32 +171,32 @@ static void test_plain_converges_geometrically(void)
     make_design(0.05);
     init(32u, false, false, 0.2);
     fill_window(0u, 32u);
-    CHECK(g_c.win_count == 32u);
-    const double e_start = dist(g_c.theta, g_theta_true);
+    CHECK(g_m.win_count == 32u);
+    const double e_start = dist(g_m.theta, g_theta_true);
     double e_prev = e_start;
     CHECK(e_start > 0.05);
-    const double id0 = (double)rac_mpe_error(&g_c);
+    const double id0 = (double)rac_mpe_error(&g_m, &g_prm);
     CHECK(id0 > 1e-3);
     double id_prev = id0;
     for (unsigned it = 0; it < 40u; ++it) {
-        CHECK(rac_mpe_update(&g_c) == RAC_OK);
-        const double e = dist(g_c.theta, g_theta_true);
+        CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_OK);
+        const double e = dist(g_m.theta, g_theta_true);
         if (e_prev > 1e-9) {
             CHECK_NEAR(e / e_prev, 0.7, 1e-4); /* theta += kappa (theta_true - theta) */
         }
         /* the reported error comes from the window's running sums (a difference of sums:
            in double its floor is sqrt(1e-16 sum|y|^2 / sum|y|^2) ~ 1e-8); the direct pass
            rac_mpe_error is the definition */
-        const double direct = (double)rac_mpe_error(&g_c);
-        CHECK_NEAR(g_c.rep.id_error, direct, 1e-7);
+        const double direct = (double)rac_mpe_error(&g_m, &g_prm);
+        CHECK_NEAR(g_m.id_error, direct, 1e-7);
         CHECK(direct <= id_prev * (1.0 + 1e-9));
         id_prev = direct;
         e_prev = e;
     }
     CHECK(e_prev < 1e-6 * e_start); /* 0.7^40 = 6.4e-7 */
-    CHECK(rac_mpe_error(&g_c) < 1e-6);
-    CHECK(g_c.rep.id_error < 1e-6);
-    CHECK(g_c.rep.id_error < (rac_real)0.05); /* the controller's ACTIVE threshold */
+    CHECK(rac_mpe_error(&g_m, &g_prm) < 1e-6);
+    CHECK(g_m.id_error < 1e-6);
+    CHECK(g_m.id_error < (rac_real)0.05); /* the controller's ACTIVE threshold */
 }
 
 static void test_regularised_fixed_point(void)
@@ -198,9 +206,9 @@ static void test_regularised_fixed_point(void)
     fill_window(10u, 32u);
     const double e0 = dist(g_design.theta0, g_theta_true);
     for (unsigned it = 0; it < 200u; ++it) {
-        CHECK(rac_mpe_update(&g_c) == RAC_OK);
+        CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_OK);
     }
-    const double e = dist(g_c.theta, g_theta_true);
+    const double e = dist(g_m.theta, g_theta_true);
     CHECK(e < e0);          /* closer to the truth than the database model ... */
     CHECK(e > 1e-6 * e0);   /* ... but held back by the regularisation */
 
@@ -217,15 +225,15 @@ static void test_regularised_fixed_point(void)
         }
         tr += g[i][i];
     }
-    const double lam = (double)g_c.prm.mpe_lambda * (tr / (double)NPHI + 1e-12);
+    const double lam = (double)g_prm.mpe_lambda * (tr / (double)NPHI + 1e-12);
     double worst = 0.0;
     for (unsigned r = 0; r < P; ++r) {
         for (unsigned j = 0; j < NPHI; ++j) {
             double s = 0.0;
             for (unsigned i = 0; i < NPHI; ++i) {
-                s += ((double)g_theta_true[r][i] - (double)g_c.theta[r][i]) * g[i][j];
+                s += ((double)g_theta_true[r][i] - (double)g_m.theta[r][i]) * g[i][j];
             }
-            s -= lam * ((double)g_c.theta[r][j] - (double)g_design.theta0[r][j]);
+            s -= lam * ((double)g_m.theta[r][j] - (double)g_design.theta0[r][j]);
             worst = fmax(worst, fabs(s));
         }
     }
@@ -239,16 +247,16 @@ static void test_underdetermined_window(void)
     init(8u, false, false, 0.2);
     fill_window(0u, 8u);
     rac_real before[RAC_P_MAX][RAC_NPHI_MAX];
-    memcpy(before, g_c.theta, sizeof before);
-    const rac_real id_before = g_c.rep.id_error;
-    CHECK(rac_mpe_update(&g_c) == RAC_E_SINGULAR);
-    CHECK(same_values(&before[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* theta unchanged */
-    CHECK(g_c.rep.id_error == id_before);
+    memcpy(before, g_m.theta, sizeof before);
+    const rac_real id_before = g_m.id_error;
+    CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_E_SINGULAR);
+    CHECK(same_values(&before[0][0], &g_m.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* theta unchanged */
+    CHECK(g_m.id_error == id_before);
 
-    g_c.prm.guard_regularise = true;
-    const double err_before = (double)rac_mpe_error(&g_c);
-    CHECK(rac_mpe_update(&g_c) == RAC_OK);
-    CHECK((double)g_c.rep.id_error < err_before); /* fits the window better */
+    g_prm.guard_regularise = true;
+    const double err_before = (double)rac_mpe_error(&g_m, &g_prm);
+    CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_OK);
+    CHECK((double)g_m.id_error < err_before); /* fits the window better */
 }
 
 static void test_bounded_adaptation(void)
@@ -264,43 +272,43 @@ static void test_bounded_adaptation(void)
     }
     const double rad = 0.05 * sqrt(ref);
     for (unsigned it = 0; it < 20u; ++it) {
-        CHECK(rac_mpe_update(&g_c) == RAC_OK);
-        CHECK(dist(g_c.theta, g_design.theta0) <= rad * (1.0 + 1e-12));
+        CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_OK);
+        CHECK(dist(g_m.theta, g_design.theta0) <= rad * (1.0 + 1e-12));
     }
-    CHECK_NEAR(dist(g_c.theta, g_design.theta0), rad, 1e-9 * rad); /* on the sphere */
-    CHECK(dist(g_c.theta, g_theta_true) < dist(g_design.theta0, g_theta_true));
+    CHECK_NEAR(dist(g_m.theta, g_design.theta0), rad, 1e-9 * rad); /* on the sphere */
+    CHECK(dist(g_m.theta, g_theta_true) < dist(g_design.theta0, g_theta_true));
 
     /* inside the trust region the bound does not act: same step as the plain form */
     make_design(0.001);
     init(32u, false, true, 0.5);
     fill_window(0u, 32u);
-    const double e0 = dist(g_c.theta, g_theta_true);
-    CHECK(rac_mpe_update(&g_c) == RAC_OK);
-    CHECK_NEAR(dist(g_c.theta, g_theta_true) / e0, 0.7, 1e-4);
+    const double e0 = dist(g_m.theta, g_theta_true);
+    CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_OK);
+    CHECK_NEAR(dist(g_m.theta, g_theta_true) / e0, 0.7, 1e-4);
 }
 
 static void test_window_ring(void)
 {
     make_design(0.05);
     init(8u, false, false, 0.2);
-    CHECK(rac_mpe_error(&g_c) == 0); /* empty window: no error */
+    CHECK(rac_mpe_error(&g_m, &g_prm) == 0); /* empty window: no error */
     /* 12 samples that do not fit the model, then 8 that do */
     static rac_real junk[RAC_P_MAX] = {5, -5, 0, 0};
     for (unsigned k = 0; k < 12u; ++k) {
-        rac_mpe_push(&g_c, g_phi[k], junk);
+        rac_mpe_push(&g_m, &g_prm, g_phi[k], junk);
     }
-    CHECK(g_c.win_count == 8u);
+    CHECK(g_m.win_count == 8u);
     fill_window(20u, 8u);
-    CHECK(g_c.win_count == 8u && g_c.win_head == (uint16_t)(20u % 8u));
-    memcpy(g_c.theta, g_theta_true, sizeof g_c.theta);
-    CHECK(rac_mpe_error(&g_c) < 1e-12); /* only the last s samples count */
+    CHECK(g_m.win_count == 8u && g_m.win_head == (uint16_t)(20u % 8u));
+    memcpy(g_m.theta, g_theta_true, sizeof g_m.theta);
+    CHECK(rac_mpe_error(&g_m, &g_prm) < 1e-12); /* only the last s samples count */
     /* theta = 0 predicts 0: the relative error is exactly 1 */
-    memset(g_c.theta, 0, sizeof g_c.theta);
-    CHECK_NEAR(rac_mpe_error(&g_c), 1.0, 1e-15);
+    memset(g_m.theta, 0, sizeof g_m.theta);
+    CHECK_NEAR(rac_mpe_error(&g_m, &g_prm), 1.0, 1e-15);
     /* one junk sample back in the window is seen */
-    memcpy(g_c.theta, g_theta_true, sizeof g_c.theta);
-    rac_mpe_push(&g_c, g_phi[0], junk);
-    CHECK(rac_mpe_error(&g_c) > 0.1);
+    memcpy(g_m.theta, g_theta_true, sizeof g_m.theta);
+    rac_mpe_push(&g_m, &g_prm, g_phi[0], junk);
+    CHECK(rac_mpe_error(&g_m, &g_prm) > 0.1);
 }
 
 /* prm.mpe_qr: the same update by Givens QR on the window, plain and regularised, to
@@ -310,34 +318,35 @@ static void test_qr_solve_is_the_same_update(void)
     for (int regularise = 0; regularise <= 1; ++regularise) {
         make_design(0.05);
         init(32u, regularise != 0, false, 0.2);
-        g_c.prm.mpe_lambda = (rac_real)1; /* a regularisation that lets theta move */
+        g_prm.mpe_lambda = (rac_real)1; /* a regularisation that lets theta move */
         fill_window(5u, 32u);
-        static rac_controller chol;
-        chol = g_c;
-        g_c.prm.mpe_qr = true;
+        static rac_mpe_state chol;
+        chol = g_m;
+        const rac_params prm_chol = g_prm;
+        g_prm.mpe_qr = true;
         for (unsigned it = 0; it < 5u; ++it) {
-            CHECK(rac_mpe_update(&chol) == RAC_OK);
-            CHECK(rac_mpe_update(&g_c) == RAC_OK);
+            CHECK(rac_mpe_update(&chol, &prm_chol, &g_design) == RAC_OK);
+            CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_OK);
         }
         const double scale = dist(chol.theta, g_design.theta0);
         CHECK(scale > 1e-3);                                  /* theta did move */
-        CHECK(dist(g_c.theta, chol.theta) < 1e-9 * scale);    /* to the same place */
-        CHECK_NEAR(g_c.rep.id_error, chol.rep.id_error, 1e-12);
+        CHECK(dist(g_m.theta, chol.theta) < 1e-9 * scale);    /* to the same place */
+        CHECK_NEAR(g_m.id_error, chol.id_error, 1e-12);
     }
     make_design(0.05);
     init(8u, false, false, 0.2);
-    g_c.prm.mpe_qr = true;
+    g_prm.mpe_qr = true;
     fill_window(0u, 8u);
-    CHECK(rac_mpe_update(&g_c) == RAC_E_SINGULAR);
+    CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_E_SINGULAR);
     /* a non-finite regressor in the window is reported, theta kept */
     init(32u, true, false, 0.2);
-    g_c.prm.mpe_qr = true;
+    g_prm.mpe_qr = true;
     fill_window(0u, 32u);
-    g_c.win_phi[3][2] = (rac_real)NAN;
+    g_m.win_phi[3][2] = (rac_real)NAN;
     rac_real before[RAC_P_MAX][RAC_NPHI_MAX];
-    memcpy(before, g_c.theta, sizeof before);
-    CHECK(rac_mpe_update(&g_c) == RAC_E_NONFINITE);
-    CHECK(same_values(&before[0][0], &g_c.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
+    memcpy(before, g_m.theta, sizeof before);
+    CHECK(rac_mpe_update(&g_m, &g_prm, &g_design) == RAC_E_NONFINITE);
+    CHECK(same_values(&before[0][0], &g_m.theta[0][0], (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
 }
 
 /* The running sums rac_mpe_push keeps equal the window's own sums: after every push, and
@@ -358,36 +367,69 @@ static void test_running_sums(void)
         for (unsigned r = 0; r < P; ++r) {
             y[r] = (rac_real)(scale * (double)g_y[k][r]);
         }
-        rac_mpe_push(&g_c, phi, y);
+        rac_mpe_push(&g_m, &g_prm, phi, y);
         if (k < 40u) {
             continue; /* the transient left the window at k = 27; refreshed by k = 32 */
         }
         double yy = 0.0;
-        for (unsigned j = 0; j < g_c.win_count; ++j) {
+        for (unsigned j = 0; j < g_m.win_count; ++j) {
             for (unsigned r = 0; r < P; ++r) {
-                yy += (double)g_c.win_y[j][r] * (double)g_c.win_y[j][r];
+                yy += (double)g_m.win_y[j][r] * (double)g_m.win_y[j][r];
             }
         }
-        worst = fmax(worst, fabs((double)g_c.mpe_yy - yy) / yy);
+        worst = fmax(worst, fabs((double)g_m.yy - yy) / yy);
         for (unsigned i = 0; i < NPHI; ++i) {
             for (unsigned jj = 0; jj <= i; ++jj) {
                 double gs = 0.0;
-                for (unsigned j = 0; j < g_c.win_count; ++j) {
-                    gs += (double)g_c.win_phi[j][i] * (double)g_c.win_phi[j][jj];
+                for (unsigned j = 0; j < g_m.win_count; ++j) {
+                    gs += (double)g_m.win_phi[j][i] * (double)g_m.win_phi[j][jj];
                 }
-                const double got = (double)g_c.mpe_g[i * (i + 1u) / 2u + jj];
+                const double got = (double)g_m.g[i * (i + 1u) / 2u + jj];
                 worst = fmax(worst, fabs(got - gs) / (fabs(gs) + 1e-3));
             }
             for (unsigned r = 0; r < P; ++r) {
                 double sy = 0.0;
-                for (unsigned j = 0; j < g_c.win_count; ++j) {
-                    sy += (double)g_c.win_phi[j][i] * (double)g_c.win_y[j][r];
+                for (unsigned j = 0; j < g_m.win_count; ++j) {
+                    sy += (double)g_m.win_phi[j][i] * (double)g_m.win_y[j][r];
                 }
-                worst = fmax(worst, fabs((double)g_c.mpe_sy[i][r] - sy) / (fabs(sy) + 1e-3));
+                worst = fmax(worst, fabs((double)g_m.sy[i][r] - sy) / (fabs(sy) + 1e-3));
             }
         }
     }
     CHECK(worst < 1e-12); /* without the refresh: the transient's 1e8 x eps would stay */
+}
+
+/* The block's own bookkeeping: pending from a successful rac_mpe_begin to rac_mpe_finish,
+ * dropped by rac_mpe_cancel, rac_mpe_set_theta and rac_mpe_reset; a failed begin leaves
+ * nothing pending; rac_mpe_set_theta puts theta0 back and keeps the window. */
+static void test_pending_and_restart(void)
+{
+    make_design(0.05);
+    init(32u, true, false, 0.2);
+    fill_window(0u, 32u);
+    CHECK(rac_mpe_begin(&g_m, &g_prm, &g_design) == RAC_OK && g_m.pending);
+    CHECK(g_m.id_error == (rac_real)1); /* begin does not touch theta or the error */
+    CHECK(rac_mpe_finish(&g_m, &g_prm, &g_design) == RAC_OK && !g_m.pending);
+    CHECK(g_m.id_error < (rac_real)1);
+    CHECK(!same_values(&g_m.theta[0][0], &g_design.theta0[0][0],
+                       (unsigned)(RAC_P_MAX * RAC_NPHI_MAX))); /* theta moved */
+    CHECK(rac_mpe_begin(&g_m, &g_prm, &g_design) == RAC_OK && g_m.pending);
+    rac_mpe_cancel(&g_m);
+    CHECK(!g_m.pending);
+    CHECK(rac_mpe_begin(&g_m, &g_prm, &g_design) == RAC_OK && g_m.pending);
+    rac_mpe_set_theta(&g_m, &g_design);
+    CHECK(!g_m.pending && g_m.win_count == 32u);
+    CHECK(same_values(&g_m.theta[0][0], &g_design.theta0[0][0],
+                      (unsigned)(RAC_P_MAX * RAC_NPHI_MAX)));
+    CHECK(rac_mpe_begin(&g_m, &g_prm, &g_design) == RAC_OK && g_m.pending);
+    rac_mpe_reset(&g_m);
+    CHECK(!g_m.pending && g_m.win_count == 0u && g_m.yy == (rac_real)0);
+    /* a singular plain window: begin fails, nothing pending (QR alike) */
+    init(8u, false, false, 0.2);
+    fill_window(0u, 8u);
+    CHECK(rac_mpe_begin(&g_m, &g_prm, &g_design) == RAC_E_SINGULAR && !g_m.pending);
+    g_prm.mpe_qr = true;
+    CHECK(rac_mpe_begin(&g_m, &g_prm, &g_design) == RAC_E_SINGULAR && !g_m.pending);
 }
 
 int main(void)
@@ -408,5 +450,6 @@ int main(void)
     test_window_ring();
     test_qr_solve_is_the_same_update();
     test_running_sums();
+    test_pending_and_restart();
     return test_report("test_core_mpe");
 }

@@ -86,55 +86,84 @@ typedef struct {
     uint32_t divergences;      /* closed-loop divergences detected (guard_divergence) */
 } rac_report;
 
-/* The whole controller state, owned by the caller. Fields are grouped by size (largest
-   first), not by block, so that the struct carries no padding. */
+/*
+ * Block 6's state (modal parameter estimation; its functions and their contract are
+ * src/core/rac_mpe.h, the derivation docs/mpe.md): the identified model theta, the data
+ * window with its running sums, an update under way and its work buffers. Part of
+ * rac_controller (caller-owned, no heap); the controller passes it with its inputs
+ * (rac_params, the design, the regressor) and reads theta and id_error back.
+ * The small fields come first, so that the functions reach them at small offsets from the
+ * struct's address (on the Cortex-M7 the far ones cost a second base register inside the
+ * update's loops, about 560 instructions per rac_mpe_begin: docs/firmware.md); then the rac_real
+ * fields. Padding: 5 bytes after the head in double, 1 in single precision.
+ */
 typedef struct {
-    const rac_design *design;
-    const rac_design *table;                /* block 5 (rac_set_database), or NULL */
-    rac_params prm;
-    rac_real theta[RAC_P_MAX][RAC_NPHI_MAX];
-    rac_real Y[RAC_P_MAX * RAC_Q_MAX];      /* output history, newest first */
-    rac_real W[RAC_M * (RAC_Q_MAX - 1u)];   /* input history u_{k-1}..u_{k-q+1} */
-    rac_real Yhat[RAC_P_MAX * RAC_Q_MAX];   /* estimator state (eq 2.19) */
-    /* MPE window: regressors and targets, ring buffer of s columns. */
+    uint16_t p, nphi;                        /* outputs, regressor length (p + m) q */
+    uint16_t win_head, win_count;
+    uint16_t acc_count;                      /* columns in acc_g / acc_sy */
+    bool pending;                            /* rac_mpe_begin done, rac_mpe_finish next */
+    rac_real theta[RAC_P_MAX][RAC_NPHI_MAX]; /* [alpha | CB | -alpha P] (eq 2.30) */
+    /* The window: regressors and targets, ring buffer of s columns. */
     rac_real win_phi[RAC_S_MAX][RAC_NPHI_MAX];
     rac_real win_y[RAC_S_MAX][RAC_P_MAX];
-    rac_real phi_prev[RAC_NPHI_MAX];        /* phi_{k-1}, pairs with y_k */
-    /* The window's running sums (rac_mpe_push): G = sum phi phi^T (packed lower triangle),
+    /* Its running sums (rac_mpe_push): G = sum phi phi^T (packed lower triangle),
        Sy = sum phi y^T; and the accumulator that rebuilds them from scratch every s columns. */
-    rac_real mpe_g[RAC_TRI_MAX];
-    rac_real mpe_sy[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real g[RAC_TRI_MAX];
+    rac_real sy[RAC_NPHI_MAX][RAC_P_MAX];
     rac_real acc_g[RAC_TRI_MAX];
     rac_real acc_sy[RAC_NPHI_MAX][RAC_P_MAX];
-    rac_real mpe_yy, acc_yy;                /* sum |y|^2 over the window / the accumulator */
-    /* An MPE update under way (rac_mpe_begin -> rac_mpe_finish on the next step): the sums
-       it works on, lam, G's diagonal, G theta^T. */
+    rac_real yy, acc_yy;                     /* sum |y|^2 over the window / the accumulator */
+    /* An update under way (rac_mpe_begin -> rac_mpe_finish on the next step): the sums it
+       works on, lam, G's diagonal, G theta^T. */
     rac_real snap_sy[RAC_NPHI_MAX][RAC_P_MAX];
     rac_real snap_yy, snap_lam;
     rac_real work_diag[RAC_NPHI_MAX];
     rac_real work_gt[RAC_NPHI_MAX][RAC_P_MAX];
+    /* Work buffers of the solves (no stack arrays, no heap). */
+    rac_real work_g[RAC_NPHI_MAX][RAC_NPHI_MAX];
+    rac_real work_x[RAC_NPHI_MAX][RAC_P_MAX];
+    rac_real work_row[RAC_NPHI_MAX];         /* one row of the QR solve (prm.mpe_qr) */
+    rac_real id_error;                       /* relative one-step error after the last update */
+} rac_mpe_state;
+
+/*
+ * Block 7's state (modified model-following control and its estimator, eq 2.19; functions
+ * in src/core/rac_mmfr.h): the estimated output history. The law's other inputs (the design,
+ * rac_params, block 6's theta, the controller's histories Y and W) are passed to it.
+ */
+typedef struct {
+    rac_real Yhat[RAC_P_MAX * RAC_Q_MAX];    /* estimator state (eq 2.19), newest first */
+} rac_mmfr_state;
+
+/* The whole controller state, owned by the caller; its fields are the core's (a port reads
+   them through the functions below). Grouped by size (largest first), the blocks' own
+   structs (rac_mmfr_state, rac_stfa, rac_mpe_state) among the rac_real fields: what padding
+   remains is inside those (rac_mpe_state's head, rac_stfa's) and at the end (3 bytes). */
+typedef struct {
+    const rac_design *design;
+    const rac_design *table;                /* block 5 (rac_set_database), or NULL */
+    rac_params prm;
+    rac_mmfr_state mmfr;                    /* block 7 */
+    rac_real Y[RAC_P_MAX * RAC_Q_MAX];      /* output history, newest first */
+    rac_real W[RAC_M * (RAC_Q_MAX - 1u)];   /* input history u_{k-1}..u_{k-q+1} */
+    rac_real phi_prev[RAC_NPHI_MAX];        /* phi_{k-1}, pairs with y_k (block 6's input) */
     rac_real env_now;                       /* decaying peak of |wing-tip accel| (blocks 8, 9) */
     rac_real env_hist[RAC_ENV_HIST];        /* max |wing-tip accel| of the last samples */
     rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
     rac_real u_last[RAC_M];                 /* last command sent (faded from on a fault) */
     rac_real env_ref;                       /* envelope peak over the grace after switch-on */
-    /* Work buffers (no stack arrays, no heap). */
-    rac_real work_g[RAC_NPHI_MAX][RAC_NPHI_MAX];
-    rac_real work_x[RAC_NPHI_MAX][RAC_P_MAX];
-    rac_real work_row[RAC_NPHI_MAX];          /* one row of the QR solve (prm.mpe_qr) */
+    /* Block 9's work buffers (no stack arrays, no heap). */
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
     /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */
     rac_real sel_sig[RAC_DESIGN_MAX][RAC_SIG_MAX];
     rac_stfa stfa;
+    rac_mpe_state mpe;                      /* block 6 */
     rac_report rep;
     uint32_t osc_samples;                   /* consecutive samples with env_now > osc_g */
     uint32_t stable_samples;                /* consecutive samples with env_now < logoff_g */
     uint32_t since_on;                      /* samples since the last switch-on */
     rac_mode mode;
     rac_id_state id_state;
-    uint16_t nphi;
-    uint16_t win_head, win_count;
-    uint16_t acc_count;                     /* columns in acc_g / acc_sy */
     uint16_t env_head, env_count;
     uint16_t n_table;
     uint16_t n_sel;                         /* designs with this controller's p and q */
@@ -144,7 +173,6 @@ typedef struct {
     uint8_t logoff_sq;                      /* block 9: squarings done of the test under way */
     bool engaged;                           /* pilot engage (MAVLink) */
     bool have_phi_prev;                     /* phi_prev holds q samples of history */
-    bool mpe_pending;                       /* rac_mpe_begin done, rac_mpe_finish next step */
     bool fault;
     bool select_pending;                    /* switched on, case not picked yet */
     bool diverged;                          /* guard_divergence fired: no switch-on until
@@ -191,6 +219,20 @@ void rac_engage(rac_controller *c, bool engage);
 rac_status rac_step(rac_controller *c, const rac_real *y, rac_real *u_deg);
 /* Freeze adaptation and fade to neutral (input fault); cleared by rac_fault(c, false). */
 void rac_fault(rac_controller *c, bool active);
+/* The report of the controller's state: current after every call above (rac_step,
+   rac_engage, rac_fault, rac_set_database, rac_init), never one step behind. */
 const rac_report *rac_get_report(const rac_controller *c);
+/* The parameters in force (rac_init, rac_set_params), for a port that compares or edits
+   them: a changed copy goes back through rac_set_params. */
+const rac_params *rac_get_params(const rac_controller *c);
+/* The design's dimensions: p sensors used (y[0..p-1] of rac_step) and the I/O history
+   length q; 0 for a controller without a design (zeroed, before rac_init). */
+uint8_t rac_get_p(const rac_controller *c);
+uint8_t rac_get_q(const rac_controller *c);
+/* The design in use: rac_init's, or block 5's pick since a switch-on. */
+const rac_design *rac_get_design(const rac_controller *c);
+/* Block 6's identified model theta = [alpha | CB | -alpha P]: rac_get_p(c) rows of
+   (p + m) q values, row stride RAC_NPHI_MAX. */
+const rac_real *rac_get_theta(const rac_controller *c);
 
 #endif

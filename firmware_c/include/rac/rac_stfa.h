@@ -4,51 +4,21 @@
  * from the database (report Figure 1.5: block 5 runs when the switch-on logic, block 8,
  * fires, and hands the selected case to the parameter estimation, block 6).
  *
- * One mode (the critical one) is assumed excited, so every sensor j carries
- *   y_j(k) ~ M_j sin(w k dt + Phi_j)                                          (6.1)
- * with one common frequency w. Per sample the caller pushes the p wing-tip signals (g);
- * over a window of the last n <= N samples:
- *
- * (a) Single sine wave regression: a sine obeys y(k+1) + y(k-1) = 2 cos(w dt) y(k)
- *     exactly, so with omega = w dt (rad per sample), window samples k = 0..n-1 oldest
- *     first, interior k = 1..n-2 and the triangular taper t_k = min(k, n-1-k),
- *       c = sum_j sum_k t_k y_j(k) [y_j(k+1) + y_j(k-1)]
- *           / (2 sum_j sum_k t_k [y_j(k)^2 - sigma_j^2]),    omega = acos(c),
- *     the weighted least squares of that relation summed over sensors. Why the taper:
- *     with uniform weights the noise errors of the interior cancel between numerator and
- *     denominator but the two window ends do not, an error of order sigma/(M N) (5 mHz at
- *     0.6 g, N = 40, plus a 6 mHz bias on a growing mode); the taper spreads the ends over
- *     the window, order sigma/(M N^1.5) (about 1 mHz, near the Cramer-Rao bound). Why
- *     sigma_j^2: white noise adds its variance to every term of the denominator only,
- *     which would pull c towards 0 (the frequency up by 6 mHz at 0.3 g); the caller gives
- *     the known sensor noise variance (noise^2 + quantum^2/12), or none.
- * (b) Recursive short-time Fourier magnitude per sensor at that omega. The phasor
- *     x_hat(k) = [M sin(theta_{k+1}); M cos(theta_{k+1})] is referenced to time k+1, so
- *       y_hat(k) = [1 0] x_hat(k-1)                                               (6.3)
- *     is the model value of sample k. With C^l = cos(l omega), S^l = sin(l omega)  (6.4)
- *     and R = [C S; -S C],
- *       x_hat(k) = R x_hat(k-1)
- *                + sum_{l=1}^{n} (2/N) [C^l; -S^l] {y(k-l+1) - y_hat(k-l+1)}       (6.2)
- *     with y_hat(k-l+1) = C^l x1 - S^l x2 from the prior R x_hat(k-1). Why this reading
- *     of eq 6.2: the correction is the short-time Fourier transform of the prior's
- *     residuals over the window, whose fixed point (residuals orthogonal to cos and sin)
- *     is the least-squares sine fit; each step contracts the error by the window leakage
- *     |sin(N omega)/(N sin omega)| (< 0.07 for every database case), so once the window
- *     is full the magnitude is the least-squares one, free of the phase-dependent leakage
- *     ripple of a plain sliding DFT. (The report prints the sum to N+1; the window here
- *     holds N samples with the gain 2/N of a window of N.)
- *       M_j(k) = sqrt(x_hat1(k)^2 + x_hat2(k)^2)                                  (6.5)
- * (c) Signature (length 1 + p):  sig = [f, m_1, ..., m_p],  f = omega / (2 pi dt) in Hz,
- *     m_j = M_j / sqrt(sum_i M_i^2): unit-norm, so independent of the disturbance size.
- * (d) Least-norm selection over database rows d_i (same definition, computed offline by
- *     hil/stfa_reference.py case_signature from the critical eigenvector):
- *       r_i = sqrt(sum_e (w_e (sig_e - d_ie))^2),   pick argmin r_i (ties: lower index),
- *     "no match" when min r_i > threshold. With w_e = 1/(expected deviation) the residual
- *     is in units of that deviation (docs/block5_stfa.md: estimation weights w_f = 500 per
- *     Hz, w_m = 1000, or robust ones 10 and 333; threshold 10).
- *
+ * What: one mode (the critical one) is assumed excited, every sensor j carrying
+ * y_j(k) ~ M_j sin(omega k + Phi_j) (6.1). Over a window of the last n <= N samples:
+ *   (a) omega, rad per sample, by a tapered single-sine regression, noise-corrected;
+ *   (b) M_j by the recursive short-time Fourier analysis of eq 6.2 at that omega;
+ *   (c) the signature sig = [f Hz, M_j / |M|] (unit-norm magnitudes);
+ *   (d) the least-norm pick of the database row nearest to sig, weighted, or "no match"
+ *       above a threshold.
+ * The derivations (why the taper, why the noise variance, the reading of eq 6.2 and its
+ * fixed point, the weights and the threshold) are docs/block5_stfa.md, "Algorithm".
+ * Inputs: per sample the p wing-tip signals (g); the window N, the sample time, the
+ * sensors' noise variances (rac_stfa_init); for (d) the table rows, weights, threshold.
+ * Outputs: the estimate (omega, the phasors and magnitudes), the signature, the pick.
  * All state is caller-owned (rac_stfa), fixed size, no heap, no recursion; every function
- * returns rac_status. Costs are per call, for p sensors and n = samples in the window.
+ * returns rac_status. Costs are per call, for p sensors and n = samples in the window
+ * (rac_stfa_push: 21 n p flops).
  */
 #ifndef RAC_STFA_H
 #define RAC_STFA_H

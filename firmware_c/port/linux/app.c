@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "param_table.h"
+#include "status_fill.h"
 
 _Static_assert(PRM_TYPE_UINT8 == MAV_PARAM_TYPE_UINT8 && PRM_TYPE_UINT16 == MAV_PARAM_TYPE_UINT16 &&
                    PRM_TYPE_REAL32 == MAV_PARAM_TYPE_REAL32,
@@ -22,11 +23,11 @@ static void on_mav_sensor(void *user, const link_sample *raw)
 
 /* ---- parameters (param_table.h when-rules; docs/linux_port.md) ------------------------ */
 
-/* The core's live mode: rac_get_report()'s is refreshed by rac_step only, so after
-   rac_engage it lags by one step. */
+/* The core's mode now: its report is refreshed by rac_engage and rac_fault as well as by
+   rac_step, so it is current right after an engage from the ground station. */
 static rac_mode core_mode(const app *a)
 {
-    return a->c->mode;
+    return rac_get_report(a->c)->mode;
 }
 
 static uint16_t param_pending_index(void)
@@ -39,7 +40,7 @@ static uint16_t param_pending_index(void)
    the answer to the request that caused it has gone out. */
 static void update_pending(app *a)
 {
-    const unsigned n = prm_differences(&a->prm_cfg, &a->c->prm);
+    const unsigned n = prm_differences(&a->prm_cfg, rac_get_params(a->c));
     if (n != a->prm_pending) {
         a->prm_pending = n;
         a->prm_announce = true;
@@ -95,7 +96,7 @@ static bool on_param_get(void *user, uint16_t index, mav_param *out)
     switch (index - prm_count()) {
     case APP_PARAM_HIST_Q:
         put_id(out->id, "hist_q");
-        out->value = (float)a->c->q;
+        out->value = (float)rac_get_q(a->c);
         out->type = MAV_PARAM_TYPE_UINT8;
         return true;
     case APP_PARAM_PENDING:
@@ -130,7 +131,7 @@ static uint8_t on_param_set(void *user, uint16_t index, float value, uint8_t typ
     if (prm_set_at(&cfg, index, v) != PRM_OK || rac_params_check(&cfg) != RAC_OK) {
         return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
     }
-    rac_params force = a->c->prm;
+    rac_params force = *rac_get_params(a->c);
     const char *when = "in force";
     switch (prm_decide(e->when, core_mode(a), a->loop.neutral && !a->loop.fault)) {
     case PRM_APPLY_NOW:
@@ -227,41 +228,37 @@ static void send_command(app *a, const rac_real u[RAC_M], uint32_t echo)
     a->n.tx_errors += mav_udp_send_command(&a->mav, echo, uf);
 }
 
-void app_status(const app *a, mavlink_ase_ctrl_status_t *s)
+/* What only this port measures, for the status (status_fill.h fills the rest). */
+static void port_status(const app *a, sf_port *p)
 {
-    const rac_report *r = rac_get_report(a->c);
-    memset(s, 0, sizeof *s);
-    s->sample = a->loop.echo;
-    s->mode = (uint8_t)r->mode;
-    s->id_state = (uint8_t)r->id_state;
-    s->case_id = r->case_id;
-    s->id_error = (float)r->id_error;
     /* measured around rac_step (hook_step); 0 before the first step */
-    s->step_time_us = (float)((double)a->step_time.last_ns / 1000.0);
-    s->step_time_max_us =
+    p->step_time_us = (float)((double)a->step_time.last_ns / 1000.0);
+    p->step_time_max_us =
         (float)((double)(a->step_time.count ? a->step_time.max_ns : 0) / 1000.0);
     /* realtime: clock_nanosleep's lateness at this period's tick (rt_loop); lockstep has no
        tick to be late for */
-    s->wakeup_error_us = (a->cfg->mode == RT_REALTIME)
+    p->wakeup_error_us = (a->cfg->mode == RT_REALTIME)
                              ? (float)((double)a->rt.wake_err_last_ns / 1000.0)
                              : NAN;
     /* realtime: periods that overran, up to the previous one (this step's is counted after
        it ends); lockstep: 0, there is no deadline */
-    s->deadline_misses = a->rt.deadline_misses;
-    s->crc_errors = a->loop.guard.n.crc_errors + a->mav.n.parse_errors;
-    s->counter_errors = a->loop.guard.n.counter_errors;
-    s->rx_errors = a->loop.guard.n.rx_errors + a->mav.n.truncated + a->mav.n.socket_errors +
-                   a->can.rx_errors;
-    s->sensor_timeouts = a->loop.guard.n.sensor_timeouts;
+    p->deadline_misses = a->rt.deadline_misses;
+    p->parse_errors = a->mav.n.parse_errors;
+    p->rx_errors = a->mav.n.truncated + a->mav.n.socket_errors + a->can.rx_errors;
 }
 
-void app_can_status(const mavlink_ase_ctrl_status_t *s, cmd_status_in *in)
+void app_status(const app *a, mavlink_ase_ctrl_status_t *s)
 {
-    in->mode = s->mode;
-    in->id_state = s->id_state;
-    in->case_id = s->case_id;
-    in->deadline_misses = s->deadline_misses;
-    in->step_time_us = (double)s->step_time_us;
+    sf_port p;
+    port_status(a, &p);
+    sf_ctrl_status(&a->loop, &p, s);
+}
+
+void app_can_status(const app *a, cmd_status_in *in)
+{
+    sf_port p;
+    port_status(a, &p);
+    sf_can_status(&a->loop, &p, in);
 }
 
 static void send_status(app *a)
@@ -272,7 +269,7 @@ static void send_status(app *a)
     if (a->use_can) {
         link_can_frame f;
         cmd_status_in in;
-        app_can_status(&s, &in);
+        app_can_status(a, &in);
         cmd_status(&a->enc, &f, &in);
         if (can_socket_write(&a->can, &f) != 0) {
             a->n.tx_errors++;
@@ -334,23 +331,15 @@ static void hook_service(void *ctx, int64_t now_ns)
         a->next_hb_ns = now_ns + HEARTBEAT_NS; /* after a stall: no burst of heartbeats */
     }
 
-    const rac_report *r = rac_get_report(a->c);
-    const bool armed = r->mode != RAC_MODE_OFF;
-    const uint8_t base = (uint8_t)(MAV_MODE_FLAG_CUSTOM_MODE_ENABLED |
-                                   (armed ? MAV_MODE_FLAG_SAFETY_ARMED : 0));
-    uint8_t state = armed ? MAV_STATE_ACTIVE : MAV_STATE_STANDBY;
-    if (r->mode == RAC_MODE_FAULT || a->loop.fault) {
-        state = MAV_STATE_CRITICAL;
-    }
-    a->n.tx_errors += mav_udp_send_heartbeat(&a->mav, mav_dest(a), base, (uint32_t)r->mode, state);
+    sf_heartbeat hb;
+    sf_heartbeat_fill(&a->loop, &hb);
+    a->n.tx_errors += mav_udp_send_heartbeat(&a->mav, mav_dest(a), hb.base_mode, hb.custom_mode,
+                                             hb.system_status);
 
     if (a->use_can) {
         link_can_frame f;
         const int64_t up_ms = (now_ns - a->t_start_ns) / 1000000;
-        const uint8_t health = cmd_health(a->loop.fault, a->loop.in_timeout,
-                                          a->loop.guard.n.crc_errors,
-                                          a->loop.guard.n.counter_errors);
-        cmd_heartbeat(&a->enc, &f, (uint32_t)up_ms, APP_CAN_NODE_ID, health);
+        cmd_heartbeat(&a->enc, &f, (uint32_t)up_ms, APP_CAN_NODE_ID, hb.health);
         if (can_socket_write(&a->can, &f) != 0) {
             a->n.tx_errors++;
         }
@@ -367,7 +356,7 @@ int app_open(app *a, const args_config *cfg, rac_controller *c, char *err, size_
     a->can.fd = -1;
     a->mav.fd = -1;
     a->use_can = (cfg->link == ARGS_LINK_CAN);
-    a->prm_cfg = c->prm; /* as rac_init took them (defaults + --param) */
+    a->prm_cfg = *rac_get_params(c); /* as rac_init took them (defaults + --param) */
     const cs_sink sink = {a, step_pre, step_post, step_status, step_command};
     cs_init(&a->loop, c, cfg->timeout_fault_periods, &sink);
     cmd_init(&a->enc);

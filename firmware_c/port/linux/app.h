@@ -55,7 +55,8 @@ typedef struct {
     rt_stats rt;
 
     rac_params prm_cfg;    /* parameters as configured (what PARAM_VALUE reports); those in
-                              force are c->prm, behind by the held (switch-on) changes */
+                              force are rac_get_params(c), behind by the held (switch-on)
+                              changes */
     unsigned prm_pending;  /* entries where they differ */
     bool prm_announce;     /* prm_pending changed: PARAM_VALUE to the ground station due */
 
@@ -74,9 +75,10 @@ void app_close(app *a);
 /* One key=value line about the run (counters, timing quantiles). */
 void app_print_summary(const app *a, FILE *f, const char *reason);
 /* The status of the last step as ASE_CTRL_STATUS carries it (realtime: wakeup_error_us of
-   the last tick; lockstep: NaN, the plant paces the loop and there is no wake-up). */
+   the last tick; lockstep: NaN, the plant paces the loop and there is no wake-up); filled by
+   src/link/status_fill.c from this port's measurements. */
 void app_status(const app *a, mavlink_ase_ctrl_status_t *s);
 /* ... and as CTRL_STATUS on CAN carries it (no wake-up error field there). */
-void app_can_status(const mavlink_ase_ctrl_status_t *s, cmd_status_in *in);
+void app_can_status(const app *a, cmd_status_in *in);
 
 #endif

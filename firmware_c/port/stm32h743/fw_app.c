@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fw_config.h"
+#include "status_fill.h" /* after fw_app.h: fw_mav.h's MAVLink configuration first */
 
 static uint8_t on_engage(void *user, bool engage)
 {
@@ -74,11 +75,26 @@ static float cycles_us(const fw_app *a, uint32_t cyc)
     return per_us != 0u ? (float)cyc / (float)per_us : 0.0f;
 }
 
-static void send_status(fw_app *a, const rac_report *r)
+/* What only the board measures, for the status (status_fill.h fills the rest): step times
+   from the cycle counter, no wake-up error (the timer interrupt is the tick), no receive
+   errors of its own beyond the guard's. */
+static void port_status(const fw_app *a, sf_port *p)
+{
+    p->step_time_us = cycles_us(a, a->step_cycles_last);
+    p->step_time_max_us = cycles_us(a, a->step_cycles_max);
+    p->wakeup_error_us = 0.0f;
+    p->deadline_misses = a->n.deadline_misses;
+    p->parse_errors = a->mav.n.parse_errors;
+    p->rx_errors = 0u;
+}
+
+static void send_status(fw_app *a)
 {
     link_can_frame f;
-    const cmd_status_in in = {(uint8_t)r->mode, (uint8_t)r->id_state, r->case_id,
-                              a->n.deadline_misses, (double)cycles_us(a, a->step_cycles_last)};
+    sf_port p;
+    cmd_status_in in;
+    port_status(a, &p);
+    sf_can_status(&a->loop, &p, &in);
     cmd_status(&a->enc, &f, &in);
     (void)can_send(a, &f);
 }
@@ -96,45 +112,28 @@ static void send_command(fw_app *a, const rac_real u[RAC_M], uint32_t echo)
     (void)can_send(a, &f);
 }
 
-static void send_mav_status(fw_app *a, const rac_report *r)
+static void send_mav_status(fw_app *a)
 {
     mavlink_ase_ctrl_status_t s;
-    memset(&s, 0, sizeof s);
-    s.sample = a->loop.echo;
-    s.mode = (uint8_t)r->mode;
-    s.id_state = (uint8_t)r->id_state;
-    s.case_id = r->case_id;
-    s.id_error = (float)r->id_error;
-    s.step_time_us = cycles_us(a, a->step_cycles_last);
-    s.step_time_max_us = cycles_us(a, a->step_cycles_max);
-    s.deadline_misses = a->n.deadline_misses;
-    s.crc_errors = a->loop.guard.n.crc_errors + a->mav.n.parse_errors;
-    s.counter_errors = a->loop.guard.n.counter_errors;
-    s.rx_errors = a->loop.guard.n.rx_errors;
-    s.sensor_timeouts = a->loop.guard.n.sensor_timeouts;
+    sf_port p;
+    port_status(a, &p);
+    sf_ctrl_status(&a->loop, &p, &s);
     const uint32_t before = a->mav.n.tx_dropped;
     fw_mav_send_status(&a->mav, &s);
     a->n.tx_errors += a->mav.n.tx_dropped - before;
 }
 
-static void send_heartbeats(fw_app *a, const rac_report *r)
+static void send_heartbeats(fw_app *a)
 {
-    const bool armed = r->mode != RAC_MODE_OFF;
-    const uint8_t base = (uint8_t)(MAV_MODE_FLAG_CUSTOM_MODE_ENABLED |
-                                   (armed ? MAV_MODE_FLAG_SAFETY_ARMED : 0));
-    uint8_t state = armed ? MAV_STATE_ACTIVE : MAV_STATE_STANDBY;
-    if (r->mode == RAC_MODE_FAULT || a->loop.fault) {
-        state = MAV_STATE_CRITICAL;
-    }
+    sf_heartbeat hb;
+    sf_heartbeat_fill(&a->loop, &hb);
     const uint32_t before = a->mav.n.tx_dropped;
-    fw_mav_send_heartbeat(&a->mav, base, (uint32_t)r->mode, state);
+    fw_mav_send_heartbeat(&a->mav, hb.base_mode, hb.custom_mode, hb.system_status);
     a->n.tx_errors += a->mav.n.tx_dropped - before;
     link_can_frame f;
     const uint32_t p = a->n.periods; /* 32-bit arithmetic: no 64-bit division in the image */
     const uint32_t up_ms = (p / FW_CONTROL_HZ) * 1000u + ((p % FW_CONTROL_HZ) * 1000u) / FW_CONTROL_HZ;
-    cmd_heartbeat(&a->enc, &f, up_ms, FW_CAN_NODE_ID,
-                  cmd_health(a->loop.fault, a->loop.in_timeout, a->loop.guard.n.crc_errors,
-                             a->loop.guard.n.counter_errors));
+    cmd_heartbeat(&a->enc, &f, up_ms, FW_CAN_NODE_ID, hb.health);
     (void)can_send(a, &f);
 }
 
@@ -156,8 +155,7 @@ static void step_post(void *ctx)
 
 static void step_status(void *ctx)
 {
-    fw_app *a = ctx;
-    send_status(a, rac_get_report(a->c));
+    send_status(ctx);
 }
 
 static void step_command(void *ctx, const rac_real u[RAC_M], uint32_t echo)
@@ -175,13 +173,12 @@ void fw_app_period(fw_app *a, uint32_t missed)
         cs_step(&a->loop, fresh); /* CTRL_STATUS, then SURFACE_CMD */
     }
     /* periodic messages: after a stall one of each, no burst */
-    const rac_report *r = rac_get_report(a->c);
     if (a->n.periods >= a->next_status) {
-        send_mav_status(a, r);
+        send_mav_status(a);
         a->next_status = a->n.periods + FW_MAV_STATUS_PERIODS;
     }
     if (a->n.periods >= a->next_heartbeat) {
-        send_heartbeats(a, r); /* the first in the first period */
+        send_heartbeats(a); /* the first in the first period */
         a->next_heartbeat = a->n.periods + FW_HEARTBEAT_PERIODS;
     }
 }

@@ -28,7 +28,7 @@ void rac_params_default(rac_params *prm)
 {
     prm->kappa = (rac_real)0.3;
     prm->window = 32u;
-    prm->mpe_lambda = (rac_real)1000.0; /* strong pull to theta0: see rac_mpe.h */
+    prm->mpe_lambda = (rac_real)1000.0; /* strong pull to theta0: docs/mpe.md */
     prm->q_weight = (rac_real)1.0;
     prm->r_weight = (rac_real)1.0;   /* tuned on the pipeline's lco_case1: hil/design.py */
     prm->switch_on_g = (rac_real)1.5;
@@ -100,41 +100,21 @@ static void reset_histories(rac_controller *c)
 {
     for (uint16_t i = 0u; i < RAC_P_MAX * RAC_Q_MAX; ++i) {
         c->Y[i] = (rac_real)0;
-        c->Yhat[i] = (rac_real)0;
     }
+    rac_mmfr_reset(&c->mmfr); /* Yhat */
     for (uint16_t i = 0u; i < (uint16_t)(RAC_M * (RAC_Q_MAX - 1u)); ++i) {
         c->W[i] = (rac_real)0;
     }
     for (uint16_t i = 0u; i < RAC_M; ++i) {
         c->u_last[i] = (rac_real)0;
     }
-    rac_mpe_reset(c); /* the window and its running sums */
-    c->mpe_pending = false;
+    rac_mpe_reset(&c->mpe); /* the window and its running sums, no update under way */
     c->have_phi_prev = false;
     c->hist_fill = 0u;
     c->env_now = (rac_real)0;
     c->env_head = 0u;
     c->env_count = 0u;
     c->osc_samples = 0u;
-}
-
-/* theta = the design in use's theta0 (init, block 5's pick, the MMFR divergence guard). */
-static void theta_from_database(rac_controller *c)
-{
-    c->mpe_pending = false; /* an update under way was for the theta replaced here */
-    for (uint16_t r = 0u; r < RAC_P_MAX; ++r) {
-        for (uint16_t i = 0u; i < (uint16_t)RAC_NPHI_MAX; ++i) {
-            c->theta[r][i] = c->design->theta0[r][i];
-        }
-    }
-}
-
-/* The estimator (eq 2.19) restarts from the measured history: Yhat = Y. */
-static void estimator_from_data(rac_controller *c)
-{
-    for (uint16_t i = 0u; i < (uint16_t)(c->p * c->q); ++i) {
-        c->Yhat[i] = c->Y[i];
-    }
 }
 
 rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm)
@@ -153,8 +133,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->prm = *prm;
     c->p = design->p;
     c->q = design->q;
-    c->nphi = (uint16_t)((design->p + RAC_M) * design->q);
-    theta_from_database(c);
+    rac_mpe_init(&c->mpe, design); /* theta = theta0, the window empty */
     reset_histories(c);
     c->mode = RAC_MODE_OFF;
     c->id_state = RAC_ID_NONE;
@@ -225,8 +204,7 @@ rac_status rac_set_params(rac_controller *c, const rac_params *prm)
     const bool stfa = prm->stfa_window != c->prm.stfa_window;
     c->prm = *prm;
     if (window) {
-        rac_mpe_reset(c);
-        c->mpe_pending = false;
+        rac_mpe_reset(&c->mpe); /* and drops an update under way */
     }
     if (stfa && c->n_table > 0u) {
         const rac_real nv[RAC_TIP_P] = {RAC_TIP_NOISE_VAR, RAC_TIP_NOISE_VAR};
@@ -269,8 +247,8 @@ static void select_initial_model(rac_controller *c)
     const rac_design *d = &c->table[idx];
     if (d != c->design) {
         c->design = d;
-        theta_from_database(c);
-        estimator_from_data(c);
+        rac_mpe_set_theta(&c->mpe, d);
+        rac_mmfr_restart(&c->mmfr, d, c->Y);
         c->rep.case_id = d->case_id;
     }
 }
@@ -313,6 +291,31 @@ const rac_report *rac_get_report(const rac_controller *c)
     return &c->rep;
 }
 
+const rac_params *rac_get_params(const rac_controller *c)
+{
+    return &c->prm;
+}
+
+uint8_t rac_get_p(const rac_controller *c)
+{
+    return c->design != NULL ? c->design->p : 0u;
+}
+
+uint8_t rac_get_q(const rac_controller *c)
+{
+    return c->design != NULL ? c->design->q : 0u;
+}
+
+const rac_design *rac_get_design(const rac_controller *c)
+{
+    return c->design;
+}
+
+const rac_real *rac_get_theta(const rac_controller *c)
+{
+    return &c->mpe.theta[0][0];
+}
+
 /*
  * Block 9's stability test of the identified open loop, ||(J_p + I_p alpha)^64||_F^2 < 0.25,
  * by six squarings, one per control step: a whole test (6 x (pq)^3 multiply-adds) in one
@@ -330,7 +333,7 @@ static bool open_loop_test_step(rac_controller *c)
     if (c->logoff_sq == 0u) {
         for (uint16_t i = 0u; i < pq; ++i) {
             for (uint16_t j = 0u; j < pq; ++j) {
-                m[i][j] = (i < c->p) ? c->theta[i][j]
+                m[i][j] = (i < c->p) ? c->mpe.theta[i][j]
                                      : ((j + c->p == i) ? (rac_real)1 : (rac_real)0);
             }
         }
@@ -490,7 +493,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->hist_fill++;
     }
     if (c->have_phi_prev) {
-        rac_mpe_push(c, c->phi_prev, y_in);
+        rac_mpe_push(&c->mpe, &c->prm, c->phi_prev, y_in);
     }
     track_envelope(c, y_in);
     if (c->n_table > 0u) {
@@ -509,8 +512,8 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->rep.switch_on_sample = c->rep.samples;
         c->stable_samples = 0u;
         c->logoff_sq = 0u;
-        c->mpe_pending = false; /* left over from an earlier switched-on period */
-        estimator_from_data(c);
+        rac_mpe_cancel(&c->mpe); /* left over from an earlier switched-on period */
+        rac_mmfr_restart(&c->mmfr, c->design, c->Y);
         c->select_pending = c->n_table > 0u;
         c->since_on = 0u;
         c->env_ref = (rac_real)0;
@@ -525,18 +528,14 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     rac_real u[RAC_M] = {0};
     rac_status st = RAC_OK;
     if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
-        if (c->win_count >= c->nphi / 2u) {
+        if (c->mpe.win_count >= c->mpe.nphi / 2u) {
             /* Block 6 over two steps (rac_mpe.h): the factor on one, the solve and the
                update of theta on the next, so that no step carries a whole update: the MPE
                updates theta at 40 Hz, each from the window of the step before. */
-            if (!c->mpe_pending) {
-                st = rac_mpe_begin(c);
-                c->mpe_pending = st == RAC_OK;
-            } else {
-                c->mpe_pending = false;
-                st = rac_mpe_finish(c);
-            }
-            if (st == RAC_OK && !c->mpe_pending) {
+            st = c->mpe.pending ? rac_mpe_finish(&c->mpe, &c->prm, c->design)
+                                : rac_mpe_begin(&c->mpe, &c->prm, c->design);
+            if (st == RAC_OK && !c->mpe.pending) {
+                c->rep.id_error = c->mpe.id_error;
                 const bool conv = c->rep.id_error < RAC_ID_CONVERGED_ERR;
                 c->id_state = conv ? RAC_ID_CONVERGED : RAC_ID_CONVERGING;
                 if (conv) {
@@ -544,10 +543,11 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
                 }
             }
         }
-        const rac_status sc = rac_mmfr_control(c, u);
+        const rac_status sc =
+            rac_mmfr_control(&c->mmfr, c->design, &c->prm, &c->mpe.theta[0][0], c->Y, c->W, u);
         if (sc != RAC_OK) {
             /* Divergence guard: fall back to the database model, restart from the data. */
-            theta_from_database(c);
+            rac_mpe_set_theta(&c->mpe, c->design);
             c->id_state = RAC_ID_DIVERGED;
             for (uint16_t i = 0u; i < RAC_M; ++i) {
                 u[i] = (rac_real)0;
@@ -558,7 +558,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
             const rac_real lim = c->prm.u_limit_deg[i];
             u[i] = u[i] > lim ? lim : (u[i] < -lim ? -lim : u[i]);
         }
-        rac_mmfr_estimator(c, u);
+        rac_mmfr_estimator(&c->mmfr, c->design, &c->mpe.theta[0][0], c->Y, c->W, u);
         /* Block 9: log off when stable long enough and the identified open loop is stable. */
         c->stable_samples = (c->env_now < c->prm.logoff_g) ? c->stable_samples + 1u : 0u;
         if ((rac_real)c->stable_samples * c->prm.dt < c->prm.logoff_time_s) {

@@ -1,5 +1,6 @@
 /*
- * rac_stfa.c - block 5: critical-mode identification (see rac_stfa.h for the equations).
+ * rac_stfa.c - block 5: critical-mode identification (contract in rac_stfa.h, the equations and
+ * their derivation in docs/block5_stfa.md).
  *
  * The order of every sum is that of hil/stfa_reference.py, operation for operation, so the
  * double build agrees with the reference to rounding (tests/test_stfa.py compares them).
@@ -34,7 +35,7 @@ rac_status rac_sine_freq(const rac_real *y, uint16_t n, uint16_t p, uint16_t ld,
     for (uint16_t j = 0u; j < p; ++j) {
         rac_real tsum = (rac_real)0;
         for (uint16_t k = 1u; k + 1u < n; ++k) {
-            /* triangular taper t_k = min(k, n-1-k): why, see the header (a) */
+            /* triangular taper t_k = min(k, n-1-k): why, docs/block5_stfa.md (a) */
             const uint16_t back = (uint16_t)(n - 1u - k);
             const rac_real t = (rac_real)(k < back ? k : back);
             const rac_real yk = y[(size_t)k * ld + j];

@@ -13,7 +13,8 @@ void cs_init(cs_state *s, rac_controller *c, uint32_t timeout_fault_periods, con
     s->timeout_fault_periods = timeout_fault_periods;
     s->neutral = true;
     s->sink = k;
-    fg_init(&s->guard, fg_used_mask(c->design != NULL ? c->design->p : RAC_P_MAX));
+    const uint8_t p = rac_get_p(c); /* 0 without a design: then every sensor is checked */
+    fg_init(&s->guard, fg_used_mask(p != 0u ? p : RAC_P_MAX));
 }
 
 /* Only edges reach the core: rac_fault(c, false) restarts its histories, so it must not be

@@ -74,7 +74,8 @@ typedef struct {
     cs_counters n;
 } cs_state;
 
-/* c: initialised by the caller (rac_init); the guard checks the first c->design->p sensors.
+/* c: initialised by the caller (rac_init); the guard checks the first rac_get_p(c) sensors
+   (all RAC_P_MAX of them for a controller without a design).
    timeout_fault_periods: consecutive timeouts before the fault (0 acts as 1). sink is
    copied; its ctx must outlive s. */
 void cs_init(cs_state *s, rac_controller *c, uint32_t timeout_fault_periods, const cs_sink *sink);
