@@ -11,7 +11,7 @@ APT_PACKAGES := can-utils cmake clang iproute2 kmod qemu-system-x86 linux-image-
                 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 STAMP := build/.stamps
 
-.PHONY: all setup deps venv build generate check-generated test test-c test-py test-vm demo clean \
+.PHONY: all setup deps venv build generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 
 all: build
@@ -45,39 +45,50 @@ build: setup
 # Regenerate every codec and the design table from the contracts and the model database.
 generate: venv
 	$(PY) tools/generate_codecs.py
-	$(PY) -m hil.design
+	$(PY) -m rac.design
 
 # CI: generated files must be fresh.
 # - The codecs are regenerated and compared byte for byte.
-# - The model database is rebuilt from the pipeline's sources into a temporary directory
-#   (about 8 min on 2 cores) and compared with the committed one: structure exactly, numbers
-#   within hil/model_check.py's RTOL (another machine changes their last digits).
+# - The model database: every committed case must carry the present pipeline's source digest
+#   (checked without building: a pipeline change that was not rebuilt fails in a second); then
+#   the smoke set MODEL_SMOKE is rebuilt from the sources and compared with the committed
+#   cases (structure exactly, numbers within plant_server/aeroelastic/model_check.py's RTOL;
+#   about 1 min). `make check-models` rebuilds all 13 cases (about 8 min on 2 cores): run it
+#   after a pipeline change, or `hil models build --restamp` after one that moves no number.
 # - Its table, docs/model_database.md, is regenerated from it and compared byte for byte.
 # - The massive screening (docs/screening/screening.json) is rerun and compared as the
 #   database is (about 1 min).
 # - The design table (an optimisation's result) is recomputed without rewriting it: theta0,
-#   L0 and the signatures compared within hil/design.py's CHECK_RTOL, the gains by their cost
+#   L0 and the signatures compared within rac/design.py's CHECK_RTOL, the gains by their cost
 #   and decay on the design loops (gain_problems: the optimisation is not converged,
 #   docs/controller_design.md "Known limits").
+# The smoke set covers each builder: the undamaged wing, a pseudo-hole damage case with its
+# intact twin whose 7-state plant comes from the ranked POD candidates (damage_case2), a store
+# case on the reference POD (lco_case1) and the rigid-body case (rbf.py).
+MODEL_SMOKE := baseline,damage_case2,lco_case1,lco_rbf
 check-generated: venv
 	$(PY) tools/generate_codecs.py
-	@if ! git diff --quiet -- firmware_c/generated/can firmware_c/generated/mavlink hil/generated; then \
+	@if ! git diff --quiet -- firmware_c/generated/can firmware_c/generated/mavlink ase_wire/generated; then \
 	  echo "generated code is stale: run 'make generate' and commit"; \
-	  git diff --stat -- firmware_c/generated/can firmware_c/generated/mavlink hil/generated; exit 1; fi
+	  git diff --stat -- firmware_c/generated/can firmware_c/generated/mavlink ase_wire/generated; exit 1; fi
 	@echo "generated codecs are fresh"
-	$(HIL) models build --check
+	$(HIL) models build --check --only $(MODEL_SMOKE)
 	$(PY) tools/model_table.py >/dev/null
 	@if ! git diff --quiet -- docs/model_database.md; then \
 	  echo "docs/model_database.md is stale: run tools/model_table.py and commit"; exit 1; fi
 	@echo "docs/model_database.md is the committed database's table"
 	$(HIL) screen --check docs/screening
-	$(PY) -m hil.design --check
+	$(PY) -m rac.design --check
+
+# The whole model database rebuilt and compared (after a change of the pipeline).
+check-models: venv
+	$(HIL) models build --check
 
 test-c: build
 	ctest --test-dir $(BUILD) --output-on-failure
 
 test-py: build
-	$(VENV)/bin/ruff check hil plant_server tests tools bench
+	$(VENV)/bin/ruff check ase_wire plant_server rac hil tests tools bench
 	$(VENV)/bin/pytest -q -m "not vm"
 
 # The SocketCAN lane: natively where vcan exists, otherwise in a virtme-ng VM.

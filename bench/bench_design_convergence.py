@@ -2,16 +2,16 @@
 
     .venv/bin/python bench/bench_design_convergence.py [case,case,...]
 
-For each database case, hil.design.design_case runs twice: once on the case as committed and
+For each database case, rac.design.design_case runs twice: once on the case as committed and
 once with its discrete design model's A matrix scaled by (1 + 1e-12), a perturbation far
 below what another BLAS or a rebuilt database changes. Columns:
-* rounds: the discount continuation's rounds (hil.design_lq.design_gains) and whether the
+* rounds: the discount continuation's rounds (rac.design_lq.design_gains) and whether the
   last one reached the prescribed decay (rho at its target);
 * last stop: why L-BFGS-B stopped in the last round (its iteration cap, convergence, or an
   abnormal line search);
 * dK1, dK2: the largest change of the gains under the perturbation, relative to the largest
   gain. A well-posed design moves by about the perturbation (1e-12). That the gains do not
-  is why `make check-generated` checks them by their cost and decay (hil.design.gain_problems);
+  is why `make check-generated` checks them by their cost and decay (rac.design.gain_problems);
 * decay: the prescribed decay rate reached on the design loops (1/s; the target is
   DESIGN_DECAY) for the committed and the perturbed run.
 """
@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize
 
-from hil import design, design_lq
+from rac import design, design_lq
 
 PERTURBATION = 1e-12
 

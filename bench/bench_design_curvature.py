@@ -4,8 +4,8 @@
 
 bench_design_convergence.py shows that a 1e-12 change of the design model moves the gains by
 2-70 %. This says why: for each case it takes the committed K1, K2, the discount
-hil.design_lq.discount gives them, and the Hessian of the summed design cost
-(hil.design_lq.total_cost) there, by central differences of its exact gradient. Columns:
+rac.design_lq.discount gives them, and the Hessian of the summed design cost
+(rac.design_lq.total_cost) there, by central differences of its exact gradient. Columns:
 * J: the cost; |g|/J: the gradient's size relative to it (0 at a converged minimum);
 * lambda max, lambda min: the Hessian's extreme eigenvalues (a negative one: not a minimum,
   the point is a saddle or on a slope);
@@ -23,7 +23,7 @@ import sys
 
 import numpy as np
 
-from hil import design, design_lq
+from rac import design, design_lq
 
 STEP = 1e-6  # central-difference step, relative to each gain (at least 1e-3 of the largest)
 FLAT = 1e-6  # an eigenvalue below FLAT * lambda max counts as flat

@@ -23,16 +23,16 @@ import dataclasses
 
 import numpy as np
 
+from ase_wire.names import DT
 from hil import metrics
-from hil.design import load_design
-from hil.rac_reference import MODE_IDENTIFYING, Params, RacReference
 from hil.scenario import case_start_m
 from plant_server.case import load_case
 from plant_server.dynamics import PlantDynamics
+from rac.design import load_design
+from rac.reference import MODE_IDENTIFYING, Params, RacReference
 
 CASES = ("damage_case1", "damage_case2", "damage_case3",
          "lco_case1", "lco_case2", "lco_case3", "lco_case4", "lco_case5")
-DT = 1.0 / 80.0
 SETTINGS = {
     "default": Params(),
     "adaptive": Params(mpe_lambda=1.0),

@@ -83,7 +83,7 @@ else()
                  "missing (the port is still built and tested against tests/fakes)")
 endif()
 
-# --- Python binding (hil/rac.py loads it with ctypes): core + design table + flat shim ---
+# --- Python binding (rac/binding.py loads it with ctypes): core + design table + flat shim ---
 if(RAC_HAVE_CORE)
   add_library(librac_py SHARED bindings/rac_py.c ${RAC_CORE_SOURCES} ${RAC_DESIGN_SOURCES})
   set_target_properties(librac_py PROPERTIES OUTPUT_NAME rac_py)

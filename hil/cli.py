@@ -12,9 +12,21 @@ Exit codes: 0 every expectation held, 1 an expectation failed, 2 bad input or ri
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
+import time
+import uuid
 from pathlib import Path
 from typing import Any
+
+from rich.console import Console
+from rich.markup import escape
+from rich.table import Table
+
+from hil import suite
+from hil.run import ROOT, RigError, RunOptions, needs_vm, run_scenario, vm_reexec
+from hil.scenario import ScenarioError, load_scenario
+from plant_server.aeroelastic import cli as models_cli
 
 
 def _fmt(v: Any) -> str:
@@ -28,10 +40,6 @@ def _fmt(v: Any) -> str:
 
 
 def print_summary(summary: dict[str, Any], out: Path) -> None:
-    from rich.console import Console
-    from rich.markup import escape
-    from rich.table import Table
-
     con = Console(stderr=False)
     verdict = "[green]PASSED[/]" if summary["passed"] else "[red]FAILED[/]"
     title = (f"{summary['scenario']}  link={summary['link']} mode={summary['mode']} "
@@ -58,9 +66,6 @@ def print_summary(summary: dict[str, Any], out: Path) -> None:
 
 
 def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
-    from hil.run import RigError, RunOptions, needs_vm, run_scenario
-    from hil.scenario import ScenarioError, load_scenario
-
     path = Path(ns.scenario)
     try:
         scn = load_scenario(path)
@@ -73,19 +78,13 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
                       reference=not ns.no_reference, iface=ns.iface)
     try:
         if needs_vm(link):
-            import shutil
-            import time
-            import uuid
-
-            from hil.run import ROOT, _vm_reexec
-
             # Only the repository is shared with the VM: run there, then copy to --out.
             final = opts.out or (ROOT / "runs" /
                                  f"{scn.scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}")
             inner = ROOT / "runs" / f".vm-{uuid.uuid4().hex[:8]}"
             argv = [a for i, a in enumerate(argv) if a != "--out" and
                     (i == 0 or argv[i - 1] != "--out")]
-            rc = _vm_reexec(opts, [*argv, "--out", str(inner)])
+            rc = vm_reexec(opts, [*argv, "--out", str(inner)])
             if inner.exists():
                 if inner.resolve() != final.resolve():
                     shutil.copytree(inner, final, dirs_exist_ok=True)
@@ -114,8 +113,6 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--iface", default="vcan0")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
-    from hil import models_cli, suite
-
     suite.add_parser(sub)
     models_cli.add_parsers(sub)
     try:
@@ -126,12 +123,8 @@ def main(argv: list[str] | None = None) -> int:
         return cmd_run(ns, args)
     if ns.cmd == "suite":
         return suite.main(ns)
-    if ns.cmd == "flutter":
-        return models_cli.cmd_flutter(ns)
-    if ns.cmd == "screen":
-        return models_cli.cmd_screen(ns)
-    if ns.cmd == "models":
-        return models_cli.cmd_models(ns)
+    if ns.cmd in models_cli.COMMANDS:
+        return models_cli.run(ns)
     return 2
 
 

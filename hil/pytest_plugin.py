@@ -31,6 +31,7 @@ or stalled process) raises :class:`hil.run.RigError`.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, Protocol
@@ -47,6 +48,8 @@ from hil.query import (
     Trip,
     run_monitors,
 )
+from hil.run import RunOptions, needs_vm, prepare_scenario, run_scenario
+from hil.timeseries import read_series
 
 
 class ScenarioResult(Record):
@@ -107,10 +110,6 @@ class ScenarioResult(Record):
 
 def load_run(out: Path) -> ScenarioResult:
     """A ScenarioResult from a run directory written by `hil run` (summary, series, events)."""
-    import json
-
-    from hil.run import read_series
-
     out = Path(out)
     summary = json.loads((out / "summary.json").read_text())
     ref = read_series(out / "open_loop") if (out / "open_loop" / "timeseries.csv").is_file() \
@@ -137,8 +136,6 @@ def _resolve(scenario: str | Path, root: Path) -> Path:
 
 @pytest.fixture
 def hil_run(request: pytest.FixtureRequest, tmp_path: Path) -> RunScenario:
-    from hil.run import RunOptions, needs_vm, prepare_scenario, run_scenario
-
     counter = {"n": 0}
 
     def _run(scenario: str | Path, *, link: str | None = None, mode: str | None = None,

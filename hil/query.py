@@ -48,9 +48,11 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from ase_wire import can_codec
+from ase_wire.can_codec import signal_range
+from ase_wire.names import DT, SENSORS, SURFACES
 from hil import metrics
 
-DT = 1.0 / 80.0
 EPS = 1e-9
 Float = NDArray[np.float64]
 Bool = NDArray[np.bool_]
@@ -773,28 +775,15 @@ class CounterRise:
                      f"{_num(v[i])} (expected no {self.what})")
 
 
-def _bound(x: float | None, default: float) -> float:
-    return default if x is None else float(x)
-
-
 def _default_ranges() -> dict[str, tuple[float, float]]:
-    """Sensor ranges of the DBC and surface ranges of the contract's command signal."""
-    try:
-        from hil.links.can_codec import database
-
-        db = database()
-        tip = db.get_message_by_name("SENSOR_TIP").get_signal_by_name("TipAccelLE")
-        fus = db.get_message_by_name("SENSOR_FUS").get_signal_by_name("FusRoll")
-        cmd = db.get_message_by_name("SURFACE_CMD").get_signal_by_name("AilCmd")
-        rt = (_bound(tip.minimum, -math.inf), _bound(tip.maximum, math.inf))
-        rf = (_bound(fus.minimum, -math.inf), _bound(fus.maximum, math.inf))
-        rc = (_bound(cmd.minimum, -math.inf), _bound(cmd.maximum, math.inf))
-    except Exception:  # the ranges are a convenience; the DBC is the source when present
-        rt, rf, rc = (-32.768, 32.767), (-163.84, 163.835), (-25.6, 25.5875)
-    out = {"y.tip_accel_le": rt, "y.tip_accel_te": rt, "y.fus_roll": rf, "y.fus_yaw": rf}
-    for s in ("ail", "tef", "ilef", "olef"):
-        out[f"u.{s}.cmd"] = rc
-        out[f"u.{s}.pos"] = rc
+    """Sensor ranges of the DBC and each surface's command range (for its command and its
+    position): read from contracts/ase_hil.dbc, the one source (a broken DBC fails here,
+    loudly, as it fails the links)."""
+    out = {f"y.{n}": signal_range(*can_codec.SENSOR_SIGNALS[n]) for n in SENSORS}
+    for s in SURFACES:
+        rng = signal_range(*can_codec.COMMAND_SIGNALS[s])
+        out[f"u.{s}.cmd"] = rng
+        out[f"u.{s}.pos"] = rng
     return out
 
 

@@ -16,11 +16,11 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ase_wire.names import DT
 from plant_server.case import AseCase
 from plant_server.dynamics import PlantDynamics
 
 Array = NDArray[np.float64]
-DT = 1.0 / 80.0
 RIGID_SENSORS = ("fus_roll", "fus_yaw")   # the fuselage attitudes (deg)
 
 

@@ -21,6 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ase_wire.names import DT
 from hil import metrics
 from hil.timeseries import SURFACES
 
@@ -61,11 +62,10 @@ _PLOT_CAPTIONS = {
                     "9.x, the rigid-body case).",
 }
 
-DT = 1.0 / 80.0
 """The plant's sample time (80 Hz)."""
 
 ENVELOPE_WINDOW_S = 0.25
-"""The envelope of the rig's metrics (hil.run.compute_metrics): the trailing 0.25 s peak."""
+"""The envelope of the rig's metrics (hil.judge.compute_metrics): the trailing 0.25 s peak."""
 
 MODE_NAMES = ("off", "armed", "identifying", "active", "logged off", "fault")
 """CTRL_STATUS.Mode values 0..5 (firmware_c/include/rac/rac_types.h)."""

@@ -50,7 +50,6 @@ case's roll/yaw FCS; the report's section 9.1 ASE-alone run). A ``stick`` event 
 
 from __future__ import annotations
 
-import math
 import re
 import tomllib
 from collections.abc import Iterable, Mapping, Sequence
@@ -67,7 +66,11 @@ from pydantic import (
     model_validator,
 )
 
-DT = 1.0 / 80.0
+from ase_wire import events
+from ase_wire.names import DT, sample_of
+from hil.timeseries import known_columns
+from plant_server.case import load_case_ref
+
 SURFACE_NAMES: tuple[str, ...] = ("ail", "tef", "ilef", "olef")
 SENSOR_NAMES: tuple[str, ...] = ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")
 
@@ -253,20 +256,15 @@ Event = Annotated[
     Field(discriminator="kind"),
 ]
 
-EVENT_KINDS: tuple[str, ...] = (
-    "damage", "store_change", "impulse", "doublet", "gust", "stick", "sensor_dropout",
-    "noise_burst", "bias", "actuator_stuck", "loss_of_effectiveness", "can_error_frames",
-    "bus_silence", "controller_kill", "controller_restart", "pilot_disengage", "pilot_engage",
-)
-CONTROLLER_EVENT_KINDS = frozenset({"controller_kill", "controller_restart",
-                                    "pilot_disengage", "pilot_engage"})
+EVENT_KINDS = events.EVENT_KINDS
+CONTROLLER_EVENT_KINDS = events.CONTROLLER_KINDS
 """Events acting on the controller (skipped in the open-loop reference run)."""
-CAN_ONLY_EVENT_KINDS = frozenset({"can_error_frames"})
+CAN_ONLY_EVENT_KINDS = events.CAN_ONLY_KINDS
 
 
 def event_sample(t: float) -> int:
     """Sample index k at which an event at plant time t acts (the first k with k*dt >= t)."""
-    return max(0, math.ceil(t / DT - 1e-6))
+    return sample_of(t)
 
 
 def duration_samples(duration_s: float) -> int:
@@ -483,24 +481,13 @@ def resolve_case_ref(ref: str, base_dir: Path) -> str:
     return ref
 
 
-def _load_case_ref(ref: str) -> Any:
-    import json
-
-    from plant_server.case import AseCase, load_case
-
-    if ref.endswith(".json"):
-        with open(ref) as fh:
-            return AseCase.from_json(json.load(fh))
-    return load_case(ref)
-
-
 def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], str]]:
     hdr = scn.scenario
     cases: dict[str, Any] = {}
 
     def case(ref: str) -> Any:
         if ref not in cases:
-            cases[ref] = _load_case_ref(ref)
+            cases[ref] = load_case_ref(ref)
         return cases[ref]
 
     try:
@@ -561,9 +548,9 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
             yield ("expect", i, "after"), (f"'{e.after}' is neither 'switch_on' nor the kind of "
                                            "an event of this scenario (or '<kind>_end' of one "
                                            "with a duration)")
-        if e.signal is not None and e.signal not in _columns():
+        if e.signal is not None and e.signal not in known_columns():
             yield ("expect", i, "signal"), (f"no column {e.signal!r} in the time series (see "
-                                            "hil.run.known_columns())")
+                                            "hil.timeseries.known_columns())")
         if e.kind == "rigid_body_match" and e.reference == "rbf_baseline":
             if getattr(base, "fcs_k", None) is None:
                 yield ("expect", i, "reference"), (
@@ -572,15 +559,9 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
                 yield ("expect", i, "signal"), ("rbf_baseline has the fuselage attitudes only: "
                                                 "'y.fus_roll' or 'y.fus_yaw'")
         elif e.kind == "rigid_body_match" and e.reference != "open_loop" \
-                and e.reference not in _columns():
+                and e.reference not in known_columns():
             yield ("expect", i, "reference"), (f"'{e.reference}' is neither 'open_loop', "
                                                "'rbf_baseline' nor a column of the time series")
-
-
-def _columns() -> tuple[str, ...]:
-    from hil.run import known_columns
-
-    return known_columns()
 
 
 def _check(scn: Scenario) -> None:

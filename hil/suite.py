@@ -4,7 +4,7 @@
               [--mode lockstep|realtime] [--no-reference] [--iface IF]
 
 Every ``*.toml`` under each DIR (recursively) and every FILE is one run of `hil run`: its own
-worker process, its own loopback ports (leased collision-free, see hil/run.py) and its own
+worker process, its own loopback ports (leased collision-free, see hil/ports.py) and its own
 directory ``OUT/<path relative to the common folder, without .toml>/`` with summary.json,
 timeseries.csv, recording.mcap, report.html, plots/. The suite writes ``OUT/index.html``
 (linking every run's report), ``OUT/junit.xml`` (or --junit FILE) and ``OUT/results.json``.
@@ -42,6 +42,21 @@ from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
+
+from rich.console import Console
+from rich.progress import (
+    BarColumn,
+    Progress,
+    SpinnerColumn,
+    TaskProgressColumn,
+    TextColumn,
+    TimeElapsedColumn,
+)
+from rich.table import Table
+
+from hil import vmlane
+from hil.run import ENV_IN_VM, RigError, RunOptions, needs_vm, run_scenario
+from hil.scenario import ScenarioError, load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 INDEX_METRICS = ("switch_on_t_s", "identification_time_s", "suppression_time_s",
@@ -132,9 +147,6 @@ def _ids(files: list[Path]) -> list[str]:
 
 def plan(files: list[Path], ns: argparse.Namespace, out: Path) -> list[Spec]:
     """Validate every file and decide how it runs (native, VM, skipped, bad input)."""
-    from hil.run import needs_vm
-    from hil.scenario import ScenarioError, load_scenario
-
     specs = []
     for f, rid in zip(files, _ids(files), strict=True):
         spec = Spec(id=rid, path=str(f), out=str(out / rid), reference=not ns.no_reference,
@@ -162,9 +174,6 @@ def plan(files: list[Path], ns: argparse.Namespace, out: Path) -> list[Spec]:
 
 def _run_one(spec: Spec, progress_q: Any) -> Spec:
     """Worker process: fly one scenario (open-loop reference + closed loop)."""
-    from hil.run import RigError, RunOptions, run_scenario
-    from hil.scenario import ScenarioError
-
     phases = ["open-loop", "closed-loop"] if spec.reference else ["closed-loop"]
     last = [-1.0]
 
@@ -206,9 +215,6 @@ def _run_one(spec: Spec, progress_q: Any) -> Spec:
 def _run_vm_group(specs: list[Spec], ns: argparse.Namespace, out: Path,
                   jobs: int) -> list[Spec]:
     """Run the can-link specs inside one VM (this command, there), then copy the outputs."""
-    from hil import vmlane
-    from hil.run import ENV_IN_VM
-
     inner = ROOT / "runs" / f".vm-suite-{uuid.uuid4().hex[:8]}"
     cmd = [str(ROOT / ".venv" / "bin" / "python"), "-m", "hil.suite", *[s.path for s in specs],
            "--out", str(inner), "--jobs", str(jobs), "--link", "can", "--in-vm",
@@ -248,16 +254,6 @@ class _Display:
     """rich progress: one bar per run (plant time recorded) and one for the suite."""
 
     def __init__(self, specs: list[Spec]) -> None:
-        from rich.console import Console
-        from rich.progress import (
-            BarColumn,
-            Progress,
-            SpinnerColumn,
-            TaskProgressColumn,
-            TextColumn,
-            TimeElapsedColumn,
-        )
-
         self.console = Console(stderr=True)
         self.progress = Progress(SpinnerColumn(), TextColumn("{task.description}"),
                                  BarColumn(), TaskProgressColumn(), TimeElapsedColumn(),
@@ -476,9 +472,6 @@ seconds (switch-on from the start, identification and suppression after switch-o
 
 
 def print_table(specs: list[Spec], out: Path) -> None:
-    from rich.console import Console
-    from rich.table import Table
-
     con = Console()
     tab = Table(title=f"hil suite: {out}")
     for col in ("scenario", "link", "result", "switch-on", "ident.", "suppr.", "max tip g",

@@ -1,4 +1,6 @@
-"""``timeseries.csv``: one row per 80 Hz sample, fixed columns, deterministic text.
+"""The time-series schema of a run: ``timeseries.csv`` (one row per 80 Hz sample, fixed
+columns, deterministic text), ``timing.csv`` (the wall-clock columns), ``events.csv``, and
+the derived signals expectations may name.
 
 Cell format: floats are written with ``repr`` (shortest text that reads back to the
 same double, so the file is exact and byte-identical for identical runs), integers as
@@ -16,8 +18,8 @@ from typing import Any
 
 import numpy as np
 
-SURFACES: tuple[str, ...] = ("ail", "tef", "ilef", "olef")
-SENSORS: tuple[str, ...] = ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")
+from ase_wire.names import DT, SENSORS, SURFACES, TIP_SENSORS
+from hil import metrics
 
 # (column, path into the sample payload)
 _LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
@@ -108,3 +110,92 @@ def read_timeseries_csv(path: str | Path) -> dict[str, np.ndarray]:
         else:
             out[name] = arr
     return out
+
+
+# ----------------------------------------------------------------------------- a run's files
+
+EXTRA_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
+    *((f"u.{s}.rate", ("u_rate", s)) for s in SURFACES),
+    *((f"u.{s}.in", ("u_in", s)) for s in SURFACES),
+    *((f"ctrl.{c}", ("ctrl", c)) for c in ("crc_errors", "counter_errors", "rx_errors",
+                                             "sensor_timeouts")),
+    ("ctrl.case_id", ("ctrl", "case_id")),
+    ("link.sensor_sent", ("link", "sensor_sent")),
+    ("link.sensor_valid", ("link", "sensor_valid")),
+    ("link.rx_errors", ("link", "rx_errors")),
+    ("fault.active", ("fault", "active")),
+    ("fault.controller_down", ("fault", "controller_down")),
+    ("fault.gust_mps", ("fault", "gust_mps")),
+    ("pilot.stick_in", ("pilot", "stick_in")),
+    ("ev.count", ("ev",)),
+)
+"""Columns appended to timeseries.csv after COLUMNS (all deterministic in
+lockstep): surface rates (deg/s) and actuator inputs (controller command after the
+effectiveness loss plus excitations), the controller's status counters, whether the sensor
+frame went out and its validity mask, the plant side's receive errors, the number of faults
+in force, the gust velocity, the roll stick, and the number of timeline events at the sample
+(the events themselves: summary.json "events", events.csv)."""
+TIMING_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("t", ("t",)), ("k", ("k",)),
+    ("ctrl.step_time_us", ("ctrl", "step_time_us")),
+    ("ctrl.step_time_max_us", ("ctrl", "step_time_max_us")),
+    ("ctrl.deadline_misses", ("ctrl", "deadline_misses")),
+    ("link.cmd_latency_us", ("link", "cmd_latency_us")),
+)
+"""timing.csv: the wall-clock dependent columns, kept out of the deterministic series."""
+DERIVED = ("tip", "tip_env")
+"""Derived signals expectations can name: max(|tip LE|, |tip TE|) and its 0.25 s envelope."""
+
+
+def known_columns() -> tuple[str, ...]:
+    """Every column a scenario's expectations may name (recorded or derived)."""
+    return (*COLUMNS, *(c for c, _ in EXTRA_LAYOUT), *(c for c, _ in TIMING_LAYOUT[2:]),
+            *DERIVED)
+
+
+def write_series(samples: list[dict[str, Any]], events: list[dict[str, Any]], out: Path) -> int:
+    """timeseries.csv (hil.timeseries columns + EXTRA_LAYOUT), timing.csv and events.csv."""
+    path = out / "timeseries.csv"
+    n = write_timeseries_csv(samples, path)
+    lines = path.read_text(encoding="ascii").splitlines()
+    extra_head = ",".join(c for c, _ in EXTRA_LAYOUT)
+    rows = [lines[0] + "," + extra_head]
+    for line, smp in zip(lines[1:], samples, strict=True):
+        rows.append(line + "," + ",".join(format_cell(lookup(smp, p), c)
+                                          for c, p in EXTRA_LAYOUT))
+    path.write_text("\n".join(rows) + "\n", encoding="ascii")
+    with (out / "timing.csv").open("w", encoding="ascii") as fh:
+        fh.write(",".join(c for c, _ in TIMING_LAYOUT) + "\n")
+        for smp in samples:
+            fh.write(",".join(format_cell(lookup(smp, p), c) for c, p in TIMING_LAYOUT)
+                     + "\n")
+    with (out / "events.csv").open("w", encoding="utf-8") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(["t", "k", "kind", "source", "detail"])
+        for ev in events:
+            w.writerow([format_cell(ev.get("t")), ev.get("k", ""), ev.get("kind", ""),
+                        ev.get("source", "plant"), ev.get("detail", "")])
+    return n
+
+
+def read_series(out: Path) -> dict[str, np.ndarray]:
+    """timeseries.csv with timing.csv's columns merged in (same samples)."""
+    ts = read_timeseries_csv(out / "timeseries.csv")
+    tpath = out / "timing.csv"
+    if tpath.is_file():
+        tm = read_timeseries_csv(tpath)
+        if tm["k"].shape == ts["k"].shape and np.array_equal(tm["k"], ts["k"]):
+            for c, v in tm.items():
+                ts.setdefault(c, v)
+    return ts
+
+
+def column(ts: Mapping[str, np.ndarray], name: str) -> np.ndarray:
+    """A recorded column or a derived one (`tip`, `tip_env`); KeyError names the known ones."""
+    if name in ts:
+        return np.asarray(ts[name], dtype=float)
+    if name in ("tip", "tip_env"):
+        tip = np.maximum(np.abs(ts[f"y.{TIP_SENSORS[0]}"]), np.abs(ts[f"y.{TIP_SENSORS[1]}"]))
+        return tip if name == "tip" else metrics.envelope(tip, DT, 0.25)
+    raise KeyError(f"no column {name!r} in the time series (known: "
+                   f"{', '.join([*ts, *DERIVED])})")

@@ -23,8 +23,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-SURFACES: tuple[str, ...] = ("ail", "tef", "ilef", "olef")
-SENSORS: tuple[str, ...] = ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")
+from ase_wire.names import SENSORS, SURFACES
+
 DATA_DIR = Path(__file__).resolve().parent / "data" / "models"
 
 Array = NDArray[np.float64]
@@ -242,6 +242,16 @@ def load_case(name: str, data_dir: Path | None = None) -> AseCase:
         raise FileNotFoundError(f"no model case {name!r} in {path.parent} (known: {known})")
     with path.open() as fh:
         return AseCase.from_json(json.load(fh))
+
+
+def load_case_ref(ref: str) -> AseCase:
+    """A case by database name, or from a case JSON file (a path ending in .json; a
+    relative path is taken as it is, from the working directory: callers that read it
+    from a file resolve it against that file's folder first)."""
+    if ref.endswith(".json"):
+        with open(ref) as fh:
+            return AseCase.from_json(json.load(fh))
+    return load_case(ref)
 
 
 def save_case(case: AseCase, data_dir: Path | None = None) -> Path:

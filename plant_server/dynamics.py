@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import expm
+from scipy.linalg import expm, solve_discrete_lyapunov
 
 from plant_server.aeroelastic.statespace import least_stable
 from plant_server.case import FRICTION_ZETA_MAX, AseCase
@@ -291,8 +291,6 @@ class DrydenGust:
 
     def __init__(self, intensity_m_s: float, scale_length_m: float, speed_mps: float, dt: float,
                  rng: np.random.Generator) -> None:
-        from scipy.linalg import solve_discrete_lyapunov
-
         if not (intensity_m_s > 0 and scale_length_m > 0 and speed_mps > 0 and dt > 0):
             raise ValueError("Dryden gust: intensity, scale length, speed and dt must be > 0")
         tau = scale_length_m / speed_mps

@@ -15,13 +15,13 @@ realtime: the plant runs its own 80 Hz clock; a command echoing k that arrives b
   k+1 is applied, otherwise the last one is held (counted stale), and after
   `neutral_after_missed` misses in a row the surfaces are commanded to neutral.
 
-The timeline (see hil/scenario.py for the kinds): events act at the first sample k with
-k dt >= t, before that sample is taken, and each start (and end, as `<kind>_end`) is published
-as a telemetry event with its sample. Per sample, in order: events; sensing with the sensor
-faults; CAN error frames; the sensor frames (none during bus silence); the command wait (none
-during bus silence or while the controller is killed: nobody would answer, so lockstep does
-not wait - it keeps integrating with the last command, or neutral for a killed controller);
-the actuator faults and excitations; the step.
+The timeline (ase_wire/events.py has the kinds, hil/scenario.py their fields): events act at
+the first sample k with k dt >= t, before that sample is taken, and each start (and end, as
+`<kind>_end`) is published as a telemetry event with its sample. Per sample, in order: events;
+sensing with the sensor faults; CAN error frames; the sensor frames (none during bus silence);
+the command wait (none during bus silence or while the controller is killed: nobody would
+answer, so lockstep does not wait - it keeps integrating with the last command, or neutral for
+a killed controller); the actuator faults and excitations; the step.
 
 Ground station: the runner engages the controller, then hands its MAVLink ground-station
 port to the plant, which then receives the controller's status (with its CRC, counter and
@@ -38,24 +38,30 @@ import json
 import socket
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from plant_server.case import SENSORS, SURFACES, AseCase, load_case
+from ase_wire.events import CASE_SWITCH_KINDS, CONTROLLER_KINDS, EVENTS, INTERVAL_KINDS
+from ase_wire.ground_station import GroundStation
+from ase_wire.names import (
+    DT,
+    MODE_ACTIVE,
+    MODE_IDENTIFYING,
+    SENSORS,
+    SENSORS_VALID_ALL,
+    STATUS_COUNTERS,
+    SURFACES,
+    mode_name,
+    sample_of,
+)
+from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
+from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
+from ase_wire.telemetry import TelemetryPublisher
+from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
-
-DT = 1.0 / 80.0
-CAN_ERR_FLAG = 0x20000000
-CAN_ERR_INJECTED = 0x088       # CAN_ERR_PROT | CAN_ERR_BUSERROR: a protocol/bus error
-INTERVAL_KINDS = frozenset({"impulse", "doublet", "gust", "stick", "sensor_dropout",
-                            "noise_burst", "bias", "actuator_stuck", "loss_of_effectiveness",
-                            "can_error_frames", "bus_silence"})
-CONTROLLER_KINDS = frozenset({"controller_kill", "controller_restart", "pilot_disengage",
-                              "pilot_engage"})
-STATUS_COUNTERS = ("crc_errors", "counter_errors", "rx_errors", "sensor_timeouts")
 
 
 @dataclass
@@ -63,7 +69,7 @@ class LoopStats:
     commands_fresh: int = 0
     commands_stale: int = 0
     commands_missing: int = 0
-    latency_us: list[float] | None = None
+    latency_us: list[float] = field(default_factory=list)
     overruns: int = 0
     samples_silent: int = 0
     samples_controller_down: int = 0
@@ -71,27 +77,11 @@ class LoopStats:
     error_frames_failed: int = 0
 
 
-def load_case_ref(ref: str) -> AseCase:
-    """A case by database name, or from a case JSON file (a path ending in .json)."""
-    if ref.endswith(".json"):
-        with open(ref) as fh:
-            return AseCase.from_json(json.load(fh))
-    return load_case(ref)
-
-
-def _make_link(cfg: dict[str, Any]) -> Any:
-    kind = cfg["link"]["kind"]
-    if kind == "can":
-        from hil.links.plant_link import CanPlantLink
-
-        return CanPlantLink(cfg["link"]["iface"])
-    if kind == "mavlink":
-        from hil.links.plant_link import MavPlantLink
-
-        lk = cfg["link"]
-        return MavPlantLink(("127.0.0.1", int(lk["plant_port"])),
-                            ("127.0.0.1", int(lk["controller_port"])))
-    raise ValueError(f"unknown link kind {kind!r}")
+def _make_link(cfg: PlantConfig) -> PlantLink:
+    lk = cfg.link
+    if isinstance(lk, CanLinkConfig):
+        return CanPlantLink(lk.iface)
+    return MavPlantLink(("127.0.0.1", lk.plant_port), ("127.0.0.1", lk.controller_port))
 
 
 def _echo_matches(echo: int, k: int, modulus: int) -> bool:
@@ -99,90 +89,6 @@ def _echo_matches(echo: int, k: int, modulus: int) -> bool:
 
 
 # ----------------------------------------------------------------------------- helpers
-
-class GroundStation:
-    """The plant's end of the MAVLink ground-station link (the port the runner engaged from)."""
-
-    def __init__(self, port: int, controller_port: int, status_modulus: int) -> None:
-        from hil.links.mavlink_codec import COMPID_GCS, SYSID_GCS, MavEndpoint
-
-        self.ep = MavEndpoint(("127.0.0.1", port), ("127.0.0.1", controller_port), SYSID_GCS,
-                              COMPID_GCS)
-        self.modulus = status_modulus
-        self.counters = {n: 0 for n in STATUS_COUNTERS}
-        self.step_time_max_us: float | None = None
-        self.id_error: float | None = None
-        self.last_sample: int | None = None
-        self.heartbeats = 0
-        self.statuses = 0
-        self.status_waits_missed = 0
-        self._acks: list[Any] = []
-
-    def _take(self, msgs: list[Any]) -> None:
-        for m in msgs:
-            kind = m.get_type()
-            if kind == "ASE_CTRL_STATUS":
-                self.statuses += 1
-                self.last_sample = int(m.sample)
-                for n in STATUS_COUNTERS:
-                    self.counters[n] = int(getattr(m, n))
-                self.step_time_max_us = float(m.step_time_max_us)
-                self.id_error = float(m.id_error)
-            elif kind == "HEARTBEAT":
-                self.heartbeats += 1
-            elif kind == "COMMAND_ACK":
-                self._acks.append(m)
-
-    def drain(self, timeout_s: float = 0.0) -> None:
-        self._take(self.ep.poll(timeout_s))
-
-    def wait_status(self, k: int, timeout_s: float) -> bool:
-        """Drain until the status of sample k is in (bounded); True if it came."""
-        want = k % self.modulus
-        deadline = time.monotonic() + timeout_s
-        self.drain(0.0)
-        while self.last_sample != want:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                self.status_waits_missed += 1
-                return False
-            self.drain(left)
-        return True
-
-    def wait_heartbeat(self, timeout_s: float) -> bool:
-        seen = self.heartbeats
-        deadline = time.monotonic() + timeout_s
-        while self.heartbeats == seen:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                return False
-            self.drain(min(left, 0.1))
-        return True
-
-    def engage(self, engage: bool, timeout_s: float) -> str:
-        """MAV_CMD_ASE_ENGAGE (1 engage, 0 pilot disengage); the outcome in words."""
-        from hil.generated import ase_hil_mavlink as mav
-        from hil.links.mavlink_codec import SYSID_CONTROLLER
-
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            self._acks.clear()
-            self.ep.send(self.ep.mav.command_long_encode(SYSID_CONTROLLER, 0,
-                                                         mav.MAV_CMD_ASE_ENGAGE, 0,
-                                                         1.0 if engage else 0.0,
-                                                         0, 0, 0, 0, 0, 0))
-            t_resend = min(deadline, time.monotonic() + 0.5)
-            while time.monotonic() < t_resend:
-                self.drain(min(0.05, max(t_resend - time.monotonic(), 0.0)))
-                for a in self._acks:
-                    if a.command == mav.MAV_CMD_ASE_ENGAGE:
-                        ok = a.result == mav.MAV_RESULT_ACCEPTED
-                        return "accepted" if ok else f"refused (result {a.result})"
-        return f"not acknowledged within {timeout_s:g} s"
-
-    def close(self) -> None:
-        self.ep.close()
-
 
 class RigControl:
     """Requests to the runner, which owns the controller process (kill, restart)."""
@@ -222,12 +128,6 @@ class Active:
         return self.k0 <= k and (self.k1 is None or k < self.k1)
 
 
-def _sample_of(t: float) -> int:
-    import math
-
-    return max(0, math.ceil(t / DT - 1e-6))
-
-
 def _describe(ev: dict[str, Any]) -> str:
     skip = {"t", "kind", "index"}
     parts = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
@@ -238,44 +138,44 @@ def _describe(ev: dict[str, Any]) -> str:
 # ----------------------------------------------------------------------------- server
 
 class PlantServer:
-    def __init__(self, cfg: dict[str, Any]) -> None:
+    def __init__(self, cfg: PlantConfig) -> None:
         self.cfg = cfg
-        self.case = load_case_ref(cfg["case"])
-        seed = int(cfg["seed"])
-        self.dyn = PlantDynamics(self.case, DT, n_sub=int(cfg.get("n_sub", 16)),
-                                 rng=np.random.default_rng(seed),
-                                 noise=bool(cfg.get("sensor_noise", True)))
+        self.case = load_case_ref(cfg.case)
+        seed = cfg.seed
+        self.dyn = PlantDynamics(self.case, DT, n_sub=cfg.n_sub,
+                                 rng=np.random.default_rng(seed), noise=cfg.sensor_noise)
         self.fault_rng = np.random.default_rng([seed, 0xFA17])
         # Initial disturbance: wing-tip LE displacement (m) per mode, and of the critical mode.
         tip = np.zeros(self.case.n_modes)
-        init = cfg.get("initial_modal_m", [])
+        init = cfg.initial_modal_m
+        if len(init) > self.case.n_modes:
+            raise ValueError(f"initial_modal_m: {len(init)} amplitudes, case {self.case.name} "
+                             f"has {self.case.n_modes} modes")
         tip[:len(init)] = init
         self.dyn.set_modal_state(tip / self.case.mode_tip_m, np.zeros(self.case.n_modes))
-        crit = float(cfg.get("initial_critical_m", 0.0))
-        if crit:
-            self.dyn.z[:self.case.n_states] += self.dyn.critical_mode_state(crit)
-        self.n_samples = round(float(cfg["duration_s"]) / DT)
-        self.mode = cfg["mode"]
-        self.open_loop = bool(cfg.get("open_loop", False))
-        self.fcs = bool(cfg.get("fcs", True))   # the case's baseline FCS (if it has one)
-        self.link_kind = cfg["link"]["kind"]
-        self.timeout = float(cfg.get("lockstep_timeout_s", 2.0))
-        self.events = self._parse_events(cfg.get("events", []))
+        if cfg.initial_critical_m:
+            self.dyn.z[:self.case.n_states] += self.dyn.critical_mode_state(
+                cfg.initial_critical_m)
+        self.n_samples = round(cfg.duration_s / DT)
+        self.mode = cfg.mode
+        self.open_loop = cfg.open_loop
+        self.fcs = cfg.fcs   # the case's baseline FCS (if it has one)
+        self.link_kind = cfg.link.kind
+        self.timeout = cfg.lockstep_timeout_s
+        self.events = self._parse_events(cfg.events)
         self.pending = list(self.events)
         self.active: list[Active] = []
-        from hil.telemetry import TelemetryPublisher
-
-        self.tel = TelemetryPublisher(cfg["run_id"], cfg["zenoh_connect"])
+        self.tel = TelemetryPublisher(cfg.run_id, cfg.zenoh_connect)
         self.link = _make_link(cfg)
         self.gcs: GroundStation | None = None
-        gcs = cfg.get("gcs")
-        if gcs:
-            self.gcs = GroundStation(int(gcs["port"]), int(gcs["controller_port"]),
+        if cfg.gcs is not None:
+            # the CAN status frame carries the sample counter's low 16 bits
+            self.gcs = GroundStation(cfg.gcs.port, cfg.gcs.controller_port,
                                      256 * 256 if self.link_kind == "can" else 1 << 32)
         self.rig: RigControl | None = None
-        if cfg.get("rig_fd") is not None:
-            self.rig = RigControl(int(cfg["rig_fd"]), float(cfg.get("rig_timeout_s", 30.0)))
-        self.stats = LoopStats(latency_us=[])
+        if cfg.rig_fd is not None:
+            self.rig = RigControl(cfg.rig_fd, cfg.rig_timeout_s)
+        self.stats = LoopStats()
         self.ctrl: dict[str, Any] = {"mode": 0, "id_state": 0, "case_id": 0, "id_error": None,
                                      "step_time_us": None, "deadline_misses": 0,
                                      **{n: 0 for n in STATUS_COUNTERS}}
@@ -290,12 +190,12 @@ class PlantServer:
         out = []
         for i, ev in enumerate(raw):
             kind = ev.get("kind")
-            if not isinstance(kind, str):
-                raise ValueError(f"event {i}: no kind")
+            if kind not in EVENTS:
+                raise ValueError(f"event {i}: unknown kind {kind!r}")
             ev = dict(ev)
             ev.setdefault("index", i)
-            ev["_k"] = _sample_of(float(ev["t"]))
-            if kind in ("damage", "store_change"):
+            ev["_k"] = sample_of(float(ev["t"]))
+            if kind in CASE_SWITCH_KINDS:
                 target = load_case_ref(str(ev["case"]))
                 if target.n_states != self.case.n_states:
                     raise ValueError(f"event {i}: case {target.name} has {target.n_states} "
@@ -310,9 +210,9 @@ class PlantServer:
                                  f"baseline FCS, which {why}")
             if kind in CONTROLLER_KINDS and not self.open_loop:
                 need = "rig_fd" if kind.startswith("controller_") else "gcs"
-                if self.cfg.get(need) is None:
+                if getattr(self.cfg, need) is None:
                     raise ValueError(f"event {i}: {kind} needs '{need}' in the configuration")
-            if kind == "can_error_frames" and self.link_kind != "can":
+            if EVENTS[kind].can_only and self.link_kind != "can":
                 raise ValueError(f"event {i}: can_error_frames needs the can link")
             out.append(ev)
         return sorted(out, key=lambda e: (e["_k"], e["index"]))
@@ -333,11 +233,11 @@ class PlantServer:
             return
         mode = int(self.ctrl["mode"])
         if mode != self.last_mode:
-            names = ["off", "armed", "identifying", "active", "logged_off", "fault"]
-            label = names[mode] if 0 <= mode < len(names) else str(mode)
+            label = mode_name(mode)
             # switch-on: armed (or logged off) -> identifying, or straight to active when the
             # initial model already predicts within 5 % in the switch-on step
-            on = mode in (2, 3) and self.last_mode in (1, 4)
+            on = mode in (MODE_IDENTIFYING, MODE_ACTIVE) and mode_name(self.last_mode) in (
+                "armed", "logged_off")
             self._event(k, "switch_on" if on else f"mode_{label}", f"controller mode {label}")
             self.last_mode = mode
 
@@ -387,7 +287,7 @@ class PlantServer:
         return vals
 
     def _sensor_faults(self, k: int, y: dict[str, float]) -> tuple[dict[str, float], int]:
-        valid = 0xF
+        valid = SENSORS_VALID_ALL
         for a in self.active:
             if not a.on(k):
                 continue
@@ -405,49 +305,26 @@ class PlantServer:
 
     def _wire(self, k: int, y: dict[str, float], valid: int, send: bool) -> dict[str, float]:
         """Put sample k on the link (unless `send` is False); the values as on the wire."""
-        if send and valid == 0xF:
-            vals: dict[str, float] = self.link.send_sensors(k, k * DT, y)
-            return vals
-        if self.link_kind == "can":
-            from hil.links import can_codec
-
-            frames = can_codec.encode_sensors(k, y, valid)
-            if send:
-                import can
-
-                for can_id, data in frames:
-                    self.link.bus.send(can.Message(arbitration_id=can_id, data=data,
-                                                   is_extended_id=False))
-            return can_codec.decode_sensor_values(dict(frames))
-        vals = {n: float(np.float32(y[n])) for n in SENSORS}
         if send:
-            msg = self.link.ep.mav.ase_hil_sensor_encode(
-                round(k * DT * 1e6), k, vals["tip_accel_le"], vals["tip_accel_te"],
-                vals["fus_roll"], vals["fus_yaw"], valid)
-            self.link.ep.send(msg)
-        return vals
+            return self.link.send_sensors(k, y, valid)
+        return self.link.wire_values(k, y, valid)
 
     def _error_frames(self, k: int, n: int) -> None:
-        import can
-
-        for _ in range(n):
-            try:
-                self.link.bus.send(can.Message(arbitration_id=CAN_ERR_INJECTED,
-                                               is_error_frame=True, is_extended_id=False,
-                                               dlc=8, data=bytes(8)))
-                self.stats.error_frames_sent += 1
-            except can.CanError as exc:
-                if self.stats.error_frames_failed == 0:
-                    self._event(k, "can_error_frames_failed", f"send failed: {exc}")
-                self.stats.error_frames_failed += 1
+        failed, why = self.link.send_error_frames(n)
+        self.stats.error_frames_sent += n - failed
+        if failed and self.stats.error_frames_failed == 0:
+            self._event(k, "can_error_frames_failed", why or "send failed")
+        self.stats.error_frames_failed += failed
 
     # ------------------------------------------------------------------ the timeline
 
     def _controller_event(self, k: int, ev: dict[str, Any]) -> str:
         kind = ev["kind"]
-        slow = float(self.cfg.get("slow_factor", 1.0))
+        slow = self.cfg.slow_factor
+        # _parse_events refused controller events without rig_fd / gcs (closed loop)
         if kind == "controller_kill":
-            assert self.rig is not None
+            if self.rig is None:
+                raise RuntimeError("controller_kill: no rig control channel")
             rep = self.rig.request("kill", k)
             self.controller_down = True
             if self.gcs is not None:
@@ -458,20 +335,22 @@ class PlantServer:
             self.last_mode = -1
             return str(rep.get("detail", "killed"))
         if kind == "controller_restart":
-            assert self.rig is not None and self.gcs is not None
+            if self.rig is None or self.gcs is None:
+                raise RuntimeError("controller_restart: no rig control channel or ground station")
             rep = self.rig.request("restart", k)
             if not self.gcs.wait_heartbeat(10.0 * slow):
                 raise RuntimeError(f"restarted controller ({rep.get('detail')}) sent no "
                                    f"heartbeat to the ground station within {10 * slow:g} s")
             detail = str(rep.get("detail", "restarted"))
             if ev.get("engage", True):
-                detail += f"; engage {self.gcs.engage(True, 10.0 * slow)}"
+                detail += f"; engage {self.gcs.engage(True, 10.0 * slow)[1]}"
             self.controller_down = False
             return detail
-        assert self.gcs is not None
+        if self.gcs is None:
+            raise RuntimeError(f"{kind}: no ground station")
         if self.controller_down:
             return "not sent: the controller is killed"
-        return self.gcs.engage(kind == "pilot_engage", max(self.timeout, 2.0))
+        return self.gcs.engage(kind == "pilot_engage", max(self.timeout, 2.0))[1]
 
     def _start(self, k: int, ev: dict[str, Any]) -> None:
         kind = ev["kind"]
@@ -483,7 +362,7 @@ class PlantServer:
                             **extra)
                 return
             detail = (detail + " " if detail else "") + self._controller_event(k, ev)
-        elif kind in ("damage", "store_change"):
+        elif kind in CASE_SWITCH_KINDS:
             self.dyn.set_case(ev["_case"])
             self.case = ev["_case"]
             detail = f"plant case -> {self.case.name} (state kept)"
@@ -502,7 +381,7 @@ class PlantServer:
                 speed = float(self.case.flight.get("speed_mps", 250.0))
                 self.gust = DrydenGust(float(ev["intensity_m_s"]), float(ev["scale_length_m"]),
                                        speed, DT, np.random.default_rng(
-                                           [int(self.cfg["seed"]), 0x6057, int(ev["index"])]))
+                                           [self.cfg.seed, 0x6057, int(ev["index"])]))
             if k1 is not None:
                 detail += f" until t = {k1 * DT:.4f} s"
         self.events_now += 1
@@ -565,11 +444,11 @@ class PlantServer:
         rc = 0
         u = np.zeros(4)
         lost_at: int | None = None
-        grace = round(float(self.cfg.get("controller_lost_grace_s", 0.5)) / DT)
+        grace = round(self.cfg.controller_lost_grace_s / DT)
         timeout = self.timeout
-        status_wait = float(self.cfg.get("status_wait_s", 0.05))
+        status_wait = self.cfg.status_wait_s
         missed_run = 0
-        neutral_after = int(self.cfg.get("neutral_after_missed", 3))
+        neutral_after = self.cfg.neutral_after_missed
         t0 = time.monotonic()
         k = 0
         for k in range(self.n_samples):
@@ -617,7 +496,6 @@ class PlantServer:
             if got is not None:
                 u = np.array(got.u_deg, dtype=float)
                 latency = (got.rx_ns - sent_ns) / 1e3
-                assert self.stats.latency_us is not None
                 self.stats.latency_us.append(latency)
                 self.stats.commands_fresh += 1
                 missed_run = 0
@@ -696,8 +574,10 @@ def main(argv: list[str] | None = None) -> int:
         print("usage: python -m plant_server.server CONFIG.json", file=sys.stderr)
         return 2
     try:
-        cfg = json.loads(Path(args[0]).read_text())
-        server = PlantServer(cfg)
+        server = PlantServer(PlantConfig.read(Path(args[0])))
+    except PlantConfigError as exc:
+        print(f"plant_server: bad configuration {exc}", file=sys.stderr)
+        return 2
     except (OSError, ValueError, KeyError) as exc:
         print(f"plant_server: bad configuration {args[0]}: {exc}", file=sys.stderr)
         return 2

@@ -5,9 +5,9 @@ from __future__ import annotations
 from hypothesis import given
 from hypothesis import strategies as st
 
-from hil.links import can_codec
-from hil.links.crc8 import crc8_j1850, frame_crc
-from hil.links.mavlink_codec import MavEndpoint, free_udp_port
+from ase_wire import can_codec
+from ase_wire.crc8 import crc8_j1850, frame_crc
+from ase_wire.mavlink_codec import MavEndpoint, free_udp_port
 
 finite = st.floats(min_value=-30.0, max_value=30.0, allow_nan=False)
 

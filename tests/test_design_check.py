@@ -1,4 +1,4 @@
-"""`make check-generated`'s check of the committed gains (hil.design.gain_problems).
+"""`make check-generated`'s check of the committed gains (rac.design.gain_problems).
 
 The gain design is not a converged optimum (bench/bench_design_convergence.py): two machines
 design gains 2-55 % apart for the same model, at the same cost. So the check judges the
@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hil import design
+from rac import design
 
 ROOT = Path(__file__).resolve().parents[1]
 TABLE = json.loads((ROOT / design.DESIGN_JSON).read_text())["cases"]

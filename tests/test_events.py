@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from ase_wire.names import DT
 from hil.run import RunOptions, ScenarioRunError, prepare_scenario
 from hil.scenario import (
     EVENT_KINDS,
@@ -307,7 +308,6 @@ def test_can_only_event_on_mavlink_override_exits_2(tmp_path: Path) -> None:
 
 # ----------------------------------------------------------------------------- plant mechanics
 
-DT = 1 / 80
 
 
 def test_stuck_surface_holds_and_releases() -> None:
@@ -375,7 +375,7 @@ def test_plant_rejects_events_it_cannot_fly(tmp_path: Path) -> None:
 def _judge(expect: list[dict[str, Any]], ts: dict[str, np.ndarray],
            events: list[dict[str, Any]] | None = None,
            ref: dict[str, np.ndarray] | None = None) -> list[dict[str, Any]]:
-    from hil.run import compute_metrics, judge
+    from hil.judge import compute_metrics, judge
     from hil.scenario import parse_scenario
 
     doc = {"scenario": {"name": "x", "case": "lco_case1", "duration_s": 10.0},
@@ -478,3 +478,49 @@ def test_metrics_helpers() -> None:
         metrics.statistic([1.0], "median")
     t = np.arange(10) / 80
     assert metrics.window_mask(t, 0.05, 0.075).sum() == 3
+
+
+def test_the_schema_and_the_plant_know_the_same_event_kinds() -> None:
+    """One registry (ase_wire.events): the scenario schema has a model for exactly its
+    kinds, with an end time where the kind lasts; the plant refuses a kind it does not know."""
+    import typing
+
+    from ase_wire import events
+    from hil import scenario
+
+    models = typing.get_args(typing.get_args(scenario.Event)[0])
+    by_kind = {typing.get_args(m.model_fields["kind"].annotation)[0]: m for m in models}
+    assert set(by_kind) == set(events.EVENT_KINDS)
+    for kind, model in by_kind.items():
+        assert ("duration_s" in model.model_fields) == events.EVENTS[kind].interval, kind
+
+
+def test_plant_refuses_an_unknown_event_kind(tmp_path: Path) -> None:
+    cfg = {"case": "lco_case1", "duration_s": 1.0, "seed": 1, "mode": "lockstep",
+           "run_id": "x", "zenoh_connect": "tcp/127.0.0.1:1",
+           "link": {"kind": "mavlink", "plant_port": 1, "controller_port": 2},
+           "events": [{"t": 0.5, "kind": "meteor_strike"}]}
+    path = tmp_path / "cfg.json"
+    path.write_text(json.dumps(cfg))
+    from plant_server.server import main
+
+    assert main([str(path)]) == 2
+
+
+def test_plant_config_refuses_unknown_keys_and_bad_values(tmp_path: Path) -> None:
+    from ase_wire.plant_config import PlantConfig, PlantConfigError
+
+    good = {"case": "lco_case1", "duration_s": 1.0, "seed": 1, "mode": "lockstep",
+            "run_id": "x", "zenoh_connect": "tcp/127.0.0.1:1",
+            "link": {"kind": "mavlink", "plant_port": 1, "controller_port": 2}}
+    cfg = PlantConfig.parse(good)
+    assert cfg.n_sub == 16 and cfg.lockstep_timeout_s == 2.0 and cfg.events == []
+    for bad, field in ((dict(good, lockstep_timout_s=1.0), "lockstep_timout_s"),
+                       (dict(good, duration_s=float("nan")), "duration_s"),
+                       (dict(good, link={"kind": "can", "iface": "vcan0", "x": 1}), "link"),
+                       (dict(good, events=[{"kind": "bias"}]), "events")):
+        with pytest.raises(PlantConfigError, match=field):
+            PlantConfig.parse(bad)
+    path = tmp_path / "plant_config.json"
+    cfg.write(path)
+    assert PlantConfig.read(path) == cfg

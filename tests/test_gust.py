@@ -22,10 +22,12 @@ import numpy as np
 import pytest
 from scipy.linalg import solve_discrete_lyapunov
 
+from ase_wire.names import DT
 from hil.timeseries import read_timeseries_csv
 from plant_server.aeroelastic import aircraft as ac
 from plant_server.aeroelastic import damage as dmg
 from plant_server.aeroelastic import database as db
+from plant_server.aeroelastic import pipeline as pl
 from plant_server.aeroelastic.build import aircraft_model, model_for, strips
 from plant_server.aeroelastic.gust import steady_state
 from plant_server.aeroelastic.strip import strip_gaf
@@ -33,7 +35,6 @@ from plant_server.case import load_case
 from plant_server.dynamics import DrydenGust, PlantDynamics, linear_plant, zoh
 
 ROOT = Path(__file__).resolve().parents[1]
-DT = 1.0 / 80.0
 DAMAGE = ["damage_case1", "damage_case2", "damage_case3"]
 LCO = [f"lco_case{i}" for i in range(1, 6)]
 FLEXIBLE = ["baseline", *DAMAGE, *(f"{d}_intact" for d in DAMAGE), *LCO]
@@ -52,7 +53,7 @@ def test_rigid_wing_in_a_steady_gust_lifts_up_by_the_strips_lift_slope() -> None
     b_ref = 0.5 * float(ac.normal_chord(ac.y_of_s(0.75 * ac.AXIS_LENGTH_M)))
     shape = np.zeros((st.n, 3, 1))
     shape[:, 0, 0] = 1.0 / st.b
-    speed, rho, mach = db.SPEED_M09, db.DENSITY, db.MACH
+    speed, rho, mach = pl.SPEED_M09, pl.DENSITY, pl.MACH
     q = 0.5 * rho * speed**2
     qgg = strip_gaf(st, shape, [K_SMALL], mach=mach, ref_semichord=b_ref)[0, 0, 0]
     # h' = -w_g: lift = q Q(ik) h = -q (b/V) w_g Q(ik)/(ik) for a steady gust
@@ -80,7 +81,7 @@ def test_every_flexible_case_has_a_consistent_gust_input(name: str) -> None:
     # d_gust is the sensors' acceleration of b_gust's structural rows: the LE sensor's row is
     # the case's mode_tip_m (wing-tip LE displacement per modal coordinate)
     assert case.d_gust[0] == pytest.approx(
-        float(case.mode_tip_m @ case.b_gust[n:2 * n]) / db.G0, rel=1e-8)
+        float(case.mode_tip_m @ case.b_gust[n:2 * n]) / pl.G0, rel=1e-8)
     p = case.provenance["gust"]
     assert "Theodorsen" in p["method"] and "m/s" in p["input"]
     assert len(p["A1"]) == n and len(p["E"]) == case.n_lag
@@ -135,7 +136,7 @@ def quasi_steady_tip(name: str) -> tuple[float, float]:
     40-mode model: (K - q Q(0)) xi = -q (b/V) lim Q_g(ik)/(ik), exact strip aerodynamics."""
     case = load_case(name)
     model, corr = _forty_mode(name)
-    speed, rho, mach = case.flight["speed_mps"], db.DENSITY, db.MACH
+    speed, rho, mach = case.flight["speed_mps"], pl.DENSITY, pl.MACH
     q = 0.5 * rho * speed**2
     n = model.n  # type: ignore[attr-defined]
     q0 = model.gaf(np.array([0.0]), mach=mach, correction=corr)[0][:n, :n].real  # type: ignore[attr-defined]
@@ -290,10 +291,10 @@ def test_steady_gust_of_the_flown_column_matches_exact_strip_aerodynamics(
     model = baseline_rebuilt.model7  # type: ignore[attr-defined]
     case = load_case("baseline")
     speed = case.flight["speed_mps"]
-    q = 0.5 * db.DENSITY * speed**2
+    q = 0.5 * pl.DENSITY * speed**2
     n = model.n
-    q0 = model.gaf(np.array([0.0]), mach=db.MACH)[0][:n, :n].real
-    qs = (model.gust_gaf(np.array([K_SMALL]), mach=db.MACH)[0] / (1j * K_SMALL)).real
+    q0 = model.gaf(np.array([0.0]), mach=pl.MACH)[0][:n, :n].real
+    qs = (model.gust_gaf(np.array([K_SMALL]), mach=pl.MACH)[0] / (1j * K_SMALL)).real
     xi = np.linalg.solve(model.stiffness() - q * q0, -q * (model.b_ref / speed) * qs)
     exact = float(model.point_rows(ac.sensor_points())[0] @ xi)
     assert case.b_gust is not None

@@ -30,8 +30,8 @@ from typing import Any
 
 import pytest
 
-from hil.generated import ase_hil_mavlink as mav
-from hil.links.mavlink_codec import (
+from ase_wire.generated import ase_hil_mavlink as mav
+from ase_wire.mavlink_codec import (
     COMPID_GCS,
     COMPID_PLANT,
     SYSID_CONTROLLER,
@@ -39,7 +39,8 @@ from hil.links.mavlink_codec import (
     SYSID_PLANT,
     MavEndpoint,
 )
-from hil.run import CONTROLLER_BIN, PortLease
+from hil.ports import PortLease
+from hil.run import CONTROLLER_BIN
 
 CASE = "lco_case1"
 COMPID_CONTROLLER = 1          # MAV_COMP_ID_AUTOPILOT1 (firmware_c/port/linux/app.h)

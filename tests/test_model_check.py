@@ -1,4 +1,5 @@
-"""`hil models build --check`'s comparison (hil/model_check.py) on the committed database.
+"""`hil models build --check`'s comparison (plant_server/aeroelastic/model_check.py), on
+the committed database.
 
 CI runs the check itself on a full rebuild (`make check-generated`); these hold the comparison
 to what it must catch and what it must let through, on real case documents."""
@@ -13,7 +14,7 @@ from typing import Any
 
 import pytest
 
-from hil import model_check
+from plant_server.aeroelastic import model_check
 from plant_server.case import DATA_DIR
 
 HIL = Path(__file__).resolve().parents[1] / ".venv" / "bin" / "hil"
@@ -158,7 +159,7 @@ def test_models_check_refuses_a_broken_committed_case_before_building(
     at once: the check reads the committed database before its minutes of building."""
     import plant_server.aeroelastic.database as database
     import plant_server.case as case
-    from hil import models_cli
+    from plant_server.aeroelastic.cli import models as models_cli
 
     (tmp_path / "lco_case1.json").write_text("<<<<<<< HEAD\n{")
     monkeypatch.setattr(case, "DATA_DIR", tmp_path)
@@ -167,7 +168,7 @@ def test_models_check_refuses_a_broken_committed_case_before_building(
         raise AssertionError("built before the committed database was read")
 
     monkeypatch.setattr(database, "build_all", no_build)
-    assert models_cli._check_database(None) == 2
+    assert models_cli.check_database(None) == 2
     err = capsys.readouterr().err
     assert "lco_case1.json" in err
 

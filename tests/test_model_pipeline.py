@@ -16,8 +16,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ase_wire.names import DT
 from plant_server.aeroelastic import aircraft as ac
 from plant_server.aeroelastic import damage as dmg
+from plant_server.aeroelastic import model_check
 from plant_server.aeroelastic.analysis import analyse_model, root_locus
 from plant_server.aeroelastic.build import aircraft_model, model_for
 from plant_server.aeroelastic.structure import WingFE
@@ -26,7 +28,6 @@ from plant_server.dynamics import PlantDynamics
 
 ROOT = Path(__file__).resolve().parents[1]
 HIL = [sys.executable, "-m", "hil.cli"]
-DT = 1.0 / 80.0
 FLEXIBLE = ["baseline", "damage_case1", "damage_case2", "damage_case3",
             "lco_case1", "lco_case2", "lco_case3", "lco_case4", "lco_case5"]
 LCO = [f"lco_case{i}" for i in range(1, 6)]
@@ -270,16 +271,17 @@ def test_rbf_case_couples_five_lateral_states_and_carries_the_fcs() -> None:
 
 
 def test_database_build_is_deterministic(tmp_path: Path) -> None:
-    res = hil("models", "build", "--only", "lco_case4", "--out", str(tmp_path))
+    """The cheapest case (about 10 s) rebuilt equals the committed one; `make check-generated`
+    rebuilds a smoke set covering every builder (the POD-candidate path on damage_case2) and
+    `make check-models` all of them."""
+    res = hil("models", "build", "--only", "baseline", "--out", str(tmp_path))
     assert res.returncode == 0, res.stderr
-    new = json.loads((tmp_path / "lco_case4.json").read_text())
-    old = json.loads((DATA_DIR / "lco_case4.json").read_text())
-    for key in ("a", "b_pos", "b_rate", "c", "d_pos", "d_rate", "b_gust", "d_gust"):
-        np.testing.assert_allclose(new["state_space"][key], old["state_space"][key],
-                                   rtol=1e-6, atol=1e-9)
-    assert new["lco_amplitude_g"] == pytest.approx(old["lco_amplitude_g"], rel=1e-6)
-    assert new["provenance"]["gust"]["band_error"] == pytest.approx(
-        old["provenance"]["gust"]["band_error"], rel=1e-6)
+    new = json.loads((tmp_path / "baseline.json").read_text())
+    old = json.loads((DATA_DIR / "baseline.json").read_text())
+    diffs, _ = model_check.compare(old, new)     # the committed database's own check
+    assert diffs == [], model_check.summary(diffs)
+    np.testing.assert_allclose(new["state_space"]["b_gust"], old["state_space"]["b_gust"],
+                               rtol=1e-6, atol=1e-9)
 
 
 def test_screening_rows_and_map(tmp_path: Path) -> None:

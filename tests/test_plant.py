@@ -10,10 +10,9 @@ import dataclasses
 import numpy as np
 from scipy.signal import cont2discrete
 
+from ase_wire.names import DT
 from plant_server.case import load_case
 from plant_server.dynamics import DEG, PlantDynamics, linear_plant
-
-DT = 1.0 / 80.0
 
 
 def test_substepped_plant_equals_scipy_zoh_without_nonlinearity() -> None:

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from ase_wire.names import DT
 from hil.query import (
     MODE,
     TIP,
@@ -26,8 +27,6 @@ from hil.query import (
     run_monitors,
     sig,
 )
-
-DT = 1 / 80
 
 
 def record(n: int = 400, **cols: np.ndarray) -> Record:

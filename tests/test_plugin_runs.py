@@ -10,15 +10,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ase_wire.names import DT, SURFACES
 from hil.pytest_plugin import RunScenario
 from hil.query import MODE, TIP_ENV, ExpectationFailedError, MonitorTrippedError, sig
-from hil.run import read_series
+from hil.timeseries import read_series
 from plant_server.case import load_case, save_case
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "lco_case1.toml"
-DT = 1 / 80
-SURFACES = ("ail", "tef", "ilef", "olef")
 
 
 def test_dropout_faults_fades_and_rearms(hil_run: RunScenario) -> None:

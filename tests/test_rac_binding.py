@@ -1,5 +1,5 @@
-"""The C core (hil.rac.RacC, through firmware_c/bindings/rac_py.c) against the Python
-reference (hil.rac_reference.RacReference) on the shared vectors tests/vectors/rac_*.json.
+"""The C core (rac.binding.RacC, through firmware_c/bindings/rac_py.c) against the Python
+reference (rac.reference.RacReference) on the shared vectors tests/vectors/rac_*.json.
 
 Tolerance. Both implementations are IEEE double (the library is built with
 -ffp-contract=off: no fused multiply-add) and evaluate the same equations, but not in the
@@ -40,10 +40,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hil import rac
-from hil.design import load_design
-from hil.rac import RacC, Vector, apply_events, load_vector, vector_paths
-from hil.rac_reference import (
+from rac import binding as rac
+from rac.binding import RacC, Vector, apply_events, load_vector, vector_paths
+from rac.design import load_design
+from rac.reference import (
     ID_DIVERGED,
     MODE_ACTIVE,
     MODE_ARMED,
@@ -396,7 +396,7 @@ def test_switch_on_just_after_engage_agrees() -> None:
 
 def test_library_build_is_cached_and_safe_in_parallel(tmp_path: Path) -> None:
     out = tmp_path / "librac_py.so"
-    code = ("import sys; from pathlib import Path; from hil.rac import build_library; "
+    code = ("import sys; from pathlib import Path; from rac.binding import build_library; "
             "build_library(Path(sys.argv[1]))")
     procs = [subprocess.Popen([sys.executable, "-c", code, str(out)]) for _ in range(3)]
     assert [p.wait(timeout=120) for p in procs] == [0, 0, 0]
@@ -434,7 +434,7 @@ def test_block5_selection_agrees(name: str) -> None:
     rounding differences that grow along the run; see the replay tests above.)"""
     import json
 
-    from hil.design import CASE_IDS, DESIGN_JSON
+    from rac.design import CASE_IDS, DESIGN_JSON
 
     vec = load_vector(VECTORS[name])
     names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from hil.design import arx_fit, load_design
-from hil.rac_reference import Params, RacReference
+from ase_wire.names import DT
 from plant_server.case import load_case
 from plant_server.dynamics import PlantDynamics, discrete_design_model
-
-DT = 1.0 / 80.0
+from rac.design import arx_fit, load_design
+from rac.reference import Params, RacReference
 
 
 def test_identified_form_fits_the_design_model() -> None:

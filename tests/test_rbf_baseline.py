@@ -6,11 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from ase_wire.names import DT
 from hil import rbf_baseline
 from plant_server.aeroelastic.rigidbody import BaselineFcs
 from plant_server.case import load_case
-
-DT = 1 / 80
 
 
 def _stick(n: int, t0: float, amp: float) -> np.ndarray:
@@ -61,7 +60,7 @@ def test_a_record_without_the_stick_is_judged_failed_with_the_reason() -> None:
     older recording): a failed row naming the reason, not a crash of the judge."""
     from pathlib import Path
 
-    from hil.run import judge
+    from hil.judge import judge
     from hil.scenario import load_scenario
 
     scn = load_scenario(Path(__file__).resolve().parents[1] / "scenarios" / "lco_rbf.toml")

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from ase_wire.names import DT
 from hil.report import (
     fmt_value,
     key_instants,
@@ -18,7 +19,6 @@ from hil.report import (
 )
 from hil.timeseries import read_timeseries_csv, write_timeseries_csv
 
-DT = 1 / 80
 T_ON = 2.0
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

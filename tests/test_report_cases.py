@@ -3,7 +3,7 @@ sensor noise and actuator limits on, judged by DESIGN.md section 6's budgets thr
 pytest plugin: block 8 switches on by itself, then the wing-tip envelope falls below 10 % of
 its peak within 1.0 s (LCO) or 2.0 s (damage) and stays there.
 
-With the full-order LQ design (hil/design_lq.py, docs/controller_design.md) the wing-tip
+With the full-order LQ design (rac/design_lq.py, docs/controller_design.md) the wing-tip
 budget and identification (the MPE error below 5 %) hold on every report case, the rigid-body
 case with and without its baseline FCS included, but one: after a mid-flight hit the MPE
 error never falls below 5 % (the scenario expects block 5's pick instead). That is a strict
@@ -17,12 +17,11 @@ from pathlib import Path
 
 import pytest
 
-from hil.design import CASE_IDS
 from hil.pytest_plugin import RunScenario
 from hil.query import MODE, TIP_ENV, ExpectationFailedError, sig
+from rac.design import CASE_IDS
 
 ROOT = Path(__file__).resolve().parents[1]
-DT = 1 / 80
 
 # case -> (suppression budget s, strict-xfail reason measured on main or None)
 CASES: dict[str, tuple[float, str | None]] = {
@@ -32,8 +31,8 @@ CASES: dict[str, tuple[float, str | None]] = {
     "lco_case1": (1.0, None),
     "lco_case2": (1.0, None),
     "lco_case3": (1.0, None),
-    "lco_case4": (1.0, None),      # its own theta0 ridge (hil/design.py)
-    "lco_case5": (1.0, None),      # its own surface weight (hil/design.py)
+    "lco_case4": (1.0, None),      # its own theta0 ridge (rac/design.py)
+    "lco_case5": (1.0, None),      # its own surface weight (rac/design.py)
     "lco_rbf": (1.0, None),        # with the baseline FCS; the pilot's stick at t = 2 s
     "lco_rbf_ase_alone": (1.0, None),  # the FCS off (report section 9.1)
     "damage_midflight": (2.0, None),  # its scenario expects no MPE identification (below)

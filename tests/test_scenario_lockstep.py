@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ase_wire.names import DT
 from hil import metrics
 from hil.timeseries import read_timeseries_csv
 
@@ -51,7 +52,7 @@ def test_every_output_file_is_written(closed_run: Path) -> None:
 
 def test_open_loop_sustains_the_lco(closed_run: Path) -> None:
     ts = read_timeseries_csv(closed_run / "open_loop" / "timeseries.csv")
-    env = metrics.envelope(np.abs(ts["y.tip_accel_le"]), 1 / 80, 0.25)
+    env = metrics.envelope(np.abs(ts["y.tip_accel_le"]), DT, 0.25)
     late = metrics.lco_sustained(ts["t"], env, ts["t"][-1] - 2.0)
     assert 0.5 < late.mean < 5.0
     assert late.rel_variation < 0.2                 # a steady limit cycle
@@ -62,7 +63,7 @@ def test_closed_loop_suppresses_within_two_seconds(closed_run: Path) -> None:
     ts = read_timeseries_csv(closed_run / "timeseries.csv")
     t = ts["t"]
     tip = np.maximum(np.abs(ts["y.tip_accel_le"]), np.abs(ts["y.tip_accel_te"]))
-    env = metrics.envelope(tip, 1 / 80, 0.25)
+    env = metrics.envelope(tip, DT, 0.25)
     t_on = metrics.first_time(t, ts["ctrl.mode"] >= 2)
     assert t_on is not None
     t_sup = metrics.suppression_time(t, env, t_on, ratio=0.1)
@@ -105,7 +106,7 @@ def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path)
     assert fresh[:k_lost].all() and not fresh[k_lost]
     for s in ("ail", "tef", "ilef", "olef"):
         assert np.all(ts[f"u.{s}.cmd"][k_lost:] == 0.0)
-    from hil.telemetry import read_mcap
+    from hil.recorder import read_mcap
 
     samples, events, _ = read_mcap(tmp_path / "recording.mcap")
     assert [s["k"] for s in samples] == list(range(len(samples)))

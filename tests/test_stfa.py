@@ -22,13 +22,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hil import stfa_reference as sr
+from ase_wire.names import DT
 from hil.scenario import case_start_m
 from plant_server.case import load_case
 from plant_server.dynamics import PlantDynamics
+from rac import stfa_reference as sr
 
 ROOT = Path(__file__).resolve().parents[1]
-DT = 1.0 / 80.0
 N = sr.N_WINDOW
 SIGMA = 0.003
 SWITCH_ON_G = 0.3

@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from hil import suite
-from hil.run import PortLease, _lease_range
+from hil.ports import PortLease, lease_range
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = (ROOT / "scenarios" / "lco_case1.toml").read_text()
@@ -140,7 +140,7 @@ def test_port_leases_never_collide() -> None:
     assert len(ports) == 8 * 5 * 4 and len(set(ports)) == len(ports)
     eph_lo, eph_hi = (int(x) for x in
                       Path("/proc/sys/net/ipv4/ip_local_port_range").read_text().split())
-    a, b = _lease_range()
+    a, b = lease_range()
     assert b < eph_lo or a > eph_hi        # this host has room outside the ephemeral range
     assert all(a <= p <= b for p in ports)  # so the kernel never hands one out meanwhile
     for lease in leases:

@@ -15,17 +15,16 @@ import pytest
 import zenoh
 from mcap.reader import make_reader
 
-from hil.telemetry import (
+from ase_wire.telemetry import (
     TelemetryError,
     TelemetryPublisher,
-    TelemetryRecorder,
     free_tcp_port,
     key_expr,
-    read_mcap,
     run_selector,
     tcp_endpoint,
     zenoh_config,
 )
+from hil.recorder import TelemetryRecorder, read_mcap
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -265,7 +264,7 @@ def test_second_recorder_on_same_port_fails_clearly(tmp_path: Path, endpoint: st
 
 _STREAMER = """
 import sys, time
-from hil.telemetry import TelemetryPublisher
+from ase_wire.telemetry import TelemetryPublisher
 pub = TelemetryPublisher(sys.argv[1], sys.argv[2])
 k = 0
 while True:

@@ -11,6 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ase_wire.names import DT
 from hil.metrics import (
     doubling_time,
     envelope,
@@ -20,8 +21,6 @@ from hil.metrics import (
     window_samples,
 )
 from hil.timeseries import COLUMNS, format_cell, read_timeseries_csv, write_timeseries_csv
-
-DT = 1 / 80
 
 EXPECTED_COLUMNS = (
     "t,k,y.tip_accel_le,y.tip_accel_te,y.fus_roll,y.fus_yaw,u.ail.cmd,u.ail.pos,u.tef.cmd,"

@@ -4,7 +4,7 @@
 Sources of truth:
   contracts/ase_hil.dbc -> firmware_c/generated/can/ase_hil_can.{c,h} (cantools)
   contracts/ase_hil.xml -> firmware_c/generated/mavlink/ (pymavlink mavgen, C, MAVLink 2)
-                        -> hil/generated/ase_hil_mavlink.py (pymavlink mavgen, Python)
+                        -> ase_wire/generated/ase_hil_mavlink.py (pymavlink mavgen, Python)
 
 The Python CAN side loads the .dbc with cantools at run time, so it needs no generated file.
 Output is made deterministic (no dates) so that `make check-generated` can diff it.
@@ -19,12 +19,16 @@ import sys
 import tempfile
 from pathlib import Path
 
+from pymavlink import dialects
+from pymavlink.generator import mavgen
+from pymavlink.generator.mavparse import PROTOCOL_2_0
+
 ROOT = Path(__file__).resolve().parents[1]
 DBC = ROOT / "contracts" / "ase_hil.dbc"
 XML = ROOT / "contracts" / "ase_hil.xml"
 C_CAN_DIR = ROOT / "firmware_c" / "generated" / "can"
 C_MAV_DIR = ROOT / "firmware_c" / "generated" / "mavlink"
-PY_MAV = ROOT / "hil" / "generated" / "ase_hil_mavlink.py"
+PY_MAV = ROOT / "ase_wire" / "generated" / "ase_hil_mavlink.py"
 
 
 def _strip_dates(path: Path) -> None:
@@ -49,10 +53,6 @@ def generate_can() -> None:
 
 
 def generate_mavlink() -> None:
-    from pymavlink import dialects
-    from pymavlink.generator import mavgen
-    from pymavlink.generator.mavparse import PROTOCOL_2_0
-
     std_dir = Path(dialects.__file__).parent / "v20"
     with tempfile.TemporaryDirectory() as tmp:
         tmpd = Path(tmp)

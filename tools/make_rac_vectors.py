@@ -3,12 +3,12 @@
     .venv/bin/python tools/make_rac_vectors.py            # all vectors
     .venv/bin/python tools/make_rac_vectors.py rac_lco_case1
 
-Each vector is one closed-loop run of the Python reference (hil.rac_reference.RacReference)
+Each vector is one closed-loop run of the Python reference (rac.reference.RacReference)
 on the plant simulator (plant_server.dynamics.PlantDynamics, sensor noise on, fixed seed),
 started on the case's critical mode (PlantDynamics.critical_mode_state). Per sample k it
 records the events applied before step k, the controller input y (NaN where the vector
 corrupts a sample), and the reference's u, mode, id_state and id_error after step k.
-tests/test_rac_binding.py replays the recorded y into the C core (hil.rac.RacC) and the
+tests/test_rac_binding.py replays the recorded y into the C core (rac.binding.RacC) and the
 reference and compares them; the recorded outputs document what the reference did.
 
 Events a controller has no method for are recorded in
@@ -28,16 +28,16 @@ from pathlib import Path
 
 import numpy as np
 
-from hil.design import DT, load_design
-from hil.rac import (
+from plant_server.case import load_case
+from plant_server.dynamics import PlantDynamics
+from rac.binding import (
     VECTOR_DIR,
     VECTOR_FORMAT,
     apply_events,
     params_to_json,
 )
-from hil.rac_reference import Params, RacReference
-from plant_server.case import load_case
-from plant_server.dynamics import PlantDynamics
+from rac.design import DT, load_design
+from rac.reference import Params, RacReference
 
 
 @dataclass

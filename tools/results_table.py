@@ -19,6 +19,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+from hil.timeseries import read_series
+from rac.design import CASE_IDS
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT_MD = ROOT / "docs" / "results.md"
 SCENARIOS = ("damage_case1", "damage_case2", "damage_case3", "lco_case1", "lco_case2",
@@ -39,9 +42,6 @@ def _fmt(v: object, unit: str = " s") -> str:
 
 
 def flown_case(run_dir: Path) -> str:
-    from hil.design import CASE_IDS
-    from hil.run import read_series
-
     names = {v: k for k, v in CASE_IDS.items()}
     ids = read_series(run_dir)["ctrl.case_id"]
     cid = int(ids[-1]) if ids.size else 0

@@ -1,5 +1,5 @@
 /*
- * rac_py.h - a flat C ABI over the RAC core for hil/rac.py (ctypes).
+ * rac_py.h - a flat C ABI over the RAC core for rac/binding.py (ctypes).
  *
  * Why a shim: rac_controller and rac_params change as the core grows, so Python must not
  * mirror their layout. Everything here is plain scalars, double arrays and strings; the

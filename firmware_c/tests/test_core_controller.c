@@ -315,7 +315,7 @@ static void test_modes_closed_loop(void)
     CHECK(g_c.rep.id_state == RAC_ID_CONVERGED && g_c.rep.id_error < (rac_real)0.05);
     /* No suppression is asserted here: this plant is the identified form itself, and the
        gains K1, K2 are designed for the full-order plant with its actuators
-       (hil/design_lq.py), on which the I/O-history model is only a one-step predictor.
+       (rac/design_lq.py), on which the I/O-history model is only a one-step predictor.
        Suppression is asserted on the rig, plant and controller process, in
        tests/test_report_cases.py. What holds here: real, bounded, finite commands. */
     double umax_all = 0.0;

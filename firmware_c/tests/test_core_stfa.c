@@ -151,7 +151,7 @@ static void test_magnitude_exact_after_n_and_wrap(void)
     CHECK(rac_stfa_signature(&s, sig) == RAC_E_RANGE);
 }
 
-/* Database signatures (hil/stfa_reference.py case_signature, rounded). */
+/* Database signatures (rac/stfa_reference.py case_signature, rounded). */
 static const rac_real k_table[4][RAC_SIG_MAX] = {
     {(rac_real)9.91198, (rac_real)0.484854, (rac_real)0.874595, (rac_real)0, (rac_real)0},
     {(rac_real)9.58580, (rac_real)0.510483, (rac_real)0.859888, (rac_real)0, (rac_real)0},

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from plant_server.aeroelastic import flutter
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
 from plant_server.aeroelastic.rfa import roger_fit
 
@@ -34,8 +35,6 @@ def analyse_model(model: AeroelasticModel, density: float, speeds: Array, mach: 
                   method: str = "pk", correction: object | None = None,
                   k_grid: Array | None = None) -> object:
     """p-k or g-method flutter analysis (flutter.py) of the model's structural coordinates."""
-    from plant_server.aeroelastic import flutter
-
     kg = K_GRID if k_grid is None else k_grid
     q = structural_gaf(model, kg, mach, correction)
     system = flutter.FlutterSystem(M=model.mass(), K=model.stiffness(), C=model.damping(),

@@ -24,7 +24,6 @@ speed where its open-loop amplitude doubles in DAMAGE_DOUBLING_S.
 
 from __future__ import annotations
 
-import hashlib
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -38,10 +37,24 @@ from plant_server import __version__
 from plant_server.aeroelastic import aircraft as ac
 from plant_server.aeroelastic import damage as dmg
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
-from plant_server.aeroelastic.analysis import analyse_model
-from plant_server.aeroelastic.atmosphere import isa, speed_of_sound
+from plant_server.aeroelastic.atmosphere import speed_of_sound
 from plant_server.aeroelastic.build import STRUCTURAL_DAMPING, aircraft_model, model_for
 from plant_server.aeroelastic.gust import GustFit, fit_gust, gust_columns, steady_state
+from plant_server.aeroelastic.pipeline import (
+    ACTUATORS,
+    ALTITUDE_M,
+    DENSITY,
+    MACH,
+    N_SPEEDS,
+    SPEED_M09,
+    TIP_SENSORS,
+    first_flutter,
+    flutter_sweep,
+    friction_on_critical,
+    round_doc,
+    source_digest,
+)
+from plant_server.aeroelastic.rbf import build_rbf
 from plant_server.aeroelastic.reduction import (
     basis_candidates,
     critical_root,
@@ -50,36 +63,13 @@ from plant_server.aeroelastic.reduction import (
     plant,
     reduce,
 )
-from plant_server.aeroelastic.statespace import AseStateSpace, least_stable
-from plant_server.case import Actuator, AseCase, Friction, SensorSpec, save_case
+from plant_server.aeroelastic.statespace import least_stable
+from plant_server.case import AseCase, save_case
 
 Array = NDArray[np.float64]
-G0 = 9.80665
 
-MACH = 0.9
-ALTITUDE_M = 0.0
-DENSITY = isa(ALTITUDE_M)[2]
-SPEED_M09 = MACH * speed_of_sound(ALTITUDE_M)
 DAMAGE_DOUBLING_S = 0.7
 MAX_DOUBLING_S = 1.2            # the flown plant's doubling time must not exceed this
-# Friction: the added damping ratio grows with the square of the critical mode's wing-tip
-# displacement amplitude d: zeta_f = FRICTION_ZETA_REF * (d / FRICTION_D_REF)^2. One law for
-# every case (a property of the structure's joints, not of the flight condition); d is the
-# whole critical mode shape's tip LE motion (friction_for).
-FRICTION_ZETA_REF = 0.01
-FRICTION_D_REF_M = 0.010
-N_SPEEDS = 60
-
-ACTUATORS = (
-    Actuator("ail", 2 * np.pi * 9.0, 0.7, 25.0, 100.0),
-    Actuator("tef", 2 * np.pi * 7.0, 0.7, 20.0, 40.0),
-    Actuator("ilef", 2 * np.pi * 5.0, 0.7, 10.0, 15.0),
-    Actuator("olef", 2 * np.pi * 5.0, 0.7, 10.0, 15.0),
-)
-TIP_SENSORS = (
-    SensorSpec("tip_accel_le", "g", 0.003, 0.0, 0.001),
-    SensorSpec("tip_accel_te", "g", 0.003, 0.0, 0.001),
-)
 
 
 @dataclass(frozen=True)
@@ -102,48 +92,8 @@ CASE_DEFS: tuple[CaseDef, ...] = (
 )
 
 
-# --- helpers ------------------------------------------------------------------------------------
-def _round(x: Any, digits: int = 10) -> Any:
-    """Round floats for a deterministic, diffable JSON (10 significant digits)."""
-    if isinstance(x, float):
-        return float(f"{x:.{digits}g}")
-    if isinstance(x, dict):
-        return {k: _round(v, digits) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_round(v, digits) for v in x]
-    return x
-
-
-def source_digest() -> str:
-    """SHA-256 of the pipeline's sources: the 'code version' of a built case."""
-    h = hashlib.sha256()
-    here = Path(__file__).resolve().parent
-    for p in sorted(here.glob("*.py")):
-        h.update(p.name.encode())
-        h.update(p.read_bytes())
-    return h.hexdigest()[:16]
-
-
-def flutter_sweep(model: AeroelasticModel, mach: float, correction: object | None,
-                  speeds: Array) -> tuple[object, list[tuple[float, float, int]]]:
-    res = analyse_model(model, DENSITY, speeds, mach=mach, method="pk", correction=correction)
-    return res, res.crossings()  # type: ignore[attr-defined]
-
-
 def _flutter_doc(ff: tuple[float, float] | None) -> dict[str, float] | None:
     return {"speed_mps": ff[0], "frequency_hz": ff[1]} if ff else None
-
-
-MAX_FLUTTER_HZ = 40.0     # crossings above this are beyond the aerodynamic grid's reach
-
-
-def first_flutter(crossings: list[tuple[float, float, int]],
-                  near_hz: float | None = None) -> tuple[float, float] | None:
-    """The lowest-speed crossing below MAX_FLUTTER_HZ; with near_hz, of that mode only
-    (within 25 % in frequency): an LCO case's flutter speed is that of its hump mode."""
-    ok = [c for c in crossings if c[1] < MAX_FLUTTER_HZ
-          and (near_hz is None or abs(c[1] - near_hz) < 0.25 * near_hz)]
-    return (ok[0][0], ok[0][1]) if ok else None
 
 
 def speed_for_growth(model: AeroelasticModel, mach: float, correction: object | None,
@@ -152,66 +102,6 @@ def speed_for_growth(model: AeroelasticModel, mach: float, correction: object | 
     def f(v: float) -> float:
         return critical_root(model, DENSITY, v, mach, correction).s.real - sigma
     return float(brentq(f, v_lo, v_hi, xtol=0.05))
-
-
-def friction_for(ss: AseStateSpace, tip_rows: Array, omegas: Array, prefer: int
-                 ) -> tuple[Friction, float | None]:
-    """The friction law on the mode it limits best, and the LCO wing-tip LE amplitude (g).
-
-    The friction acts on one structural coordinate of the plant; it goes on `prefer` (the
-    coordinate with the largest share of the critical eigenvector) when that one can stop the
-    growth, otherwise on the coordinate that needs the least added damping to do so. The LCO
-    is where the added damping just neutralises the critical root (describing function).
-
-    The law's amplitude scale is the LCO's own wing-tip displacement: a_ref is the friction
-    coordinate's amplitude at which the critical mode shape moves the tip LE by
-    FRICTION_D_REF_M. So every case's LCO moves the tip by FRICTION_D_REF_M *
-    sqrt(zeta* / FRICTION_ZETA_REF), whatever share of the tip motion the friction coordinate
-    itself carries (a store-pitch coordinate barely moves the tip; scaled by its own tip
-    motion, LCO case 4's law engaged only at 5.9 g).
-    """
-    n = ss.n_struct
-
-    def growth(mode: int, zeta_add: float) -> tuple[float, NDArray[np.complex128], complex]:
-        a = ss.a.copy()
-        a[n + mode, n + mode] -= 2 * zeta_add * omegas[mode]
-        ev, vec = np.linalg.eig(a)
-        j = least_stable(ev, 1.0)
-        return float(ev[j].real), vec[:, j], complex(ev[j])
-
-    def law(mode: int, zeta_add: float) -> tuple[Friction, NDArray[np.complex128], complex]:
-        _, vec, s = growth(mode, zeta_add)
-        eta_per_unit = vec[:n] / vec[mode]          # the shape per unit friction coordinate
-        d_tip = abs(complex(tip_rows[0] @ eta_per_unit))
-        fr = Friction(mode=mode, omega_rad_s=float(omegas[mode]), zeta_ref=FRICTION_ZETA_REF,
-                      a_ref=FRICTION_D_REF_M / max(d_tip, 1e-9))
-        return fr, eta_per_unit, s
-
-    if growth(prefer, 0.0)[0] <= 0:
-        return law(prefer, 0.0)[0], None
-    candidates = []
-    for mode in [prefer] + [m for m in range(n) if m != prefer]:
-        if growth(mode, 2.0)[0] < 0:
-            z = float(brentq(lambda x, mo=mode: growth(mo, x)[0], 0.0, 2.0, xtol=1e-7))
-            candidates.append((mode != prefer, z, mode))
-    if not candidates:
-        raise RuntimeError("no single structural coordinate's friction limits this case")
-    _, z_star, mode = min(candidates)
-    fr, eta_per_unit, s = law(mode, z_star)
-    amp = fr.a_ref * np.sqrt(z_star / FRICTION_ZETA_REF)   # modal amplitude in the LCO
-    tip_acc = abs(complex(tip_rows[0] @ eta_per_unit)) * amp * abs(s) ** 2 / G0
-    return fr, float(tip_acc)
-
-
-def friction_on_critical(ss: AseStateSpace, tip_rows: Array, model: AeroelasticModel
-                         ) -> tuple[Friction, float | None]:
-    """friction_for, preferring the structural coordinate with the largest (mass-weighted)
-    share of the plant's critical eigenvector."""
-    omega = np.sqrt(np.diag(np.linalg.solve(model.mass(), model.stiffness())))
-    ev, vec = np.linalg.eig(ss.a)
-    j = least_stable(ev, 1.0)
-    share = np.abs(vec[:ss.n_struct, j]) * np.sqrt(np.diag(model.mass()))
-    return friction_for(ss, tip_rows, omega, int(np.argmax(share)))
 
 
 # --- one flexible case ---------------------------------------------------------------------------
@@ -459,6 +349,14 @@ def build_damage(cd: CaseDef) -> tuple[Built, Built]:
             Built(twin, intact40, intact7, fit, {}))
 
 
+def buildable() -> tuple[list[str], dict[str, str]]:
+    """The case names build_all builds by name, and the cases built only with another (the
+    damage cases' intact twins: name -> the case that builds it)."""
+    names = [cd.name for cd in CASE_DEFS] + ["lco_rbf"]
+    twins = {f"{cd.name}_intact": cd.name for cd in CASE_DEFS if cd.kind == "damage"}
+    return names, twins
+
+
 def build_all(out_dir: Path | None = None, names: list[str] | None = None,
               log: Any = print) -> list[AseCase]:
     cases: list[AseCase] = []
@@ -473,8 +371,6 @@ def build_all(out_dir: Path | None = None, names: list[str] | None = None,
         for b in built:
             cases.append(_save(b.case, out_dir, log))
     if not names or "lco_rbf" in names:
-        from plant_server.aeroelastic.rbf import build_rbf
-
         log("building lco_rbf ...")
         cases.append(_save(build_rbf(), out_dir, log))
     return cases
@@ -482,7 +378,7 @@ def build_all(out_dir: Path | None = None, names: list[str] | None = None,
 
 def _save(case: AseCase, out_dir: Path | None, log: Any) -> AseCase:
     """Round for a deterministic JSON, reload (so the saved file is what flies), write."""
-    rounded = AseCase.from_json(_round(case.to_json()))
+    rounded = AseCase.from_json(round_doc(case.to_json()))
     log(f"  wrote {save_case(rounded, out_dir)}")
     return rounded
 
@@ -500,4 +396,4 @@ def summary_table(cases: list[AseCase]) -> list[dict[str, Any]]:
 
 
 def dump(rows: list[dict[str, Any]]) -> str:
-    return json.dumps(_round(rows, 4), indent=1)
+    return json.dumps(round_doc(rows, 4), indent=1)

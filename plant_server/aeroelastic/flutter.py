@@ -562,10 +562,11 @@ def plot_vg_vf(result: FlutterResult, path: str | Path, title: str = "",
     Written with the Agg backend to `path` (format from its suffix). Damping is clipped to
     `damping_limits` for display only.
     """
+    # matplotlib only when a plot is asked for: the pipeline itself runs without it
     import matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after use("Agg"): no display backend is ever loaded
 
     out = Path(path)
     fig, (ax_g, ax_f) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 7.0))

@@ -42,7 +42,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
-from plant_server.aeroelastic.rfa import MinStateFit, _errors
+from plant_server.aeroelastic.rfa import MinStateFit, fit_errors
 
 Array = NDArray[np.float64]
 CArray = NDArray[np.complex128]
@@ -95,7 +95,7 @@ class GustFit:
 
     def provenance(self) -> dict[str, Any]:
         fit_v, ex_v = self.per_velocity()
-        errs = _errors(fit_v[:, :, None], ex_v[:, :, None])
+        errs = fit_errors(fit_v[:, :, None], ex_v[:, :, None])
         band_f, band_x = self.per_velocity(2 * self.k_c)
         qs = self.quasi_steady()
         scale = float(np.max(np.abs(self.Q)))

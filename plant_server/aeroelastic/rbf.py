@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from plant_server.aeroelastic import aircraft as ac
-from plant_server.aeroelastic import database as db
+from plant_server.aeroelastic import pipeline as pl
 from plant_server.aeroelastic import rigidbody as rb
 from plant_server.aeroelastic.build import STRUCTURAL_DAMPING, aircraft_model
 from plant_server.aeroelastic.reduction import critical_root, fit_aero, plant, reduce
@@ -56,10 +56,10 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
     roll_dof = model40.fe.labels_full.index("rigid:roll")
     roll_shape = all_modes.phi[:, 0]
     r0 = float(roll_shape[roll_dof])                       # roll angle per unit roll coordinate
-    v_op, mach, rho = db.SPEED_M09, db.MACH, db.DENSITY
-    speeds = np.linspace(0.5 * v_op, 1.6 * v_op, db.N_SPEEDS)
-    _, cross = db.flutter_sweep(model40, mach, corr, speeds)
-    ff40 = db.first_flutter(cross, critical_root(model40, rho, v_op, mach, corr).freq_hz)
+    v_op, mach, rho = pl.SPEED_M09, pl.MACH, pl.DENSITY
+    speeds = np.linspace(0.5 * v_op, 1.6 * v_op, pl.N_SPEEDS)
+    _, cross = pl.flutter_sweep(model40, mach, corr, speeds)
+    ff40 = pl.first_flutter(cross, critical_root(model40, rho, v_op, mach, corr).freq_hz)
     v_f = ff40[0] if ff40 else 1.3 * v_op
     cr = critical_root(model40, rho, v_op, mach, corr)
     shapes = [cr.shape, critical_root(model40, rho, v_f, mach, corr).shape]
@@ -86,13 +86,13 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
     d_rate = np.vstack([d_rate, np.zeros((2, 4))])
     fcs = rb.BaselineFcs()
     k_fcs, stick = fcs.gains(a.shape[0], 7 + 1, 7 + 3, roll_sign=float(b_fd[1, 0]))
-    elastic_ss = db.plant(elastic, fit_aero(elastic, mach, corr, k_c, rho, (v_f, ref_f.s),
+    elastic_ss = plant(elastic, fit_aero(elastic, mach, corr, k_c, rho, (v_f, ref_f.s),
                                             (v_op, ref_op.s))[0], rho, v_op, pts)
-    fr, lco_g = db.friction_on_critical(elastic_ss, elastic.point_rows(pts), elastic)
-    flight = {"mach": mach, "altitude_m": db.ALTITUDE_M, "speed_mps": v_op,
+    fr, lco_g = pl.friction_on_critical(elastic_ss, elastic.point_rows(pts), elastic)
+    flight = {"mach": mach, "altitude_m": pl.ALTITUDE_M, "speed_mps": v_op,
               "density_kg_m3": rho, "semi_chord_m": model.b_ref, "n_rigid": 5}
     prov: dict[str, Any] = {
-        "pipeline": "plant_server.aeroelastic.rbf", "source_sha256": db.source_digest(),
+        "pipeline": "plant_server.aeroelastic.rbf", "source_sha256": pl.source_digest(),
         "inputs": {"stores": asdict(cfg), "bc": "antisymmetric",
                    "airframe": asdict(rb.LateralAirframe()), "fcs": asdict(fcs)},
         "a_fd": a_fd.tolist(), "b_fd": b_fd.tolist(),
@@ -104,7 +104,7 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
     return AseCase(name=name, description="LCO case 1 with the lateral-directional rigid-body "
                    "states and the baseline roll/yaw flight-control law (report section 9)",
                    n_modes=3, n_lag=1, a=a, b_pos=b_pos, b_rate=b_rate, c=c, d_pos=d_pos,
-                   d_rate=d_rate, sensors=db.TIP_SENSORS + FUS_SENSORS, actuators=db.ACTUATORS,
+                   d_rate=d_rate, sensors=pl.TIP_SENSORS + FUS_SENSORS, actuators=pl.ACTUATORS,
                    friction=(fr,), flight=flight, lco_amplitude_g=lco_g, provenance=prov,
                    mode_tip_m=elastic.point_rows(pts)[0].copy(), fcs_k=k_fcs, fcs_stick=stick,
                    fcs_stick_prefilter_s=fcs.stick_prefilter_s)
@@ -156,7 +156,7 @@ def _to_airframe_states(ss: Any, rows: Array, r0: float, speed: float, rho: floa
     acc = np.vstack([a[3:6], -a[ne + 1] / r0])
     acc_b = np.vstack([b_pos[3:6], -b_pos[ne + 1] / r0])
     acc_r = np.vstack([b_rate[3:6], -b_rate[ne + 1] / r0])
-    c = rows @ acc / db.G0
-    d_pos = rows @ acc_b / db.G0
-    d_rate = rows @ acc_r / db.G0
+    c = rows @ acc / pl.G0
+    d_pos = rows @ acc_b / pl.G0
+    d_rate = rows @ acc_r / pl.G0
     return a_fd, b_fd, a, b_pos, b_rate, c, d_pos, d_rate

@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
-from plant_server.aeroelastic.analysis import K_GRID
+from plant_server.aeroelastic.analysis import K_GRID, analyse_model
 from plant_server.aeroelastic.pod import forced_snapshots, pod_basis, to_normal_modes
 from plant_server.aeroelastic.rfa import MinStateFit, minimum_state_fit
 from plant_server.aeroelastic.statespace import AseStateSpace, assemble
@@ -66,8 +66,6 @@ def aeroelastic_roots(model: AeroelasticModel, density: float, speed: float, mac
                       correction: object | None) -> object:
     """g-method roots of every mode at one speed (tracked from half the speed); the result's
     last row is at `speed`."""
-    from plant_server.aeroelastic.analysis import analyse_model
-
     return analyse_model(model, density, np.linspace(0.5 * speed, speed, 6), mach=mach,
                          method="g", correction=correction)
 
@@ -136,8 +134,6 @@ def _score_basis(model: AeroelasticModel, basis: Array, density: float, mach: fl
     where that 40-mode root does not (/ 0.1 per s), and 100 for every crossing below the
     critical one. A basis whose reduced model has no crossing of the critical mode is inf.
     """
-    from plant_server.aeroelastic.analysis import analyse_model
-
     v_f, f_f = flutter40
     # The reduced coordinates get the structure's (uniform) modal damping, as in the build.
     zeta = 0.0 if model.damping_ratio is None else float(np.mean(model.damping_ratio))

@@ -79,7 +79,7 @@ class FitErrors:
                 "per_element": self.per_element.tolist()}
 
 
-def _errors(q_fit: CArray, q: CArray) -> FitErrors:
+def fit_errors(q_fit: CArray, q: CArray) -> FitErrors:
     diff = np.sqrt(np.sum(np.abs(q_fit - q) ** 2, axis=0))
     norm = np.sqrt(np.sum(np.abs(q) ** 2, axis=0))
     floor = ERROR_FLOOR * float(np.max(norm)) if np.max(norm) > 0 else 1.0
@@ -161,7 +161,7 @@ class RogerFit:
         return np.asarray(out, dtype=complex)
 
     def term_errors(self) -> FitErrors:
-        return _errors(self.evaluate(1j * self.k), self.Q)
+        return fit_errors(self.evaluate(1j * self.k), self.Q)
 
     @property
     def n_lag(self) -> int:
@@ -254,7 +254,7 @@ class MinStateFit:
         return np.asarray(out, dtype=complex)
 
     def term_errors(self) -> FitErrors:
-        return _errors(self.evaluate(1j * self.k), self.Q)
+        return fit_errors(self.evaluate(1j * self.k), self.Q)
 
 
 @dataclass

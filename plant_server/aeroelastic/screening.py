@@ -52,10 +52,11 @@ def run_screening(holes: list[dmg.Hole] | None = None) -> list[dict[str, Any]]:
 
 def write_map(rows: list[dict[str, Any]], path: Path) -> None:
     """The planform with each hole coloured by its flutter-speed ratio."""
+    # matplotlib only when a plot is asked for: the pipeline itself runs without it
     import matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after use("Agg"): no display backend is ever loaded
 
     y = np.linspace(ac.SIDE_OF_BODY_Y_M, ac.SEMI_SPAN_M, 50)
     le = np.asarray(ac.leading_edge_x(y))

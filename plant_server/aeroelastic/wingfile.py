@@ -22,6 +22,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
+from plant_server.aeroelastic.analysis import analyse_model
 from plant_server.aeroelastic.atmosphere import isa
 from plant_server.aeroelastic.strip import StripSet
 from plant_server.aeroelastic.structure import WingFE, uniform_wing
@@ -127,8 +128,6 @@ def uniform_model(w: WingSection, n_modes: int) -> tuple[AeroelasticModel, np.nd
 
 def analyse(wf: WingFile) -> dict[str, Any]:
     """Flutter of a uniform wing: the `hil flutter --json` document."""
-    from plant_server.aeroelastic.analysis import analyse_model
-
     model, omega = uniform_model(wf.wing, wf.analysis.n_modes)
     speeds = np.linspace(wf.analysis.speed_min_mps, wf.analysis.speed_max_mps,
                          wf.analysis.n_speeds)

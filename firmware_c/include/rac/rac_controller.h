@@ -36,7 +36,7 @@ typedef struct {
     rac_real y_scale[RAC_P_MAX];               /* engineering units per normalised unit */
     rac_real u_scale[RAC_M];                   /* degrees per normalised unit */
     /* block 5: [f Hz, m_1 .. m_p] of the critical mode at the wing tips (p = 2 entries of
-       m, unit norm), from hil/stfa_reference.py case_signature */
+       m, unit norm), from rac/stfa_reference.py case_signature */
     rac_real signature[RAC_SIG_MAX];
 } rac_design;
 

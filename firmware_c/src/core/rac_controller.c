@@ -30,7 +30,7 @@ void rac_params_default(rac_params *prm)
     prm->window = 32u;
     prm->mpe_lambda = (rac_real)1000.0; /* strong pull to theta0: docs/mpe.md */
     prm->q_weight = (rac_real)1.0;
-    prm->r_weight = (rac_real)1.0;   /* tuned on the pipeline's lco_case1: hil/design.py */
+    prm->r_weight = (rac_real)1.0;   /* tuned on the pipeline's lco_case1: rac/design.py */
     prm->switch_on_g = (rac_real)1.5;
     prm->osc_g = (rac_real)0.2;
     prm->growth_ratio = (rac_real)1.2;
@@ -46,7 +46,7 @@ void rac_params_default(rac_params *prm)
     prm->guard_regularise = true;
     prm->guard_bound_adaptation = true;
     prm->theta_trust = (rac_real)0.2;
-    prm->guard_input_reference = true; /* the gains are designed for it: hil/design_lq.py */
+    prm->guard_input_reference = true; /* the gains are designed for it: rac/design_lq.py */
     prm->fade_time_s = (rac_real)0.25;
     /* A loop that makes the wing worse than it found it (an actuator stuck, a model far off)
        must hand back rather than drive it: twice the envelope peak of the first 0.5 s after

@@ -2,7 +2,7 @@
  * rac_stfa.c - block 5: critical-mode identification (contract in rac_stfa.h, the equations and
  * their derivation in docs/block5_stfa.md).
  *
- * The order of every sum is that of hil/stfa_reference.py, operation for operation, so the
+ * The order of every sum is that of rac/stfa_reference.py, operation for operation, so the
  * double build agrees with the reference to rounding (tests/test_stfa.py compares them).
  */
 #include "rac/rac_stfa.h"

@@ -15,6 +15,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from ase_wire.names import DT
+from rac.stfa_reference import NO_MATCH, TIP_NOISE_VAR, Stfa, default_weights, select
+
 Array = NDArray[np.float64]
 
 SWITCH_NONE, SWITCH_IMPACT, SWITCH_GROWING, SWITCH_SUSTAINED = range(4)
@@ -60,7 +63,7 @@ class Params:
     logoff_g: float = 0.05
     logoff_time_s: float = 2.0
     u_limit_deg: Array = field(default_factory=lambda: np.array([25.0, 20.0, 10.0, 10.0]))
-    dt: float = 1.0 / 80.0
+    dt: float = DT
     guard_regularise: bool = True
     guard_bound_adaptation: bool = True
     guard_input_reference: bool = True
@@ -228,9 +231,7 @@ class RacReference:
     # --- block 5: initial model from the wing-tip signature (rac_set_database) ---------
     def set_database(self, designs: list[Design]) -> None:
         """Pick the initial model at each switch-on among `designs` (those with this p, q)
-        by the least-norm match of the short-time Fourier signature (hil.stfa_reference)."""
-        from hil.stfa_reference import TIP_NOISE_VAR, Stfa
-
+        by the least-norm match of the short-time Fourier signature (rac.stfa_reference)."""
         self.table = list(designs)
         self._sel = [i for i, d in enumerate(self.table) if d.p == self.d.p and d.q == self.d.q]
         if not self._sel:
@@ -240,8 +241,6 @@ class RacReference:
                          noise_var=[TIP_NOISE_VAR, TIP_NOISE_VAR])
 
     def select_initial_model(self) -> None:
-        from hil.stfa_reference import NO_MATCH, default_weights, select
-
         st = self.stfa
         assert st is not None
         if not st.valid or len(st.win) < self.prm.select_min_samples:  # type: ignore[attr-defined]

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import cantools
 
-from hil.links.crc8 import frame_crc
+from ase_wire.crc8 import frame_crc
 
-DBC_PATH = Path(__file__).resolve().parents[2] / "contracts" / "ase_hil.dbc"
+DBC_PATH = Path(__file__).resolve().parents[1] / "contracts" / "ase_hil.dbc"
 
 ID_SENSOR_TIP = 0x101
 ID_SENSOR_FUS = 0x102
@@ -30,15 +30,33 @@ def database() -> cantools.database.can.Database:
     return cantools.database.load_file(str(DBC_PATH))
 
 
+SENSOR_SIGNALS: dict[str, tuple[str, str]] = {
+    "tip_accel_le": ("SENSOR_TIP", "TipAccelLE"), "tip_accel_te": ("SENSOR_TIP", "TipAccelTE"),
+    "fus_roll": ("SENSOR_FUS", "FusRoll"), "fus_yaw": ("SENSOR_FUS", "FusYaw"),
+}
+"""Sensor name (ase_wire.names.SENSORS) -> (message, signal) of the DBC."""
+COMMAND_SIGNALS: dict[str, tuple[str, str]] = {
+    "ail": ("SURFACE_CMD", "AilCmd"), "tef": ("SURFACE_CMD", "TefCmd"),
+    "ilef": ("SURFACE_CMD", "IlefCmd"), "olef": ("SURFACE_CMD", "OlefCmd"),
+}
+"""Surface name (ase_wire.names.SURFACES) -> (message, signal) of its command."""
+
+
+def signal_range(msg_name: str, sig_name: str) -> tuple[float, float]:
+    """A signal's [minimum, maximum] in the DBC (an unbounded side is -inf / inf)."""
+    sig = database().get_message_by_name(msg_name).get_signal_by_name(sig_name)
+    lo = float(sig.minimum) if sig.minimum is not None else -math.inf
+    hi = float(sig.maximum) if sig.maximum is not None else math.inf
+    return lo, hi
+
+
 def _seal(can_id: int, data: bytearray) -> bytes:
     data[7] = frame_crc(can_id, bytes(data[:7]))
     return bytes(data)
 
 
 def _clip(name: str, msg_name: str, value: float) -> float:
-    sig = database().get_message_by_name(msg_name).get_signal_by_name(name)
-    lo = float(sig.minimum) if sig.minimum is not None else -math.inf
-    hi = float(sig.maximum) if sig.maximum is not None else math.inf
+    lo, hi = signal_range(msg_name, name)
     return min(max(value, lo), hi)
 
 

@@ -59,9 +59,12 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from ase_wire.names import DT
+from plant_server.aeroelastic.statespace import least_stable
+from plant_server.case import load_case
+
 Array = NDArray[np.float64]
 
-DT = 1.0 / 80.0
 N_WINDOW = 40            # report: N = 40 at 80 Hz (0.5 s)
 N_WINDOW_MAX = 64        # RAC_STFA_N_MAX in rac_stfa.h
 P_TIP = 2                # the wing-tip LE and TE accelerometers (the first two outputs)
@@ -323,8 +326,6 @@ def mode_signature(a: Array, c: Array, p: int = P_TIP) -> tuple[Array, complex, 
     Its free response is y(t) = Re(a C v e^{lambda t}): every sensor oscillates at the damped
     frequency Im(lambda) with magnitude proportional to |(C v)_j|.
     """
-    from plant_server.aeroelastic.statespace import least_stable
-
     ev, vec = np.linalg.eig(np.asarray(a, dtype=float))
     i = least_stable(ev)
     cv = np.asarray(c, dtype=float)[:p] @ vec[:, i]
@@ -342,8 +343,6 @@ def case_signature(case_name: str, p: int = P_TIP) -> Array:
     own biases (growth within the window, noise, friction) are small and measured by the
     selection study of tests/test_stfa.py (docs/block5_stfa.md).
     """
-    from plant_server.case import load_case
-
     case = load_case(case_name)
     if p > case.n_outputs:
         raise ValueError(f"case {case_name} has {case.n_outputs} outputs, not {p}")

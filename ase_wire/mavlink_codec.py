@@ -10,7 +10,7 @@ import select
 import socket
 from typing import Any
 
-from hil.generated import ase_hil_mavlink as mav
+from ase_wire.generated import ase_hil_mavlink as mav
 
 SYSID_CONTROLLER = 1
 SYSID_PLANT = 2

@@ -42,6 +42,10 @@ import scipy.linalg as sl
 from numpy.typing import NDArray
 from scipy.optimize import minimize
 
+from plant_server.case import load_case
+from plant_server.dynamics import DEG, linear_plant, zoh
+from rac.reference import split_theta
+
 Array = NDArray[np.float64]
 
 FRICTION_VARIANTS = (0.0, 0.04, 0.08)  # extra damping ratio on the friction mode
@@ -77,8 +81,6 @@ def loop(ad: Array, bd: Array, cd: Array, theta0: Array, l0: Array, p: int, m: i
          q_weight: float = 1.0, r_weight: float = 1.0) -> Loop:
     """The loop of plant (ad, bd, cd) and the block-7 law at theta = theta0 with the input
     reference. Loop state s = [x; Y_{k-1}; W_k; Yhat_k]."""
-    from hil.rac_reference import split_theta
-
     n, pq, mw = ad.shape[0], p * q, m * (q - 1)
     big_n = n + pq + mw + pq
     alpha0, cb0, ap0 = split_theta(theta0, p, m, q)
@@ -201,8 +203,6 @@ def design_model(case: object, dt: float, friction_zeta: float = 0.0, fcs: bool 
       heading is an integrator no discounted design can meet;
     - the heading psi is dropped: no state derivative depends on it, nor do the tips.
     """
-    from plant_server.dynamics import DEG, linear_plant, zoh
-
     lin = linear_plant(case)
     nm = case.n_modes
     f = lin.f.copy()
@@ -234,8 +234,6 @@ def friction_variants(name: str, dt: float) -> list[tuple[Array, Array, Array]]:
     off, so that one ASE law suppresses the LCO both in parallel with the FCS and alone
     (report sections 9.2 and 9.1; a law designed for one of them diverged on the other on
     the rig)."""
-    from plant_server.case import load_case
-
     case = load_case(name)
     fcs_settings = (True, False) if int(case.flight.get("n_rigid", 0)) else (True,)
     return [design_model(case, dt, zeta, fcs) for fcs in fcs_settings

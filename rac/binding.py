@@ -1,6 +1,6 @@
 """The C RAC core (firmware_c/src/core) from Python, through ctypes and a flat C shim.
 
-`RacC` has the interface of `hil.rac_reference.RacReference` (engage, step, mode, id_state,
+`RacC` has the interface of `rac.reference.RacReference` (engage, step, mode, id_state,
 id_error, theta), so the two run side by side on the same data (tests/test_rac_binding.py,
 docs/rac_binding.md). Python never mirrors a C struct: the controller lives in an opaque
 buffer and every value crosses firmware_c/bindings/rac_py.h as a double, a string or an
@@ -17,6 +17,7 @@ from __future__ import annotations
 import ctypes
 import dataclasses
 import fcntl
+import json
 import os
 import shlex
 import subprocess
@@ -27,7 +28,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from hil.rac_reference import Design, Params, RacReference
+from rac.reference import Design, Params, RacReference
 
 Array = NDArray[np.float64]
 
@@ -147,7 +148,7 @@ def library() -> ctypes.CDLL:
             _declare(lib)
             if lib.rac_py_abi_version() != ABI_VERSION:
                 raise RuntimeError(f"{path}: rac_py ABI {lib.rac_py_abi_version()}, "
-                                   f"hil/rac.py expects {ABI_VERSION}")
+                                   f"rac/binding.py expects {ABI_VERSION}")
             _lib = lib
         return _lib
 
@@ -485,8 +486,6 @@ def params_to_json(prm: Params) -> dict[str, object]:
 
 
 def load_vector(path: str | Path) -> Vector:
-    import json
-
     doc = json.loads(Path(path).read_text())
     if doc.get("format") != VECTOR_FORMAT:
         raise ValueError(f"{path}: not a {VECTOR_FORMAT} file")

@@ -1,0 +1,99 @@
+"""The ground station's end of the MAVLink link to the controller (both ports of ase_rac).
+
+The rig engages the controller from it before a run (COMMAND_LONG MAV_CMD_ASE_ENGAGE,
+answered by COMMAND_ACK), then hands the same port to the plant, which receives the
+controller's status and heartbeats through it and sends the timeline's pilot engage and
+disengage at exact samples.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from ase_wire.generated import ase_hil_mavlink as mav
+from ase_wire.mavlink_codec import COMPID_GCS, SYSID_CONTROLLER, SYSID_GCS, MavEndpoint
+from ase_wire.names import STATUS_COUNTERS
+
+
+class GroundStation:
+    """A MAVLink ground station on 127.0.0.1:`port` talking to the controller's port."""
+
+    def __init__(self, port: int, controller_port: int, status_modulus: int = 1 << 32) -> None:
+        self.ep = MavEndpoint(("127.0.0.1", port), ("127.0.0.1", controller_port), SYSID_GCS,
+                              COMPID_GCS)
+        self.controller_port = controller_port
+        self.modulus = status_modulus
+        """ASE_CTRL_STATUS.sample echoes the sample counter modulo this (the link's)."""
+        self.counters = {n: 0 for n in STATUS_COUNTERS}
+        self.step_time_max_us: float | None = None
+        self.id_error: float | None = None
+        self.last_sample: int | None = None
+        self.heartbeats = 0
+        self.statuses = 0
+        self.status_waits_missed = 0
+        self._acks: list[Any] = []
+
+    def _take(self, msgs: list[Any]) -> None:
+        for m in msgs:
+            kind = m.get_type()
+            if kind == "ASE_CTRL_STATUS":
+                self.statuses += 1
+                self.last_sample = int(m.sample)
+                for n in STATUS_COUNTERS:
+                    self.counters[n] = int(getattr(m, n))
+                self.step_time_max_us = float(m.step_time_max_us)
+                self.id_error = float(m.id_error)
+            elif kind == "HEARTBEAT":
+                self.heartbeats += 1
+            elif kind == "COMMAND_ACK":
+                self._acks.append(m)
+
+    def drain(self, timeout_s: float = 0.0) -> None:
+        self._take(self.ep.poll(timeout_s))
+
+    def wait_status(self, k: int, timeout_s: float) -> bool:
+        """Drain until the status of sample k is in (bounded); True if it came."""
+        want = k % self.modulus
+        deadline = time.monotonic() + timeout_s
+        self.drain(0.0)
+        while self.last_sample != want:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                self.status_waits_missed += 1
+                return False
+            self.drain(left)
+        return True
+
+    def wait_heartbeat(self, timeout_s: float) -> bool:
+        seen = self.heartbeats
+        deadline = time.monotonic() + timeout_s
+        while self.heartbeats == seen:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return False
+            self.drain(min(left, 0.1))
+        return True
+
+    def engage(self, engage: bool, timeout_s: float) -> tuple[bool, str]:
+        """MAV_CMD_ASE_ENGAGE (1 engage, 0 pilot disengage), resent every 0.5 s until
+        acknowledged or timeout_s: (accepted, the outcome in words)."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            self._acks.clear()
+            self.ep.send(self.ep.mav.command_long_encode(SYSID_CONTROLLER, 0,
+                                                         mav.MAV_CMD_ASE_ENGAGE, 0,
+                                                         1.0 if engage else 0.0,
+                                                         0, 0, 0, 0, 0, 0))
+            t_resend = min(deadline, time.monotonic() + 0.5)
+            while time.monotonic() < t_resend:
+                self.drain(min(0.05, max(t_resend - time.monotonic(), 0.0)))
+                for a in self._acks:
+                    if a.command == mav.MAV_CMD_ASE_ENGAGE:
+                        if a.result == mav.MAV_RESULT_ACCEPTED:
+                            return True, "accepted"
+                        return False, f"refused (result {a.result})"
+        return False, f"not acknowledged within {timeout_s:g} s"
+
+    def close(self) -> None:
+        self.ep.close()

@@ -1,0 +1,367 @@
+"""Telemetry over Zenoh (loopback TCP only): the streams, their payloads and schemas, and
+the publisher the plant uses (the rig's recorder is hil/recorder.py).
+
+Wire layout, one Zenoh key per stream of a run::
+
+    ase_hil/<run_id>/sample   one JSON object per 80 Hz plant step
+    ase_hil/<run_id>/event    discrete events (switch-on, damage, faults, ...)
+    ase_hil/<run_id>/end      one final object when the run ends normally
+
+Network rules (hard): multicast and gossip scouting are off, and every endpoint
+is an explicit ``tcp/127.0.0.1:PORT``.  The recorder listens, the publisher
+connects.  Publishers are RELIABLE with congestion control BLOCK, so a slow
+recorder slows the publisher down instead of losing samples.
+
+Payloads are strict JSON (RFC 8259): non-finite floats are sent as ``null``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import re
+import socket
+import time
+from collections.abc import Mapping
+from typing import Any, Literal
+
+import zenoh
+
+log = logging.getLogger(__name__)
+
+Kind = Literal["sample", "event", "end"]
+KINDS: tuple[Kind, ...] = ("sample", "event", "end")
+KEY_PREFIX = "ase_hil"
+
+_T_MAX = 1e9  # s; plant time in ns must fit MCAP's uint64 log_time
+_ENDPOINT_RE = re.compile(r"^tcp/127\.0\.0\.1:(\d{1,5})$")
+_RUN_ID_RE = re.compile(r"^[A-Za-z0-9_.\-]+$")
+
+
+class TelemetryError(RuntimeError):
+    """A telemetry session could not be set up or used (the message says why)."""
+
+
+# --------------------------------------------------------------------------- config
+
+
+def check_endpoint(endpoint: str) -> str:
+    m = _ENDPOINT_RE.match(endpoint)
+    if m is None or not 1 <= int(m.group(1)) <= 65535:
+        raise ValueError(
+            "telemetry endpoint must be 'tcp/127.0.0.1:PORT' with 1 <= PORT <= 65535, "
+            f"got {endpoint!r}"
+        )
+    return endpoint
+
+
+def zenoh_config(
+    listen: list[str] | None,
+    connect: list[str] | None,
+    *,
+    mode: Literal["peer", "client"] = "peer",
+) -> zenoh.Config:
+    """Zenoh config with no scouting and only the given loopback TCP endpoints.
+
+    ``None`` and ``[]`` both mean "none": a session that is not told to listen does not
+    listen anywhere (Zenoh's default would be every interface).
+    """
+    if mode not in ("peer", "client"):
+        raise ValueError(f"zenoh mode must be 'peer' or 'client', got {mode!r}")
+    listen_eps = [check_endpoint(e) for e in (listen or [])]
+    connect_eps = [check_endpoint(e) for e in (connect or [])]
+    cfg = zenoh.Config()
+    cfg.insert_json5("mode", json.dumps(mode))
+    cfg.insert_json5("scouting/multicast/enabled", "false")
+    cfg.insert_json5("scouting/gossip/enabled", "false")
+    cfg.insert_json5("listen/endpoints", json.dumps(listen_eps))
+    cfg.insert_json5("connect/endpoints", json.dumps(connect_eps))
+    return cfg
+
+
+def free_tcp_port() -> int:
+    """A TCP port on 127.0.0.1 that was free a moment ago (the OS picked it)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def tcp_endpoint(port: int) -> str:
+    """``tcp/127.0.0.1:<port>``."""
+    return check_endpoint(f"tcp/127.0.0.1:{port}")
+
+
+def check_run_id(run_id: str) -> str:
+    if not _RUN_ID_RE.match(run_id):
+        raise ValueError(f"run_id must be non-empty and use only [A-Za-z0-9_.-], got {run_id!r}")
+    return run_id
+
+
+def key_expr(run_id: str, kind: Kind) -> str:
+    """Key expression of one telemetry stream: ``ase_hil/<run_id>/<kind>``."""
+    if kind not in KINDS:
+        raise ValueError(f"unknown telemetry kind {kind!r}")
+    return f"{KEY_PREFIX}/{check_run_id(run_id)}/{kind}"
+
+
+def run_selector(run_id: str) -> str:
+    """Key expression matching every stream of a run: ``ase_hil/<run_id>/**``."""
+    return f"{KEY_PREFIX}/{check_run_id(run_id)}/**"
+
+
+# --------------------------------------------------------------------------- JSON
+
+
+def _jsonable(obj: Any) -> Any:
+    """Copy of ``obj`` with numpy scalars/arrays made native and non-finite floats as None."""
+    if isinstance(obj, Mapping):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, bool) or obj is None or isinstance(obj, (int, str)):
+        return obj
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if hasattr(obj, "tolist"):  # numpy scalar or array
+        return _jsonable(obj.tolist())
+    raise TypeError(
+        f"telemetry payload value of type {type(obj).__name__} is not JSON-serialisable"
+    )
+
+
+def encode_payload(payload: Mapping[str, Any]) -> bytes:
+    """Strict, compact JSON bytes of a payload (NaN/inf become null)."""
+    try:
+        text = json.dumps(payload, allow_nan=False, separators=(",", ":"))
+    except (TypeError, ValueError):
+        text = json.dumps(_jsonable(payload), allow_nan=False, separators=(",", ":"))
+    return text.encode()
+
+
+def _reject_constant(name: str) -> Any:
+    raise ValueError(f"non-standard JSON constant {name}")
+
+
+def decode_payload(data: bytes) -> dict[str, Any]:
+    obj = json.loads(data, parse_constant=_reject_constant)
+    if not isinstance(obj, dict):
+        raise ValueError(f"payload is a JSON {type(obj).__name__}, not an object")
+    return obj
+
+
+def finite_number(obj: dict[str, Any], key: str) -> float:
+    v = obj.get(key)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise ValueError(f"field {key!r} must be a finite number, got {v!r}")
+    return float(v)
+
+
+def plant_time_of(obj: dict[str, Any]) -> float:
+    t = finite_number(obj, "t")
+    if not 0.0 <= t <= _T_MAX:
+        raise ValueError(f"field 't' (plant time, s) must be in [0, {_T_MAX:g}], got {t!r}")
+    return t
+
+
+def counter_of(obj: dict[str, Any]) -> int:
+    v = obj.get("k")
+    if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v < 2**32:
+        raise ValueError(f"field 'k' must be an integer in [0, 2**32), got {v!r}")
+    return v
+
+
+# --------------------------------------------------------------------------- publisher
+
+
+def _matching(pub: zenoh.Publisher) -> bool:
+    # zenoh 1.x returns a MatchingStatus object here (the stub says bool)
+    status: Any = pub.matching_status
+    return bool(getattr(status, "matching", status))
+
+
+class TelemetryPublisher:
+    """Publishes a run's telemetry to a recorder listening on ``connect_endpoint``.
+
+    The constructor waits up to ``match_timeout_s`` for the recorder's subscription to
+    reach this session, so the first samples are not published into the void; it raises
+    :class:`TelemetryError` if none arrives (``match_timeout_s=0`` skips the wait).
+    ``put`` blocks rather than drops when the link is congested.
+    """
+
+    def __init__(
+        self,
+        run_id: str,
+        connect_endpoint: str,
+        *,
+        match_timeout_s: float = 5.0,
+        mode: Literal["peer", "client"] = "peer",
+    ) -> None:
+        self.run_id = check_run_id(run_id)
+        self.endpoint = check_endpoint(connect_endpoint)
+        self.samples_sent = 0
+        self._closed = False
+        try:
+            self._session = zenoh.open(zenoh_config(None, [self.endpoint], mode=mode))
+        except zenoh.ZError as exc:
+            raise TelemetryError(
+                f"telemetry publisher cannot connect to {self.endpoint}: {exc}"
+            ) from exc
+        self._pubs = {
+            kind: self._session.declare_publisher(
+                key_expr(run_id, kind),
+                encoding=zenoh.Encoding.APPLICATION_JSON,
+                reliability=zenoh.Reliability.RELIABLE,
+                congestion_control=zenoh.CongestionControl.BLOCK,
+            )
+            for kind in KINDS
+        }
+        if match_timeout_s > 0 and not self.wait_matched(match_timeout_s):
+            self.close()
+            raise TelemetryError(
+                f"no telemetry recorder subscribed to {run_selector(run_id)} via {self.endpoint} "
+                f"within {match_timeout_s:g} s (is the recorder listening there?)"
+            )
+
+    def wait_matched(self, timeout_s: float) -> bool:
+        """True once a subscriber matches every stream of this run (polls until timeout)."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            if all(_matching(p) for p in self._pubs.values()):
+                return True
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(0.005)
+
+    def _put(self, kind: Kind, payload: Mapping[str, Any]) -> None:
+        if self._closed:
+            raise TelemetryError(f"telemetry publisher of run {self.run_id!r} is closed")
+        self._pubs[kind].put(encode_payload(payload))
+
+    def sample(self, payload: Mapping[str, Any]) -> None:
+        """Publish one plant-step sample (see the module docs for its fields)."""
+        self._put("sample", payload)
+        self.samples_sent += 1
+
+    def event(self, payload: Mapping[str, Any]) -> None:
+        """Publish one event ``{"k", "t", "kind", "detail"}``."""
+        self._put("event", payload)
+
+    def end(self, payload: Mapping[str, Any]) -> None:
+        """Publish the end message; ``samples`` defaults to the number of samples sent."""
+        body = dict(payload)
+        body.setdefault("samples", self.samples_sent)
+        self._put("end", body)
+
+    def close(self) -> None:
+        """Flush and close the session (idempotent)."""
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            for p in self._pubs.values():
+                p.undeclare()
+        finally:
+            self._session.close()
+
+    def __enter__(self) -> TelemetryPublisher:
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.close()
+
+
+# --------------------------------------------------------------------------- schemas
+
+_NUM = {"type": ["number", "null"]}
+_INT = {"type": "integer"}
+
+SCHEMAS: dict[str, dict[str, Any]] = {
+    "/sample": {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "ase_hil.Sample",
+        "description": "One 80 Hz plant step: sensors, surfaces, controller and link status.",
+        "type": "object",
+        "required": ["k", "t"],
+        "properties": {
+            "k": {"type": "integer", "minimum": 0, "description": "plant sample counter"},
+            "t": {"type": "number", "description": "plant time, s"},
+            "y": {
+                "type": "object",
+                "description": "sensors: tip accelerations in g, fuselage roll/yaw in deg",
+                "properties": {
+                    n: _NUM for n in ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")
+                },
+            },
+            "u_cmd": {
+                "type": "object",
+                "description": "surface commands, deg",
+                "properties": {n: _NUM for n in ("ail", "tef", "ilef", "olef")},
+            },
+            "u_pos": {
+                "type": "object",
+                "description": "surface positions, deg",
+                "properties": {n: _NUM for n in ("ail", "tef", "ilef", "olef")},
+            },
+            "ctrl": {
+                "type": "object",
+                "properties": {
+                    "mode": _INT,
+                    "id_state": _INT,
+                    "case_id": _INT,
+                    "id_error": _NUM,
+                    "step_time_us": _NUM,
+                    "deadline_misses": _INT,
+                },
+            },
+            "link": {
+                "type": "object",
+                "properties": {
+                    "cmd_fresh": {"type": "boolean"},
+                    "cmd_latency_us": _NUM,
+                    "crc_errors": _INT,
+                    "counter_errors": _INT,
+                },
+            },
+        },
+    },
+    "/event": {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "ase_hil.Event",
+        "type": "object",
+        "required": ["t", "kind"],
+        "properties": {
+            "k": _INT,
+            "t": {"type": "number", "description": "plant time, s"},
+            "kind": {"type": "string"},
+            "detail": {"type": "string"},
+        },
+    },
+    "/end": {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "ase_hil.End",
+        "type": "object",
+        "required": ["t", "reason"],
+        "properties": {
+            "k": _INT,
+            "t": {"type": "number", "description": "plant time, s"},
+            "reason": {"type": "string"},
+            "samples": {"type": "integer", "description": "samples published in the run"},
+        },
+        "additionalProperties": True,
+    },
+    "/invalid": {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "ase_hil.Invalid",
+        "description": "A received message that was not valid telemetry, kept for diagnosis.",
+        "type": "object",
+        "required": ["key", "error", "raw"],
+        "properties": {
+            "key": {"type": "string"},
+            "error": {"type": "string"},
+            "raw": {"type": "string"},
+        },
+    },
+}
+
+

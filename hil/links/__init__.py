@@ -1,1 +1,0 @@
-"""Link codecs and transports: SocketCAN (cantools over the .dbc) and MAVLink 2 over UDP."""

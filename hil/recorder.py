@@ -1,0 +1,360 @@
+"""The rig's telemetry recorder: every message of one run into an MCAP file, and its reader.
+
+The streams, payloads and schemas are the wire's (ase_wire/telemetry.py); this module
+subscribes to a run's streams on a loopback Zenoh endpoint it listens on, validates and
+counts what arrives and writes it to ``recording.mcap``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import queue
+import threading
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import IO, Any, Literal
+
+import zenoh
+from mcap.reader import make_reader
+from mcap.records import Channel, Message
+from mcap.stream_reader import StreamReader
+from mcap.writer import Writer
+
+from ase_wire.telemetry import (
+    KEY_PREFIX,
+    KINDS,
+    SCHEMAS,
+    TelemetryError,
+    check_endpoint,
+    check_run_id,
+    counter_of,
+    decode_payload,
+    plant_time_of,
+    run_selector,
+    zenoh_config,
+)
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class RecorderStats:
+    """Counters of a recording.
+
+    ``missing`` counts sample counters ``k`` never received in ``[base, last]`` where
+    ``base`` is ``first_k`` (0 unless configured; with ``None`` the lowest k received)
+    and ``last`` is the highest k received, or ``base + end.samples - 1`` if the end
+    message says more samples were sent.  ``gaps`` lists those as inclusive ranges.
+    A late sample fills its gap (and counts in ``out_of_order``); a repeated k counts
+    in ``duplicates`` and not again in ``samples``.
+    """
+
+    samples: int
+    events: int
+    duplicates: int
+    out_of_order: int
+    missing: int
+    gaps: tuple[tuple[int, int], ...]
+    invalid: int
+    end_received: bool
+    last_k: int | None
+    write_errors: tuple[str, ...]
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+_STOP = object()
+_RAW_KEEP = 4096
+
+
+class TelemetryRecorder:
+    """Records every telemetry message of one run into an MCAP file.
+
+    Thread model: the Zenoh subscriber callback (a Zenoh thread) only stamps the
+    receive wall time and enqueues ``(recv_ns, key, bytes)`` on an unbounded queue, so
+    it never blocks the network.  One writer thread owns the MCAP writer: it validates,
+    writes, updates counters (under ``_lock`` so :meth:`stats` can read them from any
+    thread) and flushes the file whenever the queue runs dry.  The first MCAP write
+    error stops writing (counting goes on) so what was written stays a valid prefix;
+    :meth:`close` always finishes the file.
+
+    Channels ``/sample``, ``/event``, ``/end`` (and ``/invalid`` for malformed input),
+    JSON message encoding with a jsonschema schema each; ``log_time`` = plant time
+    ``t`` in ns, ``publish_time`` = receive wall time in ns, ``sequence`` = ``k``.
+    """
+
+    def __init__(
+        self,
+        run_id: str,
+        listen_endpoint: str,
+        mcap_path: str | Path,
+        *,
+        first_k: int | None = 0,
+        chunk_size: int = 64 * 1024,
+        mode: Literal["peer", "client"] = "peer",
+    ) -> None:
+        self.run_id = check_run_id(run_id)
+        self.endpoint = check_endpoint(listen_endpoint)
+        self.path = Path(mcap_path)
+        self._first_k = first_k
+        self._lock = threading.Lock()
+        self._queue: queue.SimpleQueue[Any] = queue.SimpleQueue()
+        self._end_event = threading.Event()
+        self._end: dict[str, Any] | None = None
+        self._seen: set[int] = set()
+        self._max_k: int | None = None
+        self._events = 0
+        self._dups = 0
+        self._ooo = 0
+        self._invalid = 0
+        self._write_errors: list[str] = []
+        self._last_log_ns = 0
+        self._closed = False
+        self._session: zenoh.Session | None = None
+        self._subscriber: Any = None
+
+        self._file: IO[bytes] = open(self.path, "wb")  # closed in close()
+        self._writer = Writer(self._file, chunk_size=chunk_size)
+        self._writing = True  # False after the first write error: keep the valid prefix
+        self._writer.start(profile="", library="ase-hil")
+        self._channels: dict[str, int] = {}
+        for topic, schema in SCHEMAS.items():
+            sid = self._writer.register_schema(
+                name=str(schema["title"]), encoding="jsonschema", data=json.dumps(schema).encode()
+            )
+            self._channels[topic] = self._writer.register_channel(
+                topic, "json", sid, {"run_id": run_id}
+            )
+        self._writer.add_metadata("ase_hil.run", {"run_id": run_id, "listen": self.endpoint})
+        self._thread = threading.Thread(
+            target=self._run_writer, name=f"mcap-writer-{run_id}", daemon=True
+        )
+        self._thread.start()
+        try:
+            self._session = zenoh.open(zenoh_config([self.endpoint], None, mode=mode))
+            self._subscriber = self._session.declare_subscriber(
+                run_selector(run_id), self._on_sample
+            )
+        except Exception as exc:
+            self.close()
+            raise TelemetryError(
+                f"telemetry recorder cannot listen on {self.endpoint}: {exc}"
+            ) from exc
+
+    # Zenoh thread: never blocks, never raises.
+    def _on_sample(self, sample: zenoh.Sample) -> None:
+        self._queue.put((time.time_ns(), str(sample.key_expr), sample.payload.to_bytes()))
+
+    def _run_writer(self) -> None:
+        while True:
+            item = self._queue.get()
+            if item is _STOP:
+                return
+            try:
+                self._handle(*item)
+            except Exception as exc:  # a bug here must not stop the recording
+                log.exception("telemetry recorder: message on %s not handled", item[1])
+                with self._lock:
+                    self._write_errors.append(f"handling {item[1]}: {type(exc).__name__}: {exc}")
+            if self._queue.empty():
+                self._flush()
+
+    def _flush(self) -> None:
+        try:
+            self._file.flush()
+        except OSError as exc:
+            self._fail(f"flush: {exc}")
+
+    def _fail(self, what: str) -> None:
+        with self._lock:
+            self._write_errors.append(what)
+        if self._writing:
+            log.error("MCAP recording %s stops writing after error: %s", self.path, what)
+        self._writing = False
+
+    def _write(self, topic: str, log_ns: int, recv_ns: int, data: bytes, seq: int = 0) -> None:
+        if not self._writing:
+            return
+        try:
+            self._writer.add_message(self._channels[topic], log_ns, data, recv_ns, seq & 0xFFFFFFFF)
+        except Exception as exc:  # disk full, closed file, ...: keep the valid prefix
+            self._fail(f"{topic} message: {type(exc).__name__}: {exc}")
+
+    def _handle(self, recv_ns: int, key: str, data: bytes) -> None:
+        prefix = f"{KEY_PREFIX}/{self.run_id}/"
+        kind = key[len(prefix) :] if key.startswith(prefix) else ""
+        try:
+            if kind not in KINDS:
+                raise ValueError(f"unknown telemetry key {key!r}")
+            obj = decode_payload(data)
+            t = plant_time_of(obj)
+            k = counter_of(obj) if kind == "sample" else 0
+        except (ValueError, RecursionError) as exc:  # UnicodeDecodeError is a ValueError
+            with self._lock:
+                self._invalid += 1
+            raw = data[:_RAW_KEEP].decode("utf-8", errors="replace")
+            body = json.dumps({"key": key, "error": str(exc), "raw": raw}).encode()
+            self._write("/invalid", self._last_log_ns, recv_ns, body)
+            return
+        log_ns = max(0, round(t * 1e9))
+        self._last_log_ns = log_ns
+        self._write(f"/{kind}", log_ns, recv_ns, data, k)
+        with self._lock:
+            if kind == "sample":
+                self._count_sample(k)
+            elif kind == "event":
+                self._events += 1
+            elif self._end is None:
+                self._end = obj
+                self._end_event.set()
+
+    def _count_sample(self, k: int) -> None:
+        if k in self._seen:
+            self._dups += 1
+            return
+        if self._max_k is not None and k < self._max_k:
+            self._ooo += 1
+        self._seen.add(k)
+        if self._max_k is None or k > self._max_k:
+            if self._max_k is not None and k > self._max_k + 1:
+                log.debug("run %s: sample gap %d..%d", self.run_id, self._max_k + 1, k - 1)
+            self._max_k = k
+
+    def stats(self) -> RecorderStats:
+        """A consistent snapshot of the counters (callable from any thread)."""
+        with self._lock:
+            seen = sorted(self._seen)
+            end = self._end
+            base = self._first_k if self._first_k is not None else (seen[0] if seen else 0)
+            last = self._max_k if self._max_k is not None else base - 1
+            n_end = end.get("samples") if end else None
+            if isinstance(n_end, int) and not isinstance(n_end, bool):
+                last = max(last, base + n_end - 1)
+            gaps: list[tuple[int, int]] = []
+            expect = base
+            for k in seen:
+                if k < base:
+                    continue
+                if k > expect:
+                    gaps.append((expect, k - 1))
+                expect = k + 1
+            if last >= expect:
+                gaps.append((expect, last))
+            return RecorderStats(
+                samples=len(seen),
+                events=self._events,
+                duplicates=self._dups,
+                out_of_order=self._ooo,
+                missing=sum(b - a + 1 for a, b in gaps),
+                gaps=tuple(gaps),
+                invalid=self._invalid,
+                end_received=end is not None,
+                last_k=self._max_k,
+                write_errors=tuple(self._write_errors),
+            )
+
+    def wait_end(self, timeout_s: float) -> dict[str, Any] | None:
+        """The end message once it and everything before it is written, else None on timeout."""
+        if not self._end_event.wait(timeout_s):
+            return None
+        with self._lock:
+            return dict(self._end) if self._end is not None else None
+
+    def close(self) -> RecorderStats:
+        """Stop receiving, write what was queued, finish the MCAP file (idempotent)."""
+        if self._closed:
+            return self.stats()
+        self._closed = True
+        for step in (self._undeclare, self._close_session):
+            try:
+                step()
+            except Exception as exc:  # the recording matters more than a clean zenoh shutdown
+                log.warning(
+                    "telemetry recorder %s: %s failed: %s", self.endpoint, step.__name__, exc
+                )
+        self._queue.put(_STOP)
+        self._thread.join(timeout=30.0)
+        hung = self._thread.is_alive()
+        if hung:  # writer stuck (e.g. a hung disk): leave what it wrote alone
+            self._fail("writer thread did not stop within 30 s; MCAP summary not written")
+        else:
+            while not self._queue.empty():  # stragglers queued after the stop marker
+                item = self._queue.get()
+                if item is not _STOP:
+                    self._handle(*item)
+        try:
+            if not hung:  # also after a write error: finish() flushes the chunk in memory
+                stats = {k: json.dumps(v) for k, v in self.stats().as_dict().items()}
+                self._writer.add_metadata("ase_hil.recorder", stats)
+                self._writer.finish()
+        except Exception as exc:
+            self._fail(f"finish: {type(exc).__name__}: {exc}")
+        finally:
+            self._writing = False
+            self._file.close()
+        return self.stats()
+
+    def _undeclare(self) -> None:
+        if self._subscriber is not None:
+            self._subscriber.undeclare()
+
+    def _close_session(self) -> None:
+        if self._session is not None:
+            self._session.close()
+
+    def __enter__(self) -> TelemetryRecorder:
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.close()
+
+
+# --------------------------------------------------------------------------- reading
+
+
+def _iter_raw(f: IO[bytes]) -> list[tuple[str, bytes]]:
+    """(topic, data) of every message in file order; tolerates a truncated file."""
+    try:
+        reader = make_reader(f)
+        return [(ch.topic, msg.data) for _, ch, msg in reader.iter_messages(log_time_order=False)]
+    except Exception as exc:  # no footer / truncated: read records until the damage
+        log.warning("MCAP file has no valid summary (%s); reading it as a stream", exc)
+    f.seek(0)
+    topics: dict[int, str] = {}
+    out: list[tuple[str, bytes]] = []
+    try:
+        for rec in StreamReader(f).records:
+            if isinstance(rec, Channel):
+                topics[rec.id] = rec.topic
+            elif isinstance(rec, Message) and rec.channel_id in topics:
+                out.append((topics[rec.channel_id], rec.data))
+    except Exception as exc:
+        log.warning("MCAP stream ends in a damaged record (%s); keeping %d messages", exc, len(out))
+    return out
+
+
+def read_mcap(
+    path: str | Path,
+) -> tuple[list[dict[str, Any]], list[dict[str, Any]], dict[str, Any] | None]:
+    """Samples (sorted by k, first copy of a repeated k kept), events (sorted by k,
+    arrival order within a k) and the end message (None if the run did not end)."""
+    with open(path, "rb") as f:
+        raw = _iter_raw(f)
+    samples: dict[int, dict[str, Any]] = {}
+    events: list[dict[str, Any]] = []
+    end: dict[str, Any] | None = None
+    for topic, data in raw:
+        if topic not in ("/sample", "/event", "/end"):
+            continue
+        obj = json.loads(data)
+        if topic == "/sample":
+            samples.setdefault(int(obj["k"]), obj)
+        elif topic == "/event":
+            events.append(obj)
+        elif end is None:
+            end = obj
+    events.sort(key=lambda e: e.get("k", 0) if isinstance(e.get("k"), int) else 0)
+    return [samples[k] for k in sorted(samples)], events, end
