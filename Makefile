@@ -87,9 +87,12 @@ check-models: venv
 test-c: build
 	ctest --test-dir $(BUILD) --output-on-failure
 
+# Two workers (pytest-xdist), a test file per worker (module fixtures built once): the lockstep
+# scenario runs judge plant time, never wall time, so they do not care who shares the cores.
+PYTEST_WORKERS ?= 2
 test-py: build
 	$(VENV)/bin/ruff check ase_wire plant_server rac hil tests tools bench
-	$(VENV)/bin/pytest -q -m "not vm"
+	$(VENV)/bin/pytest -q -m "not vm" -n $(PYTEST_WORKERS) --dist loadfile
 
 # The SocketCAN lane: natively where vcan exists, otherwise in a virtme-ng VM.
 test-vm: build
