@@ -6,12 +6,15 @@ VENV := .venv
 PY := $(VENV)/bin/python
 HIL := $(VENV)/bin/hil
 BUILD := build/firmware_c
-APT_PACKAGES := can-utils cmake clang iproute2 kmod qemu-system-x86 linux-image-amd64 busybox-static \
-                cppcheck clang-tidy gcc-multilib libc6-dev-i386 \
-                gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+# What the demo needs (build the controller, fly the can lane, in a VM where the kernel has no
+# CAN), and what only the test lanes need on top (the C gates, 32 bit, the firmware lanes).
+APT_PACKAGES := gcc libc6-dev make cmake python3-venv can-utils iproute2 kmod \
+                qemu-system-x86 linux-image-amd64 busybox-static
+APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
+                     gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 STAMP := build/.stamps
 
-.PHONY: all setup deps venv build generate check-generated check-models test test-c test-py test-vm demo clean \
+.PHONY: all setup deps deps-test venv build generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 
 all: build
@@ -20,13 +23,18 @@ $(STAMP):
 	@mkdir -p $(STAMP)
 
 # Debian packages: install only what is missing (apt-get update once when needed).
-deps: | $(STAMP)
-	@missing=""; for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+define apt_install
+	@missing=""; for p in $(1); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing Debian packages:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null; \
 	fi
+endef
+deps: | $(STAMP)
+	$(call apt_install,$(APT_PACKAGES))
+deps-test: deps
+	$(call apt_install,$(APT_TEST_PACKAGES))
 
 $(STAMP)/venv: pyproject.toml constraints.txt | $(STAMP)
 	@test -x $(PY) || python3 -m venv $(VENV) || { apt-get install -y -qq python3-venv && python3 -m venv $(VENV); }
@@ -127,14 +135,14 @@ CPPCHECK_FLAGS := --enable=warning,style,performance,portability --error-exitcod
                   --suppress='*:*/firmware_c/generated/*'
 
 # clang build: the same warning set (-Werror) must hold with clang as with gcc.
-test-c-clang: deps
+test-c-clang: deps-test
 	cmake -S firmware_c -B $(BUILD_CLANG) -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	cmake --build $(BUILD_CLANG) -j2
 	ctest --test-dir $(BUILD_CLANG) --output-on-failure
 
 # clang-tidy (firmware_c/.clang-tidy) and cppcheck on compile_commands.json of the clang build.
-lint-c: deps
+lint-c: deps-test
 	cmake -S firmware_c -B $(BUILD_CLANG) -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@echo "clang-tidy: $(words $(LINT_C_SOURCES)) files"
@@ -147,14 +155,14 @@ lint-c: deps
 	@echo "cppcheck: clean"
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (RAC_SANITIZE), every ctest.
-test-c-asan: deps
+test-c-asan: deps-test
 	cmake -S firmware_c -B $(BUILD_ASAN) -DCMAKE_C_COMPILER=gcc -DRAC_SANITIZE=ON \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	cmake --build $(BUILD_ASAN) -j2
 	$(ASAN_ENV) ctest --test-dir $(BUILD_ASAN) --output-on-failure
 
 # 32 bit (i386 multilib): every unit test runs; the CAN tests skip (77) as natively.
-test-c-32: deps
+test-c-32: deps-test
 	cmake -S firmware_c -B $(BUILD_32) -DCMAKE_C_COMPILER=gcc -DCMAKE_C_FLAGS="$(M32_FLAGS)" \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	cmake --build $(BUILD_32) -j2

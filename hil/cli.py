@@ -39,7 +39,7 @@ def _fmt(v: Any) -> str:
     return str(v)
 
 
-def print_summary(summary: dict[str, Any], out: Path) -> None:
+def print_summary(summary: dict[str, Any], out: Path, report: bool = True) -> None:
     con = Console(stderr=False)
     verdict = "[green]PASSED[/]" if summary["passed"] else "[red]FAILED[/]"
     title = (f"{summary['scenario']}  link={summary['link']} mode={summary['mode']} "
@@ -62,7 +62,32 @@ def print_summary(summary: dict[str, Any], out: Path) -> None:
     con.print(f"timing: real-time factor {_fmt(tm.get('real_time_factor'))}, "
               f"sensor->command latency p50 {_fmt(tm.get('latency_us_p50'))} us, "
               f"p99 {_fmt(tm.get('latency_us_p99'))} us, max {_fmt(tm.get('latency_us_max'))} us")
-    con.print(f"report: {out / 'report.html'}")
+    if report:
+        con.print(f"report: {out / 'report.html'}")
+
+
+class PlantTimeProgress:
+    """`hil run`'s progress on stderr, in plant time: a line when a run starts, then at most
+    one a second of wall time as the recording grows, and one when it is complete."""
+
+    def __init__(self, name: str, duration_s: float, min_interval_s: float = 1.0) -> None:
+        self.name = name
+        self.duration_s = duration_s
+        self.min_interval_s = min_interval_s
+        self._last: tuple[str, float] = ("", -1.0)
+        self._last_wall = 0.0
+
+    def __call__(self, phase: str, frac: float) -> None:
+        now = time.monotonic()
+        t = frac * self.duration_s
+        new_phase = phase != self._last[0]
+        done = frac >= 1.0 and self._last[1] < self.duration_s
+        if not (new_phase or done or (now - self._last_wall >= self.min_interval_s
+                                      and t >= self._last[1] + 0.5)):
+            return
+        self._last, self._last_wall = (phase, t), now
+        print(f"[{self.name}] {phase}: plant time {t:5.2f} s of {self.duration_s:g} s",
+              file=sys.stderr, flush=True)
 
 
 def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
@@ -75,7 +100,8 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
     link = ns.link or scn.scenario.link
     opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
-                      reference=not ns.no_reference, iface=ns.iface)
+                      reference=not ns.no_reference, iface=ns.iface,
+                      progress=PlantTimeProgress(scn.scenario.name, scn.scenario.duration_s))
     try:
         if needs_vm(link):
             # Only the repository is shared with the VM: run there, then copy to --out.
@@ -84,18 +110,23 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
             inner = ROOT / "runs" / f".vm-{uuid.uuid4().hex[:8]}"
             argv = [a for i, a in enumerate(argv) if a != "--out" and
                     (i == 0 or argv[i - 1] != "--out")]
-            rc = vm_reexec(opts, [*argv, "--out", str(inner)])
+            rc = vm_reexec(opts, [*argv, "--out", str(inner), "--report-path-as", str(final)])
             if inner.exists():
                 if inner.resolve() != final.resolve():
                     shutil.copytree(inner, final, dirs_exist_ok=True)
                     shutil.rmtree(inner, ignore_errors=True)
-                print(f"outputs: {final}")
+                if (final / "report.html").is_file():
+                    print(f"report: {final / 'report.html'}")
+                else:
+                    print(f"outputs: {final} (no report: the run did not complete)")
             return rc
         res = run_scenario(opts)
     except RigError as exc:
         print(f"hil run: rig failure: {exc}", file=sys.stderr)
         return 2
-    print_summary(res.summary, res.out)
+    # inside the VM the outputs are copied to their final folder afterwards: the host says
+    # where the report is, last
+    print_summary(res.summary, res.out, report=ns.report_path_as is None)
     return 0 if res.passed else 1
 
 
@@ -113,6 +144,7 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--iface", default="vcan0")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
+    r.add_argument("--report-path-as", help=argparse.SUPPRESS)   # the VM lane's final folder
     suite.add_parser(sub)
     models_cli.add_parsers(sub)
     try:

@@ -232,18 +232,26 @@ def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
 # ----------------------------------------------------------------------------- top level
 
 def vm_reexec(opts: RunOptions, argv: list[str]) -> int:
-    """Run `hil ARGV` inside the virtme-ng VM with vcan0 (hosts without CAN)."""
+    """Run `hil ARGV` inside the virtme-ng VM with vcan0 (hosts without CAN); the guest's
+    progress is printed as it comes."""
     missing = vmlane.ensure_vm_tools()
     if missing:
         raise RigError("the can lane needs SocketCAN; this kernel has none and the VM lane "
                        "is missing: " + "; ".join(missing))
     kernel = vmlane.find_kernel()
-    print(f"host kernel has no CAN support: running the can lane inside a virtme-ng VM "
-          f"({kernel.name}, vcan0)", file=sys.stderr, flush=True)
+    _say(opts, f"host kernel has no CAN support: running the can lane inside a virtme-ng VM "
+               f"({kernel.name}, vcan0); booting it takes about 30 s, and Python runs 30-60x "
+               "slower there")
+
+    def relay(line: str) -> None:
+        _say(opts, f"  vm| {line}")
+
     cmd = [str(ROOT / ".venv" / "bin" / "hil"), *argv]
-    res = vmlane.run_in_vm(cmd, cwd=ROOT, timeout_s=3000.0, env={ENV_IN_VM: "1"})
-    sys.stderr.write(res.stderr)
-    sys.stderr.flush()
+    res = vmlane.run_in_vm(cmd, cwd=ROOT, timeout_s=3000.0, env={ENV_IN_VM: "1"},
+                           on_line=None if opts.quiet else relay)
+    if opts.quiet:
+        sys.stderr.write(res.stderr)
+        sys.stderr.flush()
     sys.stdout.write(res.stdout)
     return int(res.returncode)
 

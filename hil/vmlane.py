@@ -38,9 +38,12 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
+import time
 import uuid
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
+from typing import IO
 
 __all__ = [
     "VmLaneError",
@@ -363,6 +366,16 @@ def _kill_group(proc: subprocess.Popen[str]) -> None:
         pass
 
 
+def pump_lines(stream: IO[str], sink: list[str], on_line: Callable[[str], None] | None,
+          seen: list[float]) -> None:
+    """Read a pipe to its end into `sink`, handing each line to `on_line` as it comes."""
+    for line in stream:
+        sink.append(line)
+        seen[0] = time.monotonic()
+        if on_line is not None:
+            on_line(line.rstrip("\n"))
+
+
 def run_in_vm(
     command: list[str] | str,
     cwd: Path,
@@ -370,6 +383,8 @@ def run_in_vm(
     env: dict[str, str] | None = None,
     memory: str = "2G",
     cpus: int = 2,
+    on_line: Callable[[str], None] | None = None,
+    quiet_s: float = 10.0,
 ) -> subprocess.CompletedProcess[str]:
     """Boot a VM with ``vcan0`` up, run *command* in *cwd*, return its result.
 
@@ -380,6 +395,11 @@ def run_in_vm(
     fails, or the VM dies before the command finishes, and
     :class:`subprocess.TimeoutExpired` after killing the whole vng/QEMU process
     group if *timeout_s* elapses (boot time counts).
+
+    With *on_line*, every line the guest writes to stderr is handed to it as it comes
+    (the guest boots in about 30 s and Python runs 30-60x slower there, so a caller that
+    waited for the end would say nothing for minutes), and whenever nothing came for
+    *quiet_s* seconds it gets a line saying the VM is still running.
     """
     cwd = Path(cwd).resolve()
     if not cwd.is_dir():
@@ -413,16 +433,41 @@ def run_in_vm(
             errors="replace",
             start_new_session=True,
         )
+        out_lines: list[str] = []
+        err_lines: list[str] = []
+        t0 = time.monotonic()
+        seen = [t0]
+        if proc.stdout is None or proc.stderr is None:     # both are pipes (Popen above)
+            raise VmLaneError("vng was started without its output pipes")
+        readers = [threading.Thread(target=pump_lines, args=(proc.stdout, out_lines, None, seen),
+                                    daemon=True),
+                   threading.Thread(target=pump_lines, args=(proc.stderr, err_lines, on_line, seen),
+                                    daemon=True)]
+        for r in readers:
+            r.start()
         try:
-            stdout, stderr = proc.communicate(timeout=timeout_s)
+            while proc.poll() is None:
+                now = time.monotonic()
+                if now - t0 > timeout_s:
+                    raise subprocess.TimeoutExpired(argv, timeout_s)
+                if on_line is not None and now - seen[0] >= quiet_s:
+                    seen[0] = now
+                    on_line(f"(VM lane: still running, {now - t0:.0f} s since boot began)")
+                time.sleep(0.2)
         except subprocess.TimeoutExpired as exc:
             _kill_group(proc)
-            stdout, stderr = proc.communicate()
-            raise subprocess.TimeoutExpired(argv, timeout_s, output=stdout, stderr=stderr) from exc
+            proc.wait()
+            for r in readers:
+                r.join(5.0)
+            raise subprocess.TimeoutExpired(argv, timeout_s, output="".join(out_lines),
+                                            stderr="".join(err_lines)) from exc
         except BaseException:
             _kill_group(proc)
             proc.wait()
             raise
+        for r in readers:
+            r.join(10.0)
+        stdout, stderr = "".join(out_lines), "".join(err_lines)
         result = subprocess.CompletedProcess(argv, proc.returncode, stdout, stderr)
         if rc_file.is_file():
             text = rc_file.read_text().strip()

@@ -20,7 +20,7 @@ FW_CMAKE_m4f := -DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/firmware_c/cmake/arm-none-eabi-
 
 .PHONY: firmware firmware-test firmware-lint
 
-firmware: deps
+firmware: deps-test
 	cmake -S firmware_c/target -B $(FW_BUILD) -DRAC_TARGET=stm32h743 \
 	  -DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/firmware_c/cmake/arm-none-eabi-m7.cmake >/dev/null
 	cmake --build $(FW_BUILD) -j2
@@ -44,7 +44,7 @@ firmware-test: firmware firmware-lint
 # the rest of port/stm32h743 is linted by lint-c through the host register-model tests.
 FW_TARGET_ONLY_SOURCES := firmware_c/port/stm32h743/startup_stm32h743.c \
                           firmware_c/port/stm32h743/board.c firmware_c/port/stm32h743/main.c
-firmware-lint: deps
+firmware-lint: deps-test
 	cppcheck --enable=warning,style,performance,portability --error-exitcode=1 --inline-suppr -q \
 	  --std=c11 --platform=arm32-wchar_t4 -DRAC_USE_FLOAT -D__arm__ \
 	  -Ifirmware_c/port/stm32h743 -Ifirmware_c/include -Ifirmware_c/src/link \

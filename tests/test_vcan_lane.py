@@ -1,16 +1,17 @@
-"""The SocketCAN lane: the demo's case over vcan0 (natively where the kernel has vcan,
-otherwise inside a virtme-ng VM with Debian's kernel). Assertions on the recorded time series,
-in plant time, with the budgets of the MAVLink lane (tests/test_report_cases.py); the 12-bit
-command quantisation (0.0125 deg), the CAN framing and the CAN status frame's case id are in
-the loop here.
+"""The SocketCAN lane: the demo's case over vcan0, flown with the demo's own command (natively
+where the kernel has vcan, otherwise inside a virtme-ng VM with Debian's kernel): it must talk
+all the way and end on the path of a report that exists. Assertions on the recorded time
+series, in plant time, with the budgets of the MAVLink lane (tests/test_report_cases.py); the
+12-bit command quantisation (0.0125 deg), the CAN framing and the CAN status frame's case id
+are in the loop here.
 
 - lco_case1 (the demo): impact switch-on, its design named; the open loop's LCO checked too.
 One case: under TCG Python runs 30-60x slower, and every other report case flies the same
 controller and plant code over MAVLink (tests/test_report_cases.py); a second case here
 (damage_case2, block 5's pick over CAN) doubled the lane's time for no code path of its own.
-Set ASE_HIL_VCAN_CASES=lco_case1,damage_case2 to fly more. One run at a time: under TCG two
-parallel lockstep pairs are slow enough for the rig's stall watchdog to end one (measured:
-lco_case5 beside damage_case2).
+Set ASE_HIL_VCAN_CASES=lco_case1,damage_case2 to fly more. One run at a time (each its own
+VM): under TCG two parallel lockstep pairs are slow enough for the rig's stall watchdog to end
+one (measured: lco_case5 beside damage_case2).
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ from __future__ import annotations
 import json
 import os
 import subprocess
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -37,28 +40,66 @@ VCAN_CASES = {n: KNOWN_CASES[n] for n in
               os.environ.get("ASE_HIL_VCAN_CASES", "lco_case1").split(",")}
 
 
-def test_report_cases_over_vcan(tmp_path: Path) -> None:
-    out = tmp_path / "suite"
-    res = subprocess.run([str(ROOT / ".venv" / "bin" / "hil"), "suite",
-                          *[str(ROOT / "scenarios" / f"{n}.toml") for n in VCAN_CASES],
-                          "--link", "can", "--jobs", "1", "--out", str(out)],
-                         capture_output=True, text=True, timeout=2400, cwd=ROOT)
-    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
-    assert (out / "junit.xml").is_file() and (out / "index.html").is_file()
-    for name, (budget, case_id) in VCAN_CASES.items():
-        summary = json.loads((out / name / "summary.json").read_text())
-        assert summary["link"] == "can" and summary["passed"], name
-        ts = read_timeseries_csv(out / name / "timeseries.csv")
-        tip = np.maximum(np.abs(ts["y.tip_accel_le"]), np.abs(ts["y.tip_accel_te"]))
-        env = metrics.envelope(tip, DT, 0.25)
-        t_on = metrics.first_time(ts["t"], ts["ctrl.mode"] >= 2)
-        assert t_on is not None, name
-        t_sup = metrics.suppression_time(ts["t"], env, t_on, ratio=0.1)
-        # in samples: plant time is k / 80, and a float difference of two such times can
-        # exceed an exactly met budget by an ulp (lco_case1: 4.4125 - 3.4125 > 1.0)
-        assert t_sup is not None and round((t_sup - t_on) * 80) <= round(budget * 80), \
-            (name, t_on, t_sup)
-        assert int(ts["ctrl.case_id"][-1]) == case_id, name
-    open_ts = read_timeseries_csv(out / "lco_case1" / "open_loop" / "timeseries.csv")
+MAX_SILENCE_S = 15.0
+"""The demo talks all the way (VM boot, each run's plant time): no gap between two of its
+lines on stderr may be longer (the VM lane says it is still running every 10 s)."""
+
+
+def _run_like_the_demo(name: str, out: Path) -> tuple[int, list[str], list[tuple[float, str]]]:
+    """`hil run SCENARIO --link can --mode lockstep --out OUT`, as `make demo` runs it: its
+    exit code, its stdout lines and its stderr lines with the wall time each came at."""
+    proc = subprocess.Popen([str(ROOT / ".venv" / "bin" / "hil"), "run",
+                             str(ROOT / "scenarios" / f"{name}.toml"), "--link", "can",
+                             "--mode", "lockstep", "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    err: list[tuple[float, str]] = []
+    t0 = time.monotonic()
+
+    def pump() -> None:
+        assert proc.stderr is not None
+        for line in proc.stderr:
+            err.append((time.monotonic() - t0, line.rstrip("\n")))
+
+    th = threading.Thread(target=pump, daemon=True)
+    th.start()
+    try:
+        stdout, _ = proc.communicate(timeout=2400)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise
+    th.join(10)
+    return proc.returncode, stdout.splitlines(), err
+
+
+@pytest.mark.parametrize("name", list(VCAN_CASES))
+def test_report_case_over_vcan_as_the_demo_flies_it(name: str, tmp_path: Path) -> None:
+    budget, case_id = VCAN_CASES[name]
+    out = tmp_path / name
+    rc, stdout, err = _run_like_the_demo(name, out)
+    text = "\n".join(stdout[-40:]) + "\n" + "\n".join(ln for _, ln in err[-40:])
+    assert rc == 0, text
+    # talks all the way, and its last line is the path of a report that exists
+    times = [0.0] + [t for t, _ in err]
+    gaps = np.diff(times)
+    assert gaps.max() <= MAX_SILENCE_S, (float(gaps.max()), text)
+    assert any(f"[{name}] closed-loop: plant time" in ln for _, ln in err), text
+    assert stdout and stdout[-1] == f"report: {out / 'report.html'}", text
+    assert (out / "report.html").is_file() and not list((ROOT / "runs").glob(".vm-*"))
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["link"] == "can" and summary["passed"], name
+    ts = read_timeseries_csv(out / "timeseries.csv")
+    tip = np.maximum(np.abs(ts["y.tip_accel_le"]), np.abs(ts["y.tip_accel_te"]))
+    env = metrics.envelope(tip, DT, 0.25)
+    t_on = metrics.first_time(ts["t"], ts["ctrl.mode"] >= 2)
+    assert t_on is not None, name
+    t_sup = metrics.suppression_time(ts["t"], env, t_on, ratio=0.1)
+    # in samples: plant time is k / 80, and a float difference of two such times can
+    # exceed an exactly met budget by an ulp (lco_case1: 4.4125 - 3.4125 > 1.0)
+    assert t_sup is not None and round((t_sup - t_on) * 80) <= round(budget * 80), \
+        (name, t_on, t_sup)
+    assert int(ts["ctrl.case_id"][-1]) == case_id, name
+    open_ts = read_timeseries_csv(out / "open_loop" / "timeseries.csv")
     env_open = metrics.envelope(np.abs(open_ts["y.tip_accel_le"]), DT, 0.25)
-    assert 0.5 < metrics.lco_sustained(open_ts["t"], env_open, open_ts["t"][-1] - 2).mean < 5.0
+    if name.startswith("lco"):
+        assert 0.5 < metrics.lco_sustained(open_ts["t"], env_open,
+                                           open_ts["t"][-1] - 2).mean < 5.0

@@ -116,3 +116,43 @@ def test_ensure_vm_tools_returns_strings() -> None:
     missing = vmlane.ensure_vm_tools()
     assert isinstance(missing, list)
     assert all(isinstance(m, str) and m for m in missing)
+
+
+def test_the_guests_lines_are_handed_on_as_they_come() -> None:
+    """run_in_vm streams the guest's stderr (a boot and a slow run are not silent): each
+    line reaches on_line while the pipe is still open, and the capture keeps them all."""
+    import threading
+    import time
+
+    proc = subprocess.Popen(["sh", "-c", "echo one >&2; sleep 0.5; echo two >&2"],
+                            stderr=subprocess.PIPE, text=True)
+    got: list[tuple[float, str]] = []
+    sink: list[str] = []
+    seen = [0.0]
+    t0 = time.monotonic()
+    th = threading.Thread(target=vmlane.pump_lines,
+                          args=(proc.stderr, sink, lambda ln: got.append((time.monotonic() - t0,
+                                                                          ln)), seen))
+    th.start()
+    proc.wait()
+    th.join(5)
+    assert [ln for _, ln in got] == ["one", "two"] and sink == ["one\n", "two\n"]
+    assert got[0][0] < got[1][0] - 0.3          # the first line came before the second existed
+
+
+def test_hil_run_says_its_progress_in_plant_time(capsys: pytest.CaptureFixture[str]) -> None:
+    from hil.cli import PlantTimeProgress
+
+    prog = PlantTimeProgress("lco_case1", 8.0, min_interval_s=0.0)
+    for frac in (0.0, 0.01, 0.25, 0.5, 1.0):
+        prog("open-loop", frac)
+    prog("closed-loop", 0.0)
+    prog("closed-loop", 1.0)
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0] == "[lco_case1] open-loop: plant time  0.00 s of 8 s"
+    assert "open-loop: plant time  2.00 s" in lines[1] and "8.00 s of 8 s" in lines[3]
+    assert len(lines) == 6 and lines[-1].endswith("closed-loop: plant time  8.00 s of 8 s")
+    quiet = PlantTimeProgress("x", 8.0, min_interval_s=3600.0)
+    for frac in (0.0, 0.3, 0.6, 1.0):
+        quiet("run", frac)
+    assert len(capsys.readouterr().err.splitlines()) == 2   # the start and the end only

@@ -336,8 +336,13 @@ static void test_mavlink_lane(void)
     CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE);
     in = mav(0, 0, 0, 0, 0);
     CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.gap == 0u);
-    in = mav(65536, 0, 0, 0, 0);
-    CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.gap == 65535u);
+    in = mav(200, 0, 0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.gap == 199u);
+    fg_init(&s, 0x3);
+    in = mav(65535, 0, 0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE);
+    in = mav(0, 0, 0, 0, 0); /* the next sample on a 16-bit lane; far behind on this one */
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
 
     /* p = 4: fuselage range checked (+-163.84 deg) */
     fg_init(&s, fg_used_mask(4));
@@ -345,6 +350,60 @@ static void test_mavlink_lane(void)
     CHECK(fg_mav_sample(&s, &in, &out) == FG_FAULTED && s.reason == FG_R_VALUE);
     in = mav(2, 0, 0, 163.0, -163.0);
     CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE);
+}
+
+/* One forged frame with a counter far ahead (the attack: sample = 2^31 - 5) must not make
+   the genuine frames after it stale; a real jump (the sender restarted) is adopted after
+   FG_JUMP_CONFIRM consecutive samples. */
+static void test_counter_jump(void)
+{
+    fg_state s;
+    link_sample in, out;
+    uint32_t k;
+    fg_init(&s, 0x3);
+    for (k = 0; k < 10u; k++) {
+        in = mav(k, 0.1, 0.2, 0, 0);
+        CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE);
+    }
+    in = mav(0x7FFFFFFBu, 5.0, 5.0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
+    CHECK(s.n.jump_held == 1u && s.n.counter_errors == 1u && s.n.resyncs == 0u);
+    for (k = 10; k < 20u; k++) { /* the genuine frames keep flowing */
+        in = mav(k, 0.1, 0.2, 0, 0);
+        CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.counter == k && out.gap == 0u);
+    }
+    CHECK(s.n.stale == 0u && s.n.accepted == 20u && s.n.counter_errors == 1u);
+    /* the window: 256 ahead is a gap, 257 ahead is held; 256 behind stale, 257 a jump */
+    in = mav(19u + FG_JUMP_WINDOW, 0, 0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.gap == FG_JUMP_WINDOW - 1u);
+    k = 19u + FG_JUMP_WINDOW;
+    in = mav(k + FG_JUMP_WINDOW + 1u, 0, 0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
+    in = mav(k - FG_JUMP_WINDOW, 0, 0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_STALE);
+    in = mav(k - FG_JUMP_WINDOW - 1u, 0, 0, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
+    /* the sender restarts at 0: two samples held, the third continues them and is taken */
+    in = mav(0, 0.1, 0.2, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
+    in = mav(1, 0.1, 0.2, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
+    in = mav(2, 0.1, 0.2, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.counter == 2u && out.gap == 0u);
+    CHECK(s.n.resyncs == 1u);
+    in = mav(3, 0.1, 0.2, 0, 0);
+    CHECK(fg_mav_sample(&s, &in, &out) == FG_SAMPLE && out.gap == 0u);
+
+    /* CAN: a forged TIP far ahead is held, the genuine pairs go on; both halves of a
+       restarted sender's samples count as one candidate each */
+    fg_init(&s, 0x3);
+    CHECK(pair(&s, 5000, &out) == FG_SAMPLE);
+    link_can_frame a = tip(40000, 5.0, 5.0, 3);
+    CHECK(fg_can_frame(&s, &a, &out) == FG_DROPPED && s.reason == FG_R_JUMP);
+    CHECK(pair(&s, 5001, &out) == FG_SAMPLE && out.counter == 5001u && out.gap == 0u);
+    CHECK(pair(&s, 7, &out) == FG_DROPPED && pair(&s, 8, &out) == FG_DROPPED);
+    CHECK(pair(&s, 9, &out) == FG_SAMPLE && out.counter == 9u && s.n.resyncs == 1u);
+    CHECK(pair(&s, 10, &out) == FG_SAMPLE && out.gap == 0u);
 }
 
 static void test_timeouts(void)
@@ -366,6 +425,7 @@ int main(void)
     test_foreign_frames();
     test_validity_flags();
     test_mavlink_lane();
+    test_counter_jump();
     test_timeouts();
     return test_report("test_frame_guard");
 }

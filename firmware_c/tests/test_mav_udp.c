@@ -195,6 +195,16 @@ static void test_sensor_and_errors(void)
     (void)drain();
     CHECK(m.n.unhandled == un + 2u && log_.sensors == 5u);
     hs.on_sensor = h_sensor;
+    /* a sensor message from anyone but the plant's socket (here: the ground station's) is
+       refused and counted: only the plant feeds the loop */
+    pack_sensor(&msg, 82, 9.0f, 9.0f, 0x0F);
+    CHECK(peer_send(&gcs, m.bound_port, &msg) == 0);
+    (void)drain();
+    CHECK(m.n.foreign_sensor == 1u && log_.sensors == 5u && log_.last.counter == 80u);
+    pack_sensor(&msg, 82, 0, 0, 0x0F);
+    CHECK(peer_send(&plant, m.bound_port, &msg) == 0);
+    (void)drain();
+    CHECK(log_.sensors == 6u && log_.last.counter == 82u);
 }
 
 static void test_send(void)

@@ -433,8 +433,10 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   "ase_rac: stop reason=%s steps=%llu fault_steps=%llu held_steps=%llu "
                   "step_errors=%llu overwritten=%llu clipped=%llu faults_raised=%llu "
                   "crc_errors=%u counter_errors=%u rx_errors=%u sensor_timeouts=%u "
-                  "repeated=%u stale=%u skipped=%u bad_length=%u unknown_id=%u error_frames=%u "
-                  "bad_value=%u sensor_invalid=%u mav_parse_errors=%u tx_errors=%llu "
+                  "repeated=%u stale=%u skipped=%u jump_held=%u resyncs=%u bad_length=%u "
+                  "unknown_id=%u error_frames=%u "
+                  "bad_value=%u sensor_invalid=%u mav_parse_errors=%u foreign_sensor=%u "
+                  "tx_errors=%llu "
                   "param_sets=%llu param_refused=%llu "
                   "deadline_misses=%u ticks_skipped=%u "
                   "wake_err_us_p50=%.1f wake_err_us_p99=%.1f wake_err_us_max=%.1f "
@@ -444,8 +446,9 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   (unsigned long long)n->overwritten, (unsigned long long)a->n.clipped,
                   (unsigned long long)n->faults_raised, g->crc_errors, g->counter_errors,
                   g->rx_errors, g->sensor_timeouts, g->repeated, g->stale, g->skipped,
-                  g->bad_length, g->unknown_id, g->error_frames, g->bad_value, g->sensor_invalid,
-                  a->mav.n.parse_errors, (unsigned long long)a->n.tx_errors,
+                  g->jump_held, g->resyncs, g->bad_length, g->unknown_id, g->error_frames, g->bad_value, g->sensor_invalid,
+                  a->mav.n.parse_errors, a->mav.n.foreign_sensor,
+                  (unsigned long long)a->n.tx_errors,
                   (unsigned long long)a->n.param_sets, (unsigned long long)a->n.param_refused,
                   a->rt.deadline_misses, a->rt.ticks_skipped, wake_us(&a->rt.wake, 0.5),
                   wake_us(&a->rt.wake, 0.99), wake_us(&a->rt.wake, 1.0),

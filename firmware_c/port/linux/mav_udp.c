@@ -331,6 +331,8 @@ static void dispatch(mav_udp *m, const mav_udp_handlers *h, const mavlink_messag
     case MAVLINK_MSG_ID_ASE_HIL_SENSOR:
         if (h->on_sensor == NULL) { /* CAN lane: sensors come on the bus, not here */
             m->n.unhandled++;
+        } else if (!m->cfg.has_plant || !same_peer(from, &m->cfg.plant)) {
+            m->n.foreign_sensor++; /* only the plant's own socket feeds the loop */
         } else {
             on_sensor(h, msg);
         }

@@ -78,6 +78,8 @@ typedef struct {
     uint32_t socket_errors;
     uint32_t unhandled;     /* good messages we do not act on (other than HEARTBEAT) */
     uint32_t heartbeats;    /* HEARTBEATs received (GCS or plant alive) */
+    uint32_t foreign_sensor; /* ASE_HIL_SENSOR not from the plant peer's address and port:
+                                refused (anyone on the host could send one) */
     uint32_t not_for_us;    /* commands addressed to another system/component */
     uint32_t commands;      /* COMMAND_LONG/INT answered */
     uint32_t param_requests; /* PARAM_REQUEST_LIST/READ and PARAM_SET for us, handled */

@@ -44,29 +44,56 @@ fg_freshness fg_classify(uint32_t last, uint32_t now, unsigned bits, uint32_t *g
     return FG_FRESH_SKIPPED;
 }
 
-/* Reject a counter that is not ahead of the last delivered sample. */
+/* A counter far from the last delivered sample: hold it until FG_JUMP_CONFIRM consecutive
+   samples continue it (frame_guard.h). True when this one confirms it. */
+static bool jump_confirmed(fg_state *s, uint32_t counter, uint32_t mask)
+{
+    if (s->have_cand && counter == s->cand) {
+        /* the other half of the held CAN sample: the same candidate */
+    } else if (s->have_cand && ((counter - s->cand) & mask) == 1u) {
+        s->cand_run++;
+    } else {
+        s->have_cand = true;
+        s->cand_run = 1u;
+    }
+    s->cand = counter;
+    s->n.counter_errors++;
+    if (s->cand_run >= FG_JUMP_CONFIRM) {
+        s->have_cand = false;
+        s->n.resyncs++;
+        s->last = (counter - 1u) & mask; /* delivered as the next sample: no gap counted */
+        return true;
+    }
+    s->n.jump_held++;
+    s->reason = FG_R_JUMP;
+    return false;
+}
+
+/* Reject a counter that is not ahead of the last delivered sample, or too far from it. */
 static bool fresh_enough(fg_state *s, uint32_t counter, unsigned bits)
 {
-    uint32_t gap;
+    const uint32_t mask = (bits >= 32u) ? 0xFFFFFFFFu : ((1u << bits) - 1u);
+    uint32_t d;
     if (!s->have_last) {
         return true;
     }
-    switch (fg_classify(s->last, counter, bits, &gap)) {
-    case FG_FRESH_REPEATED:
+    d = (counter - s->last) & mask;
+    if (d == 0u) {
         s->n.repeated++;
         s->n.counter_errors++;
         s->reason = FG_R_REPEATED;
         return false;
-    case FG_FRESH_STALE:
+    }
+    if (d <= FG_JUMP_WINDOW) {
+        return true;
+    }
+    if (mask - d < FG_JUMP_WINDOW) { /* at most FG_JUMP_WINDOW behind */
         s->n.stale++;
         s->n.counter_errors++;
         s->reason = FG_R_STALE;
         return false;
-    case FG_FRESH_NEXT:
-    case FG_FRESH_SKIPPED:
-    default:
-        return true;
     }
+    return jump_confirmed(s, counter, mask);
 }
 
 /* Record counter as delivered; a gap before it is counted once. */

@@ -38,6 +38,8 @@ typedef struct {
     uint32_t incomplete;      /* half-samples abandoned (partner never came) */
     uint32_t accepted;        /* good samples delivered */
     uint32_t faulted;         /* samples delivered as faulted (see FG_FAULTED) */
+    uint32_t jump_held;       /* frames held, not adopted: counter beyond FG_JUMP_WINDOW */
+    uint32_t resyncs;         /* such jumps adopted after FG_JUMP_CONFIRM consecutive samples */
 } fg_counters;
 
 typedef enum {
@@ -59,8 +61,22 @@ typedef enum {
     FG_R_REPEATED,
     FG_R_STALE,
     FG_R_VALUE,
-    FG_R_INVALID
+    FG_R_INVALID,
+    FG_R_JUMP    /* counter far from the last sample: held as a candidate (see below) */
 } fg_reason;
+
+/*
+ * Freshness no single frame can poison. A counter at most FG_JUMP_WINDOW samples ahead of
+ * the last delivered one is taken (a gap is counted); one at most FG_JUMP_WINDOW behind is
+ * stale. Any other counter (far ahead, or far behind: the sender restarted) is held as a
+ * candidate and dropped, and adopted only when FG_JUMP_CONFIRM consecutive samples continue
+ * it (the last of them is delivered, the jump counted as a resync). So one forged frame with
+ * a counter 2^31 ahead is counted and changes nothing, while genuine frames keep flowing;
+ * a real jump (a restarted plant) costs FG_JUMP_CONFIRM - 1 samples. 256 samples (3.2 s at
+ * 80 Hz) is longer than any bus silence the rig flies.
+ */
+#define FG_JUMP_WINDOW 256u
+#define FG_JUMP_CONFIRM 3u
 
 typedef enum {
     FG_FRESH_NEXT = 0, /* exactly one ahead */
@@ -80,7 +96,10 @@ typedef struct {
 typedef struct {
     uint8_t used_mask;  /* sensors the controller uses (bit i = y[i]); others are not checked */
     bool have_last;
+    bool have_cand;     /* a far counter is held (FG_JUMP_WINDOW) */
+    uint8_t cand_run;   /* consecutive samples that continued it */
     uint32_t last;      /* counter of the last sample delivered (good or faulted) */
+    uint32_t cand;      /* the held counter */
     fg_half half[2];    /* [0] = SENSOR_TIP, [1] = SENSOR_FUS */
     fg_reason corrupt[2]; /* FG_R_CRC/FG_R_LENGTH: such a frame of that kind came since the
                              last sample; FG_R_NONE: none */

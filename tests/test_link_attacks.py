@@ -1,0 +1,71 @@
+"""Attacks on the loop, on loopback only (issue: trust the links). Each test reproduces a
+finding with the real processes and asserts that the attack is refused and counted.
+
+- A sensor datagram whose sample counter jumps far ahead (sample = 2^31 - 5) used to make the
+  controller's freshness check drop every genuine frame after it, and the run ended with the
+  controller blamed for "stopped answering". Two rules now: on the MAVLink lane the controller
+  takes sensor messages only from the plant peer's address and port (anything else is counted
+  as foreign_sensor and dropped, so such a datagram sent before the plant starts cannot become
+  the first sample either); and a counter far from the last one is held, not adopted, until
+  consecutive samples confirm it (firmware_c/src/link/frame_guard.h, FG_JUMP_WINDOW), which
+  also covers the CAN lane, where a frame has no sender address (firmware_c/tests/
+  test_frame_guard.c has the jump itself, test_mav_udp.c the address rule).
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+from ase_wire.generated import ase_hil_mavlink as mav
+from ase_wire.mavlink_codec import COMPID_PLANT, SYSID_PLANT
+from hil.timeseries import read_series
+
+ROOT = Path(__file__).resolve().parents[1]
+HIL = ROOT / ".venv" / "bin" / "hil"
+
+
+class _Sink:
+    def write(self, _data: bytes) -> None:
+        pass
+
+
+def _forged_sensor(sample: int) -> bytes:
+    """An ASE_HIL_SENSOR as the plant would send it (its system id), from another socket."""
+    link = mav.MAVLink(_Sink(), srcSystem=SYSID_PLANT, srcComponent=COMPID_PLANT)
+    return bytes(link.ase_hil_sensor_encode(0, sample, 3.0, 3.0, 0.0, 0.0, 0xF).pack(link))
+
+
+def _controller_counters(log: Path) -> dict[str, str]:
+    last = log.read_text().strip().splitlines()[-1]
+    return dict(kv.split("=", 1) for kv in last.split() if "=" in kv)
+
+
+@pytest.mark.parametrize("when_s", [0.0, 1.5])
+def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, when_s: float) -> None:
+    """The datagram at once (before the plant's first sample) and mid-run."""
+    out = tmp_path / "run"
+    proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
+                             "--link", "mavlink", "--no-reference", "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    cfg_path = out / "plant_config.json"
+    deadline = time.monotonic() + 60
+    while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.02)
+    cfg = json.loads(cfg_path.read_text())
+    time.sleep(when_s)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.sendto(_forged_sensor(2**31 - 5), ("127.0.0.1", cfg["link"]["controller_port"]))
+    stdout, _ = proc.communicate(timeout=180)
+    assert proc.returncode == 0, stdout[-3000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["passed"] and summary["timing"]["commands_missing"] == 0
+    ts = read_series(out)
+    assert ts["ctrl.counter_errors"][-1] == 0 and ts["ctrl.crc_errors"][-1] == 0
+    counters = _controller_counters(out / "controller.log")
+    assert counters["foreign_sensor"] == "1", counters      # refused, and counted
