@@ -179,3 +179,76 @@ def test_models_build_refuses_a_case_it_cannot_build(only: str, says: str) -> No
     res = subprocess.run([str(HIL), "models", "build", "--only", only, "--check"],
                          capture_output=True, text=True, timeout=20)
     assert res.returncode == 2 and says in res.stderr, res.stderr
+
+
+def _fake_database(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, names: list[str],
+                   digest: str) -> Path:
+    """A committed database of `names` (copies of the real cases) with the given digest."""
+    import re
+
+    import plant_server.case as case
+
+    data = tmp_path / "models"
+    data.mkdir()
+    for n in names:
+        text = (case.DATA_DIR / f"{n}.json").read_text()
+        (data / f"{n}.json").write_text(
+            re.sub(r'"source_sha256": "[0-9a-f]{16}"', f'"source_sha256": "{digest}"', text))
+    monkeypatch.setattr(case, "DATA_DIR", data)
+    return data
+
+
+def test_models_check_finds_a_stale_digest_without_building(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+        ) -> None:
+    import plant_server.aeroelastic.database as database
+    from plant_server.aeroelastic.cli import models as models_cli
+
+    _fake_database(tmp_path, monkeypatch, ["lco_case1"], "0123456789abcdef")
+
+    def no_build(*args: object, **kwargs: object) -> None:
+        raise AssertionError("built although a digest was already stale")
+
+    monkeypatch.setattr(database, "build_all", no_build)
+    assert models_cli.check_database(["lco_case1"]) == 1
+    assert "lco_case1 were built by other pipeline sources" in capsys.readouterr().err
+
+
+def _fake_build(names: list[str], change: str | None) -> object:
+    """build_all writing the committed cases again (the present digest), `change` altered."""
+    import plant_server.case as case
+    from plant_server.aeroelastic.pipeline import source_digest
+
+    def build_all(out: Path, only: list[str] | None = None) -> list[object]:
+        built = []
+        for n in names:
+            doc = json.loads((case.DATA_DIR / f"{n}.json").read_text())
+            doc["provenance"]["source_sha256"] = source_digest()
+            if n == change:
+                doc["lco_amplitude_g"] *= 1.01           # 1 %: far beyond the tolerance
+            (out / f"{n}.json").write_text(json.dumps(doc))
+            built.append(type("Built", (), {"name": n})())
+        return built
+
+    return build_all
+
+
+@pytest.mark.parametrize("moved", [None, "lco_case2"])
+def test_restamp_writes_only_the_digest_and_only_when_nothing_moved(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, moved: str | None) -> None:
+    import plant_server.aeroelastic.database as database
+    from plant_server.aeroelastic.cli import models as models_cli
+    from plant_server.aeroelastic.pipeline import source_digest
+
+    names = ["lco_case1", "lco_case2"]
+    data = _fake_database(tmp_path, monkeypatch, names, "0123456789abcdef")
+    before = {n: (data / f"{n}.json").read_text() for n in names}
+    monkeypatch.setattr(database, "build_all", _fake_build(names, moved))
+    rc = models_cli.restamp_database()
+    after = {n: (data / f"{n}.json").read_text() for n in names}
+    if moved is None:
+        assert rc == 0
+        for n in names:   # byte for byte the same but the digest
+            assert after[n] == before[n].replace("0123456789abcdef", source_digest())
+    else:
+        assert rc == 1 and after == before
