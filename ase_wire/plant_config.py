@@ -66,7 +66,11 @@ class PlantConfig(_Strict):
     lockstep_timeout_s: Positive = 2.0
     """Lockstep: wall time to wait for the command echoing a sample."""
     controller_lost_grace_s: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.5
-    """Plant time flown on after the controller is declared lost, before the run ends."""
+    """Lockstep: plant time flown on after the controller is declared lost, before the run
+    ends."""
+    realtime_lost_end_s: Positive = 5.0
+    """Realtime: a silence of the controller this long (plant time) ends the run; shorter
+    ones (a stalled process, a late wake-up on a loaded host) are ridden out."""
     status_wait_s: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.05
     neutral_after_missed: int = Field(3, ge=1)
     """Realtime: samples without a command after which the surfaces go to neutral."""

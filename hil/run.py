@@ -223,7 +223,8 @@ def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
     end = raw["end"] or {}
     keys = ("real_time_factor", "wall_time_s", "latency_us_p50", "latency_us_p99",
             "latency_us_max", "commands_fresh", "commands_stale", "commands_missing",
-            "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent")
+            "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent",
+            "controller_returns", "lost_samples_max")
     out: dict[str, Any] = {k: end.get(k) for k in keys}
     out["recorder"] = raw["recorder"]
     return out

@@ -13,7 +13,10 @@ lockstep: after sending sample k the plant waits (bounded by lockstep_timeout_s 
   period in plant time and the process exits 3 naming the controller.
 realtime: the plant runs its own 80 Hz clock; a command echoing k that arrives before tick
   k+1 is applied, otherwise the last one is held (counted stale), and after
-  `neutral_after_missed` misses in a row the surfaces are commanded to neutral.
+  `neutral_after_missed` (3) misses in a row the surfaces are commanded to neutral (event
+  controller_lost). The plant keeps listening: the first command after that is applied
+  (event controller_back, with the length of the silence), so a stalled controller or host
+  is ridden out. Only a silence of `realtime_lost_end_s` (5 s) ends the run (exit 3).
 
 The timeline (ase_wire/events.py has the kinds, hil/scenario.py their fields): events act at
 the first sample k with k dt >= t, before that sample is taken, and each start (and end, as
@@ -75,6 +78,8 @@ class LoopStats:
     samples_controller_down: int = 0
     error_frames_sent: int = 0
     error_frames_failed: int = 0
+    controller_returns: int = 0     # realtime: the controller answered again after being lost
+    lost_samples_max: int = 0       # ... the longest such silence (samples without a command)
 
 
 def _make_link(cfg: PlantConfig) -> PlantLink:
@@ -444,7 +449,10 @@ class PlantServer:
         rc = 0
         u = np.zeros(4)
         lost_at: int | None = None
-        grace = round(self.cfg.controller_lost_grace_s / DT)
+        # lockstep: a lost controller ends the run after a short grace; realtime: it may come
+        # back (a stall of the process or of the host), so only a long silence ends the run
+        grace = round((self.cfg.controller_lost_grace_s if self.mode == "lockstep"
+                       else self.cfg.realtime_lost_end_s) / DT)
         timeout = self.timeout
         status_wait = self.cfg.status_wait_s
         missed_run = 0
@@ -468,7 +476,7 @@ class PlantServer:
             y_wire = self._wire(k, y, valid, send=not silent)
             expect = not silent and not self.controller_down
             got = None
-            if expect and lost_at is None:
+            if expect and (lost_at is None or self.mode == "realtime"):
                 deadline = (time.monotonic() + timeout if self.mode == "lockstep"
                             else tick_start + DT)
                 while got is None:
@@ -498,7 +506,7 @@ class PlantServer:
                 latency = (got.rx_ns - sent_ns) / 1e3
                 self.stats.latency_us.append(latency)
                 self.stats.commands_fresh += 1
-                missed_run = 0
+                silence, missed_run = missed_run, 0
             elif silent:
                 self.stats.samples_silent += 1      # hold the last command
             elif self.controller_down:
@@ -535,7 +543,12 @@ class PlantServer:
                 rc = 3
                 break
             if lost_at is not None and self.mode == "realtime" and got is not None:
-                lost_at = None  # it came back
+                self.stats.controller_returns += 1
+                self.stats.lost_samples_max = max(self.stats.lost_samples_max, silence)
+                self._event(k, "controller_back",
+                            f"a command for sample {k} after {silence} samples "
+                            f"({silence * DT:.3f} s) without one")
+                lost_at = None
         wall = time.monotonic() - t0
         lat = np.array(self.stats.latency_us or [np.nan])
         self.tel.end({
@@ -548,6 +561,8 @@ class PlantServer:
             "samples_silent": self.stats.samples_silent,
             "samples_controller_down": self.stats.samples_controller_down,
             "error_frames_sent": self.stats.error_frames_sent,
+            "controller_returns": self.stats.controller_returns,
+            "lost_samples_max": self.stats.lost_samples_max,
             "latency_us_p50": float(np.nanpercentile(lat, 50)),
             "latency_us_p99": float(np.nanpercentile(lat, 99)),
             "latency_us_max": float(np.nanmax(lat)),

@@ -15,6 +15,8 @@ finding with the real processes and asserts that the attack is refused and count
 from __future__ import annotations
 
 import json
+import os
+import signal
 import socket
 import subprocess
 import time
@@ -69,3 +71,48 @@ def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, when_s: fl
     assert ts["ctrl.counter_errors"][-1] == 0 and ts["ctrl.crc_errors"][-1] == 0
     counters = _controller_counters(out / "controller.log")
     assert counters["foreign_sensor"] == "1", counters      # refused, and counted
+
+
+def _controller_pid(port: int) -> int:
+    """The ase_rac process bound to 127.0.0.1:port (the run's controller)."""
+    for proc in Path("/proc").iterdir():
+        try:
+            argv = (proc / "cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        if argv and argv[0].endswith(b"ase_rac") and f"127.0.0.1:{port}".encode() in argv:
+            return int(proc.name)
+    raise AssertionError(f"no ase_rac on port {port}")
+
+
+@pytest.mark.parametrize("stall_s", [0.06, 2.0])
+def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
+                                                          stall_s: float) -> None:
+    """SIGSTOP of the controller for 60 ms and for 2 s, mid-run, in realtime: the plant
+    commands neutral after 3 missing samples, keeps listening, takes the controller back
+    when it answers again (events controller_lost, controller_back) and flies to the end."""
+    out = tmp_path / "run"
+    proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
+                             "--link", "mavlink", "--mode", "realtime", "--no-reference",
+                             "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    cfg_path = out / "plant_config.json"
+    deadline = time.monotonic() + 60
+    while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.02)
+    pid = _controller_pid(json.loads(cfg_path.read_text())["link"]["controller_port"])
+    time.sleep(3.0)                            # the plant is up and flying (t about 2 s)
+    os.kill(pid, signal.SIGSTOP)
+    time.sleep(stall_s)
+    os.kill(pid, signal.SIGCONT)
+    stdout, _ = proc.communicate(timeout=120)
+    assert proc.returncode in (0, 1), stdout[-3000:]      # flown to the end, judged
+    summary = json.loads((out / "summary.json").read_text())
+    kinds = [e["kind"] for e in summary["events"]]
+    assert "controller_lost" in kinds and "controller_back" in kinds, kinds
+    assert kinds.index("controller_lost") < kinds.index("controller_back")
+    tm = summary["timing"]
+    assert tm["controller_returns"] >= 1
+    # the silence the plant saw is the stall (within the loop's own period and wake-ups)
+    assert 3 <= tm["lost_samples_max"] <= round(stall_s / 0.0125) + 40, tm
+    assert round(summary["metrics"]["duration_s"] / 0.0125) == 640
