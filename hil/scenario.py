@@ -83,7 +83,9 @@ class ScenarioError(ValueError):
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    # every number finite: TOML has nan and inf, and a NaN limit would be judged (every
+    # comparison with it false) instead of refused
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 class ScenarioHeader(_Strict):
@@ -585,9 +587,13 @@ def parse_scenario(doc: Mapping[str, Any], text: str = "", path: Path | None = N
 def load_scenario(path: Path) -> Scenario:
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ScenarioError(f"{path}: cannot read scenario: {exc.strerror}") from exc
+    except UnicodeDecodeError as exc:
+        line = path.read_bytes()[:exc.start].count(b"\n") + 1
+        raise ScenarioError(f"{path}:{line}: not UTF-8 text (byte 0x{exc.object[exc.start]:02x} "
+                            f"at offset {exc.start}); a scenario file is UTF-8 TOML") from None
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

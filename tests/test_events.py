@@ -524,3 +524,22 @@ def test_plant_config_refuses_unknown_keys_and_bad_values(tmp_path: Path) -> Non
     path = tmp_path / "plant_config.json"
     cfg.write(path)
     assert PlantConfig.read(path) == cfg
+
+
+def test_a_scenario_that_is_not_utf8_is_bad_input_with_its_line(tmp_path: Path) -> None:
+    p = tmp_path / "latin1.toml"
+    p.write_bytes((HEAD + '\n[[expect]]\nkind = "switch_on_within"\nseconds = 1.0\n'
+                   '# r\xe9sum\xe9\n').encode("latin-1"))
+    msg = error_of(p)
+    assert "not UTF-8 text (byte 0xe9" in msg and f":{len(p.read_bytes().splitlines())}:" in msg
+    res = subprocess.run([str(ROOT / ".venv" / "bin" / "hil"), "run", str(p)],
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and "not UTF-8" in res.stderr and "Traceback" not in res.stderr
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf"])
+def test_non_finite_numbers_are_refused_with_their_field(tmp_path: Path, value: str) -> None:
+    p = write(tmp_path, f'\n[[expect]]\nkind = "max_tip_accel_g"\nlimit = {value}\n')
+    msg = error_of(p)
+    assert "expect[0].limit" in msg or "'expect[0]'" in msg or "limit" in msg, msg
+    assert "finite" in msg, msg

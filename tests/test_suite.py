@@ -112,6 +112,23 @@ def test_exit_codes_and_collect(tmp_path: Path) -> None:
     assert res.returncode == 2 and "no such file or folder" in res.stderr
 
 
+def test_a_broken_file_is_its_own_error_and_the_rest_runs(tmp_path: Path) -> None:
+    """A scenario that is not UTF-8 used to kill the whole suite (no JUnit, no index)."""
+    bad = tmp_path / "latin1.toml"
+    bad.write_bytes(b'[scenario]\nname = "x"\n# r\xe9sum\xe9\n')
+    out = tmp_path / "suite"
+    res = subprocess.run([str(ROOT / ".venv" / "bin" / "hil"), "suite", str(bad),
+                          str(ROOT / "scenarios" / "faults" / "doublet.toml"), "--link", "mavlink",
+                          "--jobs", "1", "--out", str(out)], capture_output=True, text=True,
+                         timeout=300, cwd=ROOT)
+    assert res.returncode == 2 and "Traceback" not in res.stdout + res.stderr
+    results = json.loads((out / "results.json").read_text())
+    status = {Path(r["path"]).name: (r["status"], r["message"]) for r in results["runs"]}
+    assert status["latin1.toml"][0] == "error" and "not UTF-8" in status["latin1.toml"][1]
+    assert status["doublet.toml"][0] == "passed"
+    assert (out / "junit.xml").is_file() and (out / "index.html").is_file()
+
+
 def test_add_parser_registers_suite() -> None:
     ap = argparse.ArgumentParser(prog="hil")
     sub = ap.add_subparsers(dest="cmd", required=True)
