@@ -84,7 +84,10 @@ class PlantLink(ABC):
             if batch is None:
                 break
             for item in batch:
-                (cmds if isinstance(item, RxCommand) else stats).append(item)  # type: ignore[arg-type]
+                if isinstance(item, RxCommand):
+                    cmds.append(item)
+                else:
+                    stats.append(item)
             now = time.monotonic()
             if cmds and now >= deadline:
                 break
@@ -151,7 +154,8 @@ class CanPlantLink(PlantLink):
         elif msg.arbitration_id == can_codec.ID_CTRL_STATUS:
             s = can_codec.decode_status(data, self.rx)
             if s is not None:
-                return [RxStatus(**s)]  # type: ignore[arg-type]
+                return [RxStatus(int(s["mode"]), int(s["id_state"]), int(s["case_id"]),
+                                 int(s["deadline_misses"]), float(s["step_time_us"]))]
         elif msg.arbitration_id != can_codec.ID_CTRL_HEARTBEAT:
             self.rx.unknown_id += 1
         return []

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from ase_wire.names import DT, SENSORS, SURFACES, TIP_SENSORS
+from ase_wire.names import DT, SENSORS, STATUS_COUNTERS, SURFACES, TIP_SENSORS
 from hil import metrics
 
 # (column, path into the sample payload)
@@ -117,8 +117,7 @@ def read_timeseries_csv(path: str | Path) -> dict[str, np.ndarray]:
 EXTRA_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
     *((f"u.{s}.rate", ("u_rate", s)) for s in SURFACES),
     *((f"u.{s}.in", ("u_in", s)) for s in SURFACES),
-    *((f"ctrl.{c}", ("ctrl", c)) for c in ("crc_errors", "counter_errors", "rx_errors",
-                                             "sensor_timeouts")),
+    *((f"ctrl.{c}", ("ctrl", c)) for c in STATUS_COUNTERS),
     ("ctrl.case_id", ("ctrl", "case_id")),
     ("link.sensor_sent", ("link", "sensor_sent")),
     ("link.sensor_valid", ("link", "sensor_valid")),
@@ -129,8 +128,8 @@ EXTRA_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("pilot.stick_in", ("pilot", "stick_in")),
     ("ev.count", ("ev",)),
 )
-"""Columns appended to timeseries.csv after COLUMNS (all deterministic in
-lockstep): surface rates (deg/s) and actuator inputs (controller command after the
+"""Columns appended to timeseries.csv after COLUMNS (all deterministic in lockstep): surface
+rates (deg/s) and actuator inputs (controller command after the
 effectiveness loss plus excitations), the controller's status counters, whether the sensor
 frame went out and its validity mask, the plant side's receive errors, the number of faults
 in force, the gust velocity, the roll stick, and the number of timeline events at the sample

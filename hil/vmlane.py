@@ -411,6 +411,11 @@ def run_in_vm(
     assert vng is not None  # guaranteed by ensure_vm_tools()
     kernel = find_kernel()
 
+    # matplotlib's font cache in the shared tree, not the guest's throw-away HOME: built once
+    # (about 25 s under TCG), not at every boot
+    mpl = cwd / "build" / "vm-mplconfig"
+    mpl.mkdir(parents=True, exist_ok=True)
+    env = {"MPLCONFIGDIR": str(mpl), **(env or {})}
     work = Path(tempfile.mkdtemp(prefix=".vmlane-", dir=cwd))  # visible in guest
     host_tmp = Path(tempfile.mkdtemp(prefix="vmlane-host-"))  # vng's own temp files
     try:

@@ -53,22 +53,30 @@ def _run_like_the_demo(name: str, out: Path) -> tuple[int, list[str], list[tuple
                              "--mode", "lockstep", "--out", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
     err: list[tuple[float, str]] = []
+    out: list[str] = []
     t0 = time.monotonic()
 
-    def pump() -> None:
+    def pump_err() -> None:          # each stderr line with the time it came
         assert proc.stderr is not None
         for line in proc.stderr:
             err.append((time.monotonic() - t0, line.rstrip("\n")))
 
-    th = threading.Thread(target=pump, daemon=True)
-    th.start()
+    def pump_out() -> None:
+        assert proc.stdout is not None
+        out.extend(line.rstrip("\n") for line in proc.stdout)
+
+    readers = [threading.Thread(target=pump_err, daemon=True),
+               threading.Thread(target=pump_out, daemon=True)]
+    for th in readers:
+        th.start()
     try:
-        stdout, _ = proc.communicate(timeout=2400)
+        proc.wait(timeout=2400)
     except subprocess.TimeoutExpired:
         proc.kill()
         raise
-    th.join(10)
-    return proc.returncode, stdout.splitlines(), err
+    for th in readers:
+        th.join(10)
+    return proc.returncode, out, err
 
 
 @pytest.mark.parametrize("name", list(VCAN_CASES))
