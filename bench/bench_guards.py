@@ -4,7 +4,7 @@
     .venv/bin/python bench/bench_guards.py [--seconds 8]
 
 Each case is flown in closed loop on the plant model (plant_server.dynamics: friction,
-actuator limits, sensor noise) with the Python reference of the controller (hil/rac_reference,
+actuator limits, sensor noise) with the Python reference of the controller (rac/reference,
 the same algorithm as the C core, checked step by step in tests/test_rac_binding.py), from the
 scenario's start (its critical-mode wing-tip displacement, scenarios/<case>.toml), for
 three settings:

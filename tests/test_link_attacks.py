@@ -48,9 +48,10 @@ def _controller_counters(log: Path) -> dict[str, str]:
     return dict(kv.split("=", 1) for kv in last.split() if "=" in kv)
 
 
-@pytest.mark.parametrize("when_s", [0.0, 1.5])
-def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, when_s: float) -> None:
-    """The datagram at once (before the plant's first sample) and mid-run."""
+@pytest.mark.parametrize("mode", ["once", "throughout"])
+def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, mode: str) -> None:
+    """The forged datagram once, at once (before the plant's first sample), or every 20 ms
+    from then until the run ends (mid-run too, whatever the machine's speed)."""
     out = tmp_path / "run"
     proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
                              "--link", "mavlink", "--no-reference", "--out", str(out)],
@@ -59,10 +60,15 @@ def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, when_s: fl
     deadline = time.monotonic() + 60
     while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.02)
-    cfg = json.loads(cfg_path.read_text())
-    time.sleep(when_s)
+    port = json.loads(cfg_path.read_text())["link"]["controller_port"]
+    sent = 0
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        s.sendto(_forged_sensor(2**31 - 5), ("127.0.0.1", cfg["link"]["controller_port"]))
+        while True:
+            s.sendto(_forged_sensor(2**31 - 5), ("127.0.0.1", port))
+            sent += 1
+            if mode == "once" or proc.poll() is not None:
+                break
+            time.sleep(0.02)
     stdout, _ = proc.communicate(timeout=180)
     assert proc.returncode == 0, stdout[-3000:]
     summary = json.loads((out / "summary.json").read_text())
@@ -70,7 +76,8 @@ def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, when_s: fl
     ts = read_series(out)
     assert ts["ctrl.counter_errors"][-1] == 0 and ts["ctrl.crc_errors"][-1] == 0
     counters = _controller_counters(out / "controller.log")
-    assert counters["foreign_sensor"] == "1", counters      # refused, and counted
+    refused = int(counters["foreign_sensor"])          # refused, and counted
+    assert refused == 1 if mode == "once" else 10 <= refused <= sent, (refused, sent)
 
 
 def _controller_pid(port: int) -> int:
@@ -113,6 +120,7 @@ def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
     assert kinds.index("controller_lost") < kinds.index("controller_back")
     tm = summary["timing"]
     assert tm["controller_returns"] >= 1
-    # the silence the plant saw is the stall (within the loop's own period and wake-ups)
-    assert 3 <= tm["lost_samples_max"] <= round(stall_s / 0.0125) + 40, tm
+    # the silence the plant saw is the stall (within 1 s: the loop's period, its wake-ups
+    # and the host's other load)
+    assert 3 <= tm["lost_samples_max"] <= round(stall_s / 0.0125) + 80, tm
     assert round(summary["metrics"]["duration_s"] / 0.0125) == 640

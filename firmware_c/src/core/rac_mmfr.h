@@ -11,7 +11,7 @@
  * to the right-hand side. With p < m the plain form gives the null space of CB to a
  * minimum-norm choice that is not the LQR's; with the reference an exact model gives
  * u = u*, and model following corrects only for what identification changed. The gains K1,
- * K2 of the design table are designed for this form (hil/design_lq.py); off, the plain
+ * K2 of the design table are designed for this form (rac/design_lq.py); off, the plain
  * eq 2.29 shrinks u* by (R + CB^T Q CB)^-1 CB^T Q CB and uses only p of the m directions.
  * Estimator (2.19) with the adapted gain L = I_p alpha - I_p alpha0 + L0 (2.21).
  * Inputs: the design d (p, q, theta0, K1, K2, L0), prm (q_weight, r_weight,

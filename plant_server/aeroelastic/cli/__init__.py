@@ -46,7 +46,6 @@ def add_parsers(sub: Any) -> None:
                            "write only the new source digest into the committed cases")
 
 
-
 def run(ns: argparse.Namespace) -> int:
     """Run the parsed command (ns.cmd one of COMMANDS)."""
     return COMMANDS[ns.cmd](ns)
