@@ -98,6 +98,9 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
         print(f"hil run: {exc}", file=sys.stderr)
         return 2
     link = ns.link or scn.scenario.link
+    if ns.out and Path(ns.out).exists() and not Path(ns.out).is_dir():
+        print(f"hil run: --out {ns.out} exists and is not a directory", file=sys.stderr)
+        return 2
     opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
                       reference=not ns.no_reference, iface=ns.iface,

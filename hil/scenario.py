@@ -89,7 +89,9 @@ class _Strict(BaseModel):
 
 
 class ScenarioHeader(_Strict):
-    name: str
+    # the name becomes the run's folder and its telemetry key: no "/" nor other characters
+    # a path or a Zenoh key would read
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", min_length=1, max_length=80)
     description: str = ""
     case: str
     duration_s: float = Field(gt=0.0, le=600.0)

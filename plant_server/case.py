@@ -247,11 +247,24 @@ def load_case(name: str, data_dir: Path | None = None) -> AseCase:
 def load_case_ref(ref: str) -> AseCase:
     """A case by database name, or from a case JSON file (a path ending in .json; a
     relative path is taken as it is, from the working directory: callers that read it
-    from a file resolve it against that file's folder first)."""
-    if ref.endswith(".json"):
-        with open(ref) as fh:
-            return AseCase.from_json(json.load(fh))
-    return load_case(ref)
+    from a file resolve it against that file's folder first). A file that is not a case
+    (not JSON, not an object, fields missing or of the wrong type) is a ValueError naming
+    the file."""
+    if not ref.endswith(".json"):
+        return load_case(ref)
+    with open(ref, encoding="utf-8") as fh:
+        try:
+            doc = json.load(fh)
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise ValueError(f"{ref}: not a JSON case file: {exc}") from None
+    if not isinstance(doc, dict):
+        raise ValueError(f"{ref}: a case file holds one JSON object (ase-hil-case/1), not a "
+                         f"JSON {type(doc).__name__}")
+    try:
+        return AseCase.from_json(doc)
+    except (KeyError, TypeError, AttributeError, IndexError) as exc:
+        raise ValueError(f"{ref}: not a valid ase-hil-case/1 case: {type(exc).__name__} "
+                         f"{exc}") from None
 
 
 def save_case(case: AseCase, data_dir: Path | None = None) -> Path:

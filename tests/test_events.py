@@ -543,3 +543,44 @@ def test_non_finite_numbers_are_refused_with_their_field(tmp_path: Path, value: 
     msg = error_of(p)
     assert "expect[0].limit" in msg or "'expect[0]'" in msg or "limit" in msg, msg
     assert "finite" in msg, msg
+
+
+def _hil_run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([str(ROOT / ".venv" / "bin" / "hil"), "run", *args],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_bad_run_inputs_are_exit_2_with_a_message_not_a_traceback(tmp_path: Path) -> None:
+    """Each of these used to end in a Python traceback: a case file holding `[]`, a
+    scenario name with a '/', an --out that is a file."""
+    listed = tmp_path / "list.json"
+    listed.write_text("[]")
+    p = write(tmp_path, "", head=HEAD.replace('case = "lco_case1"', f'case = "{listed}"'),
+              name="listcase.toml")
+    assert 'case = "lco_case1"' in HEAD
+    res = _hil_run(str(p), "--link", "mavlink")
+    assert res.returncode == 2 and "not a JSON list" in res.stderr, res.stderr[-2000:]
+    assert "Traceback" not in res.stderr
+    p = write(tmp_path, "", head=HEAD.replace('name = "lco_case1"', 'name = "a/b"'),
+              name="slash.toml")
+    res = _hil_run(str(p), "--link", "mavlink")
+    assert res.returncode == 2 and "field 'scenario.name'" in res.stderr, res.stderr[-2000:]
+    assert "Traceback" not in res.stderr
+    afile = tmp_path / "afile"
+    afile.write_text("")
+    res = _hil_run(str(ROOT / "scenarios" / "faults" / "doublet.toml"), "--link", "mavlink",
+                   "--out", str(afile))
+    assert res.returncode == 2 and "is not a directory" in res.stderr, res.stderr[-2000:]
+    assert "Traceback" not in res.stderr
+
+
+def test_a_case_file_that_is_not_a_case_is_a_value_error_naming_it(tmp_path: Path) -> None:
+    from plant_server.case import load_case_ref
+
+    for text, says in (("[]", "not a JSON list"), ("{", "not a JSON case file"),
+                       ('{"format": "ase-hil-case/1"}', "not a valid ase-hil-case/1 case")):
+        f = tmp_path / "c.json"
+        f.write_text(text)
+        with pytest.raises(ValueError, match=says) as exc:
+            load_case_ref(str(f))
+        assert str(f) in str(exc.value)
