@@ -2,7 +2,7 @@
 
 # A fake core (tests/fakes) lets the whole port, main.c included, be tested without the
 # real algorithm; ase_rac_fake is that build of main.c. Never installed or shipped.
-add_library(rac_fake_core STATIC fakes/fake_rac_core.c)
+add_library(rac_fake_core STATIC fakes/fake_rac_core.c ${CMAKE_SOURCE_DIR}/src/core/rac_access.c)
 target_include_directories(rac_fake_core PUBLIC fakes ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(rac_fake_core PRIVATE ${RAC_WARNINGS})
 target_link_libraries(rac_fake_core PUBLIC m)

@@ -286,35 +286,6 @@ void rac_fault(rac_controller *c, bool active)
     c->rep.mode = c->mode;
 }
 
-const rac_report *rac_get_report(const rac_controller *c)
-{
-    return &c->rep;
-}
-
-const rac_params *rac_get_params(const rac_controller *c)
-{
-    return &c->prm;
-}
-
-uint8_t rac_get_p(const rac_controller *c)
-{
-    return c->design != NULL ? c->design->p : 0u;
-}
-
-uint8_t rac_get_q(const rac_controller *c)
-{
-    return c->design != NULL ? c->design->q : 0u;
-}
-
-const rac_design *rac_get_design(const rac_controller *c)
-{
-    return c->design;
-}
-
-const rac_real *rac_get_theta(const rac_controller *c)
-{
-    return &c->mpe.theta[0][0];
-}
 
 /*
  * Block 9's stability test of the identified open loop, ||(J_p + I_p alpha)^64||_F^2 < 0.25,

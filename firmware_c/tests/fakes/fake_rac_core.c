@@ -158,33 +158,3 @@ rac_status rac_step(rac_controller *c, const rac_real *y, rac_real *u_deg)
     }
     return RAC_OK;
 }
-
-const rac_report *rac_get_report(const rac_controller *c)
-{
-    return &c->rep;
-}
-
-const rac_params *rac_get_params(const rac_controller *c)
-{
-    return &c->prm;
-}
-
-uint8_t rac_get_p(const rac_controller *c)
-{
-    return c->design != NULL ? c->design->p : 0u;
-}
-
-uint8_t rac_get_q(const rac_controller *c)
-{
-    return c->design != NULL ? c->design->q : 0u;
-}
-
-const rac_design *rac_get_design(const rac_controller *c)
-{
-    return c->design;
-}
-
-const rac_real *rac_get_theta(const rac_controller *c)
-{
-    return &c->mpe.theta[0][0]; /* never adapted here: zero (rac_init clears it) */
-}
