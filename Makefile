@@ -188,6 +188,17 @@ demo: build
 	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="
 	$(HIL) run scenarios/lco_case1.toml --link can --mode lockstep --out runs/demo_lco_case1
 
+# --- benchmarks (issue 20, bench/README.md): measurements, not tests, and not part of `make
+# test`. Each benchmark script writes its section bench/results/<name>.md (and <name>.json with
+# the budgets it checked); bench/write_results.py assembles bench/results.md from them under a
+# header (machine, date, commit) and prints, last, every budget missed. A missed budget exits 0;
+# only a benchmark that cannot run fails. A new benchmark: one recipe line before the last.
+BENCH_REPEATS ?= 5
+.PHONY: bench
+bench: build
+	$(PY) bench/bench_core.py --repeats $(BENCH_REPEATS)
+	$(PY) bench/write_results.py
+
 clean:
 	rm -rf build runs
 

@@ -2,7 +2,8 @@
 #   cmake -S firmware_c -B build/firmware_c && cmake --build build/firmware_c
 #   ctest --test-dir build/firmware_c
 # Options: -DRAC_SANITIZE=ON (ASan+UBSan), -DRAC_WERROR=OFF (warnings not fatal),
-#          -DRAC_COVERAGE=ON (gcc --coverage, for `make test-c-cov`).
+#          -DRAC_COVERAGE=ON (gcc --coverage, for `make test-c-cov`),
+#          -DRAC_BENCH=OFF (no rac_bench, the core's step-time benchmark: bench/README.md).
 # The quality lanes (clang, ASan+UBSan, 32 bit, coverage, lint) are in the Makefile and
 # docs/quality.md.
 cmake_minimum_required(VERSION 3.20)
@@ -110,6 +111,17 @@ if(RAC_HAVE_CORE)
   add_executable(ase_rac port/linux/main.c)
   target_compile_options(ase_rac PRIVATE ${RAC_WARNINGS})
   target_link_libraries(ase_rac PRIVATE rac_port_linux rac_core)
+endif()
+
+# --- rac_bench: the core's step time without Python (firmware_c/bench, `make bench`) -------
+option(RAC_BENCH "Build rac_bench (bench/c/rac_bench.c; needs Python 3 for the vectors)" ON)
+if(RAC_BENCH AND RAC_HAVE_CORE)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "rac_bench NOT built: no Python 3 for tools/vectors_to_c.py")
+  endif()
 endif()
 
 # --- tests ------------------------------------------------------------------------------

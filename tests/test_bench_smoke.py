@@ -1,0 +1,116 @@
+"""Smoke of the controller core's benchmark (bench/c/rac_bench.c, `make bench`): it runs over
+every shared vector and every design case and produces sane numbers. No timing budget is
+asserted here: the budgets are measured by `make bench` (bench/results.md), not tested."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILD = ROOT / "build" / "firmware_c"
+BENCH = BUILD / "bench" / "rac_bench"
+DESIGN_JSON = ROOT / "firmware_c" / "generated" / "design" / "rac_design_table.json"
+KINDS = ("all", "switch_on", "mpe_begin", "mpe_finish", "logoff_test", "plain")
+
+
+@pytest.fixture(scope="module")
+def bench() -> Path:
+    if not (BUILD / "CMakeCache.txt").exists():
+        pytest.skip("build/firmware_c is not configured: run `make build`")
+    subprocess.run(["cmake", "--build", str(BUILD), "--target", "rac_bench", "-j2"],
+                   check=True, capture_output=True, timeout=600)
+    assert BENCH.is_file()
+    return BENCH
+
+
+@pytest.fixture(scope="module")
+def result(bench: Path) -> dict:
+    out = subprocess.run([str(bench), "--repeats", "2"], check=True, capture_output=True,
+                         text=True, timeout=120)
+    return json.loads(out.stdout)
+
+
+def _sane(s: dict, what: str) -> None:
+    vals = [s["median_us"], s["p99_us"], s["max_us"], s["mean_us"]]
+    assert all(math.isfinite(v) and v > 0 for v in vals), f"{what}: {s}"
+    assert s["median_us"] <= s["p99_us"] <= s["max_us"], f"{what}: {s}"
+
+
+def test_runs_cover_every_vector_and_design_case(result: dict) -> None:
+    assert result["format"] == "ase-hil-rac-bench/1"
+    assert result["repeats"] == 2
+    runs = {r["name"]: r for r in result["runs"]}
+    vectors = {p.stem for p in (ROOT / "tests" / "vectors").glob("rac_*.json")}
+    assert {n for n, r in runs.items() if r["kind"] == "vector"} == vectors
+    assert "auto_rac_lco_case1" in runs
+    cases = set(json.loads(DESIGN_JSON.read_text())["cases"])
+    by_case = {r["design"]: r for r in runs.values() if r["kind"] == "case"}
+    assert set(by_case) == cases
+    covered = {json.loads((ROOT / "tests" / "vectors" / f"{v}.json").read_text())["case"]
+               for v in vectors}
+    for name, r in by_case.items():
+        want = "vector " if name in covered else "synthetic: decaying sinusoid at the critical"
+        assert r["source"].startswith(want), f"{name}: {r['source']}"
+
+
+def test_numbers_are_sane(result: dict) -> None:
+    assert result["timer_overhead_ns"] > 0
+    total = 0
+    for r in result["runs"]:
+        n = r["steps"] * result["repeats"]
+        total += n
+        assert r["all"]["n"] == n, r["name"]
+        _sane(r["all"], r["name"])
+        # every run switches on and updates its model (each half of an update timed)
+        for kind in ("switch_on", "mpe_begin", "mpe_finish"):
+            assert r[kind]["n"] >= result["repeats"], f"{r['name']}: no {kind} step"
+            _sane(r[kind], f"{r['name']} {kind}")
+        assert sum(r[k]["n"] for k in ("switch_on", "plain")) <= n
+    assert result["summary"]["all"]["n"] == total
+    for kind in KINDS:
+        _sane(result["summary"][kind], f"summary {kind}")
+
+
+def test_dumped_inputs_are_the_timed_runs(bench: Path, result: dict) -> None:
+    out = subprocess.run([str(bench), "--dump-inputs"], check=True, capture_output=True,
+                         text=True, timeout=120)
+    dump = {r["name"]: r for r in json.loads(out.stdout)["runs"]}
+    assert set(dump) == {r["name"] for r in result["runs"]}
+    for r in result["runs"]:
+        assert len(dump[r["name"]]["y"]) == r["steps"]
+        assert dump[r["name"]]["events"], r["name"]
+
+
+def test_bad_usage_is_exit_2(bench: Path) -> None:
+    for args in (["--repeats", "0"], ["--only", "no_such_run"], ["--bogus"]):
+        assert subprocess.run([str(bench), *args], capture_output=True,
+                              timeout=30).returncode == 2, args
+
+
+def test_results_page_lists_sections_in_order_and_misses_last(tmp_path: Path) -> None:
+    spec = importlib.util.spec_from_file_location("write_results",
+                                                  ROOT / "bench" / "write_results.py")
+    assert spec is not None and spec.loader is not None
+    wr = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(wr)
+    wr.write_section("zeta", "Zeta", "z", {}, [], tmp_path)
+    wr.write_section("core", "Core", "c", {}, ["p99: 31 us, budget 30 us"], tmp_path)
+    text, misses = wr.assemble(tmp_path)
+    assert text.index("## Core") < text.index("## Zeta") < text.index("## Budgets missed")
+    assert misses == [("Core", "p99: 31 us, budget 30 us")]
+    assert text.rstrip().endswith("- Core: p99: 31 us, budget 30 us")
+
+
+def test_raw_times_are_every_timed_step(bench: Path) -> None:
+    out = subprocess.run([str(bench), "--repeats", "2", "--raw", "--only", "rac_guards_off"],
+                         check=True, capture_output=True, text=True, timeout=60)
+    (r,) = json.loads(out.stdout)["runs"]
+    assert len(r["step_ns"]) == 2 * r["steps"] and len(r["step_kinds"]) == r["steps"]
+    assert r["kinds_stable"] and all(v > 0 for v in r["step_ns"])
+    assert all(k & 1 for k in r["step_kinds"])  # bit 0: "all"
