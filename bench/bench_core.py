@@ -59,7 +59,8 @@ BUDGET_RATIO = 50.0
 BUDGET_M7_INSN = 50_000
 M7_LANES = (("m7", "Cortex-M7 double"), ("m7f", "Cortex-M7 single (as flown)"))
 # uncommitted changes under these would change the figures (named in the output)
-RELEVANT = ("firmware_c/", "rac/", "bench/", "tests/vectors/")
+RELEVANT = ("firmware_c/", "rac/", "bench/c/", "bench/bench_core.py", "tests/vectors/",
+            "tools/vectors_to_c.py")
 KINDS = ("switch_on", "mpe_begin", "mpe_finish", "logoff_test", "plain")
 KIND_LABEL = {
     "all": "every step",
