@@ -5,6 +5,9 @@
     hil flutter WING.toml [--json] [--plot FILE]
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
+    hil models build-case --from CASE [inputs ...]     one dispersed wing (docs/campaigns.md)
+    hil suite [DIR|FILES ...] [--jobs N]
+    hil campaign CAMPAIGN.toml [--out DIR] [--address ADDR] [--resume]
 
 Exit codes: 0 every expectation held, 1 an expectation failed, 2 bad input or rig failure.
 """
@@ -24,7 +27,16 @@ from rich.markup import escape
 from rich.table import Table
 
 from hil import suite
-from hil.run import ROOT, RigError, RunOptions, needs_vm, run_scenario, vm_reexec
+from hil.campaign import cli as campaign_cli
+from hil.run import (
+    ROOT,
+    RigError,
+    RunOptions,
+    needs_vm,
+    prepare_scenario,
+    run_scenario,
+    vm_reexec,
+)
 from hil.scenario import ScenarioError, load_scenario
 from plant_server.aeroelastic import cli as models_cli
 
@@ -103,8 +115,14 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
         return 2
     opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
-                      reference=not ns.no_reference, iface=ns.iface,
+                      reference=not ns.no_reference, iface=ns.iface, case=ns.case,
                       progress=PlantTimeProgress(scn.scenario.name, scn.scenario.duration_s))
+    if ns.case:
+        try:
+            prepare_scenario(opts)        # a bad --case is bad input (exit 2), said at once
+        except ScenarioError as exc:
+            print(f"hil run: --case {ns.case}: {exc}", file=sys.stderr)
+            return 2
     try:
         if needs_vm(link):
             # Only the repository is shared with the VM: run there, then copy to --out.
@@ -143,12 +161,15 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--mode", choices=["lockstep", "realtime"])
     r.add_argument("--open-loop", action="store_true")
     r.add_argument("--seed", type=int)
+    r.add_argument("--case", help="fly this plant instead of the scenario's: a database case "
+                                  "name or a case file (e.g. from `hil models build-case`)")
     r.add_argument("--out")
     r.add_argument("--iface", default="vcan0")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
     r.add_argument("--report-path-as", help=argparse.SUPPRESS)   # the VM lane's final folder
     suite.add_parser(sub)
+    campaign_cli.add_parser(sub)
     models_cli.add_parsers(sub)
     try:
         ns = ap.parse_args(args)
@@ -158,6 +179,8 @@ def main(argv: list[str] | None = None) -> int:
         return cmd_run(ns, args)
     if ns.cmd == "suite":
         return suite.main(ns)
+    if ns.cmd == "campaign":
+        return campaign_cli.main(ns)
     if ns.cmd in models_cli.COMMANDS:
         return models_cli.run(ns)
     return 2

@@ -22,15 +22,22 @@ class PortLeaseError(RuntimeError):
     """No free loopback ports could be leased."""
 
 
+# Ray's workers bind ports from 10002 to 19999 by default (ray start --min-worker-port):
+# campaign runs lease theirs above, so a Ray worker on the same node never takes one.
+RAY_WORKER_PORTS_END = 19999
+
+
 def lease_range() -> tuple[int, int]:
-    """A port range the kernel never hands out by itself (outside ip_local_port_range)."""
+    """A port range the kernel never hands out by itself (outside ip_local_port_range), above
+    Ray's default worker ports."""
     try:
         lo, hi = (int(x) for x in
                   Path("/proc/sys/net/ipv4/ip_local_port_range").read_text().split())
     except (OSError, ValueError):
         lo, hi = 32768, 60999
-    if lo - 1 - 10000 >= 2000:
-        return 10000, lo - 1
+    start = RAY_WORKER_PORTS_END + 1
+    if lo - 1 - start >= 2000:
+        return start, lo - 1
     if 65535 - (hi + 1) >= 2000:
         return hi + 1, 65535
     return lo, hi          # no room outside: the locks still keep our own runs apart

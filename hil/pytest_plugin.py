@@ -23,6 +23,17 @@ fail the test at the first trip with its sample time; ``allow=("counter_errors",
 monitor's trips (e.g. a bus-silence test), ``monitors=`` replaces the set, and
 ``check_monitors=False`` only records them in ``res.trips``.
 
+`hil_campaign(campaign, **options)` flies a campaign (`hil campaign` in its own process, on an
+embedded Ray or ``address=``) into the test's tmp_path and returns a :class:`CampaignResult`:
+its exit code, its folder and its table (:class:`hil.campaign.table.Table`: ``rows``,
+``success_rate()``, ``made_worse()``, ``rig_failures()``, ``where(base_case=...)``), so a
+campaign's verdicts gate CI as a scenario's do::
+
+    def test_smoke_campaign(hil_campaign):
+        res = hil_campaign("scenarios/campaigns/smoke.toml")
+        assert not res.table.made_worse()          # never worse than the open loop
+        assert res.table.where(base_case="lco_case1").success_rate() == 1.0
+
 The can link needs SocketCAN: where the host has none, the test is skipped with the reason
 (the VM lane runs the CAN tests; `hil run --link can` re-executes inside the VM by itself).
 A bad scenario or override raises :class:`hil.scenario.ScenarioError`; a rig failure (a dead
@@ -32,13 +43,17 @@ or stalled process) raises :class:`hil.run.RigError`.
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
 import pytest
 
+from hil.campaign.table import Table, read_table
 from hil.query import (
     DEFAULT_MONITORS,
     ExpectationFailedError,
@@ -171,4 +186,59 @@ def hil_run(request: pytest.FixtureRequest, tmp_path: Path) -> RunScenario:
     return _run
 
 
-__all__ = ["RunScenario", "ScenarioResult", "hil_run", "load_run"]
+@dataclass
+class CampaignResult:
+    """A flown campaign: `hil campaign`'s exit code and output, its folder, its table."""
+
+    returncode: int
+    out: Path
+    table: Table
+    output: str
+
+    @property
+    def report(self) -> Path:
+        return self.out / "report.html"
+
+
+class RunCampaign(Protocol):
+    def __call__(self, campaign: str | Path, *, out: Path | None = ...,
+                 address: str | None = ..., workers: int | None = ..., cache: Path | None = ...,
+                 resume: bool = ..., node_ip: str | None = ..., timeout_s: float = ...
+                 ) -> CampaignResult: ...
+
+
+def fly_campaign(campaign: Path, out: Path, *, address: str | None = None,
+                 workers: int | None = None, cache: Path | None = None, resume: bool = False,
+                 node_ip: str | None = None, timeout_s: float = 1800.0,
+                 cwd: Path | None = None) -> CampaignResult:
+    """`hil campaign CAMPAIGN --out OUT ...` in its own process (Ray stays out of pytest's)."""
+    cmd = [sys.executable, "-m", "hil.cli", "campaign", str(campaign), "--out", str(out)]
+    for flag, val in (("--address", address), ("--workers", workers), ("--cache", cache),
+                      ("--node-ip", node_ip)):
+        if val is not None:
+            cmd += [flag, str(val)]
+    if resume:
+        cmd.append("--resume")
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s, cwd=cwd,
+                       check=False)
+    table_path = out / "runs.csv"
+    table = read_table(table_path) if table_path.is_file() else Table([])
+    return CampaignResult(p.returncode, out, table, p.stdout + p.stderr)
+
+
+@pytest.fixture
+def hil_campaign(request: pytest.FixtureRequest, tmp_path: Path) -> RunCampaign:
+    def _run(campaign: str | Path, *, out: Path | None = None, address: str | None = None,
+             workers: int | None = None, cache: Path | None = None, resume: bool = False,
+             node_ip: str | None = None, timeout_s: float = 1800.0) -> CampaignResult:
+        root = Path(request.config.rootpath)
+        path = _resolve(campaign, root)
+        target = Path(out) if out is not None else tmp_path / f"campaign-{path.stem}"
+        return fly_campaign(path, target, address=address, workers=workers, cache=cache,
+                            resume=resume, node_ip=node_ip, timeout_s=timeout_s, cwd=root)
+
+    return _run
+
+
+__all__ = ["CampaignResult", "RunCampaign", "RunScenario", "ScenarioResult", "fly_campaign",
+           "hil_campaign", "hil_run", "load_run"]

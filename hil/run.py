@@ -84,6 +84,7 @@ class RunOptions:
     duration_s: float | None = None                   # override the scenario's duration
     params: Mapping[str, float] | None = None         # merged over the controller params
     events: Sequence[Mapping[str, Any]] | None = None  # appended to the timeline
+    case: str | None = None                           # fly this plant (name or case file)
     progress: Progress | None = None
 
 
@@ -267,9 +268,9 @@ def prepare_scenario(opts: RunOptions) -> Scenario:
     """The scenario as it will be flown: the file with the run's overrides, checked against
     the run's link (ScenarioError / ScenarioRunError with file, line and field)."""
     scn = load_scenario(opts.scenario_path)
-    if opts.duration_s is not None or opts.params or opts.events:
+    if opts.duration_s is not None or opts.params or opts.events or opts.case:
         scn = with_overrides(scn, duration_s=opts.duration_s, params=opts.params,
-                             events=opts.events)
+                             events=opts.events, case=opts.case)
     try:
         scn.check_link(opts.link or scn.scenario.link)
     except ScenarioError as exc:
@@ -320,6 +321,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
     if ref_series is not None:
         ref_m = compute_metrics(ref_series, False)
         m["open_loop_lco_amplitude_g"] = ref_m["lco_amplitude_g"]
+        m["open_loop_max_tip_accel_g"] = ref_m["max_tip_accel_g"]
     rbf = rbf_baseline_series(scn, series)
     rows = judge(scn, m, closed, series, raw["events"], ref_series, rbf)
     settings: dict[str, Any] = {

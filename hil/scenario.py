@@ -615,12 +615,14 @@ def case_start_m(case_name: str) -> float:
 def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int | None = None,
                    params: Mapping[str, float] | None = None,
                    events: Sequence[Mapping[str, Any]] | None = None,
-                   engage: bool | None = None) -> Scenario:
+                   engage: bool | None = None, case: str | None = None) -> Scenario:
     """A copy of `scn` with run overrides applied and validated like the file itself.
 
     ``params`` are merged over the scenario's controller parameters; ``events`` are appended
-    to its timeline. An invalid override names ``<overrides>`` and the field
-    (``event[3].surface`` counts the file's events first).
+    to its timeline; ``case`` flies another plant (a database name, or a case file: a relative
+    path is taken from the working directory), the controller still told the scenario's
+    case (its ``model``, when the scenario names none). An invalid override names
+    ``<overrides>`` and the field (``event[3].surface`` counts the file's events first).
     """
     doc = scn.model_dump(exclude_none=True)
     if duration_s is not None:
@@ -631,6 +633,12 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
         doc["controller"]["params"] = {**doc["controller"].get("params", {}), **params}
     if engage is not None:
         doc["controller"]["engage"] = engage
+    if case is not None:
+        # The controller keeps the design it was told (the scenario's own case) unless the
+        # scenario names one: a dispersed wing is not in its design table.
+        if doc["controller"].get("model") is None:
+            doc["controller"]["model"] = doc["scenario"]["case"]
+        doc["scenario"]["case"] = resolve_case_ref(case, Path.cwd())
     if events:
         doc["event"] = [*doc.get("event", []), *[dict(e) for e in events]]
     try:

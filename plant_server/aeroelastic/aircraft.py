@@ -95,6 +95,44 @@ class WingBox:
     n_elements: int = 32
 
 
+# The wing fuel's share of the section mass inboard of the fold, tanks full (estimate: the
+# F/A-18's wing tanks are in the inner panels); Dispersion.fuel_state empties them.
+FUEL_SHARE_INBOARD = 0.30
+
+
+# --- dispersions: a wing the database does not hold (hil models build-case) -------------------
+@dataclass(frozen=True)
+class StoreDispersion:
+    """One station's store (all parts of the tip body, or the underwing store; not the pylon)."""
+
+    mass_scale: float = 1.0
+    cg_shift_chord: float = 0.0      # its centre of gravity moved aft, in local chords
+    inertia_scale: float = 1.0       # its inertias about its own centre of gravity
+
+
+@dataclass(frozen=True)
+class Dispersion:
+    """How a wing differs from its database configuration; the default changes nothing (every
+    factor 1.0, every shift 0.0: the database's numbers are exactly those without it).
+
+    stiffness_scale multiplies every stiffness of the structure (EI, GJ, the store pitch
+    springs, the aileron hinge): all natural frequencies move by its square root, the mode
+    shapes stay. damping_scale multiplies the structural damping ratio of every mode.
+    element_sigma and seed: independent log-normal factors exp(sigma N(0, 1)) on each beam
+    element's EI, GJ and mass (the mass factor on its pitch inertia too), drawn from
+    numpy's default_rng(seed): the manufacturing scatter of a real wing.
+    """
+
+    stiffness_scale: float = 1.0
+    damping_scale: float = 1.0
+    fuel_state: float = 1.0          # 1 full, 0 empty (FUEL_SHARE_INBOARD)
+    element_sigma: float = 0.0
+    seed: int = 0
+    tip: StoreDispersion = field(default_factory=StoreDispersion)
+    outboard: StoreDispersion = field(default_factory=StoreDispersion)
+    inboard: StoreDispersion = field(default_factory=StoreDispersion)
+
+
 # --- stores (public masses; inertias as slender bodies; pylon positions estimates) -----------
 @dataclass(frozen=True)
 class Store:
@@ -157,7 +195,7 @@ STORE_CONFIGS = {
 }
 
 
-def _tip_body(cfg: StoreConfig) -> PointMass:
+def _tip_body(cfg: StoreConfig, disp: StoreDispersion, k_scale: float) -> PointMass:
     """The wing-tip launcher (with its missile) as one rigid body pitching on the rail.
 
     Its pitch attachment is flexible: with the missile the body's pitch inertia is several
@@ -167,30 +205,35 @@ def _tip_body(cfg: StoreConfig) -> PointMass:
     """
     tip_y = SEMI_SPAN_M - 0.05
     parts = [STORES[k] for k in cfg.tip]
-    xs = [x_from_axis(tip_y, st.cg_chord) for st in parts]
-    mass = sum(st.mass_kg for st in parts)
-    x_cg = sum(st.mass_kg * x for st, x in zip(parts, xs, strict=True)) / mass
-    i_cg = sum(st.mass_kg * (st.length_m**2 / 12.0 + (x - x_cg) ** 2)
-               for st, x in zip(parts, xs, strict=True))
+    xs = [x_from_axis(tip_y, st.cg_chord + disp.cg_shift_chord) for st in parts]
+    ms = [st.mass_kg * disp.mass_scale for st in parts]
+    mass = sum(ms)
+    x_cg = sum(m * x for m, x in zip(ms, xs, strict=True)) / mass
+    i_cg = sum(m * (st.length_m**2 / 12.0 * disp.inertia_scale + (x - x_cg) ** 2)
+               for st, m, x in zip(parts, ms, xs, strict=True))
     k = LAUNCHER_RAIL_PITCH_STIFFNESS
     if "aim9" in cfg.tip:
         k = k * MISSILE_HANGER_PITCH_STIFFNESS / (k + MISSILE_HANGER_PITCH_STIFFNESS)
     return PointMass(" + ".join(st.name for st in parts), float(s_of_y(tip_y)), x_cg, mass,
-                     i_pitch_kgm2=i_cg, pitch_stiffness_nm_rad=k)
+                     i_pitch_kgm2=i_cg, pitch_stiffness_nm_rad=k * k_scale)
 
 
-def _store_masses(cfg: StoreConfig) -> tuple[PointMass, ...]:
-    out: list[PointMass] = [_tip_body(cfg)]
-    for y, key in ((OUTBOARD_PYLON_Y_M, cfg.outboard), (INBOARD_PYLON_Y_M, cfg.inboard)):
+def _store_masses(cfg: StoreConfig, disp: Dispersion) -> tuple[PointMass, ...]:
+    k_scale = disp.stiffness_scale
+    out: list[PointMass] = [_tip_body(cfg, disp.tip, k_scale)]
+    for y, key, d in ((OUTBOARD_PYLON_Y_M, cfg.outboard, disp.outboard),
+                      (INBOARD_PYLON_Y_M, cfg.inboard, disp.inboard)):
         s = float(s_of_y(y))
         out.append(PointMass(f"pylon@{y:.2f}", s, x_from_axis(y, 0.35), PYLON_MASS_KG,
                              i_pitch_kgm2=PYLON_MASS_KG * 1.5**2 / 12))
         if key is not None:
             st = STORES[key]
-            out.append(PointMass(f"{st.name}@{y:.2f}", s, x_from_axis(y, st.cg_chord),
-                                 st.mass_kg, i_pitch_kgm2=st.mass_kg * st.length_m**2 / 12.0,
-                                 i_roll_kgm2=st.mass_kg * 0.25**2,
-                                 pitch_stiffness_nm_rad=PYLON_PITCH_STIFFNESS))
+            m = st.mass_kg * d.mass_scale
+            out.append(PointMass(f"{st.name}@{y:.2f}", s,
+                                 x_from_axis(y, st.cg_chord + d.cg_shift_chord), m,
+                                 i_pitch_kgm2=m * st.length_m**2 / 12.0 * d.inertia_scale,
+                                 i_roll_kgm2=m * 0.25**2 * d.inertia_scale,
+                                 pitch_stiffness_nm_rad=PYLON_PITCH_STIFFNESS * k_scale))
     return tuple(out)
 
 
@@ -198,7 +241,7 @@ AILERON_HINGE_STIFFNESS = 1.5e5     # N m/rad: actuator + backup structure (esti
 AILERON_CG_AFT_OF_HINGE = 0.05      # chord fraction: partly mass balanced (estimate)
 
 
-def aileron() -> HingedSurface:
+def aileron(k_scale: float = 1.0) -> HingedSurface:
     y0, y1, hinge = SURFACE_SPANS["ail"]
     ym = 0.5 * (y0 + y1)
     cn = float(normal_chord(ym))
@@ -206,7 +249,7 @@ def aileron() -> HingedSurface:
                          hinge_x_m=x_from_axis(ym, hinge), mass_per_length_kg_m=14.0,
                          cg_x_m=x_from_axis(ym, hinge + AILERON_CG_AFT_OF_HINGE),
                          radius_of_gyration_m=0.05 * cn,
-                         hinge_stiffness_nm_rad=AILERON_HINGE_STIFFNESS)
+                         hinge_stiffness_nm_rad=AILERON_HINGE_STIFFNESS * k_scale)
 
 
 FUSELAGE = Fuselage(half_mass_kg=5500.0, half_pitch_inertia_kgm2=8.0e4,
@@ -220,6 +263,7 @@ class Aircraft:
     stores: StoreConfig = STORE_CONFIGS["clean"]
     box: WingBox = field(default_factory=WingBox)
     bc: str = "clamped"
+    dispersion: Dispersion = field(default_factory=Dispersion)
 
     def element_stations(self) -> tuple[Array, Array]:
         """Element mid-stations s and butt lines y."""
@@ -229,17 +273,25 @@ class Aircraft:
         return s_mid, np.asarray(y_of_s(s_mid))
 
     def spec(self) -> WingSpec:
-        box = self.box
+        box, disp = self.box, self.dispersion
         _, y = self.element_stations()
         cn = np.asarray(normal_chord(y))
         ratio = cn / float(normal_chord(SIDE_OF_BODY_Y_M))
         m = box.mass_root_kg_m * ratio**2
+        if disp.fuel_state != 1.0:
+            m = m * np.where(y < FOLD_Y_M, 1 - FUEL_SHARE_INBOARD * (1 - disp.fuel_state), 1)
         x_cg = (box.cg_chord - EA_CHORD) * cn
         i_alpha = m * (box.radius_gyration_chord * cn) ** 2
-        return WingSpec(length_m=AXIS_LENGTH_M, sweep_rad=SWEEP_RAD,
-                        ei=box.ei_root_nm2 * ratio**4, gj=box.gj_root_nm2 * ratio**4,
+        ei = box.ei_root_nm2 * ratio**4 * disp.stiffness_scale
+        gj = box.gj_root_nm2 * ratio**4 * disp.stiffness_scale
+        if disp.element_sigma > 0:
+            f = np.exp(disp.element_sigma
+                       * np.random.default_rng(disp.seed).standard_normal((3, len(y))))
+            ei, gj, m, i_alpha = ei * f[0], gj * f[1], m * f[2], i_alpha * f[2]
+        return WingSpec(length_m=AXIS_LENGTH_M, sweep_rad=SWEEP_RAD, ei=ei, gj=gj,
                         mass_per_length=m, inertia_per_length=i_alpha, x_cg=x_cg,
-                        point_masses=_store_masses(self.stores), surfaces=(aileron(),),
+                        point_masses=_store_masses(self.stores, disp),
+                        surfaces=(aileron(disp.stiffness_scale),),
                         bc=self.bc, fuselage=FUSELAGE)  # type: ignore[arg-type]
 
 

@@ -48,7 +48,8 @@ def inputs() -> tuple[InputSpec, ...]:
 
 
 def model_for(spec: WingSpec, basis_modes: Modes | None = None, n_modes: int = N_MODES,
-              transonic_mask: np.ndarray | None = None) -> tuple[AeroelasticModel, Modes]:
+              transonic_mask: np.ndarray | None = None,
+              damping_ratio: float = STRUCTURAL_DAMPING) -> tuple[AeroelasticModel, Modes]:
     """The model of a structure on its own modes, or on given (baseline) modes: pseudo hole."""
     fe = WingFE(spec)
     modes = fe.modes(n_modes) if basis_modes is None else basis_modes
@@ -56,11 +57,17 @@ def model_for(spec: WingSpec, basis_modes: Modes | None = None, n_modes: int = N
     st_le, _ = strips("le")
     b_ref = 0.5 * float(ac.normal_chord(ac.y_of_s(0.75 * ac.AXIS_LENGTH_M)))
     model = AeroelasticModel(fe, modes.phi, st_te, st_le, s_mid, inputs(), b_ref,
-                             np.full(modes.n, STRUCTURAL_DAMPING), sweep_tan=np.tan(ac.SWEEP_RAD),
+                             np.full(modes.n, damping_ratio), sweep_tan=np.tan(ac.SWEEP_RAD),
                              transonic_mask=transonic_mask)
     return model, modes
 
 
+def damping_of(aircraft: ac.Aircraft) -> float:
+    """The structural damping ratio of every mode of this aircraft (with its dispersion)."""
+    return STRUCTURAL_DAMPING * aircraft.dispersion.damping_scale
+
+
 def aircraft_model(aircraft: ac.Aircraft, n_modes: int = N_MODES) -> tuple[AeroelasticModel, Modes]:
     return model_for(aircraft.spec(), None, n_modes, ac.transonic_strips(aircraft.stores,
-                                                                         strips("te")[0].y))
+                                                                         strips("te")[0].y),
+                     damping_of(aircraft))

@@ -8,6 +8,7 @@ here (and do not import each other's internals).
 from __future__ import annotations
 
 import hashlib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +36,34 @@ SPEED_M09 = MACH * speed_of_sound(ALTITUDE_M)
 FRICTION_ZETA_REF = 0.01
 FRICTION_D_REF_M = 0.010
 N_SPEEDS = 60
+# The range of Mach numbers the aerodynamics are built for: strip theory with Prandtl-Glauert
+# and the calibrated shock lag (theodorsen.TransonicCorrection) is no method beyond M 0.95
+# (PG's factor is 3.2 there and grows without bound towards M 1), and below M 0.3 the rig has
+# no case that flutters inside the speed sweeps.
+MACH_RANGE = (0.3, 0.95)
+ALTITUDE_RANGE_M = (0.0, 15000.0)
+
+
+@dataclass(frozen=True)
+class Flight:
+    """A flight condition: the aerodynamics' Mach number and the altitude (air density).
+
+    The LCO and baseline cases fly its matched point (speed = Mach x speed of sound); the
+    damage cases fly at a speed of their own (non-matched, as the report's damage analyses)."""
+
+    mach: float = MACH
+    altitude_m: float = ALTITUDE_M
+
+    @property
+    def density(self) -> float:
+        return float(isa(self.altitude_m)[2])
+
+    @property
+    def matched_speed(self) -> float:
+        return float(self.mach * speed_of_sound(self.altitude_m))
+
+
+NOMINAL = Flight()
 
 ACTUATORS = (
     Actuator("ail", 2 * np.pi * 9.0, 0.7, 25.0, 100.0),
@@ -60,10 +89,11 @@ def round_doc(x: Any, digits: int = 10) -> Any:
     return x
 
 
-NOT_PIPELINE = frozenset({"model_check.py"})
-"""Modules of this folder that build nothing (the database check): not in the digest, so
-that a change to them does not call every committed case stale. The commands (cli/) are a
-subfolder and not in it either."""
+NOT_PIPELINE = frozenset({"model_check.py", "dispersion.py", "case_builder.py"})
+"""Modules of this folder that build no database case (the database check; the dispersed
+cases of `hil models build-case`, whose cache key hashes them on top of the digest): not in
+the digest, so that a change to them does not call every committed case stale. The commands
+(cli/) are a subfolder and not in it either."""
 
 
 def source_digest() -> str:
@@ -79,8 +109,9 @@ def source_digest() -> str:
 
 
 def flutter_sweep(model: AeroelasticModel, mach: float, correction: object | None,
-                  speeds: Array) -> tuple[object, list[tuple[float, float, int]]]:
-    res = analyse_model(model, DENSITY, speeds, mach=mach, method="pk", correction=correction)
+                  speeds: Array, density: float = DENSITY
+                  ) -> tuple[object, list[tuple[float, float, int]]]:
+    res = analyse_model(model, density, speeds, mach=mach, method="pk", correction=correction)
     return res, res.crossings()  # type: ignore[attr-defined]
 
 

@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 from plant_server.aeroelastic import aircraft as ac
 from plant_server.aeroelastic import pipeline as pl
 from plant_server.aeroelastic import rigidbody as rb
-from plant_server.aeroelastic.build import STRUCTURAL_DAMPING, aircraft_model
+from plant_server.aeroelastic.build import aircraft_model, damping_of
 from plant_server.aeroelastic.reduction import critical_root, fit_aero, plant, reduce
 from plant_server.case import AseCase, SensorSpec
 
@@ -47,18 +47,23 @@ FUS_SENSORS = (SensorSpec("fus_roll", "deg", 0.01, 0.0, 0.005),
                SensorSpec("fus_yaw", "deg", 0.01, 0.0, 0.005))
 
 
-def build_rbf(name: str = "lco_rbf") -> AseCase:
+def build_rbf(name: str = "lco_rbf", dispersion: ac.Dispersion | None = None,
+              flight: pl.Flight = pl.NOMINAL) -> AseCase:
+    """The lco_rbf case; `hil models build-case --from lco_rbf` gives its own dispersion of the
+    structure and flight (matched point)."""
     cfg = ac.STORE_CONFIGS["lco1"]
     corr = ac.transonic_correction(cfg)
-    free = ac.Aircraft(stores=cfg, bc="antisymmetric")
+    free = ac.Aircraft(stores=cfg, bc="antisymmetric",
+                       dispersion=dispersion if dispersion is not None else ac.Dispersion())
+    zeta = damping_of(free)
     model40, _ = aircraft_model(free)                      # elastic (mean-axis) modes
     all_modes = model40.fe.modes(1, elastic_only=False)    # the rigid roll mode first
     roll_dof = model40.fe.labels_full.index("rigid:roll")
     roll_shape = all_modes.phi[:, 0]
     r0 = float(roll_shape[roll_dof])                       # roll angle per unit roll coordinate
-    v_op, mach, rho = pl.SPEED_M09, pl.MACH, pl.DENSITY
+    v_op, mach, rho = flight.matched_speed, flight.mach, flight.density
     speeds = np.linspace(0.5 * v_op, 1.6 * v_op, pl.N_SPEEDS)
-    _, cross = pl.flutter_sweep(model40, mach, corr, speeds)
+    _, cross = pl.flutter_sweep(model40, mach, corr, speeds, rho)
     ff40 = pl.first_flutter(cross, critical_root(model40, rho, v_op, mach, corr).freq_hz)
     v_f = ff40[0] if ff40 else 1.3 * v_op
     cr = critical_root(model40, rho, v_op, mach, corr)
@@ -66,10 +71,10 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
     basis, sv = reduce(model40, rho, np.array(sorted({0.9 * v_f, v_f, v_op})), mach, corr,
                        shapes, cr.freq_hz)
     full_basis = np.hstack([model40.basis @ basis, roll_shape[:, None]])
-    model = model40.with_basis(full_basis, np.array([STRUCTURAL_DAMPING] * 3 + [0.0]))
-    model._cache["c"] = _damping_without_roll(model)
+    model = model40.with_basis(full_basis, np.array([zeta] * 3 + [0.0]))
+    model._cache["c"] = _damping_without_roll(model, zeta)
     k_c = 2 * np.pi * cr.freq_hz * model.b_ref / v_op
-    elastic = model40.with_basis(model40.basis @ basis, np.full(3, STRUCTURAL_DAMPING))
+    elastic = model40.with_basis(model40.basis @ basis, np.full(3, zeta))
     ref_f = critical_root(elastic, rho, v_f, mach, corr)
     ref_op = critical_root(elastic, rho, v_op, mach, corr)
     fit, match = fit_aero(model, mach, corr, k_c, rho, (v_f, ref_f.s), (v_op, ref_op.s))
@@ -89,8 +94,8 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
     elastic_ss = plant(elastic, fit_aero(elastic, mach, corr, k_c, rho, (v_f, ref_f.s),
                                             (v_op, ref_op.s))[0], rho, v_op, pts)
     fr, lco_g = pl.friction_on_critical(elastic_ss, elastic.point_rows(pts), elastic)
-    flight = {"mach": mach, "altitude_m": pl.ALTITUDE_M, "speed_mps": v_op,
-              "density_kg_m3": rho, "semi_chord_m": model.b_ref, "n_rigid": 5}
+    flight_doc = {"mach": mach, "altitude_m": flight.altitude_m, "speed_mps": v_op,
+                  "density_kg_m3": rho, "semi_chord_m": model.b_ref, "n_rigid": 5}
     prov: dict[str, Any] = {
         "pipeline": "plant_server.aeroelastic.rbf", "source_sha256": pl.source_digest(),
         "inputs": {"stores": asdict(cfg), "bc": "antisymmetric",
@@ -101,22 +106,24 @@ def build_rbf(name: str = "lco_rbf") -> AseCase:
         "rigid_states": list(rb.STATES),
         "gust": {"supported": False, "reason": GUST_NOTE},
     }
+    if free.dispersion != ac.Dispersion():
+        prov["inputs"]["dispersion"] = asdict(free.dispersion)
     return AseCase(name=name, description="LCO case 1 with the lateral-directional rigid-body "
                    "states and the baseline roll/yaw flight-control law (report section 9)",
                    n_modes=3, n_lag=1, a=a, b_pos=b_pos, b_rate=b_rate, c=c, d_pos=d_pos,
                    d_rate=d_rate, sensors=pl.TIP_SENSORS + FUS_SENSORS, actuators=pl.ACTUATORS,
-                   friction=(fr,), flight=flight, lco_amplitude_g=lco_g, provenance=prov,
+                   friction=(fr,), flight=flight_doc, lco_amplitude_g=lco_g, provenance=prov,
                    mode_tip_m=elastic.point_rows(pts)[0].copy(), fcs_k=k_fcs, fcs_stick=stick,
                    fcs_stick_prefilter_s=fcs.stick_prefilter_s)
 
 
-def _damping_without_roll(model: Any) -> Array:
+def _damping_without_roll(model: Any, zeta: float) -> Array:
     """Structural damping on the elastic coordinates only (a rigid mode has none)."""
     c = np.zeros((4, 4))
     k = model.stiffness()
     m = model.mass()
     om = np.sqrt(np.clip(np.diag(np.linalg.solve(m[:3, :3], k[:3, :3])), 0.0, None))
-    c[:3, :3] = np.diag(2 * STRUCTURAL_DAMPING * om) @ m[:3, :3]
+    c[:3, :3] = np.diag(2 * zeta * om) @ m[:3, :3]
     return c
 
 

@@ -4,6 +4,7 @@ its subparsers): `hil flutter`, `hil screen`, `hil models build`.
     hil flutter WING.toml [--json] [--plot FILE.png]
     hil screen [--json] [--out DIR | --check DIR]   massive hole screening (32 holes, pseudo hole)
     hil models build [--out DIR] [--only NAME,...] [--check | --restamp]
+    hil models build-case --from NAME [inputs ...] [--out FILE | --cache DIR]   a dispersed wing
 
 Exit codes: 0 done, 1 `--check` found the committed database (or screening) stale, 2 bad
 input. `add_parsers` adds them to a command line's subparsers; `run` runs the one parsed.
@@ -14,9 +15,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from plant_server.aeroelastic.cli import flutter, models, screen
+from plant_server.aeroelastic.cli import build_case, flutter, models, screen
 
 COMMANDS = {"flutter": flutter.main, "screen": screen.main, "models": models.main}
+MODELS_COMMANDS = {"build": models.main, "build-case": build_case.main}
 
 
 def add_parsers(sub: Any) -> None:
@@ -44,8 +46,11 @@ def add_parsers(sub: Any) -> None:
     what.add_argument("--restamp", action="store_true",
                       help="rebuild every case; if none moved beyond the check's tolerance, "
                            "write only the new source digest into the committed cases")
+    build_case.add_parser(msub)
 
 
 def run(ns: argparse.Namespace) -> int:
     """Run the parsed command (ns.cmd one of COMMANDS)."""
+    if ns.cmd == "models":
+        return MODELS_COMMANDS[ns.models_cmd](ns)
     return COMMANDS[ns.cmd](ns)
