@@ -184,3 +184,27 @@ def test_a_two_node_ray_cluster_on_loopback_flies_the_smoke_campaign(
     theirs = {r["run_id"]: (r["case_key"], r["status"]) for r in smoke.table.rows}
     assert mine == theirs
     assert all(r["case_cached"] for r in res.table.rows)
+
+
+def test_a_scenario_flown_on_another_case_keeps_the_design_it_was_told(tmp_path: Path) -> None:
+    from hil.scenario import load_scenario, with_overrides
+    case = tmp_path / "wing.json"
+    case.write_text((ROOT / "plant_server" / "data" / "models" / "lco_case1.json").read_text())
+    told = with_overrides(load_scenario(ROOT / "scenarios" / "lco_case1.toml"), case=str(case))
+    assert told.scenario.case == str(case) and told.controller.model == "lco_case1"
+    auto = with_overrides(load_scenario(ROOT / "scenarios" / "lco_case2.toml"), case=str(case))
+    assert auto.controller.model == "auto"
+
+
+def test_campaign_command_line_refusals(tmp_path: Path, hil_campaign) -> None:  # type: ignore[no-untyped-def]
+    can = tmp_path / "can.toml"
+    can.write_text(SMOKE.read_text().replace('mode = "lockstep"', 'mode = "lockstep"\nlink = "can"')
+                   .replace('"../', f'"{ROOT / "scenarios"}/'))
+    from hil.vmlane import host_has_vcan
+    if not host_has_vcan():      # (with vcan the campaign would fly, over CAN)
+        res = hil_campaign(can)
+        assert res.returncode == 2 and "needs SocketCAN" in res.output
+    res = hil_campaign(SMOKE, workers=0)
+    assert res.returncode == 2 and "--workers" in res.output
+    res = hil_campaign(tmp_path / "missing.toml")
+    assert res.returncode == 2 and "missing.toml" in res.output

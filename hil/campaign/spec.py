@@ -171,6 +171,24 @@ def _draw(dist: Distribution, rng: np.random.Generator) -> float | tuple[float, 
     raise ValueError(f"a {dist.kind} is a grid axis, not a draw")
 
 
+def _hole_on_wing(dist: Distribution, inputs: dict[str, Any], rng: np.random.Generator
+                  ) -> tuple[float, float]:
+    """An offset drawn in the disc, drawn again while the hole's centre would be off the wing
+    (a disc around a hole near the leading edge reaches past it): its own random stream, so
+    the other dispersions' draws do not depend on how often it redraws."""
+    for _ in range(1000):
+        dy, dx = (_round(x) for x in _draw(dist, rng))  # type: ignore[union-attr]
+        trial = {**inputs, "hole": {**inputs.get("hole", {}), "dy_in": dy, "dx_in": dx}}
+        try:
+            dsp.parse_inputs(trial)
+        except dsp.CaseInputsError as exc:
+            if str(exc).startswith(("hole.y_in", "hole.chord_frac")):
+                continue
+            raise
+        return dy, dx
+    raise CampaignError("hole.offset_in: no offset in the disc puts the hole on the wing")
+
+
 def _grid_values(spec: list[float] | Distribution) -> list[float] | None:
     if isinstance(spec, list):
         return [float(v) for v in spec]
@@ -229,9 +247,12 @@ def load_campaign(path: Path) -> Campaign:
                 try:
                     dsp.CaseInputs.model_validate(probe)
                 except ValidationError as exc:
-                    msg = exc.errors()[0]["msg"]
-                    raise CampaignError(f"{path}: group[{gi}].dispersions.'{name}': not a "
-                                        f"build-case input ({msg})") from None
+                    # only an unknown name is refused here; the values are checked per draw
+                    unknown = [e for e in exc.errors() if e["type"] in (
+                        "extra_forbidden", "literal_error", "model_type", "dict_type")]
+                    if unknown:
+                        raise CampaignError(f"{path}: group[{gi}].dispersions.'{name}': not a "
+                                            f"build-case input ({unknown[0]['msg']})") from None
             if name not in names:
                 names.append(name)
         camp.runs.extend(_expand(path, gi, grp, camp.header.seed))
@@ -272,20 +293,24 @@ def _expand(path: Path, gi: int, grp: Group, seed: int) -> list[RunSpec]:
                 skipped: list[str] = []
                 values: dict[str, Any] = dict(point)
                 for name, dist in draws.items():
-                    values[name] = _draw(dist, rng)    # drawn for every run: same stream
+                    if name != "hole.offset_in":
+                        values[name] = _draw(dist, rng)    # drawn for every run: same stream
                 for name, v in values.items():
                     if not _applies(name, kind, cfg):
                         skipped.append(name)
                         continue
-                    if name == "hole.offset_in":
-                        dy, dx = (_round(x) for x in v)
-                        _set(inputs, "hole.dy_in", dy)
-                        _set(inputs, "hole.dx_in", dx)
-                        dispersed["hole.dy_in"], dispersed["hole.dx_in"] = dy, dx
-                        continue
                     val = _round(float(v))
                     _set(inputs, name, val)
                     dispersed[name] = val
+                if "hole.offset_in" in draws:
+                    if kind == "damage":
+                        dy, dx = _hole_on_wing(draws["hole.offset_in"], inputs,
+                                               np.random.default_rng([seed, gi, si, pi, d, 1]))
+                        _set(inputs, "hole.dy_in", dy)
+                        _set(inputs, "hole.dx_in", dx)
+                        dispersed["hole.dy_in"], dispersed["hole.dx_in"] = dy, dx
+                    else:
+                        skipped.append("hole.offset_in")
                 try:
                     dsp.parse_inputs(inputs)
                 except dsp.CaseInputsError as exc:
