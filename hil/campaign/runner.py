@@ -138,6 +138,16 @@ def row_from_summary(spec: RunSpec, summary: dict[str, Any], run_dir: Path) -> d
     return row
 
 
+def _build_info(log: Path) -> dict[str, Any] | None:
+    """The JSON line `build-case --json` printed last (path, cached, key, seconds)."""
+    try:
+        info = json.loads(log.read_text(errors="replace").strip().splitlines()[-1])
+    except (OSError, ValueError, IndexError):
+        return None
+    return info if isinstance(info, dict) and {"path", "key", "cached", "seconds"} <= set(info) \
+        else None
+
+
 def fly_run(spec_doc: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any]:
     """Fly one run (module docs); returns its row. Never raises for a rig failure."""
     spec = RunSpec(**{**spec_doc, "not_applied": tuple(spec_doc.get("not_applied", ()))})
@@ -168,13 +178,15 @@ def fly_run(spec_doc: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any
                            str(inputs_path), "--cache", str(cache), "--json"],
                           run_dir / "build.log", deadline - time.monotonic())
         retry = False
-        if rc == 0:
-            info = json.loads((run_dir / "build.log").read_text().strip().splitlines()[-1])
+        info = _build_info(run_dir / "build.log") if rc == 0 else None
+        if rc == 0 and info is None:
+            row.update(status="rig_failure", reason=f"case build: no result line: {tail}")
+            retry = True
+        elif info is not None:
             row.update(case_key=info["key"][:16], case_cached=info["cached"],
                        build_s=info["seconds"])
             case_path = info["path"]
-            for old in ("summary.json",):
-                (run_dir / old).unlink(missing_ok=True)
+            (run_dir / "summary.json").unlink(missing_ok=True)   # a failed attempt's
             cmd = [py, "-m", "hil.cli", "run", spec.scenario, "--case", case_path, "--seed",
                    str(spec.seed), "--out", str(run_dir), "--mode", settings["mode"]]
             if settings.get("link"):

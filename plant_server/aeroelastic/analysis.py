@@ -31,18 +31,37 @@ def structural_gaf(model: AeroelasticModel, k_grid: Array, mach: float,
     return model.gaf(k_grid, mach=mach, correction=correction)[:, :n, :n]
 
 
+# The pipeline's flutter analyses (pipeline.flutter_sweep, reduction.critical_root) track the
+# roots of the in-vacuo modes up to TRACKED_MODE_HZ only: twice the highest flutter frequency
+# they look at (40 Hz, beyond the aerodynamic grid's reach). Each root is tracked on its own
+# (flutter.py: Newton per root, the full-eigenproblem fallback per root), so the tracked
+# roots come out the same with or without the others (the database rebuilt with it: the
+# largest difference 0 of model_check's tolerance); a mode above 80 Hz in vacuo would have to
+# lose half its frequency to the airflow to matter, which no mode of this wing comes near.
+# The 32 roots above it were most of a build's time: where they crowd, their tracking falls
+# back to the full 80 x 80 eigenproblem up to 60 times per root and speed (measured on an LCO
+# case 3 wing at 3000 m under load: the p-k sweep 242 s with all 40 roots, 0.7 s with the 8
+# below 60 Hz, the same crossings below 40 Hz).
+TRACKED_MODE_HZ = 80.0
+
+
 def analyse_model(model: AeroelasticModel, density: float, speeds: Array, mach: float = 0.0,
                   method: str = "pk", correction: object | None = None,
-                  k_grid: Array | None = None) -> object:
-    """p-k or g-method flutter analysis (flutter.py) of the model's structural coordinates."""
+                  k_grid: Array | None = None, max_mode_hz: float | None = None) -> object:
+    """p-k or g-method flutter analysis (flutter.py) of the model's structural coordinates;
+    with max_mode_hz, only the roots of the in-vacuo modes up to it are tracked."""
     kg = K_GRID if k_grid is None else k_grid
     q = structural_gaf(model, kg, mach, correction)
     system = flutter.FlutterSystem(M=model.mass(), K=model.stiffness(), C=model.damping(),
                                    k_grid=kg, Q=q, b_ref=model.b_ref, rho=density, mach=mach)
+    modes = None
+    if max_mode_hz is not None:
+        omega, _ = system.in_vacuo()
+        modes = [int(i) for i in np.flatnonzero(omega <= 2 * np.pi * max_mode_hz)]
     if method == "pk":
-        return flutter.pk_method(system, speeds)
+        return flutter.pk_method(system, speeds, modes)
     if method == "g":
-        return flutter.g_method(system, speeds)
+        return flutter.g_method(system, speeds, modes)
     raise ValueError(f"unknown flutter method {method!r} (pk or g)")
 
 

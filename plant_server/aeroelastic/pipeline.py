@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from scipy.optimize import brentq
 
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
-from plant_server.aeroelastic.analysis import analyse_model
+from plant_server.aeroelastic.analysis import TRACKED_MODE_HZ, analyse_model
 from plant_server.aeroelastic.atmosphere import isa, speed_of_sound
 from plant_server.aeroelastic.statespace import AseStateSpace, least_stable
 from plant_server.case import Actuator, Friction, SensorSpec
@@ -108,14 +108,13 @@ def source_digest() -> str:
     return h.hexdigest()[:16]
 
 
+MAX_FLUTTER_HZ = 40.0     # crossings above this are beyond the aerodynamic grid's reach
 def flutter_sweep(model: AeroelasticModel, mach: float, correction: object | None,
                   speeds: Array, density: float = DENSITY
                   ) -> tuple[object, list[tuple[float, float, int]]]:
-    res = analyse_model(model, density, speeds, mach=mach, method="pk", correction=correction)
+    res = analyse_model(model, density, speeds, mach=mach, method="pk", correction=correction,
+                        max_mode_hz=TRACKED_MODE_HZ)   # (analysis.py says why)
     return res, res.crossings()  # type: ignore[attr-defined]
-
-
-MAX_FLUTTER_HZ = 40.0     # crossings above this are beyond the aerodynamic grid's reach
 
 
 def first_flutter(crossings: list[tuple[float, float, int]],

@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
-from plant_server.aeroelastic.analysis import K_GRID, analyse_model
+from plant_server.aeroelastic.analysis import K_GRID, TRACKED_MODE_HZ, analyse_model
 from plant_server.aeroelastic.pod import forced_snapshots, pod_basis, to_normal_modes
 from plant_server.aeroelastic.rfa import MinStateFit, minimum_state_fit
 from plant_server.aeroelastic.statespace import AseStateSpace, assemble
@@ -67,7 +67,7 @@ def aeroelastic_roots(model: AeroelasticModel, density: float, speed: float, mac
     """g-method roots of every mode at one speed (tracked from half the speed); the result's
     last row is at `speed`."""
     return analyse_model(model, density, np.linspace(0.5 * speed, speed, 6), mach=mach,
-                         method="g", correction=correction)
+                         method="g", correction=correction, max_mode_hz=TRACKED_MODE_HZ)
 
 
 def reduce(model: AeroelasticModel, density: float, speeds: Array, mach: float,
