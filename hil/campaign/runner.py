@@ -8,7 +8,8 @@ hang of the rig is a row, never a dead campaign:
 2. `hil run SCENARIO --case FILE --seed N --out RUN_DIR` (plant server and the C controller
    as their own processes, loopback ports leased collision-free: hil/ports.py).
 A rig failure (exit 2, a signal, the timeout) is flown again up to `retries` times; a bad
-input (the build refuses the wing) and an expectation failure are not.
+input (the build refuses the wing), a wing the pipeline cannot build (build-case exit 3) and
+an expectation failure are not.
 
 The verdict (status) of a run whose open loop oscillates is the scenario's closed-loop
 expectations. On a wing whose open loop does not oscillate (a stable dispersed wing: below
@@ -204,6 +205,8 @@ def fly_run(spec_doc: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any
             retry = True
         elif rc == 2:
             row.update(status="rig_failure", reason=f"case build refused the wing: {tail}")
+        elif rc == 3:       # the same inputs would fail the same way: no retry
+            row.update(status="rig_failure", reason=f"case build: {tail}")
         else:
             row.update(status="rig_failure",
                        reason=_failure_text(rc, timeout, "case build", tail))

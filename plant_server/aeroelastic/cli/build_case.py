@@ -9,7 +9,9 @@ a TOML or JSON file, then the flags, then `--set hole.dy_in=12` (dotted field na
 as JSON or plain strings) in that order. With --out the case is written there; otherwise into
 the content-addressed cache (--cache, default build/case-cache), where identical inputs reuse
 the file. Prints the path (and with --json a line of JSON: path, cached, key, seconds).
-Exit codes: 0 built (or found), 2 bad input (the message names the field).
+Exit codes: 0 built (or found), 2 bad input (the message names the field), 3 the pipeline
+cannot build this wing (e.g. no single coordinate's friction limits its flutter: a wing
+beyond the LCO model's reach).
 """
 
 from __future__ import annotations
@@ -116,6 +118,10 @@ def main(ns: argparse.Namespace) -> int:
     except (ValueError, OSError) as exc:     # CaseInputsError is a ValueError
         print(f"hil models build-case: {exc}", file=sys.stderr)
         return 2
+    except RuntimeError as exc:              # the pipeline's own refusals (database.py, ...)
+        print(f"hil models build-case: the pipeline cannot build this wing: {exc}",
+              file=sys.stderr)
+        return 3
     if ns.json:
         print(json.dumps({"path": str(path), "cached": cached, "key": cb.case_key(inputs),
                           "seconds": round(time.monotonic() - t0, 3)}))
