@@ -141,20 +141,30 @@ def _plot_suppression(table: Table, path: Path) -> bool:
     return any_data
 
 
+DIVERGED_G = 100.0     # a peak above this is a wing that diverged (no structure survives it)
+
+
 def _plot_peaks(table: Table, path: Path) -> bool:
     pts = [(float(r["open_loop_peak_g"]), float(r["closed_loop_peak_g"]), r["status"])
            for r in table.rows if _num(r.get("open_loop_peak_g")) and
            _num(r.get("closed_loop_peak_g")) is not None]
     if not pts:
         return False
-    fig, ax = plt.subplots(figsize=(5.5, 4.8))
+    fig, ax = plt.subplots(figsize=(5.8, 5.0))
+    n_div = 0
     for o, c, st in pts:
-        ax.scatter(max(o, 1e-3), max(c, 1e-3), c=COLORS.get(st, "k"), s=18, alpha=0.8)
+        div = o > DIVERGED_G or c > DIVERGED_G
+        n_div += div
+        ax.scatter(min(max(o, 1e-3), DIVERGED_G), min(max(c, 1e-3), DIVERGED_G),
+                   c=COLORS.get(st, "k"), s=22 if div else 18, alpha=0.8,
+                   marker="^" if div else "o")
     lo = max(1e-3, min(min(p[0] for p in pts), min(p[1] for p in pts)))
-    hi = max(max(p[0] for p in pts), max(p[1] for p in pts))
-    ax.plot([lo, hi], [lo, hi], "k--", lw=0.8, label="closed = open")
+    ax.plot([lo, DIVERGED_G], [lo, DIVERGED_G], "k--", lw=0.8, label="closed = open")
     for st, col in COLORS.items():
         ax.scatter([], [], c=col, label=st)
+    if n_div:
+        ax.scatter([], [], marker="^", c="k", label=f"diverged (> {DIVERGED_G:g} g, drawn at "
+                   f"the edge): {n_div}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("open-loop peak wing-tip acceleration (g)")

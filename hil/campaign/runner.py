@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from ase_wire.names import SURFACES
+from ase_wire.names import MODE_ACTIVE, MODE_IDENTIFYING, SURFACES
 from hil.campaign.spec import RunSpec
 from hil.scenario import load_scenario
 from hil.timeseries import read_series
@@ -85,12 +85,17 @@ def _open_low(scenario: str) -> float:
 
 
 def _pick(ts: dict[str, np.ndarray]) -> str | None:
-    """Block 5's pick: the design case the controller held last (ctrl.case_id, 0 = none)."""
-    ids = ts.get("ctrl.case_id")
-    if ids is None:
+    """Block 5's pick: the design case the controller flew with at its first switch-on (the
+    case id in the first sample identifying or active; before switch-on and after a log-off
+    the id is the configured default, not a pick)."""
+    ids, mode = ts.get("ctrl.case_id"), ts.get("ctrl.mode")
+    if ids is None or mode is None:
         return None
-    held = [int(x) for x in ids if x > 0]
-    return CASE_NAMES.get(held[-1], str(held[-1])) if held else None
+    on = np.flatnonzero((mode == MODE_IDENTIFYING) | (mode == MODE_ACTIVE))
+    if not len(on):
+        return None
+    cid = int(ids[on[0]])
+    return CASE_NAMES.get(cid, str(cid)) if cid > 0 else None
 
 
 def row_from_summary(spec: RunSpec, summary: dict[str, Any], run_dir: Path) -> dict[str, Any]:
