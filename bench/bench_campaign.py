@@ -108,6 +108,13 @@ def main() -> int:
         "|---|---|---|---|---|",
         *rows,
         "",
+        "What a campaign run costs beyond `hil run`: Ray's start and stop (about 8 s on this "
+        "machine), and per run a `hil models build-case` process that finds the wing in the "
+        "cache (a Python start and the pipeline's imports, 1-2 s); with a few runs that "
+        "overhead is the difference, with hundreds it is Ray's start once and the cache look-"
+        "ups. The machine's load at the start is in results.md's header (this figure is "
+        "sensitive to it: a run is one core).",
+        "",
         "No budget: DESIGN section 6 sets none for a campaign; the figure bounds how many "
         "runs a night on one machine holds. Scaling with workers is bounded by the cores: "
         "each lockstep run keeps about one core busy (the plant, the controller and the "
