@@ -145,6 +145,8 @@ test-c-clang: deps-test
 lint-c: deps-test
 	cmake -S firmware_c -B $(BUILD_CLANG) -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@# sources generated at build time that compile_commands.json names (cppcheck opens them)
+	cmake --build $(BUILD_CLANG) --target rac_bench_vectors >/dev/null
 	@echo "clang-tidy: $(words $(LINT_C_SOURCES)) files"
 	@fail=0; $(foreach f,$(LINT_C_SOURCES),clang-tidy --quiet -p $(BUILD_CLANG) \
 	  $(if $(TIDY_OFF_$(f)),--checks='$(TIDY_OFF_$(f))') $(f) 2>&1 | \
