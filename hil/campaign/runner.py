@@ -66,7 +66,8 @@ def _child(cmd: list[str], log: Path, timeout_s: float) -> tuple[int | None, str
         if rc is None:
             p.wait()
     tail = log.read_text(errors="replace").strip().splitlines()[-3:]
-    return rc, " | ".join(tail)
+    # the table travels (committed, shared): paths inside the repository, relative to it
+    return rc, " | ".join(tail).replace(f"{ROOT}/", "")
 
 
 def _failure_text(rc: int | None, timeout_s: float, what: str, tail: str) -> str:
