@@ -395,18 +395,24 @@ static void json_real(rac_real v)
     }
 }
 
+/* A run's opening in both JSON documents (its inputs, its timings): the same fields. */
+static void json_run_head(const bench_run *r, unsigned i)
+{
+    (void)fputs(i ? ",\n{" : "\n{", stdout);
+    (void)fputs("\"name\": ", stdout);
+    json_str(r->name);
+    (void)printf(", \"kind\": \"%s\", \"case\": ", r->kind);
+    json_str(r->case_name);
+    (void)fputs(", \"design\": ", stdout);
+    json_str(r->design != NULL ? r->design->name : "");
+}
+
 static void dump_inputs(const bench_run *const *sel, unsigned n_sel)
 {
     (void)printf("{\"format\": \"%s-inputs\", \"runs\": [", BENCH_FORMAT);
     for (unsigned i = 0u; i < n_sel; ++i) {
         const bench_run *r = sel[i];
-        (void)fputs(i ? ",\n{" : "\n{", stdout);
-        (void)fputs("\"name\": ", stdout);
-        json_str(r->name);
-        (void)printf(", \"kind\": \"%s\", \"case\": ", r->kind);
-        json_str(r->case_name);
-        (void)fputs(", \"design\": ", stdout);
-        json_str(r->design != NULL ? r->design->name : "");
+        json_run_head(r, i);
         (void)printf(", \"auto_select\": %s, \"params\": ", r->auto_select ? "true" : "false");
         json_str(r->params_of != NULL ? r->params_of->name : "default");
         (void)fputs(", \"source\": ", stdout);
@@ -599,13 +605,7 @@ int main(int argc, char **argv)
             (void)fputs("\n],\n\"summary\": {", stdout);
         } else {
             const bench_run *r = sel[i];
-            (void)fputs(i ? ",\n{" : "\n{", stdout);
-            (void)fputs("\"name\": ", stdout);
-            json_str(r->name);
-            (void)printf(", \"kind\": \"%s\", \"case\": ", r->kind);
-            json_str(r->case_name);
-            (void)fputs(", \"design\": ", stdout);
-            json_str(r->design != NULL ? r->design->name : "");
+            json_run_head(r, i);
             (void)fputs(", \"source\": ", stdout);
             json_str(r->source);
             (void)printf(", \"steps\": %u, ", (unsigned)r->n);
