@@ -198,14 +198,6 @@ def _grid_values(spec: list[float] | Distribution) -> list[float] | None:
     return None
 
 
-def _set(inputs: dict[str, Any], dotted: str, value: Any) -> None:
-    parts = dotted.split(".")
-    cur = inputs
-    for p in parts[:-1]:
-        cur = cur.setdefault(p, {})
-    cur[parts[-1]] = value
-
-
 def _round(v: float) -> float:
     # 6 significant digits: the inputs (and so the cache keys) of a draw are the same on any
     # machine, and no dispersion needs more
@@ -243,7 +235,7 @@ def load_campaign(path: Path) -> Campaign:
                 probe: dict[str, Any] = {"from": "damage_case1"}
                 if name.startswith("stores."):
                     probe = {"from": "lco_case2"}
-                _set(probe, name, 1.0)
+                dsp.set_dotted(probe, name, 1.0)
                 try:
                     dsp.CaseInputs.model_validate(probe)
                 except ValidationError as exc:
@@ -300,14 +292,14 @@ def _expand(path: Path, gi: int, grp: Group, seed: int) -> list[RunSpec]:
                         skipped.append(name)
                         continue
                     val = _round(float(v))
-                    _set(inputs, name, val)
+                    dsp.set_dotted(inputs, name, val)
                     dispersed[name] = val
                 if "hole.offset_in" in draws:
                     if kind == "damage":
                         dy, dx = _hole_on_wing(draws["hole.offset_in"], inputs,
                                                np.random.default_rng([seed, gi, si, pi, d, 1]))
-                        _set(inputs, "hole.dy_in", dy)
-                        _set(inputs, "hole.dx_in", dx)
+                        dsp.set_dotted(inputs, "hole.dy_in", dy)
+                        dsp.set_dotted(inputs, "hole.dx_in", dx)
                         dispersed["hole.dy_in"], dispersed["hole.dx_in"] = dy, dx
                     else:
                         skipped.append("hole.offset_in")

@@ -132,6 +132,20 @@ def parse_inputs(doc: dict[str, Any]) -> CaseInputs:
     return inputs
 
 
+def set_dotted(doc: dict[str, Any], dotted: str, value: Any) -> None:
+    """An input by its dotted name (`hole.dy_in`), as the command line and campaigns give them:
+    doc[a][b][c] = value for 'a.b.c' (the tables made as needed); a ValueError if a part
+    of the path is a value already."""
+    parts = dotted.split(".")
+    cur = doc
+    for i, p in enumerate(parts[:-1]):
+        nxt = cur.setdefault(p, {})
+        if not isinstance(nxt, dict):
+            raise ValueError(f"{'.'.join(parts[:i + 1])}: is a value, not a table")
+        cur = nxt
+    cur[parts[-1]] = value
+
+
 # --- what the inputs mean for the structure and the flight --------------------------------------
 def base_kind(name: str) -> str:
     """lco | baseline | damage | rbf of a database case name (CaseInputsError if none)."""

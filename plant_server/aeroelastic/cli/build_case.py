@@ -61,19 +61,6 @@ def _value(text: str) -> Any:
         return text
 
 
-def set_dotted(doc: dict[str, Any], dotted: str, value: Any) -> None:
-    """doc[a][b][c] = value for 'a.b.c' (the tables made as needed); a ValueError if a part
-    of the path is a value already."""
-    parts = dotted.split(".")
-    cur = doc
-    for i, p in enumerate(parts[:-1]):
-        nxt = cur.setdefault(p, {})
-        if not isinstance(nxt, dict):
-            raise ValueError(f"{'.'.join(parts[:i + 1])}: is a value, not a table")
-        cur = nxt
-    cur[parts[-1]] = value
-
-
 def gather(ns: argparse.Namespace) -> dict[str, Any]:
     """The inputs document from --inputs, the flags and --set (ValueError on a bad file)."""
     doc: dict[str, Any] = {}
@@ -101,7 +88,7 @@ def gather(ns: argparse.Namespace) -> dict[str, Any]:
         key, sep, val = item.partition("=")
         if not sep or not key:
             raise ValueError(f"--set {item!r}: expected FIELD=VALUE")
-        set_dotted(doc, key.strip(), _value(val.strip()))
+        dsp.set_dotted(doc, key.strip(), _value(val.strip()))
     if "from" not in doc:
         raise ValueError("from: which database case to start from (--from NAME)")
     return doc
