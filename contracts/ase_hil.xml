@@ -26,7 +26,8 @@
       <entry value="1" name="ASE_ID_STATE_INITIAL_MODEL"/>
       <entry value="2" name="ASE_ID_STATE_CONVERGING"/>
       <entry value="3" name="ASE_ID_STATE_CONVERGED"/>
-      <entry value="4" name="ASE_ID_STATE_DIVERGED"/>
+      <entry value="4" name="ASE_ID_STATE_DIVERGED"><description>The loop made the wing worse: logged off, command faded, latched until the pilot engages.</description></entry>
+      <entry value="5" name="ASE_ID_STATE_REFUSED"><description>The model gate: the design does not predict the open-loop window; nothing commanded, latched until the pilot engages.</description></entry>
     </enum>
     <enum name="MAV_CMD">
       <entry value="44100" name="MAV_CMD_ASE_ENGAGE" hasLocation="false" isDestination="false">

@@ -24,8 +24,9 @@ SWITCH_NONE, SWITCH_IMPACT, SWITCH_GROWING, SWITCH_SUSTAINED = range(4)
 LOGOFF_SQUARINGS = 6  # block 9: (J_p + I_p alpha)^(2^6), one squaring per step
 PEAK_WINDOW_S = 0.25  # block 8's peak windows for the growth test
 ENV_HIST = 80  # samples of |wing-tip accel| block 8 keeps
+IMPACT_SETTLE_S = 0.1  # guard_gross after an impact: its reference is the peak over this time
 MODE_OFF, MODE_ARMED, MODE_IDENTIFYING, MODE_ACTIVE, MODE_LOGGED_OFF, MODE_FAULT = range(6)
-ID_NONE, ID_INITIAL, ID_CONVERGING, ID_CONVERGED, ID_DIVERGED = range(5)
+ID_NONE, ID_INITIAL, ID_CONVERGING, ID_CONVERGED, ID_DIVERGED, ID_REFUSED = range(6)
 
 
 @dataclass
@@ -76,6 +77,12 @@ class Params:
     stfa_window: int = 40
     select_min_samples: int = 16
     select_threshold: float = 10.0
+    # do-no-harm guards (firmware_c/src/core/rac_controller.c gate_check, check_divergence)
+    guard_model_gate: bool = True
+    gate_max_error: float = 0.10
+    gate_min_samples: int = 16
+    guard_gross: bool = True
+    gross_ratio: float = 3.0
 
 
 def split_theta(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array, Array]:
@@ -158,6 +165,11 @@ class RacReference:
         self.since_on = 0
         self.diverged = False
         self.divergences = 0
+        self.env_on = 0.0         # guard_gross: the envelope when the loop began acting
+        self.gate_pending = False  # guard_model_gate: switched on, the model not checked yet
+        self.gate_error = 0.0
+        self.gate_refusals = 0
+        self.gross_trips = 0
 
     def engage(self, on: bool) -> None:
         """Pilot engage (arm; clears a divergence latch) or disengage (off; a command in
@@ -289,23 +301,55 @@ class RacReference:
             return SWITCH_SUSTAINED
         return SWITCH_NONE
 
+    def gate_check(self) -> None:
+        """Guard (guard_model_gate), after a switch-on on an oscillation: no command until
+        the design in use predicts the MPE window (open-loop data: nothing was commanded yet)
+        to gate_max_error; otherwise refused: LOGGED_OFF, ID_REFUSED, latched until the pilot
+        engages. Not after an impact (the C core's gate_check has the reasons)."""
+        if self.select_pending or len(self.win_phi) < min(self.prm.gate_min_samples,
+                                                          self.prm.window):
+            return
+        self.gate_pending = False
+        phi, yw = np.array(self.win_phi).T, np.array(self.win_y).T
+        num = float(np.sum((yw - self.d.theta0 @ phi) ** 2))
+        self.gate_error = float(np.sqrt(num / max(float(np.sum(yw * yw)), 1e-18)))
+        if not self.gate_error <= self.prm.gate_max_error:
+            self.mode = MODE_LOGGED_OFF
+            self.id_state = ID_REFUSED
+            self.diverged = True
+            self.gate_refusals += 1
+            return
+        self.env_on = max(self.env_on, self.env)  # the loop begins acting now
+        self.Yhat = self.Y.copy()
+
+    def _log_off_diverged(self) -> None:
+        self.mode = MODE_LOGGED_OFF
+        self.id_state = ID_DIVERGED
+        self.fade = 1.0
+        self.diverged = True
+        self.divergences += 1
+
     def check_divergence(self) -> None:
-        """Guard (guard_divergence): the envelope above diverge_ratio times its peak over the
-        first diverge_grace_s after switch-on (and above osc_g) logs off, fades the last
-        command out over fade_time_s (as the C core does) and latches until the pilot engages
-        again."""
+        """Guard (guard_gross), from the first step the loop acts, grace included: the
+        envelope above gross_ratio times env_on logs off at once. Guard (guard_divergence):
+        the envelope above diverge_ratio times its peak over the first diverge_grace_s after
+        switch-on (and above osc_g) logs off. Either fades the last command out over
+        fade_time_s (as the C core does) and latches until the pilot engages again."""
         prm = self.prm
         self.since_on += 1
+        if self.switch_cause == SWITCH_IMPACT and self.since_on * prm.dt <= IMPACT_SETTLE_S:
+            self.env_on = max(self.env_on, self.env)  # the hit's own transient
+        elif prm.guard_gross and not self.gate_pending and self.env > prm.osc_g \
+                and self.env > prm.gross_ratio * self.env_on:
+            self._log_off_diverged()
+            self.gross_trips += 1
+            return
         if self.since_on * prm.dt <= prm.diverge_grace_s:
             self.env_ref = max(self.env_ref, self.env)
             return
         if prm.guard_divergence and self.env > prm.osc_g \
                 and self.env > prm.diverge_ratio * self.env_ref:
-            self.mode = MODE_LOGGED_OFF
-            self.id_state = ID_DIVERGED
-            self.fade = 1.0
-            self.diverged = True
-            self.divergences += 1
+            self._log_off_diverged()
 
     # --- block 6: MPE (eqs 2.31-2.34) -------------------------------------------------
     def mpe_update(self) -> bool:
@@ -444,13 +488,21 @@ class RacReference:
             self.stable_samples = 0
             self.logoff_sq = 0
             self.mpe_snap = None  # left over from an earlier switched-on period
+            self.env_on = self.env
+            self.gate_pending = self.prm.guard_model_gate and cause != SWITCH_IMPACT
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d
+        if self.gate_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+            self.gate_check()
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.check_divergence()
         u = np.zeros(m)
-        if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
+        if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE) and self.gate_pending:
+            # the model gate's wait: surfaces neutral, the window keeps open-loop data
+            self.estimator_update(u)
+            self.u_last = u.copy()
+        elif self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             if len(self.win_phi) >= d.nphi // 2:
                 # block 6 over two steps, like the C core: the solve begun on one (from its
                 # window), theta updated on the next: 40 Hz updates

@@ -45,6 +45,7 @@ from rac.binding import RacC, Vector, apply_events, load_vector, vector_paths
 from rac.design import load_design
 from rac.reference import (
     ID_DIVERGED,
+    ID_REFUSED,
     MODE_ACTIVE,
     MODE_ARMED,
     MODE_FAULT,
@@ -60,7 +61,7 @@ HORIZON_FRACTION = 1e-2  # of the tolerance: where the reference stops being pre
 MIN_UPDATES = 5  # MPE updates a free-running comparison must cover (see the docstring)
 
 REQUIRED = {"rac_lco_case1", "rac_damage_case2", "rac_guards_off", "rac_nan_fault",
-            "rac_logoff", "rac_divergence_logoff"}
+            "rac_logoff", "rac_divergence_logoff", "rac_model_gate"}
 
 # Known C/Python mismatches of whole-vector replays (none left: the reference ported the
 # C core's fault, non-finite input, disengage fade and block 9 log-off).
@@ -287,6 +288,36 @@ def test_divergence_logoff_fades_the_last_command_in_c_and_reference() -> None:
         np.testing.assert_allclose(u_c, expected, rtol=1e-9, atol=1e-12)
         assert ref.mode == MODE_LOGGED_OFF
     assert off is not None and len(vec) - off > fade_n
+
+
+def test_model_gate_refuses_another_wings_design_in_c_and_reference() -> None:
+    """The model gate (rac_model_gate: damage_case1's design on lco_case3's wing): both
+    controllers switch on on the same sample, compute the same gate error over the same
+    open-loop columns, refuse the design (LOGGED_OFF, ID_REFUSED) on the same sample, never
+    command anything, and stay latched; the pilot's engage clears the latch in both."""
+    vec = load_vector(VECTORS["rac_model_gate"])
+    ctl, ref = _controllers(vec)
+    refused = None
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        ctl.load_into(ref)
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        assert ctl.mode == ref.mode and ctl.id_state == ref.id_state, f"sample {k}"
+        assert not np.any(u_c) and not np.any(u_r), f"sample {k}: a command was sent"
+        if refused is None and ref.mode == MODE_LOGGED_OFF:
+            refused = k
+            assert ref.id_state == ID_REFUSED
+            rep = ctl.report
+            assert rep["gate_refusals"] == 1 and ref.gate_refusals == 1
+            assert rep["gate_error"] == pytest.approx(ref.gate_error, rel=1e-9)
+            assert ref.gate_error > vec.params.gate_max_error
+            assert rep["divergences"] == 0
+    assert refused is not None and len(vec) - refused > 100
+    assert ctl.mode == MODE_LOGGED_OFF and ref.diverged
+    ctl.engage(True)
+    ref.engage(True)
+    assert not ref.diverged and ctl.mode == ref.mode
 
 
 # --- non-finite input and faults -----------------------------------------------------------

@@ -64,10 +64,12 @@ SPECS = [
          critical_mode_m=0.0015),
     Spec("rac_guards_off", "lco_case1", 300,
          "LCO case 1, guard_regularise and guard_bound_adaptation off (the report's plain "
-         "MPE). Started large so that switch-on is at sample 0: with a later switch-on the "
+         "MPE), and the do-no-harm guards (model gate, gross divergence) off: the report's "
+         "plain form. Started large so that switch-on is at sample 0: with a later switch-on the "
          "reference's first MPE update raises LinAlgError (the window's u rows are all zero).",
          critical_mode_m=0.014,
-         params={"guard_regularise": False, "guard_bound_adaptation": False}),
+         params={"guard_regularise": False, "guard_bound_adaptation": False,
+                 "guard_model_gate": False, "guard_gross": False}),
     Spec("rac_nan_fault", "lco_case1", 400,
          "LCO case 1, default params, switched on at sample 0; a NaN in y[0] at sample 80 "
          "(ACTIVE), an input fault from sample 200 to 229, cleared at 230.",
@@ -80,14 +82,25 @@ SPECS = [
          "unstable database model and block 9 never finds the identified open loop stable), "
          "an impact on the wing's least-stable mode switches on at sample 0, the oscillation "
          "decays; long enough for block 9 (log-off) of the C core. (Before the launcher-only "
-         "rail spring this vector flew lco_case5, whose hump was then neutral at M 0.9.)",
-         plant_case="damage_case1_intact", params={"mpe_lambda": 1.0}),
+         "rail spring this vector flew lco_case5, whose hump was then neutral at M 0.9.) "
+         "Block 9 is this vector's subject: the do-no-harm guards are off (with the model "
+         "gate's wait after the impact the loop does not settle within the vector).",
+         plant_case="damage_case1_intact",
+         params={"mpe_lambda": 1.0, "guard_model_gate": False, "guard_gross": False}),
     Spec("rac_divergence_logoff", "lco_case5", 480,
          "LCO case 5, adaptive MPE (mpe_lambda 1) from a large start (switch-on at sample 0): "
          "the MPE refines theta on the closed-loop data away from the database model, the loop "
          "makes the wing worse, and the divergence guard logs off (id_state DIVERGED), fades "
-         "the last command out over fade_time_s and latches.",
-         critical_mode_m=0.01, params={"mpe_lambda": 1.0}),
+         "the last command out over fade_time_s and latches. The gross guard is off (it would "
+         "log off first, at 87 instead of 104: test_core_controller has it).",
+         critical_mode_m=0.01, params={"mpe_lambda": 1.0, "guard_gross": False}),
+    Spec("rac_model_gate", "damage_case1", 300,
+         "Damage case 1's design on LCO case 3's wing (mechanism C of docs/controller_design.md: "
+         "today's block 5 keeps this design on a wing it does not match, and its law blows the "
+         "wing up): block 8 switches on as the LCO grows, the model gate finds that the design "
+         "does not predict the open-loop window, and refuses it (LOGGED_OFF, id_state REFUSED, "
+         "latched): no command is ever sent.",
+         plant_case="lco_case3", critical_mode_m=0.0035),
 ]
 
 

@@ -388,9 +388,11 @@ enums["ASE_ID_STATE"][2] = EnumEntry("ASE_ID_STATE_CONVERGING", """""")
 ASE_ID_STATE_CONVERGED = 3
 enums["ASE_ID_STATE"][3] = EnumEntry("ASE_ID_STATE_CONVERGED", """""")
 ASE_ID_STATE_DIVERGED = 4
-enums["ASE_ID_STATE"][4] = EnumEntry("ASE_ID_STATE_DIVERGED", """""")
-ASE_ID_STATE_ENUM_END = 5
-enums["ASE_ID_STATE"][5] = EnumEntry("ASE_ID_STATE_ENUM_END", """""")
+enums["ASE_ID_STATE"][4] = EnumEntry("ASE_ID_STATE_DIVERGED", """The loop made the wing worse: logged off, command faded, latched until the pilot engages.""")
+ASE_ID_STATE_REFUSED = 5
+enums["ASE_ID_STATE"][5] = EnumEntry("ASE_ID_STATE_REFUSED", """The model gate: the design does not predict the open-loop window; nothing commanded, latched until the pilot engages.""")
+ASE_ID_STATE_ENUM_END = 6
+enums["ASE_ID_STATE"][6] = EnumEntry("ASE_ID_STATE_ENUM_END", """""")
 
 # MAV_CMD
 enums["MAV_CMD"] = Enum()

@@ -70,6 +70,11 @@ static const pt_entry params[] = {
     SCALAR(stfa_window),
     SCALAR(select_min_samples),
     SCALAR(select_threshold),
+    SCALAR(guard_model_gate),
+    SCALAR(gate_max_error),
+    SCALAR(gate_min_samples),
+    SCALAR(guard_gross),
+    SCALAR(gross_ratio),
 };
 
 #define N_PARAMS (sizeof params / sizeof params[0])
@@ -405,6 +410,7 @@ static const char *const report_names[] = {
     "samples",     "switch_on_sample", "last_status", "n_nonfinite",
     "n_singular",  "n_other_error",    "report_mode", "switch_cause",
     "selected",    "select_residual", "divergences",
+    "gate_error",  "gate_refusals",   "gross_trips",
 };
 
 #define N_REPORT (sizeof report_names / sizeof report_names[0])
@@ -427,6 +433,7 @@ int rac_py_report(const void *buf, double *out, unsigned n)
         (double)s->last_status, (double)s->n_nonfinite, (double)s->n_singular,
         (double)s->n_other,  (double)r->mode,       (double)r->switch_cause,
         (double)r->selected, (double)r->select_residual, (double)r->divergences,
+        (double)r->gate_error, (double)r->gate_refusals, (double)r->gross_trips,
     };
     for (unsigned i = 0u; out != NULL && i < n && i < N_REPORT; ++i) {
         out[i] = v[i];
@@ -576,6 +583,11 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
             scalar = (double)c->env_ref;
         } else if (strcmp(which, "diverged") == 0) {
             scalar = c->diverged ? 1.0 : 0.0;
+        } else if (strcmp(which, "env_on") == 0) {
+            scalar = (double)c->env_on;
+        } else if (strcmp(which, "gate_pending") == 0) {
+            scalar = c->gate_pending ? 1.0 : 0.0;
+
         } else if (strcmp(which, "hist_fill") == 0) {
             scalar = (double)c->hist_fill;
         } else if (strcmp(which, "logoff_sq") == 0) {

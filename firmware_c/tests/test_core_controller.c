@@ -1,7 +1,9 @@
 /*
  * test_core_controller.c - the controller's public API (include/rac/rac_controller.h):
  * parameter checks, init, the mode machine (blocks 8 and 9), command fade on a fault or
- * disengage, non-finite input, saturation and the divergence guard.
+ * disengage, non-finite input, saturation, the divergence guard, and the do-no-harm guards
+ * (the model gate refusing another wing's design, the gross guard on a wing whose surfaces
+ * act the other way).
  *
  * Closed loop: the plant is the ARX model of the generated design lco_case1 itself,
  * y_{k+1} = theta0 [Y_k; u_k; W_k]. Its open loop is the LCO (an oscillation that grows
@@ -242,6 +244,16 @@ static void test_init(void)
 
 /* Init, engage, quiet plant until GUST_K, gust, closed loop for n samples (n > GUST_K).
    Records the reported mode per sample; returns the first ACTIVE sample (or n). */
+/* The default parameters without the model gate and the gross guard: the tests below pin
+   the report's blocks sample by sample (switch-on, commands from the first step, the
+   divergence guard after its grace); the two guards have their own tests at the end. */
+static void params_blocks(rac_params *prm)
+{
+    rac_params_default(prm);
+    prm->guard_model_gate = false;
+    prm->guard_gross = false;
+}
+
 static rac_mode g_modes[1200];
 static double g_amp[1200];
 static double g_umax[1200];
@@ -277,7 +289,7 @@ static unsigned run_gust(plant *pl, const rac_params *prm, unsigned n)
 static void test_modes_closed_loop(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     /* the identified-form plant diverges under gains designed for the full-order one (see
        below): the divergence guard would log off; test_divergence_guard_logs_off has it */
     prm.guard_divergence = false;
@@ -346,7 +358,7 @@ static void test_modes_closed_loop(void)
 static void test_saturation(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     for (unsigned i = 0; i < RAC_M; ++i) {
         prm.u_limit_deg[i] = (rac_real)0.05;
     }
@@ -363,7 +375,7 @@ static void test_saturation(void)
 static void to_active(plant *pl, rac_real u[RAC_M])
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
     plant_reset(pl, g_lco);
     rac_engage(&g_c, true);
@@ -556,7 +568,7 @@ static void make_synthetic(double alpha)
 static unsigned run_spike(unsigned n, unsigned *first_quiet, double trust)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     prm.theta_trust = (rac_real)trust;
     CHECK(rac_init(&g_c, &g_syn, &prm) == RAC_OK);
     rac_engage(&g_c, true);
@@ -636,7 +648,7 @@ static void test_no_logoff_when_unstable(void)
 static void test_divergence_guard_logs_off(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     plant pl;
     const unsigned n = 600u;
     (void)run_gust(&pl, &prm, n);
@@ -698,7 +710,7 @@ static void feed_sine(rac_controller *c, const rac_design *d, rac_real f_hz, uns
 static void test_block5_selection(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     const rac_design *start = rac_design_find("lco_case1");
     const rac_design *d3 = rac_design_find("damage_case3");
     CHECK(start != NULL && d3 != NULL);
@@ -765,7 +777,7 @@ static void test_block5_selection(void)
 static void test_window_waits_for_history(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
     rac_engage(&g_c, true);
     const rac_real y[RAC_P_MAX] = {(rac_real)0.5, (rac_real)-0.25};
@@ -792,7 +804,7 @@ static void test_window_waits_for_history(void)
 static void test_report_current_and_window_resize(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
     rac_engage(&g_c, true);
     CHECK(g_c.rep.mode == RAC_MODE_ARMED && rac_get_report(&g_c)->mode == RAC_MODE_ARMED);
@@ -823,7 +835,7 @@ static void test_report_current_and_window_resize(void)
 static void test_set_params(void)
 {
     rac_params prm;
-    rac_params_default(&prm);
+    params_blocks(&prm);
     CHECK(rac_init(&g_c, g_lco, &prm) == RAC_OK);
     CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
     rac_engage(&g_c, true);
@@ -853,6 +865,202 @@ static void test_set_params(void)
     CHECK(rac_step(&g_c, y, u) == RAC_OK && g_c.mpe.win_count == 1u && g_c.stfa.count == 1u);
 }
 
+/* ---- do-no-harm guards: the model gate and the gross-divergence guard ------------------ */
+
+/* The gust scenario with controller design `ctl` on the plant of design `wing`. */
+static void run_gust_on(const rac_design *ctl, const rac_design *wing, const rac_params *prm,
+                        plant *pl, unsigned n)
+{
+    CHECK(rac_init(&g_c, ctl, prm) == RAC_OK);
+    plant_reset(pl, wing);
+    rac_engage(&g_c, true);
+    rac_real u[RAC_M] = {0};
+    for (unsigned k = 0; k < n; ++k) {
+        if (k == GUST_K) {
+            for (unsigned i = 0; i < pl->pq; ++i) {
+                pl->Y[i] = g_gust_state[i];
+            }
+        }
+        rac_real y[RAC_P_MAX];
+        plant_y(pl, y);
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+        g_modes[k] = rac_get_report(&g_c)->mode;
+        g_amp[k] = plant_amp(pl);
+        g_umax[k] = max_abs(u, RAC_M);
+        plant_step(pl, u);
+    }
+}
+
+/* Engaged while the LCO grows from a small disturbance, design `ctl` on lco_case1's wing:
+   block 8 switches on on the growing oscillation (not an impact). Returns the commands
+   sent (samples with a non-zero command) until the gate has decided, or n samples. */
+static unsigned run_growing(const rac_design *ctl, const rac_params *prm, plant *pl,
+                            unsigned n)
+{
+    CHECK(rac_init(&g_c, ctl, prm) == RAC_OK);
+    plant_reset(pl, g_lco);
+    pl->Y[0] = 0.01;
+    pl->Y[1] = -0.005;
+    rac_engage(&g_c, true);
+    unsigned sent = 0;
+    bool decided = false;
+    for (unsigned k = 0; k < n; ++k) {
+        rac_real y[RAC_P_MAX];
+        rac_real u[RAC_M];
+        plant_y(pl, y);
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
+        decided = decided || (g_c.rep.switch_on_sample > 0u && !g_c.gate_pending);
+        sent += (!decided && max_abs(u, RAC_M) > 0.0);
+        g_modes[k] = g_c.rep.mode;
+        g_umax[k] = max_abs(u, RAC_M);
+        plant_step(pl, u);
+    }
+    return sent;
+}
+
+static void test_model_gate(void)
+{
+    rac_params prm;
+    rac_params_default(&prm);
+    CHECK(prm.guard_model_gate && prm.gate_min_samples == 16u);
+    prm.guard_divergence = false; /* this exact-model plant diverges under the gains: above */
+    prm.guard_gross = false;
+    plant pl;
+    const unsigned n = 1200u; /* g_modes' length */
+
+    /* The design of the wing: checked on the switch-on sample (the window is full of the
+       growing LCO), accepted, the loop acts from that sample. */
+    CHECK(run_growing(g_lco, &prm, &pl, n) == 0u);
+    const unsigned on = g_c.rep.switch_on_sample - 1u; /* its index */
+    CHECK(g_c.rep.switch_cause == RAC_SWITCH_GROWING ||
+          g_c.rep.switch_cause == RAC_SWITCH_SUSTAINED);
+    CHECK(g_c.rep.gate_refusals == 0u && g_c.rep.gate_error < (rac_real)1e-3);
+    CHECK(g_umax[on] > 0.0 && !g_c.diverged);
+
+    /* Another wing's design on this wing: refused on the switch-on sample, nothing ever
+       commanded, latched (no switch-on again however large the oscillation grows), not a
+       divergence. */
+    const rac_design *other = rac_design_find("damage_case1");
+    CHECK(other != NULL && other->p == g_lco->p && other->q == g_lco->q);
+    CHECK(run_growing(other, &prm, &pl, n) == 0u);
+    const unsigned on2 = g_c.rep.switch_on_sample - 1u;
+    CHECK(g_c.rep.gate_error > prm.gate_max_error);
+    CHECK(g_c.rep.gate_refusals == 1u && g_c.rep.divergences == 0u && g_c.diverged);
+    CHECK(g_c.rep.id_state == RAC_ID_REFUSED);
+    for (unsigned k = 0; k < n; ++k) {
+        CHECK(g_umax[k] == 0.0);
+    }
+    for (unsigned k = on2; k < n; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_LOGGED_OFF);
+    }
+    CHECK(plant_amp(&pl) > (double)prm.osc_g);
+    /* the pilot engages again: the latch clears, block 8 switches on at once on the
+       oscillation, and the gate refuses the design again */
+    rac_engage(&g_c, true);
+    CHECK(!g_c.diverged && g_c.mode == RAC_MODE_ARMED);
+    rac_real u[RAC_M];
+    rac_real y[RAC_P_MAX];
+    plant_y(&pl, y);
+    CHECK(rac_step(&g_c, y, u) == RAC_OK);
+    CHECK(g_c.rep.switch_on_sample == g_c.rep.samples && g_c.rep.gate_refusals == 2u);
+    CHECK(max_abs(u, RAC_M) == 0.0 && g_c.diverged);
+
+    /* An impact is not held: the gust scenario commands from its switch-on sample. */
+    run_gust_on(other, g_lco, &prm, &pl, 60u);
+    CHECK(g_umax[GUST_K] > 0.0 && g_c.rep.gate_refusals == 0u);
+
+    /* Off: the report's plain behaviour, no check. */
+    prm.guard_model_gate = false;
+    (void)run_growing(other, &prm, &pl, n);
+    CHECK(g_c.rep.gate_refusals == 0u && g_c.rep.switch_on_sample > 0u);
+    CHECK(g_umax[g_c.rep.switch_on_sample - 1u] > 0.0);
+
+    rac_params bad;
+    rac_params_default(&bad);
+    bad.gate_max_error = (rac_real)0;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    rac_params_default(&bad);
+    bad.gate_min_samples = 3u;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+}
+
+static rac_design g_flip;
+
+/* A wing whose surfaces act the other way (every input column of theta0 negated): its open
+   loop is lco_case1's, so the model gate passes, and lco_case1's law then drives it up. */
+static unsigned logoffs(unsigned n)
+{
+    unsigned count = 0;
+    for (unsigned k = 1; k < n; ++k) {
+        count += (g_modes[k] == RAC_MODE_LOGGED_OFF && g_modes[k - 1u] != RAC_MODE_LOGGED_OFF);
+    }
+    return count;
+}
+
+static void test_gross_guard(void)
+{
+    g_flip = *g_lco;
+    const unsigned pq = (unsigned)g_lco->p * g_lco->q;
+    const unsigned nphi = (unsigned)(g_lco->p + RAC_M) * g_lco->q;
+    for (unsigned r = 0; r < g_lco->p; ++r) {
+        for (unsigned i = pq; i < nphi; ++i) {
+            g_flip.theta0[r][i] = -g_lco->theta0[r][i];
+        }
+    }
+    rac_params prm;
+    rac_params_default(&prm);
+    plant pl;
+    const unsigned n = 400u;
+    run_gust_on(g_lco, &g_flip, &prm, &pl, n);
+    CHECK(g_c.rep.gate_refusals == 0u && g_c.rep.gate_error < (rac_real)1e-3);
+    /* one log-off, by the gross guard, latched to the end: no cycling */
+    CHECK(g_c.rep.gross_trips == 1u && g_c.rep.divergences == 1u && logoffs(n) == 1u);
+    CHECK(g_c.rep.id_state == RAC_ID_DIVERGED && g_c.diverged);
+    unsigned k_off = 0;
+    double amp_on = 0.0;
+    double peak_on = 0.0;
+    for (unsigned k = GUST_K; k < n; ++k) {
+        if (g_modes[k] == RAC_MODE_LOGGED_OFF) {
+            k_off = k;
+            break;
+        }
+        amp_on = (g_umax[k] > 0.0 && amp_on == 0.0) ? g_amp[k] : amp_on;
+        peak_on = fmax(peak_on, g_amp[k]);
+    }
+    CHECK(k_off > GUST_K);
+    /* inside diverge_grace_s of the switch-on: the divergence guard could not have fired */
+    CHECK((double)(k_off - GUST_K) * (double)prm.dt <= (double)prm.diverge_grace_s);
+    CHECK(amp_on > 0.0 && peak_on > (double)prm.gross_ratio * 0.5 * amp_on);
+    for (unsigned k = k_off; k < n; ++k) {
+        CHECK(g_modes[k] == RAC_MODE_LOGGED_OFF);
+    }
+    const unsigned fade_n = (unsigned)(prm.fade_time_s / prm.dt) + 1u;
+    for (unsigned k = k_off + fade_n; k < n; ++k) {
+        CHECK(g_umax[k] == 0.0);
+    }
+    for (unsigned k = k_off + 1u; k < k_off + fade_n; ++k) {
+        CHECK(g_umax[k] <= g_umax[k - 1u]); /* faded, not cut */
+    }
+    /* Without it the divergence guard ends the same run later, from a larger envelope. */
+    double peak_gross = 0.0;
+    for (unsigned k = 0; k < k_off; ++k) {
+        peak_gross = fmax(peak_gross, g_amp[k]);
+    }
+    prm.guard_gross = false;
+    run_gust_on(g_lco, &g_flip, &prm, &pl, n);
+    double peak_plain = 0.0;
+    unsigned k_plain = n;
+    for (unsigned k = 0; k < n && k_plain == n; ++k) {
+        peak_plain = fmax(peak_plain, g_amp[k]);
+        k_plain = (g_modes[k] == RAC_MODE_LOGGED_OFF) ? k : n;
+    }
+    CHECK(k_plain > k_off && peak_plain > peak_gross && g_c.rep.gross_trips == 0u);
+    rac_params bad;
+    rac_params_default(&bad);
+    bad.gross_ratio = (rac_real)1.0;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+}
+
 int main(void)
 {
     g_lco = rac_design_find("lco_case1");
@@ -877,5 +1085,7 @@ int main(void)
     test_window_waits_for_history();
     test_report_current_and_window_resize();
     test_set_params();
+    test_model_gate();
+    test_gross_guard();
     return test_report("test_core_controller");
 }

@@ -83,11 +83,12 @@ static void test_types_and_when(void)
                                       "osc_hold_s", "logoff_g", "logoff_time_s",
                                       "u_limit_ail_deg", "u_limit_tef_deg", "u_limit_ilef_deg",
                                       "u_limit_olef_deg", "fade_time_s", "diverge_ratio",
-                                      "diverge_grace_s", "select_threshold"};
+                                      "diverge_grace_s", "select_threshold", "gross_ratio"};
     static const char *const at_on[] = {"kappa", "mpe_lambda", "q_weight", "r_weight",
                                         "guard_regularise", "guard_trust", "theta_trust",
                                         "guard_input_ref", "guard_divergence",
-                                        "select_min_samp", "mpe_qr"};
+                                        "select_min_samp", "mpe_qr", "guard_model_gate",
+                                        "gate_max_error", "gate_min_samples", "guard_gross"};
     static const char *const disengaged[] = {"window", "stfa_window"};
     unsigned seen = 0;
     for (unsigned i = 0; i < sizeof now / sizeof now[0]; ++i, ++seen) {

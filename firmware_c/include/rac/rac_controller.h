@@ -70,6 +70,15 @@ typedef struct {
     uint16_t stfa_window;      /* block 5: short-time Fourier window N, samples */
     uint16_t select_min_samples; /* block 5: picks once the window holds this many */
     rac_real select_threshold; /* block 5: no match above this weighted residual */
+    bool guard_model_gate;     /* at a switch-on on an oscillation the design must predict
+                                  the open-loop window (the MPE's, before any command) ... */
+    rac_real gate_max_error;   /* ... to this one-step error (0 < e <= 1), or nothing is
+                                  commanded: log-off latched as after a divergence ... */
+    uint16_t gate_min_samples; /* ... once the window holds this many samples (or is full) */
+    bool guard_gross;          /* gross divergence: log off, faded and latched, when ... */
+    rac_real gross_ratio;      /* ... the envelope exceeds this times its level when the loop
+                                  began acting (no grace: diverge_ratio's grace lets a blow-up
+                                  raise its own reference) */
 } rac_params;
 
 typedef struct {
@@ -83,7 +92,12 @@ typedef struct {
     int16_t selected;          /* block 5: database index picked at the last switch-on,
                                   RAC_SELECT_NO_MATCH for none (or no database) */
     rac_real select_residual;  /* its weighted residual (0 if none) */
-    uint32_t divergences;      /* closed-loop divergences detected (guard_divergence) */
+    uint32_t divergences;      /* closed-loop divergences detected (guard_divergence,
+                                  guard_gross) */
+    rac_real gate_error;       /* the model gate's one-step error of the design's theta0 over
+                                  the open-loop window at the last switch-on (0: none yet) */
+    uint32_t gate_refusals;    /* switch-ons the model gate refused (guard_model_gate) */
+    uint32_t gross_trips;      /* of the divergences, those of guard_gross */
 } rac_report;
 
 /*
@@ -152,6 +166,7 @@ typedef struct {
     rac_real fade;                          /* 1 -> 0 command fade when faulted / disengaged */
     rac_real u_last[RAC_M];                 /* last command sent (faded from on a fault) */
     rac_real env_ref;                       /* envelope peak over the grace after switch-on */
+    rac_real env_on;                        /* envelope when the loop began acting (guard_gross) */
     /* Block 9's work buffers (no stack arrays, no heap). */
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
     /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */
@@ -175,6 +190,8 @@ typedef struct {
     bool have_phi_prev;                     /* phi_prev holds q samples of history */
     bool fault;
     bool select_pending;                    /* switched on, case not picked yet */
+    bool gate_pending;                      /* switched on, the model gate not passed yet:
+                                               commands held, no MPE update */
     bool diverged;                          /* guard_divergence fired: no switch-on until
                                                the pilot engages again */
 } rac_controller;

@@ -47,7 +47,9 @@ typedef enum {
     RAC_ID_INITIAL_MODEL = 1,
     RAC_ID_CONVERGING = 2,
     RAC_ID_CONVERGED = 3,
-    RAC_ID_DIVERGED = 4
+    RAC_ID_DIVERGED = 4,
+    RAC_ID_REFUSED = 5   /* the model gate: the design does not predict the open-loop
+                            window, nothing commanded, latched until the pilot engages */
 } rac_id_state;
 
 /* Why block 8 switched the controller on. */

@@ -6,6 +6,11 @@
  * below 5 %) -> LOGGED_OFF (block 9: stable for logoff_time_s and the identified open loop
  * is stable; block 8 may switch on again). FAULT: input fault, adaptation frozen and the
  * last command faded to neutral over fade_time_s.
+ * Do-no-harm guards (docs/controller_design.md, "Doing no harm"): after a switch-on on an
+ * oscillation the model gate holds every command until the design in use has predicted the
+ * open-loop window, and refuses (LOGGED_OFF, id REFUSED, latched) a design that does not; the divergence and gross
+ * guards log off (faded, latched) a loop that makes the wing worse. The latch is cleared by
+ * the pilot (rac_engage).
  */
 #include "rac/rac_controller.h"
 
@@ -23,6 +28,10 @@
    regression: 0.003 g white noise and the 0.001 g quantum of the DBC (uniform, q^2/12). */
 #define RAC_TIP_NOISE_VAR ((rac_real)(0.003 * 0.003 + 0.001 * 0.001 / 12.0))
 #define RAC_TIP_P 2u /* block 5 looks at the two wing-tip channels (y[0], y[1]) */
+/* guard_gross after an impact: its reference is the envelope's peak over this time, the
+   hit's own transient (damage_midflight: 2.3 g on the switch-on sample, 16 g 4 samples
+   later, with the loop acting). */
+#define RAC_IMPACT_SETTLE_S ((rac_real)0.1)
 
 void rac_params_default(rac_params *prm)
 {
@@ -62,6 +71,16 @@ void rac_params_default(rac_params *prm)
        the growing mode (docs/block5_stfa.md) */
     prm->select_min_samples = 16u;
     prm->select_threshold = (rac_real)10.0;
+    /* Measured on the 207 dispersed wings of docs/campaigns.md: a design of the wing's own
+       family predicts its open-loop window to 1-7 %, the designs that made wings worse to
+       13.5-48 %; 16 samples (0.2 s) is block 5's own minimum. */
+    prm->guard_model_gate = true;
+    prm->gate_max_error = (rac_real)0.10;
+    prm->gate_min_samples = 16u;
+    /* 3x: 2x (diverge_ratio without its grace) trips on the switch-on transients of nominal
+       lco_case3 and of lco_case1-like wings, which then suppress. */
+    prm->guard_gross = true;
+    prm->gross_ratio = (rac_real)3.0;
 }
 
 rac_status rac_params_check(const rac_params *prm)
@@ -84,7 +103,10 @@ rac_status rac_params_check(const rac_params *prm)
                     prm->stfa_window <= RAC_STFA_N_MAX && prm->select_threshold >= (rac_real)0 &&
                     prm->select_min_samples >= 4u &&
                     prm->select_min_samples <= prm->stfa_window &&
-                    prm->diverge_ratio > (rac_real)1 && prm->diverge_grace_s >= (rac_real)0;
+                    prm->diverge_ratio > (rac_real)1 && prm->diverge_grace_s >= (rac_real)0 &&
+                    prm->gate_max_error > (rac_real)0 && prm->gate_max_error <= (rac_real)1 &&
+                    prm->gate_min_samples >= 4u && prm->gate_min_samples <= RAC_S_MAX &&
+                    prm->gross_ratio > (rac_real)1;
     if (!ok) {
         return RAC_E_RANGE;
     }
@@ -146,7 +168,12 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->rep.selected = RAC_SELECT_NO_MATCH;
     c->rep.select_residual = (rac_real)0;
     c->rep.divergences = 0u;
+    c->rep.gate_error = (rac_real)0;
+    c->rep.gate_refusals = 0u;
+    c->rep.gross_trips = 0u;
     c->env_ref = (rac_real)0;
+    c->env_on = (rac_real)0;
+    c->gate_pending = false;
     c->since_on = 0u;
     c->diverged = false;
     c->table = NULL;
@@ -403,7 +430,57 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
 }
 
 /*
- * Guard (prm.guard_divergence): closed-loop divergence. The envelope's peak over the first
+ * Guard (prm.guard_model_gate): after a switch-on on an oscillation (growing or sustained),
+ * no command until the design in use (block 5's pick, or the one in hand) has predicted the
+ * MPE window, which holds the wing's own open-loop motion then: its theta0's one-step error
+ * over the window at most gate_max_error, checked once block 5 has picked and the window
+ * holds min(gate_min_samples, window) columns (in practice on the switch-on sample: the
+ * window is full). A design that fails is refused: LOGGED_OFF, id REFUSED, latched as after
+ * a divergence, nothing to fade (nothing was commanded). Open-loop data say nothing of the
+ * control path: the gate catches a design of another wing, not a wrong CB.
+ * Not after an impact (a hole, a store leaving, a gust): the loop acts at once, as the
+ * report's does, and the gross and divergence guards watch it. A hit into a violent flutter
+ * cannot wait (damage_midflight: holding the commands the 0.24 s a post-hit window needs
+ * lets the hit's transient reach 57 g instead of 20 g), and closed-loop data cannot stand in
+ * for the open-loop window: there the q = 4 I/O form of a wing's own 7-state model predicts
+ * to 16-49 % (docs/controller_design.md). Cost: one pass over the window, O(nphi p s), once
+ * per switch-on.
+ */
+static void gate_check(rac_controller *c)
+{
+    const uint16_t need =
+        (c->prm.gate_min_samples < c->prm.window) ? c->prm.gate_min_samples : c->prm.window;
+    if (c->select_pending || c->mpe.win_count < need) {
+        return; /* wait, surfaces neutral */
+    }
+    c->gate_pending = false;
+    c->rep.gate_error = rac_mpe_error_of(&c->mpe, &c->prm, c->design->theta0);
+    if (!(c->rep.gate_error <= c->prm.gate_max_error)) {
+        c->mode = RAC_MODE_LOGGED_OFF;
+        c->id_state = RAC_ID_REFUSED;
+        c->diverged = true;
+        c->rep.gate_refusals++;
+        return;
+    }
+    /* The loop begins acting now: the gross guard's reference, the estimator from the data. */
+    c->env_on = (c->env_now > c->env_on) ? c->env_now : c->env_on;
+    rac_mmfr_restart(&c->mmfr, c->design, c->Y);
+}
+
+static void log_off_diverged(rac_controller *c)
+{
+    c->mode = RAC_MODE_LOGGED_OFF;
+    c->id_state = RAC_ID_DIVERGED;
+    c->fade = (rac_real)1;
+    c->diverged = true;
+    c->rep.divergences++;
+}
+
+/*
+ * Guard (prm.guard_gross), from the first step the loop acts, grace included: an envelope
+ * above gross_ratio times its level when the loop began acting (env_on, and above osc_g) is
+ * a loop blowing the wing up (a root of tens per second, the commands saturating): log off at
+ * once. After an impact env_on is the envelope's peak over the first RAC_IMPACT_SETTLE_S. Guard (prm.guard_divergence): closed-loop divergence. The envelope's peak over the first
  * diverge_grace_s after switch-on is the reference; later, an envelope above diverge_ratio
  * times it (and above osc_g) means the loop is making the wing worse: log off, fade the
  * last command out, and latch, so that block 8 does not switch straight on again; the pilot
@@ -412,17 +489,23 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
 static void check_divergence(rac_controller *c)
 {
     c->since_on++;
+    const bool settling = c->rep.switch_cause == RAC_SWITCH_IMPACT &&
+                          (rac_real)c->since_on * c->prm.dt <= RAC_IMPACT_SETTLE_S;
+    if (settling) {
+        c->env_on = (c->env_now > c->env_on) ? c->env_now : c->env_on;
+    } else if (c->prm.guard_gross && !c->gate_pending && c->env_now > c->prm.osc_g &&
+               c->env_now > c->prm.gross_ratio * c->env_on) {
+        log_off_diverged(c);
+        c->rep.gross_trips++;
+        return;
+    }
     if ((rac_real)c->since_on * c->prm.dt <= c->prm.diverge_grace_s) {
         c->env_ref = (c->env_now > c->env_ref) ? c->env_now : c->env_ref;
         return;
     }
     if (c->prm.guard_divergence && c->env_now > c->prm.osc_g &&
         c->env_now > c->prm.diverge_ratio * c->env_ref) {
-        c->mode = RAC_MODE_LOGGED_OFF;
-        c->id_state = RAC_ID_DIVERGED;
-        c->fade = (rac_real)1;
-        c->diverged = true;
-        c->rep.divergences++;
+        log_off_diverged(c);
     }
 }
 
@@ -488,9 +571,14 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->select_pending = c->n_table > 0u;
         c->since_on = 0u;
         c->env_ref = (rac_real)0;
+        c->env_on = c->env_now;
+        c->gate_pending = c->prm.guard_model_gate && cause != RAC_SWITCH_IMPACT;
     }
     if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
         select_initial_model(c);
+    }
+    if (c->gate_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
+        gate_check(c);
     }
 
     if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
@@ -498,7 +586,14 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     }
     rac_real u[RAC_M] = {0};
     rac_status st = RAC_OK;
-    if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
+    if ((c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) && c->gate_pending) {
+        /* The model gate's wait: surfaces neutral, the window keeps open-loop data. */
+        rac_mmfr_estimator(&c->mmfr, c->design, &c->mpe.theta[0][0], c->Y, c->W, u);
+        for (uint16_t i = 0u; i < RAC_M; ++i) {
+            c->u_last[i] = u[i];
+            u_deg[i] = u[i];
+        }
+    } else if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
         if (c->mpe.win_count >= c->mpe.nphi / 2u) {
             /* Block 6 over two steps (rac_mpe.h): the factor on one, the solve and the
                update of theta on the next, so that no step carries a whole update: the MPE

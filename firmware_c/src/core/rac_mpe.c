@@ -156,16 +156,17 @@ void rac_mpe_push(rac_mpe_state *m, const rac_params *prm, const rac_real *phi_p
     }
 }
 
-static rac_real predict(const rac_mpe_state *m, uint16_t row, const rac_real *phi)
+static rac_real predict(const rac_real *theta_row, uint16_t nphi, const rac_real *phi)
 {
     rac_real s = (rac_real)0;
-    for (uint16_t i = 0u; i < m->nphi; ++i) {
-        s += m->theta[row][i] * phi[i];
+    for (uint16_t i = 0u; i < nphi; ++i) {
+        s += theta_row[i] * phi[i];
     }
     return s;
 }
 
-rac_real rac_mpe_error(const rac_mpe_state *m, const rac_params *prm)
+rac_real rac_mpe_error_of(const rac_mpe_state *m, const rac_params *prm,
+                          const rac_real theta[RAC_P_MAX][RAC_NPHI_MAX])
 {
     const uint16_t cap = prm->window;
     rac_real num = (rac_real)0;
@@ -173,13 +174,18 @@ rac_real rac_mpe_error(const rac_mpe_state *m, const rac_params *prm)
     for (uint16_t j = 0u; j < m->win_count; ++j) {
         const uint16_t w = win_index(m, cap, j);
         for (uint16_t r = 0u; r < m->p; ++r) {
-            const rac_real e = m->win_y[w][r] - predict(m, r, m->win_phi[w]);
+            const rac_real e = m->win_y[w][r] - predict(theta[r], m->nphi, m->win_phi[w]);
             num += e * e;
             den += m->win_y[w][r] * m->win_y[w][r];
         }
     }
     const rac_real tiny = (rac_real)1e-18;
     return RAC_SQRT(num / (den > tiny ? den : tiny));
+}
+
+rac_real rac_mpe_error(const rac_mpe_state *m, const rac_params *prm)
+{
+    return rac_mpe_error_of(m, prm, m->theta);
 }
 
 /* Eq 2.33 by the normal equations: G = Phi Phi^T (+ lam I), X = (Y - theta Phi) Phi^T
@@ -261,7 +267,7 @@ static rac_status mpe_solve_qr(rac_mpe_state *m, const rac_params *prm, const ra
             trace += phi[i] * phi[i];
         }
         for (uint16_t r = 0u; r < p; ++r) {
-            rhs[r] = m->win_y[w][r] - predict(m, r, phi);
+            rhs[r] = m->win_y[w][r] - predict(m->theta[r], m->nphi, phi);
         }
         const rac_status st = rac_qr_add_row(&m->work_g[0][0], n, RAC_NPHI_MAX,
                                              &m->work_x[0][0], p, RAC_P_MAX, m->work_row, rhs);

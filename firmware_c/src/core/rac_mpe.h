@@ -56,5 +56,8 @@ rac_status rac_mpe_finish(rac_mpe_state *m, const rac_params *prm, const rac_des
 /* Relative one-step prediction error of theta over the window (a pass over it:
    O(nphi p s)); 0 for an empty window. */
 rac_real rac_mpe_error(const rac_mpe_state *m, const rac_params *prm);
+/* The same for a given theta: the model gate, a design's theta0 on the open-loop window. */
+rac_real rac_mpe_error_of(const rac_mpe_state *m, const rac_params *prm,
+                          const rac_real theta[RAC_P_MAX][RAC_NPHI_MAX]);
 
 #endif

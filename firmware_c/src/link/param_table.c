@@ -71,6 +71,11 @@ static const prm_entry table[] = {
         (double)RAC_STFA_N_MAX),
     REAL(select_threshold, PRM_WHEN_NOW, 0.0, SHUT, BIG, SHUT),
     FLAG("mpe_qr", NULL, mpe_qr, PRM_WHEN_SWITCH_ON),
+    FLAG("guard_model_gate", NULL, guard_model_gate, PRM_WHEN_SWITCH_ON),
+    REAL(gate_max_error, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, SHUT),
+    U16("gate_min_samples", NULL, gate_min_samples, PRM_WHEN_SWITCH_ON, 4.0, (double)RAC_S_MAX),
+    FLAG("guard_gross", NULL, guard_gross, PRM_WHEN_SWITCH_ON),
+    REAL(gross_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
     /* the loop period is fixed at 80 Hz by the plant: listed, not settable */
     REAL(dt, PRM_WHEN_NEVER, DT_80HZ, SHUT, DT_80HZ, SHUT),
 };

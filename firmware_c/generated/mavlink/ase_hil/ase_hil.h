@@ -57,8 +57,9 @@ typedef enum ASE_ID_STATE
    ASE_ID_STATE_INITIAL_MODEL=1, /*  | */
    ASE_ID_STATE_CONVERGING=2, /*  | */
    ASE_ID_STATE_CONVERGED=3, /*  | */
-   ASE_ID_STATE_DIVERGED=4, /*  | */
-   ASE_ID_STATE_ENUM_END=5, /*  | */
+   ASE_ID_STATE_DIVERGED=4, /* The loop made the wing worse: logged off, command faded, latched until the pilot engages. | */
+   ASE_ID_STATE_REFUSED=5, /* The model gate: the design does not predict the open-loop window; nothing commanded, latched until the pilot engages. | */
+   ASE_ID_STATE_ENUM_END=6, /*  | */
 } ASE_ID_STATE;
 #endif
 
