@@ -28,6 +28,12 @@ CTRL_MODES: tuple[str, ...] = ("off", "armed", "identifying", "active", "logged_
 MODE_IDENTIFYING = CTRL_MODES.index("identifying")
 MODE_ACTIVE = CTRL_MODES.index("active")
 
+ID_STATES: tuple[str, ...] = ("none", "initial_model", "converging", "converged", "diverged",
+                              "refused")
+"""The identification states by their wire value (ASE_CTRL_STATUS.id_state, CTRL_STATUS.IdState);
+"refused": the model gate refused the design, nothing was commanded."""
+ID_STATE_REFUSED = ID_STATES.index("refused")
+
 STATUS_COUNTERS: tuple[str, ...] = ("crc_errors", "counter_errors", "rx_errors",
                                     "sensor_timeouts")
 """The controller's receive counters in ASE_CTRL_STATUS (the ground-station link)."""

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ase_wire.names import DT, SURFACES
+from ase_wire.names import DT, ID_STATE_REFUSED, SURFACES
 from hil import metrics, rbf_baseline
 from hil.scenario import Scenario
 from hil.timeseries import column
@@ -46,6 +46,10 @@ def compute_metrics(ts: dict[str, np.ndarray], closed: bool) -> dict[str, float]
         out["lco_amplitude_variation"] = float(final.rel_variation)
         return out
     mode = ts["ctrl.mode"]
+    # The model gate refused the design (id_state REFUSED): a switch-on that commanded nothing
+    t_refused = metrics.first_time(t, ts["ctrl.id_state"] == ID_STATE_REFUSED)
+    if t_refused is not None:
+        out["model_refused_t_s"] = float(t_refused)
     t_on = metrics.first_time(t, (mode == 2) | (mode == 3))
     if t_on is None:
         return out

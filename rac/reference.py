@@ -489,7 +489,11 @@ class RacReference:
             self.logoff_sq = 0
             self.mpe_snap = None  # left over from an earlier switched-on period
             self.env_on = self.env
-            self.gate_pending = self.prm.guard_model_gate and cause != SWITCH_IMPACT
+            # an impact on an oscillation already under way: the window is the wing's motion
+            need = min(self.prm.gate_min_samples, self.prm.window)
+            own_motion = cause != SWITCH_IMPACT or (
+                len(self.win_phi) >= need and self.osc_samples > len(self.win_phi))
+            self.gate_pending = self.prm.guard_model_gate and own_motion
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d

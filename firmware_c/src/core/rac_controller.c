@@ -430,7 +430,8 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
 }
 
 /*
- * Guard (prm.guard_model_gate): after a switch-on on an oscillation (growing or sustained),
+ * Guard (prm.guard_model_gate): after a switch-on on an oscillation (growing or sustained, or
+ * above switch_on_g after the envelope had been above osc_g over the whole MPE window),
  * no command until the design in use (block 5's pick, or the one in hand) has predicted the
  * MPE window, which holds the wing's own open-loop motion then: its theta0's one-step error
  * over the window at most gate_max_error, checked once block 5 has picked and the window
@@ -438,8 +439,8 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
  * window is full). A design that fails is refused: LOGGED_OFF, id REFUSED, latched as after
  * a divergence, nothing to fade (nothing was commanded). Open-loop data say nothing of the
  * control path: the gate catches a design of another wing, not a wrong CB.
- * Not after an impact (a hole, a store leaving, a gust): the loop acts at once, as the
- * report's does, and the gross and divergence guards watch it. A hit into a violent flutter
+ * Not after an impact from a quiet wing (a hole, a store leaving, a gust): the loop acts at
+ * once, as the report's does, and the gross and divergence guards watch it. A hit into a violent flutter
  * cannot wait (damage_midflight: holding the commands the 0.24 s a post-hit window needs
  * lets the hit's transient reach 57 g instead of 20 g), and closed-loop data cannot stand in
  * for the open-loop window: there the q = 4 I/O form of a wing's own 7-state model predicts
@@ -572,7 +573,14 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->since_on = 0u;
         c->env_ref = (rac_real)0;
         c->env_on = c->env_now;
-        c->gate_pending = c->prm.guard_model_gate && cause != RAC_SWITCH_IMPACT;
+        /* An "impact" on an oscillation already under way (an LCO crossing switch_on_g
+           before the growth test saw it) has the wing's own motion in the whole window. */
+        const uint16_t need = (c->prm.gate_min_samples < c->prm.window) ? c->prm.gate_min_samples
+                                                                       : c->prm.window;
+        const bool own_motion = cause != RAC_SWITCH_IMPACT ||
+                                (c->mpe.win_count >= need &&
+                                 c->osc_samples > (uint32_t)c->mpe.win_count);
+        c->gate_pending = c->prm.guard_model_gate && own_motion;
     }
     if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
         select_initial_model(c);
