@@ -16,6 +16,8 @@ scenario's Dryden gust event drives.
 from __future__ import annotations
 
 import json
+import math
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -162,6 +164,12 @@ class AseCase:
     def from_json(doc: dict[str, Any]) -> AseCase:
         if doc.get("format") != "ase-hil-case/1":
             raise ValueError(f"unknown case format {doc.get('format')!r}")
+        # JSON as Python reads it has NaN and Infinity (and 1e999): a non-finite friction,
+        # actuator, sensor or tip value would be flown (NaN sensors marked valid), so every
+        # number the plant uses is refused here, by its field; provenance is notes only
+        bad = next(_non_finite({k: v for k, v in doc.items() if k != "provenance"}), None)
+        if bad is not None:
+            raise ValueError(f"field '{bad[0]}': {bad[1]} is not a finite number")
         ss = doc["state_space"]
         case = AseCase(
             name=doc["name"],
@@ -226,6 +234,18 @@ class AseCase:
                              "tip displacements per unit modal coordinate")
 
 
+def _non_finite(doc: Any, where: str = "") -> Iterator[tuple[str, float]]:
+    """(field, value) of every non-finite number in a JSON document, in document order."""
+    if isinstance(doc, float) and not math.isfinite(doc):
+        yield where, doc
+    elif isinstance(doc, dict):
+        for key, value in doc.items():
+            yield from _non_finite(value, f"{where}.{key}" if where else str(key))
+    elif isinstance(doc, list):
+        for i, value in enumerate(doc):
+            yield from _non_finite(value, f"{where}[{i}]")
+
+
 def case_path(name: str, data_dir: Path | None = None) -> Path:
     return (data_dir or DATA_DIR) / f"{name}.json"
 
@@ -248,8 +268,9 @@ def load_case_ref(ref: str) -> AseCase:
     """A case by database name, or from a case JSON file (a path ending in .json; a
     relative path is taken as it is, from the working directory: callers that read it
     from a file resolve it against that file's folder first). A file that is not a case
-    (not JSON, not an object, fields missing or of the wrong type) is a ValueError naming
-    the file."""
+    (not JSON, not an object, fields missing or of the wrong type, a NaN or infinite
+    number, a check of `AseCase.validate` failing) is a ValueError naming the file (and
+    the field, where one is to blame)."""
     if not ref.endswith(".json"):
         return load_case(ref)
     with open(ref, encoding="utf-8") as fh:
@@ -265,6 +286,8 @@ def load_case_ref(ref: str) -> AseCase:
     except (KeyError, TypeError, AttributeError, IndexError) as exc:
         raise ValueError(f"{ref}: not a valid ase-hil-case/1 case: {type(exc).__name__} "
                          f"{exc}") from None
+    except ValueError as exc:         # the case's own checks: said with the file's name
+        raise ValueError(f"{ref}: {exc}") from None
 
 
 def save_case(case: AseCase, data_dir: Path | None = None) -> Path:

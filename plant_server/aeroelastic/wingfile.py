@@ -33,7 +33,9 @@ class WingFileError(ValueError):
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    # every number finite: TOML has inf and nan, and inf passes a bound like gt=0 (an
+    # infinite mass ended in the eigensolver's traceback)
+    model_config = ConfigDict(extra="forbid", populate_by_name=True, allow_inf_nan=False)
 
 
 class WingSection(_Strict):
