@@ -56,6 +56,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -499,6 +500,7 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
     except (OSError, ValueError, KeyError) as exc:
         yield ("scenario", "case"), str(exc).strip('"')
         return
+    yield from _initial_problems(scn.initial, base)
     down = False
     kinds_seen: set[str] = set()
     for i, ev in sorted(enumerate(scn.event), key=lambda p: p[1].t):
@@ -566,6 +568,22 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
                 and e.reference not in known_columns():
             yield ("expect", i, "reference"), (f"'{e.reference}' is neither 'open_loop', "
                                                "'rbf_baseline' nor a column of the time series")
+
+
+def _initial_problems(init: Initial, case: Any) -> Iterable[tuple[tuple[str | int, ...], str]]:
+    """The initial disturbance must fit the case and make a finite modal state: the plant
+    would fly a NaN or infinite state with its sensors marked valid."""
+    amps = init.modal_amplitude_m
+    if len(amps) > case.n_modes:
+        yield ("initial", "modal_amplitude_m"), (f"{len(amps)} amplitudes, case {case.name!r} "
+                                                 f"has {case.n_modes} modes")
+        return
+    with np.errstate(over="ignore", invalid="ignore"):
+        eta = np.asarray(amps, dtype=float) / case.mode_tip_m[:len(amps)]
+    for i in np.flatnonzero(~np.isfinite(eta)):
+        yield ("initial", "modal_amplitude_m", int(i)), (
+            f"{amps[i]:g} m of wing-tip displacement is not a finite modal state: case "
+            f"{case.name!r} moves the tip by {case.mode_tip_m[i]:g} m per unit of mode {i}")
 
 
 def _check(scn: Scenario) -> None:

@@ -157,10 +157,17 @@ class PlantServer:
             raise ValueError(f"initial_modal_m: {len(init)} amplitudes, case {self.case.name} "
                              f"has {self.case.n_modes} modes")
         tip[:len(init)] = init
-        self.dyn.set_modal_state(tip / self.case.mode_tip_m, np.zeros(self.case.n_modes))
+        with np.errstate(over="ignore", invalid="ignore"):    # refused below if not finite
+            eta = tip / self.case.mode_tip_m
+        self.dyn.set_modal_state(eta, np.zeros(self.case.n_modes))
         if cfg.initial_critical_m:
             self.dyn.z[:self.case.n_states] += self.dyn.critical_mode_state(
                 cfg.initial_critical_m)
+        if not np.all(np.isfinite(self.dyn.z)):
+            # finite amplitudes over a tiny tip displacement per modal unit overflow: a
+            # NaN or infinite state would be flown with every sensor marked valid
+            raise ValueError(f"initial_modal_m / initial_critical_m: the initial state of case "
+                             f"{self.case.name} is not finite")
         self.n_samples = round(cfg.duration_s / DT)
         self.mode = cfg.mode
         self.open_loop = cfg.open_loop

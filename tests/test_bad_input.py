@@ -91,3 +91,53 @@ def test_a_wing_toml_with_a_non_finite_number_is_refused(tmp_path: Path, value: 
     wing.write_text(GOLAND.replace("mass_per_length_kg_m = 35.71",
                                    f"mass_per_length_kg_m = {value}"))
     refused(hil("flutter", str(wing)), f"{wing}:", "field 'wing.mass_per_length_kg_m'", "finite")
+
+
+# ----------------------------------------------------------------------------- initial state
+
+def test_nan_modal_amplitudes_are_refused_before_flying(tmp_path: Path) -> None:
+    """They were flown, a NaN state with its sensors marked valid."""
+    p = tmp_path / "nan.toml"
+    p.write_text(BASE.replace("[initial]", "[initial]\nmodal_amplitude_m = [0.001, nan]", 1))
+    line = next(i for i, t in enumerate(p.read_text().splitlines(), 1) if "nan]" in t)
+    refused(hil("run", str(p), "--link", "mavlink", "--out", str(tmp_path / "o")),
+            f"{p}:{line}: field 'initial.modal_amplitude_m[1]'", "finite")
+
+
+def test_an_initial_state_the_case_cannot_take_is_refused_by_the_checker(tmp_path: Path) -> None:
+    from hil.scenario import ScenarioError, load_scenario
+
+    many = tmp_path / "many.toml"
+    many.write_text(BASE.replace("[initial]", "[initial]\nmodal_amplitude_m = [0.001] * 3", 1)
+                    .replace("[0.001] * 3", "[" + ", ".join(["0.001"] * 30) + "]"))
+    with pytest.raises(ScenarioError, match="modes") as exc:
+        load_scenario(many)
+    assert f"{many}:" in str(exc.value) and "field 'initial.modal_amplitude_m'" in str(exc.value)
+    # finite amplitudes over a tip displacement per modal unit so small the state overflows
+    doc = case_doc()
+    doc["mode_tip_m"][0] = 1e-320
+    wing = tmp_path / "tiny_tip.json"
+    wing.write_text(json.dumps(doc))
+    p = scenario_on(tmp_path, str(wing), BASE.replace(
+        "[initial]", "[initial]\nmodal_amplitude_m = [0.01]", 1))
+    with pytest.raises(ScenarioError, match="not a finite") as exc:
+        load_scenario(p)
+    assert "field 'initial.modal_amplitude_m[0]'" in str(exc.value)
+
+
+def test_the_plant_refuses_a_non_finite_initial_state(tmp_path: Path) -> None:
+    from plant_server.server import main
+
+    doc = case_doc()
+    doc["mode_tip_m"][0] = 1e-320
+    wing = tmp_path / "tiny_tip.json"
+    wing.write_text(json.dumps(doc))
+    cfg = {"case": str(wing), "duration_s": 1.0, "seed": 1, "mode": "lockstep",
+           "run_id": "x", "zenoh_connect": "tcp/127.0.0.1:1", "initial_modal_m": [0.01],
+           "link": {"kind": "mavlink", "plant_port": 1, "controller_port": 2}}
+    path = tmp_path / "cfg.json"
+    path.write_text(json.dumps(cfg))
+    res = subprocess.run([sys.executable, "-m", "plant_server.server", str(path)], cwd=ROOT,
+                         capture_output=True, text=True, timeout=60)
+    refused(res, "initial_modal_m", "not finite")
+    assert main([str(path)]) == 2
