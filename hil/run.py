@@ -160,7 +160,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
                                    f"    {tail(ctrl_log)}") from exc
                 raise RigError(str(exc)) from exc
         cfg = PlantConfig(
-            case=scn.scenario.case, duration_s=scn.scenario.duration_s, seed=seed,
+            case=scn.case_ref(scn.scenario.case), duration_s=scn.scenario.duration_s, seed=seed,
             initial_modal_m=scn.initial.modal_amplitude_m,
             initial_critical_m=scn.initial.critical_mode_m, mode=mode, fcs=scn.plant.fcs,
             run_id=run_id, zenoh_connect=tcp_endpoint(zport),

@@ -350,7 +350,9 @@ class Scenario(_Strict):
         return sorted(self.event, key=lambda e: e.t)
 
     def case_ref(self, ref: str) -> str:
-        """A damage/store case reference resolved for the plant: a name or an absolute path."""
+        """A case reference (the scenario's own or a damage/store event's) resolved for the
+        checker and the plant alike: a name, or an absolute path (a relative one is taken
+        from the scenario file's folder)."""
         return resolve_case_ref(ref, self.base_dir)
 
     def plant_events(self) -> list[dict[str, Any]]:
@@ -496,7 +498,7 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
         return cases[ref]
 
     try:
-        base = case(hdr.case)
+        base = case(scn.case_ref(hdr.case))    # a case file: from the scenario's folder
     except (OSError, ValueError, KeyError) as exc:
         yield ("scenario", "case"), str(exc).strip('"')
         return

@@ -141,3 +141,30 @@ def test_the_plant_refuses_a_non_finite_initial_state(tmp_path: Path) -> None:
                          capture_output=True, text=True, timeout=60)
     refused(res, "initial_modal_m", "not finite")
     assert main([str(path)]) == 2
+
+
+# ----------------------------------------------------------------------------- case paths
+
+SHORT = """
+[[expect]]
+kind = "max_tip_accel_g"
+limit = 5.0
+"""
+
+
+def test_a_relative_case_file_is_taken_from_the_scenario_folder_by_checker_and_plant(
+        tmp_path: Path) -> None:
+    """The checker took it from the working directory, the plant from the repository."""
+    folder = tmp_path / "wings"
+    folder.mkdir()
+    (folder / "wing.json").write_text(json.dumps(case_doc()))
+    head = BASE.split("[[expect]]")[0].replace("duration_s = 8.0", "duration_s = 0.5")
+    p = scenario_on(folder, "wing.json", head + SHORT)
+    elsewhere = tmp_path / "cwd"
+    elsewhere.mkdir()
+    out = tmp_path / "o"
+    res = hil("run", str(p), "--link", "mavlink", "--open-loop", "--out", str(out),
+              cwd=elsewhere)
+    assert res.returncode == 0, res.stderr[-3000:]
+    cfg = json.loads((out / "plant_config.json").read_text())
+    assert cfg["case"] == str(folder / "wing.json")
