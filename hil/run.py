@@ -136,7 +136,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     rig_sock, rig_child = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     n_samples = max(1, round(scn.scenario.duration_s / DT))
     phase = "open-loop" if open_loop else "closed-loop"
-    cmd = [str(CONTROLLER_BIN), "--case", scn.controller.model or scn.scenario.case,
+    cmd = [str(CONTROLLER_BIN), "--case", scn.controller_model,
            "--link", link,
            "--mode", mode, "--mav-bind", f"127.0.0.1:{ctrl_port}",
            "--gcs-peer", f"127.0.0.1:{gcs_port}", "--idle-timeout-s", "0"]

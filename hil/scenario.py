@@ -134,7 +134,8 @@ class Controller(_Strict):
                               "starts from (block 4); default: the scenario's case. Needed "
                               "when the plant starts on a case the table does not hold (an "
                               "intact twin before a damage event). 'auto': block 5 picks it "
-                              "at switch-on from the wing-tip signature (ctrl.case_id).")
+                              "at switch-on from the wing-tip signature (ctrl.case_id); the "
+                              "default when the scenario's case is a case file.")
 
 
 # ----------------------------------------------------------------------------- events
@@ -344,6 +345,14 @@ class Scenario(_Strict):
     @property
     def base_dir(self) -> Path:
         return self._path.parent if self._path is not None else Path.cwd()
+
+    @property
+    def controller_model(self) -> str:
+        """The design case the controller starts from: ``[controller] model``, else the
+        scenario's case; a case file is in no design table, so block 5 picks (``auto``)."""
+        if self.controller.model is not None:
+            return self.controller.model
+        return "auto" if self.scenario.case.endswith(".json") else self.scenario.case
 
     def timeline(self) -> list[Any]:
         """The events ordered by plant time (stable for equal times)."""
@@ -641,7 +650,7 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
     ``params`` are merged over the scenario's controller parameters; ``events`` are appended
     to its timeline; ``case`` flies another plant (a database name, or a case file: a relative
     path is taken from the working directory), the controller still told the scenario's
-    case (its ``model``, when the scenario names none). An invalid override names
+    case (``Scenario.controller_model``, when the scenario names none). An invalid override names
     ``<overrides>`` and the field (``event[3].surface`` counts the file's events first).
     """
     doc = scn.model_dump(exclude_none=True)
@@ -657,7 +666,7 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
         # The controller keeps the design it was told (the scenario's own case) unless the
         # scenario names one: a dispersed wing is not in its design table.
         if doc["controller"].get("model") is None:
-            doc["controller"]["model"] = doc["scenario"]["case"]
+            doc["controller"]["model"] = scn.controller_model
         doc["scenario"]["case"] = resolve_case_ref(case, Path.cwd())
     if events:
         doc["event"] = [*doc.get("event", []), *[dict(e) for e in events]]

@@ -168,3 +168,17 @@ def test_a_relative_case_file_is_taken_from_the_scenario_folder_by_checker_and_p
     assert res.returncode == 0, res.stderr[-3000:]
     cfg = json.loads((out / "plant_config.json").read_text())
     assert cfg["case"] == str(folder / "wing.json")
+
+
+def test_a_case_file_without_a_controller_model_flies_block_5s_pick(tmp_path: Path) -> None:
+    """It passed the checker, then died as a rig failure (ase_rac: unknown case '/...json')."""
+    wing = tmp_path / "wing.json"
+    wing.write_text(json.dumps(case_doc()))
+    head = BASE.split("[[expect]]")[0].replace("duration_s = 8.0", "duration_s = 0.5")
+    assert "model" not in head
+    p = scenario_on(tmp_path, str(wing), head + SHORT)
+    out = tmp_path / "o"
+    res = hil("run", str(p), "--link", "mavlink", "--no-reference", "--out", str(out))
+    assert res.returncode == 0, res.stderr[-3000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert "--case auto " in summary["settings"]["controller_cmd"]
