@@ -182,3 +182,48 @@ def test_a_case_file_without_a_controller_model_flies_block_5s_pick(tmp_path: Pa
     assert res.returncode == 0, res.stderr[-3000:]
     summary = json.loads((out / "summary.json").read_text())
     assert "--case auto " in summary["settings"]["controller_cmd"]
+
+
+# ----------------------------------------------------------------------------- hil flutter
+
+def _wing(tmp_path: Path, *swaps: tuple[str, str]) -> Path:
+    text = GOLAND
+    for old, new in swaps:
+        assert old in text
+        text = text.replace(old, new)
+    p = tmp_path / "wing.toml"
+    p.write_text(text)
+    return p
+
+
+def test_flutter_refuses_more_modes_than_its_elements_have(tmp_path: Path) -> None:
+    """It answered 12 modes when 40 were asked with 4 elements."""
+    wing = _wing(tmp_path, ("n_elements = 20", "n_elements = 4"), ("n_modes = 6", "n_modes = 40"))
+    refused(hil("flutter", str(wing)), str(wing), "field 'analysis.n_modes'", "only 12",
+            "at least 14 elements")
+
+
+def test_flutter_refuses_a_speed_grid_too_coarse_for_the_modes(tmp_path: Path) -> None:
+    """10 speeds over 20-2000 m/s answered 31 m/s (and 'no flutter' elsewhere); a fine grid
+    finds Goland's 137 m/s."""
+    wing = _wing(tmp_path, ("speed_min_mps = 40.0", "speed_min_mps = 20.0"),
+                 ("speed_max_mps = 250.0", "speed_max_mps = 2000.0\nn_speeds = 10"))
+    refused(hil("flutter", str(wing)), str(wing), "field 'analysis.n_speeds'", "too coarse",
+            "twice as fine")
+    # the same wing on a coarse grid that gives the fine grid's answer is answered
+    wing = _wing(tmp_path, ("speed_min_mps = 40.0", "speed_min_mps = 20.0"),
+                 ("speed_max_mps = 250.0", "speed_max_mps = 250.0\nn_speeds = 10"))
+    res = hil("flutter", str(wing), "--json")
+    assert res.returncode == 0, res.stderr
+    assert json.loads(res.stdout)["flutter"][0]["speed_mps"] == pytest.approx(137.0, rel=0.02)
+
+
+def test_flutter_refuses_non_physical_magnitudes(tmp_path: Path) -> None:
+    """A 1e-30 kg/m wing answered 0.0 Hz modes and 'no flutter'."""
+    wing = _wing(tmp_path, ("mass_per_length_kg_m = 35.71", "mass_per_length_kg_m = 1e-30"))
+    line = next(i for i, t in enumerate(wing.read_text().splitlines(), 1)
+                if t.startswith("inertia_per_length_kg_m"))
+    refused(hil("flutter", str(wing)), f"{wing}:{line}: field 'wing.inertia_per_length_kg_m'",
+            "radius of gyration", "not a physical section")
+    wing = _wing(tmp_path, ("speed_max_mps = 250.0", "speed_max_mps = 30.0"))
+    refused(hil("flutter", str(wing)), "field 'analysis'", "speed_max_mps must be above")

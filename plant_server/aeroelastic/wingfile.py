@@ -19,7 +19,15 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
 
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
 from plant_server.aeroelastic.analysis import analyse_model
@@ -52,6 +60,27 @@ class WingSection(_Strict):
     sweep_deg: float = Field(default=0.0, ge=-60, le=60)
     structural_damping: float = Field(default=0.0, ge=0, le=0.2)
 
+    @field_validator("inertia_per_length_kg_m")
+    @classmethod
+    def _physical_mass(cls, inertia: float, info: ValidationInfo) -> float:
+        # The section's mass lies within its chord: about the elastic axis its radius of
+        # gyration is at least the centre of gravity's offset (parallel axes) and at most the
+        # farther edge. Outside that the numbers are no wing (a 1e-30 kg/m mass with a real
+        # inertia gave 0.0 Hz modes and "no flutter").
+        d = info.data
+        if not all(k in d for k in ("mass_per_length_kg_m", "chord_m", "elastic_axis", "cg")):
+            return inertia                      # one of them is refused on its own
+        r = (inertia / d["mass_per_length_kg_m"]) ** 0.5
+        lo = abs(d["cg"] - d["elastic_axis"]) * d["chord_m"]
+        hi = max(d["elastic_axis"], 1.0 - d["elastic_axis"]) * d["chord_m"]
+        if not lo <= r <= hi:
+            raise ValueError(
+                f"with mass_per_length_kg_m = {d['mass_per_length_kg_m']:g}, {inertia:g} puts "
+                f"the section's radius of gyration about the elastic axis at {r:.3g} m, "
+                f"outside [{lo:.3g}, {hi:.3g}] m (the cg's offset to the farther edge of the "
+                "chord): not a physical section")
+        return inertia
+
 
 class FlowSection(_Strict):
     density_kg_m3: float | None = Field(default=None, gt=0)
@@ -79,6 +108,12 @@ class AnalysisSection(_Strict):
     speed_max_mps: float = Field(default=300.0, gt=0)
     n_speeds: int = Field(default=140, ge=10, le=2000)
 
+    @model_validator(mode="after")
+    def _a_range(self) -> AnalysisSection:
+        if self.speed_max_mps <= self.speed_min_mps:
+            raise ValueError("speed_max_mps must be above speed_min_mps")
+        return self
+
 
 class WingFile(_Strict):
     wing: WingSection
@@ -104,7 +139,8 @@ def load_wing(path: Path) -> WingFile:
                      if ln.strip().startswith(f"{leaf} ") or ln.strip().startswith(f"{leaf}=")
                      or ln.strip() == f"[{leaf}]"), None)
         where = f"{path}:{line}" if line else str(path)
-        raise WingFileError(f"{where}: field '{loc}': {err['msg']}") from exc
+        msg = str(err["msg"]).removeprefix("Value error, ")
+        raise WingFileError(f"{where}: field '{loc}': {msg}") from exc
 
 
 def uniform_model(w: WingSection, n_modes: int) -> tuple[AeroelasticModel, np.ndarray]:
@@ -128,13 +164,70 @@ def uniform_model(w: WingSection, n_modes: int) -> tuple[AeroelasticModel, np.nd
     return model, modes.omega
 
 
+# The first flutter speed on the asked grid and on one twice as fine must agree this closely
+# (relative), or the grid is too coarse for the wing's modes: p-k and g track each root from
+# speed to speed, and a step too long for the modes' frequencies loses a root or steps over
+# a hump (Goland on 10 speeds from 20 to 2000 m/s: first flutter at 31 m/s, 137 on a fine
+# grid). 2 %: the accuracy the Goland benchmark is held to.
+GRID_AGREEMENT = 0.02
+
+
+def _check_modes(wf: WingFile, omega: np.ndarray) -> None:
+    """The beam must have the modes asked, each a finite, non-zero frequency."""
+    asked, n_el = wf.analysis.n_modes, wf.wing.n_elements
+    if omega.size < asked:
+        per_element = omega.size / n_el
+        raise WingFileError(
+            f"field 'analysis.n_modes': {asked} modes asked, but a beam of {n_el} elements "
+            f"(wing.n_elements) has only {omega.size}: at least "
+            f"{int(np.ceil(asked / per_element))} elements, or fewer modes")
+    if not np.all(np.isfinite(omega) & (omega > 0)):
+        raise WingFileError(
+            f"field 'wing': the beam's modes come out at "
+            f"{', '.join(f'{w / (2 * np.pi):.3g}' for w in omega)} Hz: its masses and "
+            "stiffnesses are no wing the eigensolver can answer for")
+
+
+def _first_flutter(res: Any) -> float | None:
+    cross = res.crossings()
+    return cross[0][0] if cross else None
+
+
+def _said(v: float | None) -> str:
+    return "no flutter" if v is None else f"first flutter at {v:.1f} m/s"
+
+
+def _check_grid(wf: WingFile, coarse: Any, fine: Any) -> None:
+    a = wf.analysis
+    v_coarse, v_fine = _first_flutter(coarse), _first_flutter(fine)
+    if v_coarse is None and v_fine is None:
+        return
+    if v_coarse is not None and v_fine is not None and \
+            abs(v_coarse - v_fine) <= GRID_AGREEMENT * v_fine:
+        return
+    step = (a.speed_max_mps - a.speed_min_mps) / (a.n_speeds - 1)
+    raise WingFileError(
+        f"field 'analysis.n_speeds': {a.n_speeds} speeds from {a.speed_min_mps:g} to "
+        f"{a.speed_max_mps:g} m/s (steps of {step:.3g} m/s) are too coarse for this wing's "
+        f"modes: {_said(v_coarse)}, on a grid twice as fine {_said(v_fine)}; more speeds or a "
+        "narrower range")
+
+
 def analyse(wf: WingFile) -> dict[str, Any]:
-    """Flutter of a uniform wing: the `hil flutter --json` document."""
+    """Flutter of a uniform wing: the `hil flutter --json` document. What it cannot answer
+    is a WingFileError naming the field: fewer modes than asked, modes at 0 Hz, a speed grid
+    whose answer changes on a grid twice as fine."""
     model, omega = uniform_model(wf.wing, wf.analysis.n_modes)
-    speeds = np.linspace(wf.analysis.speed_min_mps, wf.analysis.speed_max_mps,
-                         wf.analysis.n_speeds)
-    res = analyse_model(model, wf.flow.density, speeds, mach=wf.flow.mach or 0.0,
-                        method=wf.analysis.method)
+    _check_modes(wf, omega)
+    a = wf.analysis
+
+    def sweep(n: int) -> Any:
+        speeds = np.linspace(a.speed_min_mps, a.speed_max_mps, n)
+        return analyse_model(model, wf.flow.density, speeds, mach=wf.flow.mach or 0.0,
+                             method=a.method)
+
+    res = sweep(a.n_speeds)
+    _check_grid(wf, res, sweep(2 * a.n_speeds - 1))
     return {
         "flutter": [{"speed_mps": v, "frequency_hz": f, "mode": int(mo)}
                     for v, f, mo in res.crossings()],

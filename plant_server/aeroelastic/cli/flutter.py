@@ -17,7 +17,11 @@ def main(ns: argparse.Namespace) -> int:
     except WingFileError as exc:
         print(f"hil flutter: {exc}", file=sys.stderr)
         return 2
-    doc = analyse(wf)
+    try:
+        doc = analyse(wf)
+    except WingFileError as exc:          # a question it cannot answer: said, not guessed
+        print(f"hil flutter: {ns.wing}: {exc}", file=sys.stderr)
+        return 2
     res = doc.pop("result")
     if ns.plot:
         plot_vg_vf(res, ns.plot, title=f"{Path(ns.wing).name} ({doc['method']})")
