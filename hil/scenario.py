@@ -69,6 +69,7 @@ from pydantic import (
 
 from ase_wire import events
 from ase_wire.names import DT, sample_of
+from hil import controller_params
 from hil.timeseries import known_columns
 from plant_server.case import load_case_ref
 
@@ -129,7 +130,8 @@ class Plant(_Strict):
 
 class Controller(_Strict):
     engage: bool = True
-    params: dict[str, float] = Field(default_factory=dict)
+    params: dict[str, float] = Field(default_factory=dict, description="ase_rac --param "
+                                     "NAME=VALUE, checked against hil.controller_params")
     model: str | None = Field(default=None, description="the design-table case the controller "
                               "starts from (block 4); default: the scenario's case. Needed "
                               "when the plant starts on a case the table does not hold (an "
@@ -512,6 +514,8 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
         yield ("scenario", "case"), str(exc).strip('"')
         return
     yield from _initial_problems(scn.initial, base)
+    for name, why in controller_params.problems(scn.controller.params):
+        yield ("controller", "params", name), why     # ase_rac would refuse it at start
     down = False
     kinds_seen: set[str] = set()
     for i, ev in sorted(enumerate(scn.event), key=lambda p: p[1].t):

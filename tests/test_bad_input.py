@@ -227,3 +227,88 @@ def test_flutter_refuses_non_physical_magnitudes(tmp_path: Path) -> None:
             "radius of gyration", "not a physical section")
     wing = _wing(tmp_path, ("speed_max_mps = 250.0", "speed_max_mps = 30.0"))
     refused(hil("flutter", str(wing)), "field 'analysis'", "speed_max_mps must be above")
+
+
+# ----------------------------------------------------------------------------- controller params
+
+@pytest.mark.parametrize(("params", "field", "says"), [
+    ("kappa = 1.0", "kappa", "outside (0, 1)"),
+    ("kapa = 0.5", "kapa", "did you mean 'kappa'"),
+    ("window = 16.5", "window", "an integer in [4, 32]"),
+    ("guard_trust = 0.5", "guard_trust", "0 or 1"),
+    ("dt = 0.0125", "dt", "read-only"),
+    ("u_limit_deg = 31.0", "u_limit_deg", "outside (0, 30]"),
+    ("switch_on_g = 1.5, osc_g = 2.0", "osc_g", "osc_g <= switch_on_g"),
+])
+def test_a_bad_controller_parameter_is_refused_by_the_checker(
+        tmp_path: Path, params: str, field: str, says: str) -> None:
+    from hil.scenario import ScenarioError, load_scenario
+
+    p = tmp_path / "p.toml"
+    p.write_text(BASE.replace("params = { switch_on_g = 1.5, osc_g = 1.5 }",
+                              f"params = {{ {params} }}"))
+    line = next(i for i, t in enumerate(p.read_text().splitlines(), 1) if "params = {" in t)
+    with pytest.raises(ScenarioError) as exc:
+        load_scenario(p)
+    assert f"{p}:{line}: field 'controller.params.{field}'" in str(exc.value)
+    assert says in str(exc.value)
+
+
+def test_a_bad_controller_parameter_is_exit_2_before_flying(tmp_path: Path) -> None:
+    """ase_rac refused it at start, and the rig said so only after the 12 s engage timeout."""
+    p = tmp_path / "p.toml"
+    p.write_text(BASE.replace("osc_g = 1.5 }", "osc_g = 1.5, kappa = 1.0 }"))
+    refused(hil("run", str(p), "--link", "mavlink", "--out", str(tmp_path / "o")),
+            "field 'controller.params.kappa'", "outside (0, 1)")
+    assert not (tmp_path / "o").exists()         # refused before anything flew
+
+
+def test_a_bad_parameter_in_the_run_overrides_is_refused_too() -> None:
+    from hil.scenario import ScenarioError, load_scenario, with_overrides
+
+    scn = load_scenario(ROOT / "scenarios" / "lco_case1.toml")
+    with pytest.raises(ScenarioError, match=r"controller\.params\.fade_time_s.*outside"):
+        with_overrides(scn, params={"fade_time_s": 0.0})
+
+
+def test_the_checkers_parameter_table_is_the_firmwares() -> None:
+    """hil.controller_params against firmware_c/src/link/param_table.c, entry by entry."""
+    import re
+
+    from hil import controller_params as cp
+
+    src = (ROOT / "firmware_c" / "src" / "link" / "param_table.c").read_text()
+    body = src[src.index("static const prm_entry table[] = {"):]
+    body = body[:body.index("};")]
+    consts = {"TIP_G_MAX": cp.TIP_G_MAX, "BIG": cp.BIG, "DT_80HZ": cp.DT,
+              "GROWTH_WINDOW_MAX_S": cp.GROWTH_WINDOW_MAX_S, "(double)RAC_S_MAX": 32.0,
+              "(double)RAC_STFA_N_MAX": 64.0}
+
+    def num(tok: str) -> float:
+        tok = tok.strip()
+        return consts[tok] if tok in consts else float(tok)
+
+    def alias(tok: str) -> str | None:
+        return None if tok.strip() == "NULL" else tok.strip().strip('"')
+
+    firmware = []
+    for m in re.finditer(r"^\s*(REAL|U16|FLAG|ULIMIT)\((.*?)\),?\s*$", body, re.M | re.S):
+        args = [a.strip() for a in m.group(2).replace("\n", " ").split(",")]
+        if m.group(1) == "REAL":
+            name, when, lo, lo_open, hi, hi_open = args
+            kind = "read-only" if when == "PRM_WHEN_NEVER" else "real"
+            firmware.append((name, None, kind, num(lo), lo_open == "OPEN", num(hi),
+                             hi_open == "OPEN"))
+        elif m.group(1) == "U16":
+            name, al, _field, _when, lo, hi = args
+            firmware.append((name.strip('"'), alias(al), "integer", num(lo), False, num(hi),
+                             False))
+        elif m.group(1) == "FLAG":
+            name, al, _field, _when = args
+            firmware.append((name.strip('"'), alias(al), "flag", 0.0, False, 1.0, False))
+        else:
+            firmware.append((f"u_limit_{args[0].strip(chr(34))}_deg", None, "real", 0.0, True,
+                             30.0, False))
+    mine = [(p.name, p.alias, p.kind, p.lo, p.lo_open, p.hi, p.hi_open) for p in cp.TABLE]
+    assert mine == [(n, a, k, pytest.approx(lo), lo_o, pytest.approx(hi), hi_o)
+                    for n, a, k, lo, lo_o, hi, hi_o in firmware]

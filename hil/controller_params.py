@@ -1,0 +1,151 @@
+"""The controller's parameter table as `ase_rac --param` takes it, for the scenario checker.
+
+A scenario's ``[controller] params`` become ``ase_rac --param NAME=VALUE``; ase_rac refuses a
+bad one, but the rig only learnt of it when the engage timed out (12 s). The checker refuses
+it at load with the file, line and parameter instead. The table is
+firmware_c/src/link/param_table.c (names, aliases, kinds, ranges; docs/linux_port.md section
+4), with rac_params_check's cross-field rules; tests/test_bad_input.py checks it against
+that source, so a parameter added there and not here fails a test, not a run.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+Kind = Literal["real", "integer", "flag", "read-only"]
+
+TIP_G_MAX = 32.767          # the wing-tip accelerometers' wire range (contracts/ase_hil.dbc)
+BIG = 1e6                   # the table's sanity bound of the unbounded weights
+DT = 1.0 / 80.0
+GROWTH_WINDOW_MAX_S = 80 * DT - 0.25   # block 8's 1 s history less its 0.25 s peak window
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    kind: Kind
+    lo: float = 0.0
+    hi: float = 1.0
+    lo_open: bool = False
+    hi_open: bool = False
+    default: float = 0.0
+    alias: str | None = None
+
+    def range_text(self) -> str:
+        left, right = "(" if self.lo_open else "[", ")" if self.hi_open else "]"
+        return f"{left}{self.lo:g}, {self.hi:g}{right}"
+
+    def problem(self, value: float) -> str | None:
+        """Why ase_rac would refuse `value` for this parameter, or None."""
+        if self.kind == "read-only":
+            return f"{self.name} is read-only"
+        if self.kind == "flag" and value not in (0.0, 1.0):
+            return f"{self.name} = {value:g}: 0 or 1"
+        if self.kind == "integer" and value != int(value):
+            return f"{self.name} = {value:g}: an integer in {self.range_text()}"
+        above = value > self.lo if self.lo_open else value >= self.lo
+        below = value < self.hi if self.hi_open else value <= self.hi
+        if not (above and below):
+            return f"{self.name} = {value:g} is outside {self.range_text()}"
+        return None
+
+
+def _real(name: str, lo: float, lo_open: bool, hi: float, hi_open: bool,
+          default: float) -> Param:
+    return Param(name, "real", lo, hi, lo_open, hi_open, default)
+
+
+def _integer(name: str, lo: float, hi: float, default: float, alias: str | None = None) -> Param:
+    return Param(name, "integer", lo, hi, default=default, alias=alias)
+
+
+def _flag(name: str, default: float, alias: str | None = None) -> Param:
+    return Param(name, "flag", 0.0, 1.0, default=default, alias=alias)
+
+
+OPEN, SHUT = True, False
+TABLE: tuple[Param, ...] = (
+    _real("kappa", 0.0, OPEN, 1.0, OPEN, 0.3),
+    _integer("window", 4, 32, 32),
+    _real("mpe_lambda", 0.0, SHUT, BIG, SHUT, 1000.0),
+    _real("q_weight", 0.0, OPEN, BIG, SHUT, 1.0),
+    _real("r_weight", 0.0, OPEN, BIG, SHUT, 1.0),
+    _real("switch_on_g", 0.0, OPEN, TIP_G_MAX, SHUT, 1.5),
+    _real("osc_g", 0.0, OPEN, TIP_G_MAX, SHUT, 0.2),
+    _real("growth_ratio", 1.0, OPEN, 100.0, SHUT, 1.2),
+    _real("growth_window_s", DT, SHUT, GROWTH_WINDOW_MAX_S, SHUT, 0.5),
+    _real("osc_hold_s", 0.0, OPEN, 60.0, SHUT, 1.0),
+    _real("logoff_g", 0.0, SHUT, TIP_G_MAX, SHUT, 0.05),
+    _real("logoff_time_s", 0.0, OPEN, 600.0, SHUT, 2.0),
+    _real("u_limit_ail_deg", 0.0, OPEN, 30.0, SHUT, 25.0),
+    _real("u_limit_tef_deg", 0.0, OPEN, 30.0, SHUT, 20.0),
+    _real("u_limit_ilef_deg", 0.0, OPEN, 30.0, SHUT, 10.0),
+    _real("u_limit_olef_deg", 0.0, OPEN, 30.0, SHUT, 10.0),
+    _flag("guard_regularise", 1),
+    _flag("guard_trust", 1, alias="guard_bound_adaptation"),
+    _real("theta_trust", 0.0, OPEN, 10.0, SHUT, 0.2),
+    _flag("guard_input_ref", 1, alias="guard_input_reference"),
+    _real("fade_time_s", 0.0, OPEN, 10.0, SHUT, 0.25),
+    _flag("guard_divergence", 1),
+    _real("diverge_ratio", 1.0, OPEN, 100.0, SHUT, 2.0),
+    _real("diverge_grace_s", 0.0, SHUT, 60.0, SHUT, 0.5),
+    _integer("stfa_window", 4, 64, 40),
+    _integer("select_min_samp", 4, 64, 16, alias="select_min_samples"),
+    _real("select_threshold", 0.0, SHUT, BIG, SHUT, 10.0),
+    _flag("mpe_qr", 0),
+    Param("dt", "read-only", DT, DT, default=DT),
+)
+# `u_limit_deg` sets the four surface limits at once (as ase_rac takes it)
+ALL_SURFACES = Param("u_limit_deg", "real", 0.0, 30.0, True, False, 25.0)
+_BY_NAME = {n: p for p in (*TABLE, ALL_SURFACES) for n in (p.name, p.alias) if n is not None}
+
+
+def lookup(name: str) -> Param | None:
+    return _BY_NAME.get(name)
+
+
+def _values(params: Mapping[str, float]) -> dict[str, float]:
+    """Every parameter's value with `params` set over the defaults (by table name)."""
+    out = {p.name: p.default for p in TABLE}
+    for name, value in params.items():
+        p = lookup(name)
+        if p is ALL_SURFACES:
+            out.update({q.name: value for q in TABLE if q.name.startswith("u_limit_")})
+        elif p is not None:
+            out[p.name] = value
+    return out
+
+
+# rac_params_check's rules between parameters (the table's own ranges are per parameter)
+CROSS_RULES: tuple[tuple[str, str], ...] = (("osc_g", "switch_on_g"),
+                                            ("select_min_samp", "stfa_window"))
+"""(a, b): a <= b."""
+
+
+def problems(params: Mapping[str, float]) -> Iterator[tuple[str, str]]:
+    """(parameter as written, why ase_rac would refuse it) for each bad one."""
+    for name, value in params.items():
+        p = lookup(name)
+        if p is None:
+            near = difflib.get_close_matches(name, list(_BY_NAME), n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            yield name, (f"no controller parameter {name!r}{hint}; the table is in "
+                         "docs/linux_port.md section 4")
+            continue
+        why = p.problem(value)
+        if why is not None:
+            yield name, why
+    values = _values(params)
+    written = {}                     # table name -> the name the scenario wrote
+    for name in params:
+        p = lookup(name)
+        if p is not None:
+            written[p.name] = name
+    for a, b in CROSS_RULES:
+        if values[a] > values[b] and (a in written or b in written):
+            yield written.get(a, written.get(b, a)), (
+                f"{a} = {values[a]:g} is above {b} = {values[b]:g} (ase_rac's "
+                f"rac_params_check: {a} <= {b})")
