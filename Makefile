@@ -188,7 +188,8 @@ test: check-generated test-c test-c-quality test-py test-vm firmware-test
 
 demo: build
 	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="
-	$(HIL) run scenarios/lco_case1.toml --link can --mode lockstep --out runs/demo_lco_case1
+	$(HIL) run scenarios/lco_case1.toml --link can --mode lockstep --out runs/demo_lco_case1 \
+	  --force
 
 # --- benchmarks (issue 20, bench/README.md): measurements, not tests, and not part of `make
 # test`. Each benchmark script writes its section bench/results/<name>.md (and <name>.json with

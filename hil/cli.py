@@ -1,7 +1,7 @@
 """The `hil` command line.
 
     hil run SCENARIO.toml [--link can|mavlink] [--mode lockstep|realtime] [--open-loop]
-            [--seed N] [--out DIR] [--no-reference]
+            [--seed N] [--out DIR [--force]] [--no-reference]
     hil flutter WING.toml [--json] [--plot FILE]
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
@@ -30,8 +30,10 @@ from hil import suite
 from hil.campaign import cli as campaign_cli
 from hil.run import (
     ROOT,
+    OutDirError,
     RigError,
     RunOptions,
+    claim_out_dir,
     needs_vm,
     prepare_scenario,
     run_scenario,
@@ -110,9 +112,6 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
         print(f"hil run: {exc}", file=sys.stderr)
         return 2
     link = ns.link or scn.scenario.link
-    if ns.out and Path(ns.out).exists() and not Path(ns.out).is_dir():
-        print(f"hil run: --out {ns.out} exists and is not a directory", file=sys.stderr)
-        return 2
     opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
                       reference=not ns.no_reference, iface=ns.iface, case=ns.case,
@@ -122,6 +121,12 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
             prepare_scenario(opts)        # a bad --case is bad input (exit 2), said at once
         except ScenarioError as exc:
             print(f"hil run: --case {ns.case}: {exc}", file=sys.stderr)
+            return 2
+    if opts.out is not None:
+        try:        # after every input check: a refused run leaves the last one's outputs
+            claim_out_dir(opts.out, ns.force)
+        except OutDirError as exc:
+            print(f"hil run: {exc}", file=sys.stderr)
             return 2
     try:
         if needs_vm(link):
@@ -163,7 +168,10 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--seed", type=int)
     r.add_argument("--case", help="fly this plant instead of the scenario's: a database case "
                                   "name or a case file (e.g. from `hil models build-case`)")
-    r.add_argument("--out")
+    r.add_argument("--out", help="output folder (default runs/<scenario>-<time>); a folder "
+                                 "holding files is refused unless --force")
+    r.add_argument("--force", action="store_true",
+                   help="reuse a non-empty --out: clear the previous run's outputs there")
     r.add_argument("--iface", default="vcan0")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")

@@ -21,6 +21,7 @@ import json
 import os
 import select
 import shlex
+import shutil
 import socket
 import subprocess
 import sys
@@ -64,6 +65,41 @@ class RigError(RuntimeError):
 class ScenarioRunError(RigError, ScenarioError):
     """The scenario cannot run as asked (e.g. a CAN-only event with --link mavlink): bad
     input, exit code 2 (a RigError too, so callers that catch only RigError exit 2)."""
+
+
+class OutDirError(ValueError):
+    """--out cannot take this run (a file, or a folder holding files without --force): bad
+    input, exit code 2."""
+
+
+RUN_OUTPUTS: tuple[str, ...] = (
+    "summary.json", "report.html", "plots", "recording.mcap", "timeseries.csv", "timing.csv",
+    "events.csv", "controller.log", "plant.log", "plant_config.json", "open_loop")
+"""What a run writes into its folder (open_loop/ holds the reference run's own): what --force
+clears. tests/test_bad_input.py holds a run's folder to this list."""
+
+
+def claim_out_dir(out: Path, force: bool, outputs: Sequence[str] = RUN_OUTPUTS) -> None:
+    """Take `out` for a run before anything flies: a new or empty folder is taken; one holding
+    files is refused unless `force` (a reused folder kept the last run's report.html beside a
+    new failed summary), which clears a previous run's `outputs` from it. Other files stay:
+    --force on a mistyped folder must not empty it, and the campaign runner keeps its case
+    inputs and logs in the run's folder."""
+    if out.exists() and not out.is_dir():
+        raise OutDirError(f"--out {out} exists and is not a directory")
+    held = sorted(p.name for p in out.iterdir()) if out.is_dir() else []
+    if not held:
+        return
+    if not force:
+        shown = ", ".join(held[:4]) + (", ..." if len(held) > 4 else "")
+        raise OutDirError(f"--out {out} is not empty ({shown}): another folder, or --force to "
+                          "replace the previous run's outputs there")
+    for name in outputs:
+        path = out / name
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        elif path.exists() or path.is_symlink():
+            path.unlink()
 
 
 Progress = Callable[[str, float], None]
@@ -347,5 +383,5 @@ def run_scenario(opts: RunOptions) -> RunResult:
                      reference=ref_series, scenario=scn)
 
 
-__all__ = ["RigError", "RunOptions", "RunResult", "ScenarioError", "ScenarioRunError",
-           "needs_vm", "prepare_scenario", "run_scenario"]
+__all__ = ["RUN_OUTPUTS", "OutDirError", "RigError", "RunOptions", "RunResult", "ScenarioError",
+           "ScenarioRunError", "claim_out_dir", "needs_vm", "prepare_scenario", "run_scenario"]

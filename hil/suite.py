@@ -1,13 +1,15 @@
 """`hil suite`: many scenarios, in parallel, with a progress display, JUnit XML and an index.
 
-    hil suite [DIR|FILES ...] [--jobs N] [--junit FILE] [--out DIR] [--link can|mavlink]
-              [--mode lockstep|realtime] [--no-reference] [--iface IF]
+    hil suite [DIR|FILES ...] [--jobs N] [--junit FILE] [--out DIR [--force]]
+              [--link can|mavlink] [--mode lockstep|realtime] [--no-reference] [--iface IF]
 
 Every ``*.toml`` under each DIR (recursively) and every FILE is one run of `hil run`: its own
 worker process, its own loopback ports (leased collision-free, see hil/ports.py) and its own
 directory ``OUT/<path relative to the common folder, without .toml>/`` with summary.json,
 timeseries.csv, recording.mcap, report.html, plots/. The suite writes ``OUT/index.html``
 (linking every run's report), ``OUT/junit.xml`` (or --junit FILE) and ``OUT/results.json``.
+An --out holding files is refused unless --force, which clears those and each planned run's
+previous outputs (as `hil run --force` does).
 
 Runs on the can link where the host has no SocketCAN go together into one virtme-ng VM (this
 same command inside it, see hil/vmlane.py) after the native runs, one after another: the VM
@@ -55,7 +57,15 @@ from rich.progress import (
 from rich.table import Table
 
 from hil import vmlane
-from hil.run import ENV_IN_VM, RigError, RunOptions, needs_vm, run_scenario
+from hil.run import (
+    ENV_IN_VM,
+    OutDirError,
+    RigError,
+    RunOptions,
+    claim_out_dir,
+    needs_vm,
+    run_scenario,
+)
 from hil.scenario import ScenarioError, load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -82,6 +92,10 @@ class Spec:
     in_vm: bool = False
 
 
+SUITE_OUTPUTS = ("index.html", "junit.xml", "results.json")
+"""What the suite itself writes into --out (each run has its folder: hil.run.RUN_OUTPUTS)."""
+
+
 def default_jobs() -> int:
     return max(1, min(8, os.cpu_count() or 1))
 
@@ -92,7 +106,10 @@ def _add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--jobs", "-j", type=int, default=default_jobs(),
                    help=f"parallel runs (default {default_jobs()})")
     p.add_argument("--junit", metavar="FILE", help="JUnit XML (default OUT/junit.xml)")
-    p.add_argument("--out", metavar="DIR", help="output folder (default runs/suite-<time>)")
+    p.add_argument("--out", metavar="DIR", help="output folder (default runs/suite-<time>); "
+                   "a folder holding files is refused unless --force")
+    p.add_argument("--force", action="store_true",
+                   help="reuse a non-empty --out: clear the previous suite's outputs there")
     p.add_argument("--link", choices=["can", "mavlink"], help="override every scenario's link")
     p.add_argument("--mode", choices=["lockstep", "realtime"], help="override the mode")
     p.add_argument("--no-reference", action="store_true",
@@ -505,8 +522,17 @@ def main(ns: argparse.Namespace) -> int:
         return 2
     out = Path(ns.out).resolve() if ns.out else (
         ROOT / "runs" / f"suite-{time.strftime('%Y%m%d-%H%M%S')}")
+    if not ns.in_vm:                    # (inside the VM --out is a new folder of the host's)
+        try:
+            claim_out_dir(out, ns.force, SUITE_OUTPUTS)
+        except OutDirError as exc:
+            print(f"hil suite: {exc}", file=sys.stderr)
+            return 2
     out.mkdir(parents=True, exist_ok=True)
     specs = plan(files, ns, out)
+    if ns.force:
+        for s in specs:                 # each run's folder: its previous run's outputs
+            claim_out_dir(Path(s.out), force=True)
     if not ns.in_vm:
         for s in specs:
             if s.status == "error":

@@ -312,3 +312,71 @@ def test_the_checkers_parameter_table_is_the_firmwares() -> None:
     mine = [(p.name, p.alias, p.kind, p.lo, p.lo_open, p.hi, p.hi_open) for p in cp.TABLE]
     assert mine == [(n, a, k, pytest.approx(lo), lo_o, pytest.approx(hi), hi_o)
                     for n, a, k, lo, lo_o, hi, hi_o in firmware]
+
+
+# ----------------------------------------------------------------------------- --out reuse
+
+def _previous_run(out: Path) -> None:
+    """A folder as a failed run leaves it, plus a file no run writes."""
+    (out / "plots").mkdir(parents=True)
+    (out / "plots" / "stale.png").write_bytes(b"old")
+    (out / "open_loop").mkdir()
+    (out / "open_loop" / "timeseries.csv").write_text("old\n")
+    (out / "report.html").write_text("the last run's report")
+    (out / "summary.json").write_text("{}")
+    (out / "notes.txt").write_text("mine")
+
+
+def test_a_non_empty_out_is_refused_unless_force(tmp_path: Path) -> None:
+    """A reused --out kept the previous run's report.html beside the new failed summary."""
+    out = tmp_path / "o"
+    _previous_run(out)
+    scn = str(ROOT / "scenarios" / "faults" / "doublet.toml")
+    refused(hil("run", scn, "--link", "mavlink", "--out", str(out)),
+            f"--out {out} is not empty", "--force")
+    assert (out / "report.html").read_text() == "the last run's report"
+    # --force with a bad scenario: refused before the folder is touched
+    bad = tmp_path / "bad.toml"
+    bad.write_text(BASE.replace("duration_s = 8.0", "duration_s = -1.0"))
+    refused(hil("run", str(bad), "--link", "mavlink", "--out", str(out), "--force"),
+            "field 'scenario.duration_s'")
+    assert (out / "report.html").is_file()
+
+
+def test_force_clears_the_previous_runs_outputs_and_keeps_other_files(tmp_path: Path) -> None:
+    from hil.run import RUN_OUTPUTS, claim_out_dir
+
+    out = tmp_path / "o"
+    _previous_run(out)
+    claim_out_dir(out, force=True)
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
+    claim_out_dir(tmp_path / "new", force=False)          # a new or empty folder is taken
+    # a real run's folder holds nothing but RUN_OUTPUTS (what --force clears)
+    head = BASE.split("[[expect]]")[0].replace("duration_s = 8.0", "duration_s = 0.5")
+    p = tmp_path / "short.toml"
+    p.write_text(head + SHORT)
+    _previous_run(out := tmp_path / "again")
+    res = hil("run", str(p), "--link", "mavlink", "--out", str(out), "--force")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert not (out / "plots" / "stale.png").exists()
+    assert "the last run's report" not in (out / "report.html").read_text()
+    assert (out / "notes.txt").read_text() == "mine"
+    assert {p.name for p in out.iterdir()} - {"notes.txt"} <= set(RUN_OUTPUTS)
+    assert {p.name for p in (out / "open_loop").iterdir()} <= set(RUN_OUTPUTS)
+
+
+def test_hil_suite_refuses_a_non_empty_out_unless_force(tmp_path: Path) -> None:
+    bad = tmp_path / "broken.toml"        # bad input: the suite reports it, flies nothing
+    bad.write_bytes(b'[scenario]\nname = "x"\n# r\xe9sum\xe9\n')
+    out = tmp_path / "suite"
+    (out / "broken").mkdir(parents=True)
+    (out / "broken" / "report.html").write_text("the last run's report")
+    (out / "index.html").write_text("the last index")
+    (out / "notes.txt").write_text("mine")
+    refused(hil("suite", str(bad), "--out", str(out)), f"--out {out} is not empty", "--force")
+    assert (out / "index.html").read_text() == "the last index"
+    res = hil("suite", str(bad), "--out", str(out), "--force")
+    assert res.returncode == 2 and "Traceback" not in res.stderr       # the broken file's row
+    assert "the last index" not in (out / "index.html").read_text()
+    assert not (out / "broken" / "report.html").exists()
+    assert (out / "notes.txt").read_text() == "mine"

@@ -83,8 +83,9 @@ def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path)
     """Kill ase_rac mid-run: neutral command within one sample, exit 2 naming it."""
     long_run = tmp_path / "long.toml"     # long enough in plant time to kill it mid-run
     long_run.write_text(SCENARIO.read_text().replace("duration_s = 8.0", "duration_s = 200.0"))
+    run_dir = tmp_path / "o"              # its own folder: --out refuses one holding files
     proc = subprocess.Popen([str(ROOT / ".venv" / "bin" / "hil"), "run", str(long_run),
-                             "--link", "mavlink", "--out", str(tmp_path), "--no-reference"],
+                             "--link", "mavlink", "--out", str(run_dir), "--no-reference"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
     deadline = time.monotonic() + 60
     pid = None
@@ -100,7 +101,7 @@ def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path)
     stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 2, stdout + stderr
     assert "controller ase_rac" in stderr and "SIGKILL" in stderr
-    ts = read_timeseries_csv(tmp_path / "timeseries.csv")
+    ts = read_timeseries_csv(run_dir / "timeseries.csv")
     fresh = ts["link.cmd_fresh"]
     k_lost = int(np.argmin(fresh))        # first sample without a command
     assert fresh[:k_lost].all() and not fresh[k_lost]
@@ -108,7 +109,7 @@ def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path)
         assert np.all(ts[f"u.{s}.cmd"][k_lost:] == 0.0)
     from hil.recorder import read_mcap
 
-    samples, events, _ = read_mcap(tmp_path / "recording.mcap")
+    samples, events, _ = read_mcap(run_dir / "recording.mcap")
     assert [s["k"] for s in samples] == list(range(len(samples)))
     assert any(e["kind"] == "controller_lost" for e in events)
 

@@ -5,8 +5,8 @@ in child processes, each with the run's remaining time as its timeout, so that a
 hang of the rig is a row, never a dead campaign:
 1. `hil models build-case --inputs FILE --cache DIR --json` (the content-addressed cache:
    identical inputs on one node build once);
-2. `hil run SCENARIO --case FILE --seed N --out RUN_DIR` (plant server and the C controller
-   as their own processes, loopback ports leased collision-free: hil/ports.py).
+2. `hil run SCENARIO --case FILE --seed N --out RUN_DIR --force` (plant server and the C
+   controller as their own processes, loopback ports leased collision-free: hil/ports.py).
 A rig failure (exit 2, a signal, the timeout) is flown again up to `retries` times; a bad
 input (the build refuses the wing), a wing the pipeline cannot build (build-case exit 3) and
 an expectation failure are not.
@@ -194,8 +194,10 @@ def fly_run(spec_doc: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any
                        build_s=info["seconds"])
             case_path = info["path"]
             (run_dir / "summary.json").unlink(missing_ok=True)   # a failed attempt's
+            # --force: the run's folder holds this runner's inputs and logs (kept), and a
+            # failed attempt's outputs (cleared)
             cmd = [py, "-m", "hil.cli", "run", spec.scenario, "--case", case_path, "--seed",
-                   str(spec.seed), "--out", str(run_dir), "--mode", settings["mode"]]
+                   str(spec.seed), "--out", str(run_dir), "--force", "--mode", settings["mode"]]
             if settings.get("link"):
                 cmd += ["--link", settings["link"]]
             if not settings.get("reference", True):
