@@ -56,6 +56,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -68,6 +69,7 @@ from pydantic import (
 
 from ase_wire import events
 from ase_wire.names import DT, sample_of
+from hil import controller_params
 from hil.timeseries import known_columns
 from plant_server.case import load_case_ref
 
@@ -128,12 +130,14 @@ class Plant(_Strict):
 
 class Controller(_Strict):
     engage: bool = True
-    params: dict[str, float] = Field(default_factory=dict)
+    params: dict[str, float] = Field(default_factory=dict, description="ase_rac --param "
+                                     "NAME=VALUE, checked against hil.controller_params")
     model: str | None = Field(default=None, description="the design-table case the controller "
                               "starts from (block 4); default: the scenario's case. Needed "
                               "when the plant starts on a case the table does not hold (an "
                               "intact twin before a damage event). 'auto': block 5 picks it "
-                              "at switch-on from the wing-tip signature (ctrl.case_id).")
+                              "at switch-on from the wing-tip signature (ctrl.case_id); the "
+                              "default when the scenario's case is a case file.")
 
 
 # ----------------------------------------------------------------------------- events
@@ -344,12 +348,22 @@ class Scenario(_Strict):
     def base_dir(self) -> Path:
         return self._path.parent if self._path is not None else Path.cwd()
 
+    @property
+    def controller_model(self) -> str:
+        """The design case the controller starts from: ``[controller] model``, else the
+        scenario's case; a case file is in no design table, so block 5 picks (``auto``)."""
+        if self.controller.model is not None:
+            return self.controller.model
+        return "auto" if self.scenario.case.endswith(".json") else self.scenario.case
+
     def timeline(self) -> list[Any]:
         """The events ordered by plant time (stable for equal times)."""
         return sorted(self.event, key=lambda e: e.t)
 
     def case_ref(self, ref: str) -> str:
-        """A damage/store case reference resolved for the plant: a name or an absolute path."""
+        """A case reference (the scenario's own or a damage/store event's) resolved for the
+        checker and the plant alike: a name, or an absolute path (a relative one is taken
+        from the scenario file's folder)."""
         return resolve_case_ref(ref, self.base_dir)
 
     def plant_events(self) -> list[dict[str, Any]]:
@@ -495,10 +509,13 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
         return cases[ref]
 
     try:
-        base = case(hdr.case)
+        base = case(scn.case_ref(hdr.case))    # a case file: from the scenario's folder
     except (OSError, ValueError, KeyError) as exc:
         yield ("scenario", "case"), str(exc).strip('"')
         return
+    yield from _initial_problems(scn.initial, base)
+    for name, why in controller_params.problems(scn.controller.params):
+        yield ("controller", "params", name), why     # ase_rac would refuse it at start
     down = False
     kinds_seen: set[str] = set()
     for i, ev in sorted(enumerate(scn.event), key=lambda p: p[1].t):
@@ -568,6 +585,22 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
                                                "'rbf_baseline' nor a column of the time series")
 
 
+def _initial_problems(init: Initial, case: Any) -> Iterable[tuple[tuple[str | int, ...], str]]:
+    """The initial disturbance must fit the case and make a finite modal state: the plant
+    would fly a NaN or infinite state with its sensors marked valid."""
+    amps = init.modal_amplitude_m
+    if len(amps) > case.n_modes:
+        yield ("initial", "modal_amplitude_m"), (f"{len(amps)} amplitudes, case {case.name!r} "
+                                                 f"has {case.n_modes} modes")
+        return
+    with np.errstate(over="ignore", invalid="ignore"):
+        eta = np.asarray(amps, dtype=float) / case.mode_tip_m[:len(amps)]
+    for i in np.flatnonzero(~np.isfinite(eta)):
+        yield ("initial", "modal_amplitude_m", int(i)), (
+            f"{amps[i]:g} m of wing-tip displacement is not a finite modal state: case "
+            f"{case.name!r} moves the tip by {case.mode_tip_m[i]:g} m per unit of mode {i}")
+
+
 def _check(scn: Scenario) -> None:
     for loc, msg in _semantic_problems(scn):
         raise ScenarioError(_format(scn._path, scn._text, loc, msg))
@@ -621,7 +654,7 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
     ``params`` are merged over the scenario's controller parameters; ``events`` are appended
     to its timeline; ``case`` flies another plant (a database name, or a case file: a relative
     path is taken from the working directory), the controller still told the scenario's
-    case (its ``model``, when the scenario names none). An invalid override names
+    case (``Scenario.controller_model``, when the scenario names none). An invalid override names
     ``<overrides>`` and the field (``event[3].surface`` counts the file's events first).
     """
     doc = scn.model_dump(exclude_none=True)
@@ -637,7 +670,7 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
         # The controller keeps the design it was told (the scenario's own case) unless the
         # scenario names one: a dispersed wing is not in its design table.
         if doc["controller"].get("model") is None:
-            doc["controller"]["model"] = doc["scenario"]["case"]
+            doc["controller"]["model"] = scn.controller_model
         doc["scenario"]["case"] = resolve_case_ref(case, Path.cwd())
     if events:
         doc["event"] = [*doc.get("event", []), *[dict(e) for e in events]]
