@@ -101,6 +101,8 @@ TABLE: tuple[Param, ...] = (
     _integer("gate_min_samples", 4, 32, 16),
     _flag("guard_gross", 1),
     _real("gross_ratio", 1.0, OPEN, 100.0, SHUT, 3.0),
+    _integer("soft_start_n", 0, 80, 4),
+    _real("soft_start_from", 0.0, SHUT, 1.0, SHUT, 0.5),
     Param("dt", "read-only", DT, DT, default=DT),
 )
 # `u_limit_deg` sets the four surface limits at once (as ase_rac takes it)

@@ -17,7 +17,7 @@ run in parallel) into the test's tmp_path and returns a :class:`ScenarioResult`,
 ``mode``, ``seed``, ``params`` (merged over the controller parameters), ``duration`` (s),
 ``events`` (appended to the timeline, validated like the file), ``open_loop``, ``reference``
 (fly the open-loop reference too; default: only when an expectation needs it), ``out``,
-``iface``. The background monitors (:data:`hil.query.DEFAULT_MONITORS`: cycle time, out-of-range
+``iface``, ``case`` (fly this plant: a database case or a case file). The background monitors (:data:`hil.query.DEFAULT_MONITORS`: cycle time, out-of-range
 signals, CRC / counter / receive errors) run on the whole record before it is returned and
 fail the test at the first trip with its sample time; ``allow=("counter_errors",)`` accepts a
 monitor's trips (e.g. a bus-silence test), ``monitors=`` replaces the set, and
@@ -139,7 +139,7 @@ class RunScenario(Protocol):
                  events: Sequence[Mapping[str, Any]] | None = ..., open_loop: bool = ...,
                  reference: bool | None = ..., out: Path | None = ..., iface: str = ...,
                  monitors: Sequence[Monitor] = ..., allow: Sequence[str] = ...,
-                 check_monitors: bool = ...) -> ScenarioResult: ...
+                 check_monitors: bool = ..., case: str | Path | None = ...) -> ScenarioResult: ...
 
 
 def _resolve(scenario: str | Path, root: Path) -> Path:
@@ -159,13 +159,14 @@ def hil_run(request: pytest.FixtureRequest, tmp_path: Path) -> RunScenario:
              events: Sequence[Mapping[str, Any]] | None = None, open_loop: bool = False,
              reference: bool | None = None, out: Path | None = None, iface: str = "vcan0",
              monitors: Sequence[Monitor] = DEFAULT_MONITORS, allow: Sequence[str] = (),
-             check_monitors: bool = True) -> ScenarioResult:
+             check_monitors: bool = True, case: str | Path | None = None) -> ScenarioResult:
         path = _resolve(scenario, Path(request.config.rootpath))
         counter["n"] += 1
         target = Path(out) if out is not None else tmp_path / f"{path.stem}-{counter['n']}"
         opts = RunOptions(scenario_path=path, link=link, mode=mode, open_loop=open_loop,
                           seed=seed, out=target, reference=False, iface=iface, quiet=True,
-                          duration_s=duration, params=params, events=events)
+                          duration_s=duration, params=params, events=events,
+                          case=None if case is None else str(case))
         scn = prepare_scenario(opts)
         if needs_vm(opts.link or scn.scenario.link):
             pytest.skip(f"{path.name}: the can link needs SocketCAN and this host has no vcan "

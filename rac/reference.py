@@ -83,6 +83,8 @@ class Params:
     gate_min_samples: int = 16
     guard_gross: bool = True
     gross_ratio: float = 3.0
+    soft_start_n: int = 4       # the first commands after a switch-on scaled from ...
+    soft_start_from: float = 0.5  # ... this up to 1 (the C core's rac_params_default: why)
 
 
 def split_theta(theta: Array, p: int, m: int, q: int) -> tuple[Array, Array, Array]:
@@ -168,6 +170,7 @@ class RacReference:
         self.env_on = 0.0         # guard_gross: the envelope when the loop began acting
         self.gate_pending = False  # guard_model_gate: switched on, the model not checked yet
         self.gate_error = 0.0
+        self.act_n = 0            # soft start: commands sent since the switch-on
         self.gate_refusals = 0
         self.gross_trips = 0
 
@@ -489,11 +492,12 @@ class RacReference:
             self.logoff_sq = 0
             self.mpe_snap = None  # left over from an earlier switched-on period
             self.env_on = self.env
-            # an impact on an oscillation already under way: the window is the wing's motion
+            # gated unless a hit on a wing that was quiet (the C core's reasons)
             need = min(self.prm.gate_min_samples, self.prm.window)
-            own_motion = cause != SWITCH_IMPACT or (
-                len(self.win_phi) >= need and self.osc_samples > len(self.win_phi))
-            self.gate_pending = self.prm.guard_model_gate and own_motion
+            hit = cause == SWITCH_IMPACT and len(self.win_phi) >= need \
+                and self.osc_samples <= len(self.win_phi)
+            self.gate_pending = self.prm.guard_model_gate and not hit
+            self.act_n = 0
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d
@@ -517,6 +521,10 @@ class RacReference:
                     if self.id_error < 0.05:
                         self.mode = MODE_ACTIVE
             u = self.mmfr()
+            if self.act_n < self.prm.soft_start_n:
+                f = self.prm.soft_start_from
+                u = (f + (1.0 - f) * (self.act_n / self.prm.soft_start_n)) * u
+                self.act_n += 1
             u = np.clip(u, -self.prm.u_limit_deg, self.prm.u_limit_deg)
             self.estimator_update(u)
             # block 9: log off when stable long enough and the identified open loop is stable

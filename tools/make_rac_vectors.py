@@ -64,12 +64,12 @@ SPECS = [
          critical_mode_m=0.0015),
     Spec("rac_guards_off", "lco_case1", 300,
          "LCO case 1, guard_regularise and guard_bound_adaptation off (the report's plain "
-         "MPE), and the do-no-harm guards (model gate, gross divergence) off: the report's "
-         "plain form. Started large so that switch-on is at sample 0: with a later switch-on the "
+         "MPE), and the do-no-harm guards (model gate, gross divergence) and the soft start "
+         "off: the report's plain form. Started large so that switch-on is at sample 0: with a later switch-on the "
          "reference's first MPE update raises LinAlgError (the window's u rows are all zero).",
          critical_mode_m=0.014,
          params={"guard_regularise": False, "guard_bound_adaptation": False,
-                 "guard_model_gate": False, "guard_gross": False}),
+                 "guard_model_gate": False, "guard_gross": False, "soft_start_n": 0}),
     Spec("rac_nan_fault", "lco_case1", 400,
          "LCO case 1, default params, switched on at sample 0; a NaN in y[0] at sample 80 "
          "(ACTIVE), an input fault from sample 200 to 229, cleared at 230.",

@@ -75,6 +75,8 @@ static const pt_entry params[] = {
     SCALAR(gate_min_samples),
     SCALAR(guard_gross),
     SCALAR(gross_ratio),
+    SCALAR(soft_start_n),
+    SCALAR(soft_start_from),
 };
 
 #define N_PARAMS (sizeof params / sizeof params[0])
@@ -585,6 +587,8 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
             scalar = c->diverged ? 1.0 : 0.0;
         } else if (strcmp(which, "env_on") == 0) {
             scalar = (double)c->env_on;
+        } else if (strcmp(which, "act_n") == 0) {
+            scalar = (double)c->act_n;
         } else if (strcmp(which, "gate_pending") == 0) {
             scalar = c->gate_pending ? 1.0 : 0.0;
 

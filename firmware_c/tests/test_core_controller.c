@@ -244,14 +244,16 @@ static void test_init(void)
 
 /* Init, engage, quiet plant until GUST_K, gust, closed loop for n samples (n > GUST_K).
    Records the reported mode per sample; returns the first ACTIVE sample (or n). */
-/* The default parameters without the model gate and the gross guard: the tests below pin
-   the report's blocks sample by sample (switch-on, commands from the first step, the
-   divergence guard after its grace); the two guards have their own tests at the end. */
+/* The default parameters without the model gate, the gross guard and the soft start: the
+   tests below pin the report's blocks sample by sample (switch-on, the law's commands from
+   the first step, the divergence guard after its grace); those three have their own tests
+   at the end. */
 static void params_blocks(rac_params *prm)
 {
     rac_params_default(prm);
     prm->guard_model_gate = false;
     prm->guard_gross = false;
+    prm->soft_start_n = 0u;
 }
 
 static rac_mode g_modes[1200];
@@ -984,6 +986,30 @@ static void test_model_gate(void)
     CHECK(rac_params_check(&bad) == RAC_E_RANGE);
 }
 
+/* The soft start: the first command after a switch-on is exactly soft_start_from times the
+   law's (the same state, the same sample), and the scale is 1 from the soft_start_n-th. */
+static void test_soft_start(void)
+{
+    rac_params prm;
+    params_blocks(&prm);
+    plant pl;
+    run_gust_on(g_lco, g_lco, &prm, &pl, GUST_K + 1u);
+    const double plain = g_umax[GUST_K];
+    rac_params_default(&prm);
+    prm.guard_gross = false;
+    CHECK(prm.soft_start_n == 4u && prm.soft_start_from == (rac_real)0.5);
+    run_gust_on(g_lco, g_lco, &prm, &pl, GUST_K + 8u);
+    CHECK(plain > 0.1 && g_umax[GUST_K] == 0.5 * plain);
+    CHECK(g_c.act_n == prm.soft_start_n);
+    rac_params bad;
+    rac_params_default(&bad);
+    bad.soft_start_from = (rac_real)1.5;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    rac_params_default(&bad);
+    bad.soft_start_n = 81u;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+}
+
 static rac_design g_flip;
 
 /* A wing whose surfaces act the other way (every input column of theta0 negated): its open
@@ -1086,6 +1112,7 @@ int main(void)
     test_report_current_and_window_resize();
     test_set_params();
     test_model_gate();
+    test_soft_start();
     test_gross_guard();
     return test_report("test_core_controller");
 }

@@ -79,6 +79,10 @@ typedef struct {
     rac_real gross_ratio;      /* ... the envelope exceeds this times its level when the loop
                                   began acting (no grace: diverge_ratio's grace lets a blow-up
                                   raise its own reference) */
+    uint16_t soft_start_n;     /* soft start: the first commands after a switch-on scaled by
+                                  soft_start_from + (1 - soft_start_from) k / soft_start_n,
+                                  k = 0 .. soft_start_n - 1 (0: off) */
+    rac_real soft_start_from;  /* ... its first scale, 0 <= from <= 1 */
 } rac_params;
 
 typedef struct {
@@ -186,6 +190,8 @@ typedef struct {
     uint8_t p, q;
     uint8_t hist_fill;                      /* samples in Y since the last reset (<= q) */
     uint8_t logoff_sq;                      /* block 9: squarings done of the test under way */
+    uint16_t act_n;                         /* commands sent since the switch-on (soft start;
+                                               counts to soft_start_n) */
     bool engaged;                           /* pilot engage (MAVLink) */
     bool have_phi_prev;                     /* phi_prev holds q samples of history */
     bool fault;

@@ -81,6 +81,13 @@ void rac_params_default(rac_params *prm)
        lco_case3 and of lco_case1-like wings, which then suppress. */
     prm->guard_gross = true;
     prm->gross_ratio = (rac_real)3.0;
+    /* Half, then 5/8, 3/4, 7/8 of the law's first four commands: the switch-on kick is the
+       law building a 4-7 degree pulse over its first 0.1 s, which the wing answers 0.2-0.3 s
+       later with a +2 g swing (nominal lco_case1 1.13x, lco_case5 1.17x its open-loop peak);
+       halving the first commands keeps the pulse from forming. Longer ramps (0.1 s and more)
+       put lco_case5 over its 1.0 s budget (docs/controller_design.md). */
+    prm->soft_start_n = 4u;
+    prm->soft_start_from = (rac_real)0.5;
 }
 
 rac_status rac_params_check(const rac_params *prm)
@@ -106,7 +113,8 @@ rac_status rac_params_check(const rac_params *prm)
                     prm->diverge_ratio > (rac_real)1 && prm->diverge_grace_s >= (rac_real)0 &&
                     prm->gate_max_error > (rac_real)0 && prm->gate_max_error <= (rac_real)1 &&
                     prm->gate_min_samples >= 4u && prm->gate_min_samples <= RAC_S_MAX &&
-                    prm->gross_ratio > (rac_real)1;
+                    prm->gross_ratio > (rac_real)1 && prm->soft_start_n <= 80u &&
+                    prm->soft_start_from >= (rac_real)0 && prm->soft_start_from <= (rac_real)1;
     if (!ok) {
         return RAC_E_RANGE;
     }
@@ -174,6 +182,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->env_ref = (rac_real)0;
     c->env_on = (rac_real)0;
     c->gate_pending = false;
+    c->act_n = 0u;
     c->since_on = 0u;
     c->diverged = false;
     c->table = NULL;
@@ -430,17 +439,20 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
 }
 
 /*
- * Guard (prm.guard_model_gate): after a switch-on on an oscillation (growing or sustained, or
- * above switch_on_g after the envelope had been above osc_g over the whole MPE window),
- * no command until the design in use (block 5's pick, or the one in hand) has predicted the
- * MPE window, which holds the wing's own open-loop motion then: its theta0's one-step error
- * over the window at most gate_max_error, checked once block 5 has picked and the window
- * holds min(gate_min_samples, window) columns (in practice on the switch-on sample: the
- * window is full). A design that fails is refused: LOGGED_OFF, id REFUSED, latched as after
- * a divergence, nothing to fade (nothing was commanded). Open-loop data say nothing of the
+ * Guard (prm.guard_model_gate): after a switch-on, no command until the design in use
+ * (block 5's pick, or the one in hand) has predicted the MPE window, which holds the wing's
+ * own open-loop motion then: its theta0's one-step error over the window at most
+ * gate_max_error, checked once block 5 has picked and the window holds min(gate_min_samples,
+ * window) columns. On an oscillation (growing, sustained, or above switch_on_g after the
+ * envelope had been above osc_g over the whole window) that is the switch-on sample: the
+ * window is full. With no window yet (switched on at start or after a fault, the wing already
+ * moving) the loop waits, surfaces neutral, until the window holds those columns (about
+ * 0.25 s). A design that fails is refused: LOGGED_OFF, id REFUSED, latched as after a
+ * divergence, nothing to fade (nothing was commanded). Open-loop data say nothing of the
  * control path: the gate catches a design of another wing, not a wrong CB.
- * Not after an impact from a quiet wing (a hole, a store leaving, a gust): the loop acts at
- * once, as the report's does, and the gross and divergence guards watch it. A hit into a violent flutter
+ * Not after a hit on a quiet wing (a hole, a store leaving, a gust, with a window of the quiet
+ * wing before it): the loop acts at once, as the report's does, and the gross and divergence
+ * guards watch it. A hit into a violent flutter
  * cannot wait (damage_midflight: holding the commands the 0.24 s a post-hit window needs
  * lets the hit's transient reach 57 g instead of 20 g), and closed-loop data cannot stand in
  * for the open-loop window: there the q = 4 I/O form of a wing's own 7-state model predicts
@@ -573,14 +585,16 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         c->since_on = 0u;
         c->env_ref = (rac_real)0;
         c->env_on = c->env_now;
-        /* An "impact" on an oscillation already under way (an LCO crossing switch_on_g
-           before the growth test saw it) has the wing's own motion in the whole window. */
+        /* Gated unless this is a hit on a wing that was quiet: an "impact" on an oscillation
+           already under way (an LCO crossing switch_on_g before the growth test saw it) has
+           the wing's own motion in the whole window, and one with no window yet (switched on
+           at start, or after a fault, with the wing already moving) waits for it. */
         const uint16_t need = (c->prm.gate_min_samples < c->prm.window) ? c->prm.gate_min_samples
                                                                        : c->prm.window;
-        const bool own_motion = cause != RAC_SWITCH_IMPACT ||
-                                (c->mpe.win_count >= need &&
-                                 c->osc_samples > (uint32_t)c->mpe.win_count);
-        c->gate_pending = c->prm.guard_model_gate && own_motion;
+        const bool hit = cause == RAC_SWITCH_IMPACT && c->mpe.win_count >= need &&
+                         c->osc_samples <= (uint32_t)c->mpe.win_count;
+        c->gate_pending = c->prm.guard_model_gate && !hit;
+        c->act_n = 0u;
     }
     if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
         select_initial_model(c);
@@ -619,6 +633,16 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         }
         const rac_status sc =
             rac_mmfr_control(&c->mmfr, c->design, &c->prm, &c->mpe.theta[0][0], c->Y, c->W, u);
+        if (c->act_n < c->prm.soft_start_n) {
+            /* soft start (exact in float and double for the default 4 steps from 1/2) */
+            const rac_real s = c->prm.soft_start_from + ((rac_real)1 - c->prm.soft_start_from) *
+                                                            ((rac_real)c->act_n /
+                                                             (rac_real)c->prm.soft_start_n);
+            for (uint16_t i = 0u; i < RAC_M; ++i) {
+                u[i] = s * u[i];
+            }
+            c->act_n++;
+        }
         if (sc != RAC_OK) {
             /* Divergence guard: fall back to the database model, restart from the data. */
             rac_mpe_set_theta(&c->mpe, c->design);

@@ -76,6 +76,8 @@ static const prm_entry table[] = {
     U16("gate_min_samples", NULL, gate_min_samples, PRM_WHEN_SWITCH_ON, 4.0, (double)RAC_S_MAX),
     FLAG("guard_gross", NULL, guard_gross, PRM_WHEN_SWITCH_ON),
     REAL(gross_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
+    U16("soft_start_n", NULL, soft_start_n, PRM_WHEN_SWITCH_ON, 0.0, 80.0),
+    REAL(soft_start_from, PRM_WHEN_SWITCH_ON, 0.0, SHUT, 1.0, SHUT),
     /* the loop period is fixed at 80 Hz by the plant: listed, not settable */
     REAL(dt, PRM_WHEN_NEVER, DT_80HZ, SHUT, DT_80HZ, SHUT),
 };
