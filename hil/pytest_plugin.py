@@ -17,11 +17,12 @@ run in parallel) into the test's tmp_path and returns a :class:`ScenarioResult`,
 ``mode``, ``seed``, ``params`` (merged over the controller parameters), ``duration`` (s),
 ``events`` (appended to the timeline, validated like the file), ``open_loop``, ``reference``
 (fly the open-loop reference too; default: only when an expectation needs it), ``out``,
-``iface``, ``case`` (fly this plant: a database case or a case file). The background monitors (:data:`hil.query.DEFAULT_MONITORS`: cycle time, out-of-range
-signals, CRC / counter / receive errors) run on the whole record before it is returned and
-fail the test at the first trip with its sample time; ``allow=("counter_errors",)`` accepts a
-monitor's trips (e.g. a bus-silence test), ``monitors=`` replaces the set, and
-``check_monitors=False`` only records them in ``res.trips``.
+``iface``, ``case`` (fly this plant: a database case or a case file). The background monitors
+(:data:`hil.query.DEFAULT_MONITORS`: cycle time, out-of-range signals, CRC / counter / receive
+errors) run on the whole record before it is returned and fail the test at the first trip with
+its sample time; ``allow=("counter_errors",)`` accepts a monitor's trips (e.g. a bus-silence
+test), ``monitors=`` replaces the set, and ``check_monitors=False`` only records them in
+``res.trips``.
 
 `hil_campaign(campaign, **options)` flies a campaign (`hil campaign` in its own process, on an
 embedded Ray or ``address=``) into the test's tmp_path and returns a :class:`CampaignResult`:
@@ -139,7 +140,8 @@ class RunScenario(Protocol):
                  events: Sequence[Mapping[str, Any]] | None = ..., open_loop: bool = ...,
                  reference: bool | None = ..., out: Path | None = ..., iface: str = ...,
                  monitors: Sequence[Monitor] = ..., allow: Sequence[str] = ...,
-                 check_monitors: bool = ..., case: str | Path | None = ...) -> ScenarioResult: ...
+                 check_monitors: bool = ...,
+                 case: str | Path | None = ...) -> ScenarioResult: ...
 
 
 def _resolve(scenario: str | Path, root: Path) -> Path:

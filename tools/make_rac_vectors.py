@@ -65,7 +65,8 @@ SPECS = [
     Spec("rac_guards_off", "lco_case1", 300,
          "LCO case 1, guard_regularise and guard_bound_adaptation off (the report's plain "
          "MPE), and the do-no-harm guards (model gate, gross divergence) and the soft start "
-         "off: the report's plain form. Started large so that switch-on is at sample 0: with a later switch-on the "
+         "off: the report's plain form. Started large so that switch-on is at sample 0: with "
+         "a later switch-on the "
          "reference's first MPE update raises LinAlgError (the window's u rows are all zero).",
          critical_mode_m=0.014,
          params={"guard_regularise": False, "guard_bound_adaptation": False,
