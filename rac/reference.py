@@ -501,8 +501,10 @@ class RacReference:
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
             d = self.d
+        gate_passed = False  # that step begins no MPE update (the C core's step budget)
         if self.gate_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.gate_check()
+            gate_passed = not self.gate_pending
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.check_divergence()
         u = np.zeros(m)
@@ -511,7 +513,7 @@ class RacReference:
             self.estimator_update(u)
             self.u_last = u.copy()
         elif self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
-            if len(self.win_phi) >= d.nphi // 2:
+            if len(self.win_phi) >= d.nphi // 2 and not gate_passed:
                 # block 6 over two steps, like the C core: the solve begun on one (from its
                 # window), theta updated on the next: 40 Hz updates
                 if self.mpe_snap is None:

@@ -599,8 +599,12 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
     if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
         select_initial_model(c);
     }
+    /* The step that passes the gate carries its pass over the window, so it does not begin
+       an MPE update too (the next step does): the Cortex-M7's 50 k budget (docs/firmware.md). */
+    bool gate_passed = false;
     if (c->gate_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {
         gate_check(c);
+        gate_passed = !c->gate_pending;
     }
 
     if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
@@ -616,7 +620,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
             u_deg[i] = u[i];
         }
     } else if (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE) {
-        if (c->mpe.win_count >= c->mpe.nphi / 2u) {
+        if (c->mpe.win_count >= c->mpe.nphi / 2u && !gate_passed) {
             /* Block 6 over two steps (rac_mpe.h): the factor on one, the solve and the
                update of theta on the next, so that no step carries a whole update: the MPE
                updates theta at 40 Hz, each from the window of the step before. */
