@@ -417,6 +417,9 @@ class RacC:
         ref.env_on = float(self.state_vec("env_on")[0])
         ref.gate_pending = bool(self.state_vec("gate_pending")[0])
         ref.act_n = int(self.state_vec("act_n")[0])
+        ref.gate_scan = int(self.state_vec("gate_scan")[0])
+        ref.gate_best = int(self.state_vec("gate_best")[0])
+        ref.gate_best_error = float(self.state_vec("gate_best_error")[0])
         ref.hist_fill = int(self.state_vec("hist_fill")[0])
         ref.logoff_sq = int(self.state_vec("logoff_sq")[0])
         pq = ref.d.p * ref.d.q

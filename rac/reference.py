@@ -81,6 +81,7 @@ class Params:
     guard_model_gate: bool = True
     gate_max_error: float = 0.10
     gate_min_samples: int = 16
+    gate_repick: bool = True
     guard_gross: bool = True
     gross_ratio: float = 3.0
     soft_start_n: int = 4       # the first commands after a switch-on scaled from ...
@@ -171,6 +172,10 @@ class RacReference:
         self.gate_pending = False  # guard_model_gate: switched on, the model not checked yet
         self.gate_error = 0.0
         self.act_n = 0            # soft start: commands sent since the switch-on
+        self.gate_scan = 0        # the gate's re-pick: 1 + the block 5 row checked next
+        self.gate_best = -1       # ... the row with the best error so far
+        self.gate_best_error = 0.0
+        self.gate_repicks = 0
         self.gate_refusals = 0
         self.gross_trips = 0
 
@@ -304,26 +309,64 @@ class RacReference:
             return SWITCH_SUSTAINED
         return SWITCH_NONE
 
+    def _window_error(self, d: Design) -> float:
+        """One-step error of d's theta0 over the MPE window (the C core's rac_mpe_error_of)."""
+        phi, yw = np.array(self.win_phi).T, np.array(self.win_y).T
+        num = float(np.sum((yw - d.theta0 @ phi) ** 2))
+        return float(np.sqrt(num / max(float(np.sum(yw * yw)), 1e-18)))
+
+    def _gate_refuse(self) -> None:
+        self.gate_pending = False
+        self.mode = MODE_LOGGED_OFF
+        self.id_state = ID_REFUSED
+        self.diverged = True
+        self.gate_refusals += 1
+
+    def _gate_accept(self, d: Design) -> None:
+        self.gate_pending = False
+        if d is not self.d:
+            self.d = d
+            self.theta = d.theta0.copy()
+            self.mpe_snap = None
+        self.env_on = max(self.env_on, self.env)  # the loop begins acting now
+        self.Yhat = self.Y.copy()
+
     def gate_check(self) -> None:
-        """Guard (guard_model_gate), after a switch-on on an oscillation: no command until
-        the design in use predicts the MPE window (open-loop data: nothing was commanded yet)
-        to gate_max_error; otherwise refused: LOGGED_OFF, ID_REFUSED, latched until the pilot
-        engages. Not after an impact (the C core's gate_check has the reasons)."""
+        """Guard (guard_model_gate): no command until the design in use predicts the MPE
+        window (open-loop data: nothing was commanded yet) to gate_max_error. One that does
+        not is refused (LOGGED_OFF, ID_REFUSED, latched until the pilot engages), or with
+        gate_repick replaced by the table's best predictor if that passes, the table checked
+        one design per step (the C core's gate_check has the reasons)."""
         if self.select_pending or len(self.win_phi) < min(self.prm.gate_min_samples,
                                                           self.prm.window):
             return
-        self.gate_pending = False
-        phi, yw = np.array(self.win_phi).T, np.array(self.win_y).T
-        num = float(np.sum((yw - self.d.theta0 @ phi) ** 2))
-        self.gate_error = float(np.sqrt(num / max(float(np.sum(yw * yw)), 1e-18)))
-        if not self.gate_error <= self.prm.gate_max_error:
-            self.mode = MODE_LOGGED_OFF
-            self.id_state = ID_REFUSED
-            self.diverged = True
-            self.gate_refusals += 1
+        if self.gate_scan == 0:
+            self.gate_error = self._window_error(self.d)
+            if self.gate_error <= self.prm.gate_max_error:
+                self._gate_accept(self.d)
+            elif self.prm.gate_repick and self.table:
+                self.gate_scan, self.gate_best, self.gate_best_error = 1, -1, self.gate_error
+            else:
+                self._gate_refuse()
             return
-        self.env_on = max(self.env_on, self.env)  # the loop begins acting now
-        self.Yhat = self.Y.copy()
+        row = self.gate_scan - 1
+        d = self.table[self._sel[row]]
+        if d is not self.d:
+            e = self._window_error(d)
+            if e < self.gate_best_error:
+                self.gate_best, self.gate_best_error = row, e
+        if self.gate_scan < len(self._sel):
+            self.gate_scan += 1
+            return
+        self.gate_scan = 0
+        if self.gate_best >= 0 and self.gate_best_error <= self.prm.gate_max_error:
+            idx = self._sel[self.gate_best]
+            self.gate_error = self.gate_best_error
+            self.selected = idx
+            self.gate_repicks += 1
+            self._gate_accept(self.table[idx])
+        else:
+            self._gate_refuse()
 
     def _log_off_diverged(self) -> None:
         self.mode = MODE_LOGGED_OFF
@@ -497,6 +540,7 @@ class RacReference:
             hit = cause == SWITCH_IMPACT and len(self.win_phi) >= need \
                 and self.osc_samples <= len(self.win_phi)
             self.gate_pending = self.prm.guard_model_gate and not hit
+            self.gate_scan = 0
             self.act_n = 0
         if self.select_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.select_initial_model()
@@ -505,6 +549,7 @@ class RacReference:
         if self.gate_pending and self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.gate_check()
             gate_passed = not self.gate_pending
+            d = self.d  # a re-pick changes it
         if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
             self.check_divergence()
         u = np.zeros(m)

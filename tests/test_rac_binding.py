@@ -491,6 +491,41 @@ def test_block5_selection_agrees(name: str) -> None:
     assert ctl.case_id == CASE_IDS[vec.case]
 
 
+def test_model_gate_repick_agrees() -> None:
+    """The model gate's re-pick over the whole design table: started on damage_case1's design
+    with block 5's signature match off (select_threshold 0: no match keeps it), on the LCO
+    vector's wing. Both refuse the design in hand, go through the table one design per step
+    with the commands held, re-pick lco_case1 on the same sample, and command the same."""
+    import dataclasses
+    import json
+
+    from rac.design import CASE_IDS, DESIGN_JSON
+
+    vec = load_vector(VECTORS["rac_lco_case1"])
+    prm = dataclasses.replace(vec.params, select_threshold=0.0)
+    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
+                            .read_text())["cases"])
+    start = load_design("damage_case1")
+    ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
+    ctl.set_database()
+    ref.set_database([load_design(n) for n in names])
+    tol_u = U_REL * _scale(vec.u) + U_ABS
+    first_command = None
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        assert ctl.mode == ref.mode and ctl.case_id == CASE_IDS[ref.d.name], f"sample {k}"
+        du = float(np.abs(u_c - u_r).max())
+        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
+        if first_command is None and np.any(u_r):
+            first_command = k
+    on = int(np.flatnonzero(vec.mode >= MODE_IDENTIFYING)[0])  # the vector's own switch-on
+    assert first_command == on + len(names)  # the table looked through, one design a step
+    assert ref.gate_repicks == 1 and ctl.report["gate_repicks"] == 1
+    assert ref.d.name == vec.case and ctl.case_id == CASE_IDS[vec.case]
+
+
 # --- the QR solve of eq 2.33 (prm.mpe_qr) --------------------------------------------------
 
 @pytest.mark.parametrize("name", ["rac_damage_case2", "rac_logoff"])

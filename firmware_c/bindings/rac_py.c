@@ -73,6 +73,7 @@ static const pt_entry params[] = {
     SCALAR(guard_model_gate),
     SCALAR(gate_max_error),
     SCALAR(gate_min_samples),
+    SCALAR(gate_repick),
     SCALAR(guard_gross),
     SCALAR(gross_ratio),
     SCALAR(soft_start_n),
@@ -412,7 +413,7 @@ static const char *const report_names[] = {
     "samples",     "switch_on_sample", "last_status", "n_nonfinite",
     "n_singular",  "n_other_error",    "report_mode", "switch_cause",
     "selected",    "select_residual", "divergences",
-    "gate_error",  "gate_refusals",   "gross_trips",
+    "gate_error",  "gate_refusals",   "gross_trips",      "gate_repicks",
 };
 
 #define N_REPORT (sizeof report_names / sizeof report_names[0])
@@ -436,6 +437,7 @@ int rac_py_report(const void *buf, double *out, unsigned n)
         (double)s->n_other,  (double)r->mode,       (double)r->switch_cause,
         (double)r->selected, (double)r->select_residual, (double)r->divergences,
         (double)r->gate_error, (double)r->gate_refusals, (double)r->gross_trips,
+        (double)r->gate_repicks,
     };
     for (unsigned i = 0u; out != NULL && i < n && i < N_REPORT; ++i) {
         out[i] = v[i];
@@ -587,6 +589,12 @@ int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n
             scalar = c->diverged ? 1.0 : 0.0;
         } else if (strcmp(which, "env_on") == 0) {
             scalar = (double)c->env_on;
+        } else if (strcmp(which, "gate_scan") == 0) {
+            scalar = (double)c->gate_scan;
+        } else if (strcmp(which, "gate_best") == 0) {
+            scalar = (double)c->gate_best;
+        } else if (strcmp(which, "gate_best_error") == 0) {
+            scalar = (double)c->gate_best_error;
         } else if (strcmp(which, "act_n") == 0) {
             scalar = (double)c->act_n;
         } else if (strcmp(which, "gate_pending") == 0) {

@@ -94,8 +94,8 @@ int rac_py_design_matrix(const void *buf, const char *which, double *out, unsign
  * column first, "u_last" (m), "env_hist" (block 8's per-sample wing-tip peaks, oldest
  * first), "logoff_mat" (pq x pq: block 9's test under way), and the scalars "engaged",
  * "fault", "fade", "env", "stable_samples", "osc_samples", "since_on", "env_ref",
- * "diverged", "env_on", "gate_pending", "act_n", "hist_fill", "logoff_sq", "mpe_pending".
- * Returns the element count (with out == NULL: the count only); RAC_E_ARG if n is smaller, RAC_PY_E_NAME
+ * "diverged", "env_on", "gate_pending", "gate_scan", "gate_best", "gate_best_error", "act_n",
+ * "hist_fill", "logoff_sq", "mpe_pending". Returns the element count (with out == NULL: the count only); RAC_E_ARG if n is smaller, RAC_PY_E_NAME
  * for another name.
  */
 int rac_py_state_vec(const void *buf, const char *which, double *out, unsigned n);

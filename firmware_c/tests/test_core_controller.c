@@ -971,6 +971,32 @@ static void test_model_gate(void)
     run_gust_on(other, g_lco, &prm, &pl, 60u);
     CHECK(g_umax[GUST_K] > 0.0 && g_c.rep.gate_refusals == 0u);
 
+    /* With the table (block 5 on, its signature match off: no match keeps damage_case1), the
+       gate goes through the table one design per step and flies the wing's own design: no
+       command while it looks, then lco_case1's commands. */
+    prm.select_threshold = (rac_real)0;
+    CHECK(rac_init(&g_c, other, &prm) == RAC_OK);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
+    plant_reset(&pl, g_lco);
+    pl.Y[0] = 0.01;
+    pl.Y[1] = -0.005;
+    rac_engage(&g_c, true);
+    unsigned k_on = 0;
+    unsigned k_act = 0;
+    for (unsigned k = 0; k < 3000u && k_act == 0u; ++k) {
+        rac_real yy[RAC_P_MAX];
+        rac_real uu[RAC_M];
+        plant_y(&pl, yy);
+        CHECK(rac_step(&g_c, yy, uu) == RAC_OK);
+        k_on = (k_on == 0u && g_c.rep.switch_on_sample > 0u) ? k + 1u : k_on;
+        k_act = (max_abs(uu, RAC_M) > 0.0) ? k + 1u : 0u;
+        plant_step(&pl, uu);
+    }
+    CHECK(k_on > 0u && k_act == k_on + (unsigned)rac_design_count);
+    CHECK(g_c.rep.gate_repicks == 1u && g_c.rep.gate_refusals == 0u && g_c.design == g_lco);
+    CHECK(g_c.rep.case_id == g_lco->case_id && g_c.rep.gate_error < (rac_real)1e-3);
+    prm.select_threshold = (rac_real)10;
+
     /* Off: the report's plain behaviour, no check. */
     prm.guard_model_gate = false;
     (void)run_growing(other, &prm, &pl, n);

@@ -88,7 +88,8 @@ static void test_types_and_when(void)
                                         "guard_regularise", "guard_trust", "theta_trust",
                                         "guard_input_ref", "guard_divergence",
                                         "select_min_samp", "mpe_qr", "guard_model_gate",
-                                        "gate_max_error", "gate_min_samples", "guard_gross",
+                                        "gate_max_error", "gate_min_samples", "gate_repick",
+                                        "guard_gross",
                                         "soft_start_n", "soft_start_from"};
     static const char *const disengaged[] = {"window", "stfa_window"};
     unsigned seen = 0;

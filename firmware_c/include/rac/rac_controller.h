@@ -75,6 +75,8 @@ typedef struct {
     rac_real gate_max_error;   /* ... to this one-step error (0 < e <= 1), or nothing is
                                   commanded: log-off latched as after a divergence ... */
     uint16_t gate_min_samples; /* ... once the window holds this many samples (or is full) */
+    bool gate_repick;          /* ... and a design that fails it is replaced by the table's
+                                  best predictor of the window, if that one passes */
     bool guard_gross;          /* gross divergence: log off, faded and latched, when ... */
     rac_real gross_ratio;      /* ... the envelope exceeds this times its level when the loop
                                   began acting (no grace: diverge_ratio's grace lets a blow-up
@@ -102,6 +104,7 @@ typedef struct {
                                   the open-loop window at the last switch-on (0: none yet) */
     uint32_t gate_refusals;    /* switch-ons the model gate refused (guard_model_gate) */
     uint32_t gross_trips;      /* of the divergences, those of guard_gross */
+    uint32_t gate_repicks;     /* switch-ons the gate gave another design (gate_repick) */
 } rac_report;
 
 /*
@@ -171,6 +174,7 @@ typedef struct {
     rac_real u_last[RAC_M];                 /* last command sent (faded from on a fault) */
     rac_real env_ref;                       /* envelope peak over the grace after switch-on */
     rac_real env_on;                        /* envelope when the loop began acting (guard_gross) */
+    rac_real gate_best_error;               /* the gate's re-pick: the best error so far ... */
     /* Block 9's work buffers (no stack arrays, no heap). */
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
     /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */
@@ -192,6 +196,8 @@ typedef struct {
     uint8_t logoff_sq;                      /* block 9: squarings done of the test under way */
     uint16_t act_n;                         /* commands sent since the switch-on (soft start;
                                                counts to soft_start_n) */
+    uint16_t gate_scan;                     /* ... 1 + the block 5 row it checks next (0: none) */
+    int16_t gate_best;                      /* ... and the row that has it (-1: none) */
     bool engaged;                           /* pilot engage (MAVLink) */
     bool have_phi_prev;                     /* phi_prev holds q samples of history */
     bool fault;

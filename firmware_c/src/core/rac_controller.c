@@ -81,6 +81,7 @@ void rac_params_default(rac_params *prm)
        lco_case3 and of lco_case1-like wings, which then suppress. */
     prm->guard_gross = true;
     prm->gross_ratio = (rac_real)3.0;
+    prm->gate_repick = true;
     /* Half, then 5/8, 3/4, 7/8 of the law's first four commands: the switch-on kick is the
        law building a 4-7 degree pulse over its first 0.1 s, which the wing answers 0.2-0.3 s
        later with a +2 g swing (nominal lco_case1 1.13x, lco_case5 1.17x its open-loop peak);
@@ -182,6 +183,10 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->env_ref = (rac_real)0;
     c->env_on = (rac_real)0;
     c->gate_pending = false;
+    c->gate_scan = 0u;
+    c->gate_best = -1;
+    c->gate_best_error = (rac_real)0;
+    c->rep.gate_repicks = 0u;
     c->act_n = 0u;
     c->since_on = 0u;
     c->diverged = false;
@@ -448,8 +453,12 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
  * window is full. With no window yet (switched on at start or after a fault, the wing already
  * moving) the loop waits, surfaces neutral, until the window holds those columns (about
  * 0.25 s). A design that fails is refused: LOGGED_OFF, id REFUSED, latched as after a
- * divergence, nothing to fade (nothing was commanded). Open-loop data say nothing of the
- * control path: the gate catches a design of another wing, not a wrong CB.
+ * divergence, nothing to fade (nothing was commanded). With prm.gate_repick and a table
+ * (rac_set_database), a design that fails is not refused at once: the gate goes through the
+ * table, one design per step (the wait grows by one step per design: 0.11 s for nine), and
+ * flies the one that predicts the window best if it passes (block 5's signature match picks
+ * damage_case1 for almost every dispersed wing, docs/campaigns.md). Open-loop data say
+ * nothing of the control path: the gate catches a design of another wing, not a wrong CB.
  * Not after a hit on a quiet wing (a hole, a store leaving, a gust, with a window of the quiet
  * wing before it): the loop acts at once, as the report's does, and the gross and divergence
  * guards watch it. A hit into a violent flutter
@@ -459,6 +468,29 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
  * to 16-49 % (docs/controller_design.md). Cost: one pass over the window, O(nphi p s), once
  * per switch-on.
  */
+static void gate_refuse(rac_controller *c)
+{
+    c->gate_pending = false;
+    c->mode = RAC_MODE_LOGGED_OFF;
+    c->id_state = RAC_ID_REFUSED;
+    c->diverged = true;
+    c->rep.gate_refusals++;
+}
+
+/* The loop begins acting now with design d: the gross guard's reference, the estimator from
+   the data (and theta from d's theta0 if d is another design than the one in hand). */
+static void gate_accept(rac_controller *c, const rac_design *d)
+{
+    c->gate_pending = false;
+    if (d != c->design) {
+        c->design = d;
+        rac_mpe_set_theta(&c->mpe, d);
+        c->rep.case_id = d->case_id;
+    }
+    c->env_on = (c->env_now > c->env_on) ? c->env_now : c->env_on;
+    rac_mmfr_restart(&c->mmfr, c->design, c->Y);
+}
+
 static void gate_check(rac_controller *c)
 {
     const uint16_t need =
@@ -466,18 +498,43 @@ static void gate_check(rac_controller *c)
     if (c->select_pending || c->mpe.win_count < need) {
         return; /* wait, surfaces neutral */
     }
-    c->gate_pending = false;
-    c->rep.gate_error = rac_mpe_error_of(&c->mpe, &c->prm, c->design->theta0);
-    if (!(c->rep.gate_error <= c->prm.gate_max_error)) {
-        c->mode = RAC_MODE_LOGGED_OFF;
-        c->id_state = RAC_ID_REFUSED;
-        c->diverged = true;
-        c->rep.gate_refusals++;
+    if (c->gate_scan == 0u) {
+        c->rep.gate_error = rac_mpe_error_of(&c->mpe, &c->prm, c->design->theta0);
+        if (c->rep.gate_error <= c->prm.gate_max_error) {
+            gate_accept(c, c->design);
+        } else if (c->prm.gate_repick && c->n_sel > 0u) {
+            c->gate_scan = 1u; /* the table, one design per step from the next */
+            c->gate_best = -1;
+            c->gate_best_error = c->rep.gate_error;
+        } else {
+            gate_refuse(c);
+        }
         return;
     }
-    /* The loop begins acting now: the gross guard's reference, the estimator from the data. */
-    c->env_on = (c->env_now > c->env_on) ? c->env_now : c->env_on;
-    rac_mmfr_restart(&c->mmfr, c->design, c->Y);
+    /* Re-pick (prm.gate_repick): the design of the table that predicts the window best. */
+    const uint16_t row = (uint16_t)(c->gate_scan - 1u);
+    const rac_design *d = &c->table[c->sel_index[row]];
+    if (d != c->design) {
+        const rac_real e = rac_mpe_error_of(&c->mpe, &c->prm, d->theta0);
+        if (e < c->gate_best_error) {
+            c->gate_best = (int16_t)row;
+            c->gate_best_error = e;
+        }
+    }
+    if (c->gate_scan < c->n_sel) {
+        c->gate_scan++;
+        return;
+    }
+    c->gate_scan = 0u;
+    if (c->gate_best >= 0 && c->gate_best_error <= c->prm.gate_max_error) {
+        const uint16_t idx = c->sel_index[(uint16_t)c->gate_best];
+        c->rep.gate_error = c->gate_best_error;
+        c->rep.selected = (int16_t)idx;
+        c->rep.gate_repicks++;
+        gate_accept(c, &c->table[idx]);
+    } else {
+        gate_refuse(c);
+    }
 }
 
 static void log_off_diverged(rac_controller *c)
@@ -594,6 +651,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         const bool hit = cause == RAC_SWITCH_IMPACT && c->mpe.win_count >= need &&
                          c->osc_samples <= (uint32_t)c->mpe.win_count;
         c->gate_pending = c->prm.guard_model_gate && !hit;
+        c->gate_scan = 0u;
         c->act_n = 0u;
     }
     if (c->select_pending && (c->mode == RAC_MODE_IDENTIFYING || c->mode == RAC_MODE_ACTIVE)) {

@@ -74,6 +74,7 @@ static const prm_entry table[] = {
     FLAG("guard_model_gate", NULL, guard_model_gate, PRM_WHEN_SWITCH_ON),
     REAL(gate_max_error, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, SHUT),
     U16("gate_min_samples", NULL, gate_min_samples, PRM_WHEN_SWITCH_ON, 4.0, (double)RAC_S_MAX),
+    FLAG("gate_repick", NULL, gate_repick, PRM_WHEN_SWITCH_ON),
     FLAG("guard_gross", NULL, guard_gross, PRM_WHEN_SWITCH_ON),
     REAL(gross_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
     U16("soft_start_n", NULL, soft_start_n, PRM_WHEN_SWITCH_ON, 0.0, 80.0),
