@@ -99,7 +99,7 @@ TABLE: tuple[Param, ...] = (
     _flag("guard_model_gate", 1),
     _real("gate_max_error", 0.0, OPEN, 1.0, SHUT, 0.1),
     _integer("gate_min_samples", 4, 32, 16),
-    _flag("gate_repick", 1),
+    _flag("gate_repick", 0),
     _flag("guard_gross", 1),
     _real("gross_ratio", 1.0, OPEN, 100.0, SHUT, 3.0),
     _integer("soft_start_n", 0, 80, 4),

@@ -81,7 +81,7 @@ class Params:
     guard_model_gate: bool = True
     gate_max_error: float = 0.10
     gate_min_samples: int = 16
-    gate_repick: bool = True
+    gate_repick: bool = False  # measured harmful: the C core's rac_params_default
     guard_gross: bool = True
     gross_ratio: float = 3.0
     soft_start_n: int = 4       # the first commands after a switch-on scaled from ...

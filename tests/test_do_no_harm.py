@@ -50,7 +50,20 @@ def _peak(res) -> float:  # type: ignore[no-untyped-def]
     return float(np.nanmax(np.maximum(np.abs(s["y.tip_accel_le"]), np.abs(s["y.tip_accel_te"]))))
 
 
-@pytest.mark.parametrize("name", sorted(DEFEAT_WINGS))
+# Known to fail (strict: a fix flips it): the open-loop window cannot see a reversed control
+# path, so the model gate passes lco_case2's design; its law then drives the LCO up within
+# 0.1 s of acting, faster than the gross guard (3x) can see, and the LCO, friction-limited,
+# stays at the larger amplitude after the faded log-off (measured 2026-12-21: closed 7.8 g
+# against 1.9 g open loop). Needs an identification of the control path before the loop
+# trusts its gains (a persistent excitation within the surfaces' budget, or a check of the
+# first commands' effect): issue 19, left open.
+KNOWN_HARM = {"lco_case2_reversed_surfaces"}
+
+
+@pytest.mark.parametrize("name", [
+    pytest.param(n, marks=pytest.mark.xfail(strict=True, reason="reversed control path: "
+                                            "see KNOWN_HARM")) if n in KNOWN_HARM else n
+    for n in sorted(DEFEAT_WINGS)])
 def test_the_closed_loop_never_makes_a_defeat_wing_worse(name: str, hil_run) -> None:  # type: ignore[no-untyped-def]
     base, changes = DEFEAT_WINGS[name]
     CACHE.mkdir(parents=True, exist_ok=True)

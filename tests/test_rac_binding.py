@@ -502,7 +502,7 @@ def test_model_gate_repick_agrees() -> None:
     from rac.design import CASE_IDS, DESIGN_JSON
 
     vec = load_vector(VECTORS["rac_lco_case1"])
-    prm = dataclasses.replace(vec.params, select_threshold=0.0)
+    prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_repick=True)
     names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
                             .read_text())["cases"])
     start = load_design("damage_case1")

@@ -975,6 +975,7 @@ static void test_model_gate(void)
        gate goes through the table one design per step and flies the wing's own design: no
        command while it looks, then lco_case1's commands. */
     prm.select_threshold = (rac_real)0;
+    prm.gate_repick = true;
     CHECK(rac_init(&g_c, other, &prm) == RAC_OK);
     CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
     plant_reset(&pl, g_lco);
@@ -996,6 +997,7 @@ static void test_model_gate(void)
     CHECK(g_c.rep.gate_repicks == 1u && g_c.rep.gate_refusals == 0u && g_c.design == g_lco);
     CHECK(g_c.rep.case_id == g_lco->case_id && g_c.rep.gate_error < (rac_real)1e-3);
     prm.select_threshold = (rac_real)10;
+    prm.gate_repick = false;
 
     /* Off: the report's plain behaviour, no check. */
     prm.guard_model_gate = false;

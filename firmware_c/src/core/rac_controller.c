@@ -81,7 +81,10 @@ void rac_params_default(rac_params *prm)
        lco_case3 and of lco_case1-like wings, which then suppress. */
     prm->guard_gross = true;
     prm->gross_ratio = (rac_real)3.0;
-    prm->gate_repick = true;
+    /* Off: measured on the dispersed wings, the best open-loop predictor's law made 48 of
+       137 wings worse than open loop (2 without it), although it suppressed 30 within budget
+       (14 without): open-loop data say nothing of the control path (docs/controller_design.md) */
+    prm->gate_repick = false;
     /* Half, then 5/8, 3/4, 7/8 of the law's first four commands: the switch-on kick is the
        law building a 4-7 degree pulse over its first 0.1 s, which the wing answers 0.2-0.3 s
        later with a +2 g swing (nominal lco_case1 1.13x, lco_case5 1.17x its open-loop peak);
