@@ -6,11 +6,12 @@
  * below 5 %) -> LOGGED_OFF (block 9: stable for logoff_time_s and the identified open loop
  * is stable; block 8 may switch on again). FAULT: input fault, adaptation frozen and the
  * last command faded to neutral over fade_time_s.
- * Do-no-harm guards (docs/controller_design.md, "Doing no harm"): after a switch-on on an
- * oscillation the model gate holds every command until the design in use has predicted the
- * open-loop window, and refuses (LOGGED_OFF, id REFUSED, latched) a design that does not; the divergence and gross
- * guards log off (faded, latched) a loop that makes the wing worse. The latch is cleared by
- * the pilot (rac_engage).
+ * Do-no-harm guards (docs/controller_design.md, "Doing no harm"): after a switch-on (but a
+ * hit on a quiet wing) the model gate holds every command until the design in use has
+ * predicted the open-loop window, and refuses (LOGGED_OFF, id REFUSED, latched) a design
+ * that does not; the soft start scales the first commands; the divergence and gross guards
+ * log off (faded, latched) a loop that makes the wing worse. The latch is cleared by the
+ * pilot (rac_engage).
  */
 #include "rac/rac_controller.h"
 
@@ -464,12 +465,12 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
  * nothing of the control path: the gate catches a design of another wing, not a wrong CB.
  * Not after a hit on a quiet wing (a hole, a store leaving, a gust, with a window of the quiet
  * wing before it): the loop acts at once, as the report's does, and the gross and divergence
- * guards watch it. A hit into a violent flutter
- * cannot wait (damage_midflight: holding the commands the 0.24 s a post-hit window needs
- * lets the hit's transient reach 57 g instead of 20 g), and closed-loop data cannot stand in
- * for the open-loop window: there the q = 4 I/O form of a wing's own 7-state model predicts
- * to 16-49 % (docs/controller_design.md). Cost: one pass over the window, O(nphi p s), once
- * per switch-on.
+ * guards watch it. A hit into a violent flutter cannot wait (damage_midflight: holding the
+ * commands the 0.24 s a post-hit window needs lets the hit's transient reach 57 g instead of
+ * 20 g), and closed-loop data cannot stand in for the open-loop window: there the q = 4 I/O
+ * form of a wing's own 7-state model predicts to 16-49 % (docs/controller_design.md).
+ * Cost: one pass over the window, O(nphi p s), once per switch-on (or per design of a
+ * re-pick).
  */
 static void gate_refuse(rac_controller *c)
 {
@@ -553,7 +554,8 @@ static void log_off_diverged(rac_controller *c)
  * Guard (prm.guard_gross), from the first step the loop acts, grace included: an envelope
  * above gross_ratio times its level when the loop began acting (env_on, and above osc_g) is
  * a loop blowing the wing up (a root of tens per second, the commands saturating): log off at
- * once. After an impact env_on is the envelope's peak over the first RAC_IMPACT_SETTLE_S. Guard (prm.guard_divergence): closed-loop divergence. The envelope's peak over the first
+ * once. After an impact env_on is the envelope's peak over the first RAC_IMPACT_SETTLE_S.
+ * Guard (prm.guard_divergence): closed-loop divergence. The envelope's peak over the first
  * diverge_grace_s after switch-on is the reference; later, an envelope above diverge_ratio
  * times it (and above osc_g) means the loop is making the wing worse: log off, fade the
  * last command out, and latch, so that block 8 does not switch straight on again; the pilot
