@@ -40,10 +40,10 @@ typedef struct {
     rac_real signature[RAC_SIG_MAX];
 } rac_design;
 
-/* Tunable parameters (the MAVLink parameter table maps onto these). */
+/* Tunable parameters (the MAVLink parameter table maps onto these). Grouped by type (the
+   reals, then the integers, then the flags: padding), each group in the blocks' order. */
 typedef struct {
     rac_real kappa;            /* MPE step size, 0 < kappa < 1 (eq 2.34) */
-    uint16_t window;           /* MPE data window s, <= RAC_S_MAX */
     rac_real mpe_lambda;       /* guard: Tikhonov regularisation of Phi Phi^T (0 = report's plain form) */
     rac_real q_weight;         /* Q = q_weight * I (eq 2.27) */
     rac_real r_weight;         /* R = r_weight * I (eq 2.27) */
@@ -56,35 +56,40 @@ typedef struct {
     rac_real logoff_time_s;    /* block 9: time the envelope must stay below logoff_g */
     rac_real u_limit_deg[RAC_M]; /* command saturation, degrees about trim */
     rac_real dt;               /* sample time, s (1/80) */
+    rac_real theta_trust;      /* relative trust radius for the bounded adaptation */
+    rac_real fade_time_s;      /* commands fade to neutral in this time on a fault */
+    rac_real diverge_ratio;    /* guard_divergence: when the envelope exceeds this times its
+                                  peak ... */
+    rac_real diverge_grace_s;  /* ... over the first diverge_grace_s after switch-on */
+    rac_real select_threshold; /* block 5: no match above this weighted residual */
+    rac_real gate_max_error;   /* guard_model_gate: the design must predict the open-loop
+                                  window to this one-step error (0 < e <= 1), or nothing is
+                                  commanded: log-off latched as after a divergence */
+    rac_real gross_ratio;      /* guard_gross: log off when the envelope exceeds this times its
+                                  level when the loop began acting (no grace: diverge_ratio's
+                                  grace lets a blow-up raise its own reference) */
+    rac_real soft_start_from;  /* soft start: its first scale, 0 <= from <= 1 */
+    uint16_t window;           /* MPE data window s, <= RAC_S_MAX */
+    uint16_t stfa_window;      /* block 5: short-time Fourier window N, samples */
+    uint16_t select_min_samples; /* block 5: picks once the window holds this many */
+    uint16_t gate_min_samples; /* guard_model_gate: checks once the window holds this many
+                                  samples (or is full) */
+    uint16_t soft_start_n;     /* soft start: the first commands after a switch-on scaled by
+                                  soft_start_from + (1 - soft_start_from) k / soft_start_n,
+                                  k = 0 .. soft_start_n - 1 (0: off) */
     bool guard_regularise;     /* use mpe_lambda */
     bool mpe_qr;               /* MPE solve by Givens QR on the window (rac_qr_*), not by
                                   Cholesky on Phi Phi^T: rounding sees cond(Phi), not its
                                   square; about 8x the flops (off by default) */
     bool guard_bound_adaptation; /* clip theta to a trust region around theta0 */
-    rac_real theta_trust;      /* relative trust radius for the bounded adaptation */
     bool guard_input_reference; /* weight u - u* instead of u in eq 2.27 (see rac_mmfr.h) */
-    rac_real fade_time_s;      /* commands fade to neutral in this time on a fault */
     bool guard_divergence;     /* closed-loop divergence: log off, latched until re-engage */
-    rac_real diverge_ratio;    /* ... when the envelope exceeds this times its peak ... */
-    rac_real diverge_grace_s;  /* ... over the first diverge_grace_s after switch-on */
-    uint16_t stfa_window;      /* block 5: short-time Fourier window N, samples */
-    uint16_t select_min_samples; /* block 5: picks once the window holds this many */
-    rac_real select_threshold; /* block 5: no match above this weighted residual */
-    bool guard_model_gate;     /* at a switch-on on an oscillation the design must predict
-                                  the open-loop window (the MPE's, before any command) ... */
-    rac_real gate_max_error;   /* ... to this one-step error (0 < e <= 1), or nothing is
-                                  commanded: log-off latched as after a divergence ... */
-    uint16_t gate_min_samples; /* ... once the window holds this many samples (or is full) */
+    bool guard_model_gate;     /* at a switch-on (but a hit on a quiet wing) the design must
+                                  predict the open-loop window (the MPE's, before any
+                                  command): gate_max_error, gate_min_samples */
     bool gate_repick;          /* ... and a design that fails it is replaced by the table's
                                   best predictor of the window, if that one passes */
-    bool guard_gross;          /* gross divergence: log off, faded and latched, when ... */
-    rac_real gross_ratio;      /* ... the envelope exceeds this times its level when the loop
-                                  began acting (no grace: diverge_ratio's grace lets a blow-up
-                                  raise its own reference) */
-    uint16_t soft_start_n;     /* soft start: the first commands after a switch-on scaled by
-                                  soft_start_from + (1 - soft_start_from) k / soft_start_n,
-                                  k = 0 .. soft_start_n - 1 (0: off) */
-    rac_real soft_start_from;  /* ... its first scale, 0 <= from <= 1 */
+    bool guard_gross;          /* gross divergence: gross_ratio */
 } rac_params;
 
 typedef struct {
