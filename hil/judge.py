@@ -47,7 +47,8 @@ def compute_metrics(ts: dict[str, np.ndarray], closed: bool) -> dict[str, float]
         return out
     mode = ts["ctrl.mode"]
     # The model gate refused the design (id_state REFUSED): a switch-on that commanded nothing
-    t_refused = metrics.first_time(t, ts["ctrl.id_state"] == ID_STATE_REFUSED)
+    t_refused = (metrics.first_time(t, ts["ctrl.id_state"] == ID_STATE_REFUSED)
+                 if "ctrl.id_state" in ts else None)
     if t_refused is not None:
         out["model_refused_t_s"] = float(t_refused)
     t_on = metrics.first_time(t, (mode == 2) | (mode == 3))

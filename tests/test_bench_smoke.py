@@ -67,12 +67,17 @@ def test_numbers_are_sane(result: dict) -> None:
         total += n
         assert r["all"]["n"] == n, r["name"]
         _sane(r["all"], r["name"])
-        # every run switches on and updates its model (each half of an update timed)
-        for kind in ("switch_on", "mpe_begin", "mpe_finish"):
-            assert r[kind]["n"] >= result["repeats"], f"{r['name']}: no {kind} step"
-            _sane(r[kind], f"{r['name']} {kind}")
+        # every run switches on; a run whose design the model gate refuses never commands
+        # nor updates its model (rac_model_gate, and design cases flown off their window)
+        assert r["switch_on"]["n"] >= result["repeats"], f"{r['name']}: no switch_on step"
+        _sane(r["switch_on"], f"{r['name']} switch_on")
+        for kind in ("mpe_begin", "mpe_finish"):
+            if r[kind]["n"]:
+                _sane(r[kind], f"{r['name']} {kind}")
         assert sum(r[k]["n"] for k in ("switch_on", "plain")) <= n
     assert result["summary"]["all"]["n"] == total
+    for kind in ("mpe_begin", "mpe_finish"):   # each half of an update timed, over the runs
+        assert result["summary"][kind]["n"] >= result["repeats"], f"no {kind} step at all"
     for kind in KINDS:
         _sane(result["summary"][kind], f"summary {kind}")
 

@@ -160,7 +160,9 @@ def rig(tmp_path: Path) -> Iterator[Rig]:
            "--mav-bind", f"127.0.0.1:{ctrl_port}", "--gcs-peer", f"127.0.0.1:{gcs_port}",
            "--plant-peer", f"127.0.0.1:{plant_port}", "--idle-timeout-s", "0",
            # switch on at once on the test's 0.5 g oscillation (block 8's impact test)
-           "--param", "switch_on_g=0.2", "--param", "osc_g=0.1", "--param", "kappa=0.25"]
+           "--param", "switch_on_g=0.2", "--param", "osc_g=0.1", "--param", "kappa=0.25",
+           # synthetic samples no design predicts: the model gate would refuse the design
+           "--param", "guard_model_gate=0"]
     gcs = MavEndpoint(("127.0.0.1", gcs_port), ("127.0.0.1", ctrl_port), SYSID_GCS, COMPID_GCS)
     plant = MavEndpoint(("127.0.0.1", plant_port), ("127.0.0.1", ctrl_port), SYSID_PLANT,
                         COMPID_PLANT)

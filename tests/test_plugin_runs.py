@@ -83,7 +83,8 @@ def test_pilot_and_process_events_at_exact_samples(hil_run: RunScenario) -> None
         res.count(MODE >= 0, after=kill, until=res.event("controller_restart"))
     restart = res.event("controller_restart")
     assert "restarted" in restart.detail and "engage accepted" in restart.detail
-    res.sequence(DT, [(sig("link.cmd_fresh") == 1) & (MODE == 1)], after=restart)
+    # answering at once, engaged: armed, or already switched on by the wing's oscillation
+    res.sequence(DT, [(sig("link.cmd_fresh") == 1) & (MODE >= 1) & (MODE <= 3)], after=restart)
     assert down.k < restart.k
     log = (res.out / "controller.log").read_text()
     assert "--- restarted at sample 360 (t = 4.5000 s) ---" in log
