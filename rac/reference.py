@@ -331,14 +331,17 @@ class RacReference:
         self.env_on = max(self.env_on, self.env)  # the loop begins acting now
         self.Yhat = self.Y.copy()
 
+    def _gate_need(self) -> int:
+        """The window columns the model gate checks: gate_min_samples, or the whole window."""
+        return min(self.prm.gate_min_samples, self.prm.window)
+
     def gate_check(self) -> None:
         """Guard (guard_model_gate): no command until the design in use predicts the MPE
         window (open-loop data: nothing was commanded yet) to gate_max_error. One that does
         not is refused (LOGGED_OFF, ID_REFUSED, latched until the pilot engages), or with
         gate_repick replaced by the table's best predictor if that passes, the table checked
         one design per step (the C core's gate_check has the reasons)."""
-        if self.select_pending or len(self.win_phi) < min(self.prm.gate_min_samples,
-                                                          self.prm.window):
+        if self.select_pending or len(self.win_phi) < self._gate_need():
             return
         if self.gate_scan == 0:
             self.gate_error = self._window_error(self.d)
@@ -536,8 +539,7 @@ class RacReference:
             self.mpe_snap = None  # left over from an earlier switched-on period
             self.env_on = self.env
             # gated unless a hit on a wing that was quiet (the C core's reasons)
-            need = min(self.prm.gate_min_samples, self.prm.window)
-            hit = cause == SWITCH_IMPACT and len(self.win_phi) >= need \
+            hit = cause == SWITCH_IMPACT and len(self.win_phi) >= self._gate_need() \
                 and self.osc_samples <= len(self.win_phi)
             self.gate_pending = self.prm.guard_model_gate and not hit
             self.gate_scan = 0

@@ -260,10 +260,14 @@ static rac_mode g_modes[1200];
 static double g_amp[1200];
 static double g_umax[1200];
 
-static unsigned run_gust(plant *pl, const rac_params *prm, unsigned n)
+/* The gust scenario with controller design `ctl` on the plant of design `wing`: the modes,
+   amplitudes and largest commands per sample in g_modes, g_amp, g_umax; returns the first
+   ACTIVE sample (n if none). */
+static unsigned run_gust_on(const rac_design *ctl, const rac_design *wing,
+                            const rac_params *prm, plant *pl, unsigned n)
 {
-    CHECK(rac_init(&g_c, g_lco, prm) == RAC_OK);
-    plant_reset(pl, g_lco);
+    CHECK(rac_init(&g_c, ctl, prm) == RAC_OK);
+    plant_reset(pl, wing);
     rac_engage(&g_c, true);
     unsigned first_active = n;
     rac_real u[RAC_M] = {0};
@@ -275,8 +279,7 @@ static unsigned run_gust(plant *pl, const rac_params *prm, unsigned n)
         }
         rac_real y[RAC_P_MAX];
         plant_y(pl, y);
-        const rac_status st = rac_step(&g_c, y, u);
-        CHECK(st == RAC_OK);
+        CHECK(rac_step(&g_c, y, u) == RAC_OK);
         g_modes[k] = rac_get_report(&g_c)->mode;
         g_amp[k] = plant_amp(pl);
         g_umax[k] = max_abs(u, RAC_M);
@@ -286,6 +289,12 @@ static unsigned run_gust(plant *pl, const rac_params *prm, unsigned n)
         plant_step(pl, u);
     }
     return first_active;
+}
+
+/* The gust scenario on lco_case1's own design and wing. */
+static unsigned run_gust(plant *pl, const rac_params *prm, unsigned n)
+{
+    return run_gust_on(g_lco, g_lco, prm, pl, n);
 }
 
 static void test_modes_closed_loop(void)
@@ -869,30 +878,6 @@ static void test_set_params(void)
 
 /* ---- do-no-harm guards: the model gate and the gross-divergence guard ------------------ */
 
-/* The gust scenario with controller design `ctl` on the plant of design `wing`. */
-static void run_gust_on(const rac_design *ctl, const rac_design *wing, const rac_params *prm,
-                        plant *pl, unsigned n)
-{
-    CHECK(rac_init(&g_c, ctl, prm) == RAC_OK);
-    plant_reset(pl, wing);
-    rac_engage(&g_c, true);
-    rac_real u[RAC_M] = {0};
-    for (unsigned k = 0; k < n; ++k) {
-        if (k == GUST_K) {
-            for (unsigned i = 0; i < pl->pq; ++i) {
-                pl->Y[i] = g_gust_state[i];
-            }
-        }
-        rac_real y[RAC_P_MAX];
-        plant_y(pl, y);
-        CHECK(rac_step(&g_c, y, u) == RAC_OK);
-        g_modes[k] = rac_get_report(&g_c)->mode;
-        g_amp[k] = plant_amp(pl);
-        g_umax[k] = max_abs(u, RAC_M);
-        plant_step(pl, u);
-    }
-}
-
 /* Engaged while the LCO grows from a small disturbance, design `ctl` on lco_case1's wing:
    block 8 switches on on the growing oscillation (not an impact). Returns the commands
    sent (samples with a non-zero command) until the gate has decided, or n samples. */
@@ -968,7 +953,7 @@ static void test_model_gate(void)
     CHECK(max_abs(u, RAC_M) == 0.0 && g_c.diverged);
 
     /* An impact is not held: the gust scenario commands from its switch-on sample. */
-    run_gust_on(other, g_lco, &prm, &pl, 60u);
+    (void)run_gust_on(other, g_lco, &prm, &pl, 60u);
     CHECK(g_umax[GUST_K] > 0.0 && g_c.rep.gate_refusals == 0u);
 
     /* With the table (block 5 on, its signature match off: no match keeps damage_case1), the
@@ -1021,12 +1006,12 @@ static void test_soft_start(void)
     rac_params prm;
     params_blocks(&prm);
     plant pl;
-    run_gust_on(g_lco, g_lco, &prm, &pl, GUST_K + 1u);
+    (void)run_gust_on(g_lco, g_lco, &prm, &pl, GUST_K + 1u);
     const double plain = g_umax[GUST_K];
     rac_params_default(&prm);
     prm.guard_gross = false;
     CHECK(prm.soft_start_n == 4u && prm.soft_start_from == (rac_real)0.5);
-    run_gust_on(g_lco, g_lco, &prm, &pl, GUST_K + 8u);
+    (void)run_gust_on(g_lco, g_lco, &prm, &pl, GUST_K + 8u);
     CHECK(plain > 0.1 && g_umax[GUST_K] == 0.5 * plain);
     CHECK(g_c.act_n == prm.soft_start_n);
     rac_params bad;
@@ -1065,7 +1050,7 @@ static void test_gross_guard(void)
     rac_params_default(&prm);
     plant pl;
     const unsigned n = 400u;
-    run_gust_on(g_lco, &g_flip, &prm, &pl, n);
+    (void)run_gust_on(g_lco, &g_flip, &prm, &pl, n);
     CHECK(g_c.rep.gate_refusals == 0u && g_c.rep.gate_error < (rac_real)1e-3);
     /* one log-off, by the gross guard, latched to the end: no cycling */
     CHECK(g_c.rep.gross_trips == 1u && g_c.rep.divergences == 1u && logoffs(n) == 1u);
@@ -1101,7 +1086,7 @@ static void test_gross_guard(void)
         peak_gross = fmax(peak_gross, g_amp[k]);
     }
     prm.guard_gross = false;
-    run_gust_on(g_lco, &g_flip, &prm, &pl, n);
+    (void)run_gust_on(g_lco, &g_flip, &prm, &pl, n);
     double peak_plain = 0.0;
     unsigned k_plain = n;
     for (unsigned k = 0; k < n && k_plain == n; ++k) {

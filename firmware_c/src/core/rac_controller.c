@@ -495,11 +495,15 @@ static void gate_accept(rac_controller *c, const rac_design *d)
     rac_mmfr_restart(&c->mmfr, c->design, c->Y);
 }
 
+/* The window columns the model gate checks: gate_min_samples, or the whole window. */
+static uint16_t gate_need(const rac_controller *c)
+{
+    return (c->prm.gate_min_samples < c->prm.window) ? c->prm.gate_min_samples : c->prm.window;
+}
+
 static void gate_check(rac_controller *c)
 {
-    const uint16_t need =
-        (c->prm.gate_min_samples < c->prm.window) ? c->prm.gate_min_samples : c->prm.window;
-    if (c->select_pending || c->mpe.win_count < need) {
+    if (c->select_pending || c->mpe.win_count < gate_need(c)) {
         return; /* wait, surfaces neutral */
     }
     if (c->gate_scan == 0u) {
@@ -651,9 +655,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
            already under way (an LCO crossing switch_on_g before the growth test saw it) has
            the wing's own motion in the whole window, and one with no window yet (switched on
            at start, or after a fault, with the wing already moving) waits for it. */
-        const uint16_t need = (c->prm.gate_min_samples < c->prm.window) ? c->prm.gate_min_samples
-                                                                       : c->prm.window;
-        const bool hit = cause == RAC_SWITCH_IMPACT && c->mpe.win_count >= need &&
+        const bool hit = cause == RAC_SWITCH_IMPACT && c->mpe.win_count >= gate_need(c) &&
                          c->osc_samples <= (uint32_t)c->mpe.win_count;
         c->gate_pending = c->prm.guard_model_gate && !hit;
         c->gate_scan = 0u;
