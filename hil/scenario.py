@@ -2,7 +2,9 @@
 
 A scenario names the plant case and its initial state, the run's defaults (link, mode,
 seed, duration), the controller's parameters, a timeline of events at plant times, and the
-expectations the run is judged by. Errors name the file, the line (of the offending key,
+expectations the run is judged by (at least one ``[[expect]]``: a scenario with none passes
+whatever flies, so it is refused unless its ``[scenario]`` says ``expect_nothing = true``).
+Errors name the file, the line (of the offending key,
 found inside the right table: the third ``[[event]]`` for ``event[2].surface``) and the field:
 ``scenarios/x.toml:31: field 'event[2].surface': Input should be 'ail', 'tef', ...``.
 
@@ -100,6 +102,9 @@ class ScenarioHeader(_Strict):
     seed: int = Field(default=1, ge=0)
     link: Literal["can", "mavlink"] = "can"
     mode: Literal["lockstep", "realtime"] = "lockstep"
+    # A scenario without [[expect]] would pass whatever flies: it must say that it means it
+    # (a recording or a demonstration flight, judged by nobody).
+    expect_nothing: bool = False
 
 
 class Initial(_Strict):
@@ -563,6 +568,13 @@ def _semantic_problems(scn: Scenario) -> Iterable[tuple[tuple[str | int, ...], s
                 yield ("event", i, "kind"), ("controller_restart without an earlier "
                                              "controller_kill")
             down = False
+    if not scn.expect and not hdr.expect_nothing:
+        yield ("expect",), ("no [[expect]]: a scenario without expectations passes whatever "
+                            "flies; add one, or say so with expect_nothing = true in "
+                            "[scenario]")
+    elif scn.expect and hdr.expect_nothing:
+        yield ("scenario", "expect_nothing"), (f"expect_nothing = true, but the scenario has "
+                                               f"{len(scn.expect)} [[expect]]")
     for i, e in enumerate(scn.expect):
         if e.kind in ("suppressed_within", "identified_within") and e.after != "switch_on" \
                 and e.after not in kinds_seen:

@@ -380,3 +380,27 @@ def test_hil_suite_refuses_a_non_empty_out_unless_force(tmp_path: Path) -> None:
     assert "the last index" not in (out / "index.html").read_text()
     assert not (out / "broken" / "report.html").exists()
     assert (out / "notes.txt").read_text() == "mine"
+
+
+# ----------------------------------------------------------------------------- expectations
+
+def test_a_scenario_without_expectations_is_refused_unless_it_says_so(tmp_path: Path) -> None:
+    """It passed whatever flew: a run judged by nothing reads as a PASS."""
+    head = BASE.split("[[expect]]")[0].replace("duration_s = 8.0", "duration_s = 0.5")
+    bare = tmp_path / "bare.toml"
+    bare.write_text(head)
+    refused(hil("run", str(bare), "--link", "mavlink", "--out", str(tmp_path / "o1")),
+            "bare.toml", "field 'expect'", "no [[expect]]", "expect_nothing = true")
+    assert not (tmp_path / "o1" / "summary.json").exists()
+    # said so: flown, judged by nothing, and the summary says there was nothing to judge
+    meant = tmp_path / "meant.toml"
+    meant.write_text(head.replace("\n[scenario]\n", "\n[scenario]\nexpect_nothing = true\n", 1))
+    out = tmp_path / "o2"
+    res = hil("run", str(meant), "--link", "mavlink", "--no-reference", "--out", str(out))
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert json.loads((out / "summary.json").read_text())["expectations"] == []
+    # both at once is a contradiction, named by its line
+    both = tmp_path / "both.toml"
+    both.write_text(meant.read_text() + SHORT)
+    refused(hil("run", str(both), "--link", "mavlink", "--out", str(tmp_path / "o3")),
+            "both.toml:", "scenario.expect_nothing", "1 [[expect]]")

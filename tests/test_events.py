@@ -29,9 +29,16 @@ BASE = (ROOT / "scenarios" / "lco_case1.toml").read_text()
 HEAD = BASE.split("[[expect]]")[0]          # header, initial state, controller
 
 
+def judged_by_nothing(head: str, body: str) -> str:
+    """A test scenario without [[expect]] says so (the checker refuses it otherwise)."""
+    if "[[expect]]" not in body:
+        head = head.replace("\n[scenario]\n", "\n[scenario]\nexpect_nothing = true\n", 1)
+    return head + body
+
+
 def write(tmp_path: Path, body: str, head: str = HEAD, name: str = "s.toml") -> Path:
     p = tmp_path / name
-    p.write_text(head + body)
+    p.write_text(judged_by_nothing(head, body))
     return p
 
 

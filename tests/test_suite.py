@@ -22,7 +22,10 @@ HEAD = BASE.split("[[expect]]")[0].replace("duration_s = 8.0", "duration_s = 3.0
 
 
 def _scenario(name: str, body: str, head: str = HEAD) -> str:
-    return head.replace('name = "lco_case1"', f'name = "{name}"') + body
+    head = head.replace('name = "lco_case1"', f'name = "{name}"')
+    if "[[expect]]" not in body:          # the checker refuses it unless it says so
+        head = head.replace("\n[scenario]\n", "\n[scenario]\nexpect_nothing = true\n", 1)
+    return head + body
 
 
 def _suite(*args: str, timeout: float = 300) -> subprocess.CompletedProcess[str]:
