@@ -319,6 +319,8 @@ SCHEMAS: dict[str, dict[str, Any]] = {
                 "properties": {
                     "cmd_fresh": {"type": "boolean"},
                     "cmd_latency_us": _NUM,
+                    "wake_err_us": {**_NUM, "description": "realtime: how late the plant's "
+                                    "tick began, us (null in lockstep)"},
                     "crc_errors": _INT,
                     "counter_errors": _INT,
                 },

@@ -76,6 +76,12 @@ def print_summary(summary: dict[str, Any], out: Path, report: bool = True) -> No
     con.print(f"timing: real-time factor {_fmt(tm.get('real_time_factor'))}, "
               f"sensor->command latency p50 {_fmt(tm.get('latency_us_p50'))} us, "
               f"p99 {_fmt(tm.get('latency_us_p99'))} us, max {_fmt(tm.get('latency_us_max'))} us")
+    if tm.get("wake_err_us_p99") is not None:       # realtime: both sides' clocks
+        c = tm.get("controller") or {}
+        con.print(f"realtime: plant tick lateness p99 {_fmt(tm['wake_err_us_p99'])} us, max "
+                  f"{_fmt(tm.get('wake_err_us_max'))} us, {tm.get('plant_overruns')} overruns; "
+                  f"controller deadline misses {c.get('deadline_misses')}, wake-up error p99 "
+                  f"{_fmt(c.get('wake_err_us_p99'))} us, max {_fmt(c.get('wake_err_us_max'))} us")
     if report:
         con.print(f"report: {out / 'report.html'}")
 

@@ -64,6 +64,38 @@ def tail(path: Path, n: int = 6) -> str:
     return "\n    ".join(lines[-n:])
 
 
+STOP_LINE = "ase_rac: stop "
+
+
+def stop_summary(log: Path) -> dict[str, Any] | None:
+    """The controller's own account of its run: the ``key=value`` fields of the last line
+    ``ase_rac: stop reason=...`` it prints when it ends (port/linux/app.c
+    app_print_summary): its counters (stale, late and bad frames, parameter writes), deadline
+    misses, wake-up error and step time p50/p99/max in us. Numbers as int or float, ``nan``
+    (nothing measured) as None; None without such a line (a killed controller). A restarted
+    controller prints one per start: the last is the one that flew to the end; ``starts``
+    counts them."""
+    try:
+        lines = [ln for ln in log.read_text(errors="replace").splitlines()
+                 if ln.startswith(STOP_LINE)]
+    except OSError:
+        return None
+    if not lines:
+        return None
+    out: dict[str, Any] = {"starts": len(lines)}
+    for field in lines[-1][len(STOP_LINE):].split():
+        key, sep, text = field.partition("=")
+        if not sep:
+            continue
+        try:
+            num = float(text)
+        except ValueError:
+            out[key] = text
+            continue
+        out[key] = None if num != num else (int(num) if text.lstrip("-").isdigit() else num)
+    return out
+
+
 class ControllerProcess:
     """The controller process of one run; the plant may ask to kill and restart it."""
 

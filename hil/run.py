@@ -44,6 +44,7 @@ from hil.controller_process import (
     describe_exit,
     engage_controller,
     stop,
+    stop_summary,
     tail,
 )
 from hil.judge import compute_metrics, judge, rbf_baseline_series
@@ -253,17 +254,22 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     samples, events, end = read_mcap(mcap_path)
     return {"samples": samples, "events": events, "end": end, "failure": failure,
             "recorder": stats.as_dict() if stats is not None else {}, "link": link,
-            "mode": mode, "seed": seed, "controller_cmd": shlex.join(cmd)}
+            "mode": mode, "seed": seed, "controller_cmd": shlex.join(cmd),
+            "controller_end": stop_summary(out / "controller.log")}
 
 
 def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
     end = raw["end"] or {}
     keys = ("real_time_factor", "wall_time_s", "latency_us_p50", "latency_us_p99",
-            "latency_us_max", "commands_fresh", "commands_stale", "commands_missing",
+            "latency_us_max", "wake_err_us_p50", "wake_err_us_p99", "wake_err_us_max",
+            "commands_fresh", "commands_stale", "commands_missing",
             "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent",
             "controller_returns", "lost_samples_max")
     out: dict[str, Any] = {k: end.get(k) for k in keys}
     out["recorder"] = raw["recorder"]
+    # the controller's side: its deadline misses, wake-up error and step time, its stale,
+    # late and bad frames (None if it printed no stop line: killed, or never started)
+    out["controller"] = raw.get("controller_end")
     return out
 
 

@@ -140,6 +140,7 @@ TIMING_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("ctrl.step_time_max_us", ("ctrl", "step_time_max_us")),
     ("ctrl.deadline_misses", ("ctrl", "deadline_misses")),
     ("link.cmd_latency_us", ("link", "cmd_latency_us")),
+    ("link.wake_err_us", ("link", "wake_err_us")),
 )
 """timing.csv: the wall-clock dependent columns, kept out of the deterministic series."""
 DERIVED = ("tip", "tip_env")

@@ -80,6 +80,16 @@ class LoopStats:
     error_frames_failed: int = 0
     controller_returns: int = 0     # realtime: the controller answered again after being lost
     lost_samples_max: int = 0       # ... the longest such silence (samples without a command)
+    wake_err_us: list[float] = field(default_factory=list)   # realtime: tick wake-up lateness
+
+
+def _percentiles(name: str, values: list[float]) -> dict[str, float | None]:
+    """p50/p99/max of `values` as name_p50, ...; None for an empty list (lockstep)."""
+    if not values:
+        return {f"{name}_{q}": None for q in ("p50", "p99", "max")}
+    a = np.asarray(values)
+    return {f"{name}_p50": float(np.percentile(a, 50)), f"{name}_p99": float(np.percentile(a, 99)),
+            f"{name}_max": float(a.max())}
 
 
 def _make_link(cfg: PlantConfig) -> PlantLink:
@@ -263,7 +273,7 @@ class PlantServer:
 
     def _publish(self, k: int, y_wire: dict[str, float], u_cmd: np.ndarray, u_in: np.ndarray,
                  fresh: bool, latency_us: float | None, sent: bool, valid: int,
-                 gust: float, stick: float) -> None:
+                 gust: float, stick: float, wake_err_us: float | None = None) -> None:
         pos = self.dyn.surface_pos_deg
         rate = self.dyn.surface_rate_deg_s
         counters = self.link.counters()
@@ -275,7 +285,8 @@ class PlantServer:
             "u_rate": {s: float(rate[i]) for i, s in enumerate(SURFACES)},
             "u_in": {s: float(u_in[i]) for i, s in enumerate(SURFACES)},
             "ctrl": dict(self.ctrl),
-            "link": {"cmd_fresh": fresh, "cmd_latency_us": latency_us, "sensor_sent": sent,
+            "link": {"cmd_fresh": fresh, "cmd_latency_us": latency_us,
+                     "wake_err_us": wake_err_us, "sensor_sent": sent,
                      "sensor_valid": valid, "rx_errors": int(sum(counters.values())),
                      **counters},
             "fault": {"active": sum(1 for a in self.active if a.on(k)),
@@ -471,12 +482,16 @@ class PlantServer:
             y, valid = self._sensor_faults(k, self._sense())
             silent, err_frames = self._bus(k)
             tick_start = t0 + k * DT
+            wake_err_us = None
             if self.mode == "realtime":
                 now = time.monotonic()
                 if now < tick_start:
                     time.sleep(tick_start - now)
+                    now = time.monotonic()
                 elif now - tick_start > DT:
-                    self.stats.overruns += 1
+                    self.stats.overruns += 1          # the tick began a period late or more
+                wake_err_us = (now - tick_start) * 1e6
+                self.stats.wake_err_us.append(wake_err_us)
             if err_frames:
                 self._error_frames(k, err_frames)
             sent_ns = time.monotonic_ns()
@@ -543,7 +558,7 @@ class PlantServer:
             if self.fcs:
                 u_in = u_in + self.dyn.fcs_step(stick)   # the existing FCS, in parallel
             self._publish(k, y_wire, u, u_in, got is not None, latency, not silent, valid,
-                          gust, stick)
+                          gust, stick, wake_err_us)
             self.dyn.step(u_in, gust_mps=gust)
             if lost_at is not None and k - lost_at >= grace:
                 reason = "controller_lost"
@@ -573,6 +588,8 @@ class PlantServer:
             "latency_us_p50": float(np.nanpercentile(lat, 50)),
             "latency_us_p99": float(np.nanpercentile(lat, 99)),
             "latency_us_max": float(np.nanmax(lat)),
+            # realtime: how late each tick began (exact percentiles over the run)
+            **_percentiles("wake_err_us", self.stats.wake_err_us),
             "link_counters": self.link.counters(),
             "gcs": None if self.gcs is None else {
                 "statuses": self.gcs.statuses, "heartbeats": self.gcs.heartbeats,

@@ -124,3 +124,18 @@ def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
     # and the host's other load)
     assert 3 <= tm["lost_samples_max"] <= round(stall_s / 0.0125) + 80, tm
     assert round(summary["metrics"]["duration_s"] / 0.0125) == 640
+    # both sides' timing is in the summary: the plant's tick lateness (exact percentiles,
+    # per sample in timing.csv) and the controller's own account (its stop line)
+    assert 0.0 <= tm["wake_err_us_p50"] <= tm["wake_err_us_p99"] <= tm["wake_err_us_max"], tm
+    ctrl = tm["controller"]
+    assert ctrl is not None and ctrl["reason"] == "signal" and ctrl["steps"] > 500, ctrl
+    for key in ("deadline_misses", "ticks_skipped", "stale", "sensor_timeouts", "counter_errors"):
+        assert isinstance(ctrl[key], int) and ctrl[key] >= 0, (key, ctrl)
+    assert ctrl["wake_err_us_p50"] <= ctrl["wake_err_us_p99"] <= ctrl["wake_err_us_max"], ctrl
+    # the stalled controller's own clock saw the stall: its longest wake-up is the stall
+    # (it cannot wake while stopped), past the 4.096 ms where the histogram saturated before
+    assert ctrl["wake_err_us_max"] >= 0.5 * stall_s * 1e6, ctrl
+    timing = (out / "timing.csv").read_text().splitlines()
+    head = timing[0].split(",")
+    late = [float(r.split(",")[head.index("link.wake_err_us")]) for r in timing[1:]]
+    assert len(late) == 640 and max(late) == pytest.approx(tm["wake_err_us_max"])
