@@ -52,6 +52,9 @@ class PlantConfig(_Strict):
     run_id: str
     zenoh_connect: str
     """The recorder's Zenoh endpoint, ``tcp/127.0.0.1:PORT``."""
+    telemetry_key_file: str | None = None
+    """The run's telemetry key (ase_wire.telemetry.write_key_file, mode 0600): every message
+    is tagged with it, and the recorder records only tagged ones. None: untagged."""
     link: Annotated[CanLinkConfig | MavlinkLinkConfig, Field(discriminator="kind")]
     initial_modal_m: list[Finite] = []
     """Initial wing-tip LE displacement (m) of each structural mode."""

@@ -13,17 +13,30 @@ connects.  Publishers are RELIABLE with congestion control BLOCK, so a slow
 recorder slows the publisher down instead of losing samples.
 
 Payloads are strict JSON (RFC 8259): non-finite floats are sent as ``null``.
+
+Authentication: the recorder listens on loopback, where any local process can connect and
+publish under a run's keys (the run id is in the world-readable plant_config.json). With a
+per-run key (32 random bytes in a file only the run's user can read: :func:`write_key_file`)
+every message carries, as its Zenoh attachment, the HMAC-SHA256 of its key expression and
+payload (:func:`message_tag`); a recorder given the key records only messages whose tag
+verifies and counts the others. It is not encryption: anyone on the host who can connect
+reads the telemetry; only the plant holding the key can write the run's record.
 """
 
 from __future__ import annotations
 
+import hashlib
+import hmac
 import json
 import logging
 import math
+import os
 import re
+import secrets
 import socket
 import time
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any, Literal
 
 import zenoh
@@ -174,6 +187,46 @@ def counter_of(obj: dict[str, Any]) -> int:
 # --------------------------------------------------------------------------- publisher
 
 
+KEY_BYTES = 32
+
+
+def new_key() -> bytes:
+    """A run's telemetry key: 32 bytes from the OS's CSPRNG."""
+    return secrets.token_bytes(KEY_BYTES)
+
+
+def write_key_file(path: str | Path, key: bytes) -> None:
+    """The key as 64 hex digits in a new file of mode 0600 (refuses an existing file: a
+    planted file could be world-readable or a link)."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o600)
+    with os.fdopen(fd, "w", encoding="ascii") as fh:
+        fh.write(key.hex() + "\n")
+
+
+def read_key_file(path: str | Path) -> bytes:
+    """The key of write_key_file; TelemetryError if unreadable, malformed, or readable by
+    others than its owner."""
+    p = Path(path)
+    try:
+        mode = p.stat().st_mode
+        text = p.read_text(encoding="ascii").strip()
+        key = bytes.fromhex(text)
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise TelemetryError(f"telemetry key file {p}: {exc}") from exc
+    if mode & 0o077:
+        raise TelemetryError(f"telemetry key file {p}: mode {mode & 0o777:o}, readable by "
+                             "others (must be 0600)")
+    if len(key) != KEY_BYTES:
+        raise TelemetryError(f"telemetry key file {p}: {len(key)} bytes, not {KEY_BYTES}")
+    return key
+
+
+def message_tag(key: bytes, key_expr: str, data: bytes) -> bytes:
+    """HMAC-SHA256 over the key expression and the payload: a tag from one stream or run
+    does not verify on another."""
+    return hmac.new(key, key_expr.encode() + b"\0" + data, hashlib.sha256).digest()
+
+
 def _matching(pub: zenoh.Publisher) -> bool:
     # zenoh 1.x returns a MatchingStatus object here (the stub says bool)
     status: Any = pub.matching_status
@@ -186,7 +239,8 @@ class TelemetryPublisher:
     The constructor waits up to ``match_timeout_s`` for the recorder's subscription to
     reach this session, so the first samples are not published into the void; it raises
     :class:`TelemetryError` if none arrives (``match_timeout_s=0`` skips the wait).
-    ``put`` blocks rather than drops when the link is congested.
+    ``put`` blocks rather than drops when the link is congested. With ``key`` every
+    message is tagged (module docs, Authentication).
     """
 
     def __init__(
@@ -196,10 +250,13 @@ class TelemetryPublisher:
         *,
         match_timeout_s: float = 5.0,
         mode: Literal["peer", "client"] = "peer",
+        key: bytes | None = None,
     ) -> None:
         self.run_id = check_run_id(run_id)
         self.endpoint = check_endpoint(connect_endpoint)
         self.samples_sent = 0
+        self._key = key
+        self._keys = {kind: key_expr(run_id, kind) for kind in KINDS}
         self._closed = False
         try:
             self._session = zenoh.open(zenoh_config(None, [self.endpoint], mode=mode))
@@ -236,7 +293,11 @@ class TelemetryPublisher:
     def _put(self, kind: Kind, payload: Mapping[str, Any]) -> None:
         if self._closed:
             raise TelemetryError(f"telemetry publisher of run {self.run_id!r} is closed")
-        self._pubs[kind].put(encode_payload(payload))
+        data = encode_payload(payload)
+        if self._key is None:
+            self._pubs[kind].put(data)
+        else:
+            self._pubs[kind].put(data, attachment=message_tag(self._key, self._keys[kind], data))
 
     def sample(self, payload: Mapping[str, Any]) -> None:
         """Publish one plant-step sample (see the module docs for its fields)."""

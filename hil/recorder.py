@@ -7,6 +7,8 @@ counts what arrives and writes it to ``recording.mcap``.
 
 from __future__ import annotations
 
+import hashlib
+import hmac
 import json
 import logging
 import queue
@@ -31,6 +33,7 @@ from ase_wire.telemetry import (
     check_run_id,
     counter_of,
     decode_payload,
+    message_tag,
     plant_time_of,
     run_selector,
     zenoh_config,
@@ -48,12 +51,17 @@ class RecorderStats:
     and ``last`` is the highest k received, or ``base + end.samples - 1`` if the end
     message says more samples were sent.  ``gaps`` lists those as inclusive ranges.
     A late sample fills its gap (and counts in ``out_of_order``); a repeated k counts
-    in ``duplicates`` and not again in ``samples``.
+    in ``duplicates`` and not again in ``samples``, and in ``conflicts`` too when its bytes
+    differ from the first copy's (the record of that sample cannot be trusted: the runner
+    fails the run). ``unauthenticated`` counts messages refused for a missing or wrong tag
+    (a recorder given the run's key); they are kept on ``/invalid``, not recorded.
     """
 
     samples: int
     events: int
     duplicates: int
+    conflicts: int
+    unauthenticated: int
     out_of_order: int
     missing: int
     gaps: tuple[tuple[int, int], ...]
@@ -95,8 +103,10 @@ class TelemetryRecorder:
         first_k: int | None = 0,
         chunk_size: int = 64 * 1024,
         mode: Literal["peer", "client"] = "peer",
+        key: bytes | None = None,
     ) -> None:
         self.run_id = check_run_id(run_id)
+        self._key = key
         self.endpoint = check_endpoint(listen_endpoint)
         self.path = Path(mcap_path)
         self._first_k = first_k
@@ -104,10 +114,12 @@ class TelemetryRecorder:
         self._queue: queue.SimpleQueue[Any] = queue.SimpleQueue()
         self._end_event = threading.Event()
         self._end: dict[str, Any] | None = None
-        self._seen: set[int] = set()
+        self._seen: dict[int, bytes] = {}    # k -> digest of its first copy
         self._max_k: int | None = None
         self._events = 0
         self._dups = 0
+        self._conflicts = 0
+        self._unauth = 0
         self._ooo = 0
         self._invalid = 0
         self._write_errors: list[str] = []
@@ -146,7 +158,9 @@ class TelemetryRecorder:
 
     # Zenoh thread: never blocks, never raises.
     def _on_sample(self, sample: zenoh.Sample) -> None:
-        self._queue.put((time.time_ns(), str(sample.key_expr), sample.payload.to_bytes()))
+        att = sample.attachment
+        self._queue.put((time.time_ns(), str(sample.key_expr), sample.payload.to_bytes(),
+                         None if att is None else att.to_bytes()))
 
     def _run_writer(self) -> None:
         while True:
@@ -183,9 +197,16 @@ class TelemetryRecorder:
         except Exception as exc:  # disk full, closed file, ...: keep the valid prefix
             self._fail(f"{topic} message: {type(exc).__name__}: {exc}")
 
-    def _handle(self, recv_ns: int, key: str, data: bytes) -> None:
+    def _handle(self, recv_ns: int, key: str, data: bytes, tag: bytes | None = None) -> None:
         prefix = f"{KEY_PREFIX}/{self.run_id}/"
         kind = key[len(prefix) :] if key.startswith(prefix) else ""
+        if self._key is not None and (
+                tag is None or not hmac.compare_digest(tag, message_tag(self._key, key, data))):
+            with self._lock:
+                self._unauth += 1
+            self._keep_invalid(recv_ns, key, data, "unauthenticated: " + (
+                "no tag" if tag is None else "the tag does not verify"))
+            return
         try:
             if kind not in KINDS:
                 raise ValueError(f"unknown telemetry key {key!r}")
@@ -195,29 +216,37 @@ class TelemetryRecorder:
         except (ValueError, RecursionError) as exc:  # UnicodeDecodeError is a ValueError
             with self._lock:
                 self._invalid += 1
-            raw = data[:_RAW_KEEP].decode("utf-8", errors="replace")
-            body = json.dumps({"key": key, "error": str(exc), "raw": raw}).encode()
-            self._write("/invalid", self._last_log_ns, recv_ns, body)
+            self._keep_invalid(recv_ns, key, data, str(exc))
             return
         log_ns = max(0, round(t * 1e9))
         self._last_log_ns = log_ns
         self._write(f"/{kind}", log_ns, recv_ns, data, k)
         with self._lock:
             if kind == "sample":
-                self._count_sample(k)
+                self._count_sample(k, data)
             elif kind == "event":
                 self._events += 1
             elif self._end is None:
                 self._end = obj
                 self._end_event.set()
 
-    def _count_sample(self, k: int) -> None:
-        if k in self._seen:
+    def _keep_invalid(self, recv_ns: int, key: str, data: bytes, why: str) -> None:
+        """What is not recorded is still kept, on /invalid, with the reason."""
+        raw = data[:_RAW_KEEP].decode("utf-8", errors="replace")
+        body = json.dumps({"key": key, "error": why, "raw": raw}).encode()
+        self._write("/invalid", self._last_log_ns, recv_ns, body)
+
+    def _count_sample(self, k: int, data: bytes) -> None:
+        digest = hashlib.sha256(data).digest()
+        first = self._seen.get(k)
+        if first is not None:
             self._dups += 1
+            if first != digest:
+                self._conflicts += 1
             return
         if self._max_k is not None and k < self._max_k:
             self._ooo += 1
-        self._seen.add(k)
+        self._seen[k] = digest
         if self._max_k is None or k > self._max_k:
             if self._max_k is not None and k > self._max_k + 1:
                 log.debug("run %s: sample gap %d..%d", self.run_id, self._max_k + 1, k - 1)
@@ -247,6 +276,8 @@ class TelemetryRecorder:
                 samples=len(seen),
                 events=self._events,
                 duplicates=self._dups,
+                conflicts=self._conflicts,
+                unauthenticated=self._unauth,
                 out_of_order=self._ooo,
                 missing=sum(b - a + 1 for a, b in gaps),
                 gaps=tuple(gaps),

@@ -25,6 +25,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import uuid
 from collections.abc import Callable, Mapping, Sequence
@@ -36,7 +37,7 @@ import numpy as np
 
 from ase_wire.names import DT
 from ase_wire.plant_config import CanLinkConfig, GroundStationConfig, MavlinkLinkConfig, PlantConfig
-from ase_wire.telemetry import tcp_endpoint
+from ase_wire.telemetry import new_key, tcp_endpoint, write_key_file
 from hil import vmlane
 from hil.controller_process import (
     ControllerError,
@@ -183,8 +184,13 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         cmd += ["--plant-peer", f"127.0.0.1:{plant_port}"]
     for name, value in sorted(scn.controller.params.items()):
         cmd += ["--param", f"{name}={value:g}"]
+    # The run's telemetry key, in a folder of its own only this user can enter (mkdtemp:
+    # 0700), never in the run's world-readable outputs; removed when the run ends.
+    key_dir = Path(tempfile.mkdtemp(prefix="ase-hil-key-"))
+    key = new_key()
+    write_key_file(key_dir / "telemetry.key", key)
     try:
-        recorder = TelemetryRecorder(run_id, tcp_endpoint(zport), mcap_path)
+        recorder = TelemetryRecorder(run_id, tcp_endpoint(zport), mcap_path, key=key)
         ctrl_log = out / "controller.log"
         ctrl = ControllerProcess(cmd, ctrl_log)
         proc = ctrl.start()
@@ -201,6 +207,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             initial_modal_m=scn.initial.modal_amplitude_m,
             initial_critical_m=scn.initial.critical_mode_m, mode=mode, fcs=scn.plant.fcs,
             run_id=run_id, zenoh_connect=tcp_endpoint(zport),
+            telemetry_key_file=str(key_dir / "telemetry.key"),
             lockstep_timeout_s=2.0 * slow, controller_lost_grace_s=0.5,
             status_wait_s=0.05 * slow, slow_factor=slow,
             link=(CanLinkConfig(iface=opts.iface) if link == "can" else
@@ -249,6 +256,11 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         rig_child.close()
         stats = recorder.close() if recorder is not None else None
         lease.release()
+        shutil.rmtree(key_dir, ignore_errors=True)
+    if stats is not None and stats.conflicts and failure is None:
+        failure = (f"the recording holds {stats.conflicts} sample(s) received twice with "
+                   "different contents: which copy flew cannot be told, so the run is not "
+                   "judged")
     if opts.progress is not None:
         opts.progress(phase, 1.0)
     samples, events, end = read_mcap(mcap_path)

@@ -62,7 +62,7 @@ from ase_wire.names import (
 )
 from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
 from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
-from ase_wire.telemetry import TelemetryPublisher
+from ase_wire.telemetry import TelemetryError, TelemetryPublisher, read_key_file
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
 
@@ -187,7 +187,9 @@ class PlantServer:
         self.events = self._parse_events(cfg.events)
         self.pending = list(self.events)
         self.active: list[Active] = []
-        self.tel = TelemetryPublisher(cfg.run_id, cfg.zenoh_connect)
+        self.tel = TelemetryPublisher(
+            cfg.run_id, cfg.zenoh_connect,
+            key=None if cfg.telemetry_key_file is None else read_key_file(cfg.telemetry_key_file))
         self.link = _make_link(cfg)
         self.gcs: GroundStation | None = None
         if cfg.gcs is not None:
@@ -619,6 +621,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except (OSError, ValueError, KeyError) as exc:
         print(f"plant_server: bad configuration {args[0]}: {exc}", file=sys.stderr)
+        return 2
+    except TelemetryError as exc:          # the key file, or no recorder listening
+        print(f"plant_server: {exc}", file=sys.stderr)
         return 2
     try:
         return server.run()

@@ -139,3 +139,37 @@ def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
     head = timing[0].split(",")
     late = [float(r.split(",")[head.index("link.wake_err_us")]) for r in timing[1:]]
     assert len(late) == 640 and max(late) == pytest.approx(tm["wake_err_us_max"])
+
+
+def test_injected_telemetry_does_not_enter_the_record(tmp_path: Path) -> None:
+    """A local process read the run id from plant_config.json, connected to the recorder
+    and published 100 future samples of 50 g: the recorder kept the first copy of each k,
+    so they replaced the genuine ones and flipped the verdict. Now every genuine message
+    carries the run key's tag: the forged ones are refused and counted, the run is judged
+    on what the plant sent."""
+    from ase_wire.telemetry import TelemetryPublisher
+
+    out = tmp_path / "run"
+    proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
+                             "--link", "mavlink", "--mode", "realtime", "--no-reference",
+                             "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    cfg_path = out / "plant_config.json"
+    deadline = time.monotonic() + 60
+    while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.02)
+    cfg = json.loads(cfg_path.read_text())
+    key_file = Path(cfg["telemetry_key_file"])
+    assert key_file.stat().st_mode & 0o777 == 0o600 and key_file.parent != out
+    with TelemetryPublisher(cfg["run_id"], cfg["zenoh_connect"]) as forger:
+        for k in range(400, 500):                  # ahead of the plant (realtime, t < 5 s)
+            forger.sample({"k": k, "t": k / 80, "y": {"tip_accel_le": 50.0,
+                                                      "tip_accel_te": 50.0}})
+    stdout, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 0, stdout[-3000:]
+    summary = json.loads((out / "summary.json").read_text())
+    rec = summary["timing"]["recorder"]
+    assert rec["unauthenticated"] == 100 and rec["samples"] == 640, rec
+    assert rec["conflicts"] == 0 and rec["duplicates"] == 0, rec
+    assert summary["metrics"]["max_tip_accel_g"] < 10.0
+    assert not key_file.exists()                   # the key is gone with the run

@@ -20,8 +20,12 @@ from ase_wire.telemetry import (
     TelemetryPublisher,
     free_tcp_port,
     key_expr,
+    message_tag,
+    new_key,
+    read_key_file,
     run_selector,
     tcp_endpoint,
+    write_key_file,
     zenoh_config,
 )
 from hil.recorder import TelemetryRecorder, read_mcap
@@ -298,3 +302,73 @@ def test_recording_survives_publisher_sigkill(tmp_path: Path, endpoint: str) -> 
     samples, events, end = read_mcap(path)
     assert [s["k"] for s in samples] == list(range(stats.samples))
     assert events == [] and end is None
+
+
+def test_a_keyed_recorder_records_only_the_plants_tagged_messages(tmp_path: Path,
+                                                                  endpoint: str) -> None:
+    """Any loopback client could publish under a run's keys (the run id is in the world-
+    readable plant_config.json); with the run's key only tagged messages are recorded.
+    Untagged and wrongly tagged ones are counted and kept on /invalid, and a tag made for
+    one stream does not verify on another."""
+    key = new_key()
+    path = tmp_path / "keyed.mcap"
+    with TelemetryRecorder("keyed", endpoint, path, key=key) as rec:
+        with TelemetryPublisher("keyed", endpoint) as stranger, \
+                TelemetryPublisher("keyed", endpoint, key=new_key()) as guesser, \
+                TelemetryPublisher("keyed", endpoint, key=key) as plant:
+            for k in range(100, 110):               # future samples, before the genuine ones
+                forged = make_sample(k)
+                forged["y"]["tip_accel_le"] = 999.0
+                stranger.sample(forged)
+                guesser.sample(forged)
+            for k in range(120):
+                plant.sample(make_sample(k))
+            plant.end({"k": 119, "t": 119 / 80, "reason": "duration", "samples": 120})
+            assert rec.wait_end(5.0) is not None
+        stats = rec.close()
+    assert stats.unauthenticated == 20 and stats.invalid == 0
+    assert stats.samples == 120 and stats.duplicates == 0 and stats.conflicts == 0
+    samples, _, _ = read_mcap(path)
+    assert [s["k"] for s in samples] == list(range(120))
+    assert all(s["y"]["tip_accel_le"] == 0.5 * s["k"] for s in samples)
+    with path.open("rb") as f:
+        kept = [json.loads(m.data) for _, ch, m in make_reader(f).iter_messages()
+                if ch.topic == "/invalid"]
+    assert len(kept) == 20
+    assert {x["error"] for x in kept} == {"unauthenticated: no tag",
+                                          "unauthenticated: the tag does not verify"}
+    good = make_sample(1)
+    data = json.dumps(good).encode()
+    assert message_tag(key, key_expr("keyed", "sample"), data) != \
+        message_tag(key, key_expr("keyed", "event"), data)
+
+
+def test_a_duplicate_that_disagrees_is_a_conflict(tmp_path: Path, endpoint: str) -> None:
+    with TelemetryRecorder("dup", endpoint, tmp_path / "d.mcap") as rec:
+        with TelemetryPublisher("dup", endpoint) as pub:
+            for k in range(10):
+                pub.sample(make_sample(k))
+            pub.sample(make_sample(3))               # the same bytes again: a duplicate
+            other = make_sample(5)
+            other["y"]["tip_accel_le"] = 9.0
+            pub.sample(other)                        # different bytes: a conflict
+            pub.end({"k": 9, "t": 9 / 80, "reason": "duration", "samples": 10})
+            assert rec.wait_end(5.0) is not None
+        stats = rec.close()
+    assert stats.duplicates == 2 and stats.conflicts == 1 and stats.samples == 10
+
+
+def test_the_key_file_is_private_and_checked(tmp_path: Path) -> None:
+    key = new_key()
+    p = tmp_path / "k"
+    write_key_file(p, key)
+    assert p.stat().st_mode & 0o777 == 0o600 and read_key_file(p) == key
+    with pytest.raises(FileExistsError):
+        write_key_file(p, key)                       # never over a planted file
+    p.chmod(0o644)
+    with pytest.raises(TelemetryError, match="readable by others"):
+        read_key_file(p)
+    short = tmp_path / "short"
+    write_key_file(short, b"\x01" * 8)
+    with pytest.raises(TelemetryError, match="8 bytes"):
+        read_key_file(short)
