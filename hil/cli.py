@@ -1,7 +1,7 @@
 """The `hil` command line.
 
     hil run SCENARIO.toml [--link can|mavlink] [--mode lockstep|realtime] [--open-loop]
-            [--seed N] [--out DIR [--force]] [--no-reference]
+            [--seed N] [--out DIR [--force]] [--no-reference] [--live [PORT]]
     hil flutter WING.toml [--json] [--plot FILE]
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
@@ -28,6 +28,7 @@ from rich.table import Table
 
 from hil import suite
 from hil.campaign import cli as campaign_cli
+from hil.live import LiveView
 from hil.run import (
     ROOT,
     OutDirError,
@@ -134,6 +135,20 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
         except OutDirError as exc:
             print(f"hil run: {exc}", file=sys.stderr)
             return 2
+    if ns.live is not None:
+        if needs_vm(link):
+            print("hil run: --live: the can lane runs inside a VM on this host, whose ports "
+                  "the host cannot reach; fly --link mavlink to watch it live", file=sys.stderr)
+            return 2
+        try:
+            opts.live = LiveView(ns.live)
+        except Exception as exc:        # foxglove-sdk raises its own error for a taken port
+            print(f"hil run: --live {ns.live}: cannot serve on 127.0.0.1:{ns.live}: {exc}",
+                  file=sys.stderr)
+            return 2
+        print(f"live view: {opts.live.url} (Foxglove: Open connection, Foxglove WebSocket; "
+              "channels /closed_loop/sample, /closed_loop/controller, ...)", file=sys.stderr,
+              flush=True)
     try:
         if needs_vm(link):
             # Only the repository is shared with the VM: run there, then copy to --out.
@@ -156,6 +171,9 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
     except RigError as exc:
         print(f"hil run: rig failure: {exc}", file=sys.stderr)
         return 2
+    finally:
+        if opts.live is not None:
+            opts.live.close()
     # inside the VM the outputs are copied to their final folder afterwards: the host says
     # where the report is, last
     print_summary(res.summary, res.out, report=ns.report_path_as is None)
@@ -181,6 +199,10 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--iface", default="vcan0")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
+    r.add_argument("--live", nargs="?", const=8765, type=int, metavar="PORT",
+                   help="serve the run's telemetry live as a Foxglove WebSocket server on "
+                        "127.0.0.1:PORT (default 8765; 0: any free port, printed); see "
+                        "hil/live.py for the channels")
     r.add_argument("--report-path-as", help=argparse.SUPPRESS)   # the VM lane's final folder
     suite.add_parser(sub)
     campaign_cli.add_parser(sub)

@@ -14,6 +14,7 @@ import logging
 import queue
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import IO, Any, Literal
@@ -89,6 +90,9 @@ class TelemetryRecorder:
     error stops writing (counting goes on) so what was written stays a valid prefix;
     :meth:`close` always finishes the file.
 
+    ``sink`` (the live view) is called with each recorded message after it is written, on
+    the writer thread; it must not block (hil/live.py only queues).
+
     Channels ``/sample``, ``/event``, ``/end`` (and ``/invalid`` for malformed input),
     JSON message encoding with a jsonschema schema each; ``log_time`` = plant time
     ``t`` in ns, ``publish_time`` = receive wall time in ns, ``sequence`` = ``k``.
@@ -104,9 +108,11 @@ class TelemetryRecorder:
         chunk_size: int = 64 * 1024,
         mode: Literal["peer", "client"] = "peer",
         key: bytes | None = None,
+        sink: Callable[[str, int, bytes, dict[str, Any]], None] | None = None,
     ) -> None:
         self.run_id = check_run_id(run_id)
         self._key = key
+        self._sink = sink      # e.g. the live view (hil/live.py): each recorded message
         self.endpoint = check_endpoint(listen_endpoint)
         self.path = Path(mcap_path)
         self._first_k = first_k
@@ -221,6 +227,8 @@ class TelemetryRecorder:
         log_ns = max(0, round(t * 1e9))
         self._last_log_ns = log_ns
         self._write(f"/{kind}", log_ns, recv_ns, data, k)
+        if self._sink is not None:
+            self._sink(f"/{kind}", log_ns, data, obj)
         with self._lock:
             if kind == "sample":
                 self._count_sample(k, data)

@@ -49,6 +49,7 @@ from hil.controller_process import (
     tail,
 )
 from hil.judge import compute_metrics, judge, rbf_baseline_series
+from hil.live import LiveView
 from hil.ports import PortLease, PortLeaseError
 from hil.recorder import TelemetryRecorder, read_mcap
 from hil.report import key_instants, write_plots, write_report_html
@@ -124,6 +125,7 @@ class RunOptions:
     events: Sequence[Mapping[str, Any]] | None = None  # appended to the timeline
     case: str | None = None                           # fly this plant (name or case file)
     progress: Progress | None = None
+    live: LiveView | None = None                      # serve the telemetry live (--live)
 
 
 @dataclass
@@ -190,7 +192,10 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     key = new_key()
     write_key_file(key_dir / "telemetry.key", key)
     try:
-        recorder = TelemetryRecorder(run_id, tcp_endpoint(zport), mcap_path, key=key)
+        recorder = TelemetryRecorder(
+            run_id, tcp_endpoint(zport), mcap_path, key=key,
+            sink=None if opts.live is None else opts.live.sink(
+                "open_loop" if open_loop else "closed_loop"))
         ctrl_log = out / "controller.log"
         ctrl = ControllerProcess(cmd, ctrl_log)
         proc = ctrl.start()
