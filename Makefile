@@ -12,6 +12,9 @@ APT_PACKAGES := gcc libc6-dev make cmake python3-venv can-utils iproute2 kmod \
                 qemu-system-x86 linux-image-amd64 busybox-static
 APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
                      gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+# The report in a real browser (tests/test_report_browser.py). Without its recommends: they
+# would bring avahi-daemon (multicast DNS) and a desktop's worth of packages.
+APT_TEST_NORECOMMENDS := chromium-headless-shell
 STAMP := build/.stamps
 
 .PHONY: all setup deps deps-test venv build generate check-generated check-models test test-c test-py test-vm demo clean \
@@ -28,13 +31,14 @@ define apt_install
 	if [ -n "$$missing" ]; then \
 	  echo "installing Debian packages:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
-	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(2) $$missing >/dev/null; \
 	fi
 endef
 deps: | $(STAMP)
 	$(call apt_install,$(APT_PACKAGES))
 deps-test: deps
 	$(call apt_install,$(APT_TEST_PACKAGES))
+	$(call apt_install,$(APT_TEST_NORECOMMENDS),--no-install-recommends)
 
 $(STAMP)/venv: pyproject.toml constraints.txt | $(STAMP)
 	@test -x $(PY) || python3 -m venv $(VENV) || { apt-get install -y -qq python3-venv && python3 -m venv $(VENV); }
@@ -98,7 +102,7 @@ test-c: build
 # Two workers (pytest-xdist), a test file per worker (module fixtures built once): the lockstep
 # scenario runs judge plant time, never wall time, so they do not care who shares the cores.
 PYTEST_WORKERS ?= 2
-test-py: build
+test-py: build deps-test
 	$(VENV)/bin/ruff check ase_wire plant_server rac hil tests tools bench
 	$(VENV)/bin/pytest -q -m "not vm" -n $(PYTEST_WORKERS) --dist loadfile
 
@@ -189,7 +193,7 @@ test: check-generated test-c test-c-quality test-py test-vm firmware-test
 demo: build
 	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="
 	$(HIL) run scenarios/lco_case1.toml --link can --mode lockstep --out runs/demo_lco_case1 \
-	  --force
+	  --force --capture-bus
 
 # --- benchmarks (issue 20, bench/README.md): measurements, not tests, and not part of `make
 # test`. Each benchmark script writes its section bench/results/<name>.md (and <name>.json with

@@ -2,6 +2,7 @@
 
     hil run SCENARIO.toml [--link can|mavlink] [--mode lockstep|realtime] [--open-loop]
             [--seed N] [--out DIR [--force]] [--no-reference] [--live [PORT]]
+            [--capture-bus]
     hil flutter WING.toml [--json] [--plot FILE]
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
@@ -122,6 +123,7 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
     opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
                       reference=not ns.no_reference, iface=ns.iface, case=ns.case,
+                      capture_bus=ns.capture_bus,
                       progress=PlantTimeProgress(scn.scenario.name, scn.scenario.duration_s))
     if ns.case:
         try:
@@ -135,6 +137,10 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
         except OutDirError as exc:
             print(f"hil run: {exc}", file=sys.stderr)
             return 2
+    if ns.capture_bus and link != "can":
+        print(f"hil run: --capture-bus records the CAN bus; this run's link is {link}",
+              file=sys.stderr)
+        return 2
     if ns.live is not None:
         if needs_vm(link):
             print("hil run: --live: the can lane runs inside a VM on this host, whose ports "
@@ -203,6 +209,9 @@ def main(argv: list[str] | None = None) -> int:
                    help="serve the run's telemetry live as a Foxglove WebSocket server on "
                         "127.0.0.1:PORT (default 8765; 0: any free port, printed); see "
                         "hil/live.py for the channels")
+    r.add_argument("--capture-bus", action="store_true",
+                   help="the can lane: record the bus with `candump -L` into candump.log "
+                        "(decode: cantools decode contracts/ase_hil.dbc < candump.log)")
     r.add_argument("--report-path-as", help=argparse.SUPPRESS)   # the VM lane's final folder
     suite.add_parser(sub)
     campaign_cli.add_parser(sub)

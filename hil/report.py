@@ -376,6 +376,20 @@ def fmt_value(x: Any) -> str:
     return str(x)
 
 
+CONTROLLER_TIMING = ("steps", "deadline_misses", "ticks_skipped", "wake_err_us_p50",
+                     "wake_err_us_p99", "wake_err_us_max", "step_us_p50", "step_us_p99",
+                     "step_us_max", "sensor_timeouts", "stale", "counter_errors", "crc_errors",
+                     "foreign_sensor", "param_sets", "param_refused")
+"""What the report shows of the controller's stop line (summary.json keeps all of it)."""
+
+
+def _report_timing(timing: dict[str, Any]) -> dict[str, Any]:
+    ctrl = timing.get("controller")
+    if not isinstance(ctrl, dict):
+        return timing
+    return {**timing, "controller": {k: ctrl[k] for k in CONTROLLER_TIMING if k in ctrl}}
+
+
 def _flatten(d: Mapping[str, Any], prefix: str = "") -> list[tuple[str, Any]]:
     out: list[tuple[str, Any]] = []
     for k, v in d.items():
@@ -496,7 +510,7 @@ def write_report_html(
 <h2>Plots</h2>
 {_figures(plots, out.parent)}
 <h2>Timing</h2>
-{_kv_table(_flatten(summary.get("timing") or {}), ("statistic", "value"))}
+{_kv_table(_flatten(_report_timing(summary.get("timing") or {})), ("statistic", "value"))}
 <h2>Settings</h2>
 {_kv_table(_flatten(summary.get("settings") or {}), ("setting", "value"))}
 </body>

@@ -77,7 +77,8 @@ class OutDirError(ValueError):
 
 RUN_OUTPUTS: tuple[str, ...] = (
     "summary.json", "report.html", "plots", "recording.mcap", "timeseries.csv", "timing.csv",
-    "events.csv", "controller.log", "plant.log", "plant_config.json", "open_loop")
+    "events.csv", "controller.log", "plant.log", "plant_config.json", "open_loop",
+    "candump.log")
 """What a run writes into its folder (open_loop/ holds the reference run's own): what --force
 clears. tests/test_bad_input.py holds a run's folder to this list."""
 
@@ -126,6 +127,7 @@ class RunOptions:
     case: str | None = None                           # fly this plant (name or case file)
     progress: Progress | None = None
     live: LiveView | None = None                      # serve the telemetry live (--live)
+    capture_bus: bool = False       # the can lane: `candump -L` of the bus into candump.log
 
 
 @dataclass
@@ -152,6 +154,29 @@ def _say(opts: RunOptions, msg: str) -> None:
         print(msg, file=sys.stderr, flush=True)
 
 
+def start_candump(iface: str, path: Path, timeout_s: float) -> subprocess.Popen[bytes]:
+    """`candump -L IFACE > PATH` (can-utils' log format: ``(time) iface id#data``, which
+    canplayer replays and `cantools decode contracts/ase_hil.dbc` decodes), returned once
+    its CAN socket is open, so that the run's first frame is in the capture."""
+    exe = shutil.which("candump")
+    if exe is None:
+        raise RigError("--capture-bus needs candump (Debian package can-utils)")
+    with path.open("wb") as fh:
+        proc = subprocess.Popen([exe, "-L", iface], stdout=fh, stderr=subprocess.STDOUT)
+    deadline = time.monotonic() + timeout_s
+    fd_dir = Path(f"/proc/{proc.pid}/fd")
+    while time.monotonic() < deadline and proc.poll() is None:
+        try:
+            if any(os.readlink(fd).startswith("socket:") for fd in fd_dir.iterdir()):
+                return proc
+        except OSError:
+            pass
+        time.sleep(0.01)
+    stop(proc)
+    raise RigError(f"candump -L {iface} did not open its socket within {timeout_s:g} s: "
+                   f"{tail(path)}")
+
+
 def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str, Any]:
     """Fly one run into `out`; returns the raw results (samples, events, end, timing)."""
 
@@ -172,6 +197,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     recorder: TelemetryRecorder | None = None
     ctrl: ControllerProcess | None = None
     plant: subprocess.Popen[bytes] | None = None
+    candump: subprocess.Popen[bytes] | None = None
     failure: str | None = None
     rig_sock, rig_child = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     n_samples = max(1, round(scn.scenario.duration_s / DT))
@@ -222,6 +248,8 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             open_loop=open_loop, events=scn.plant_events())
         cfg_path = out / "plant_config.json"
         cfg.write(cfg_path)
+        if link == "can" and opts.capture_bus:
+            candump = start_candump(opts.iface, out / "candump.log", 10.0 * slow)
         plant_log = out / "plant.log"
         with plant_log.open("wb") as fh:
             plant = subprocess.Popen([sys.executable, "-m", "plant_server.server",
@@ -257,6 +285,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         stop(plant)
         if ctrl is not None:
             stop(ctrl.proc)
+        stop(candump)
         rig_sock.close()
         rig_child.close()
         stats = recorder.close() if recorder is not None else None

@@ -46,11 +46,12 @@ lines on stderr may be longer (the VM lane says it is still running every 10 s).
 
 
 def _run_like_the_demo(name: str, out: Path) -> tuple[int, list[str], list[tuple[float, str]]]:
-    """`hil run SCENARIO --link can --mode lockstep --out OUT`, as `make demo` runs it: its
+    """`hil run SCENARIO --link can --mode lockstep --out OUT --capture-bus`, as `make demo`
+    runs it: its
     exit code, its stdout lines and its stderr lines with the wall time each came at."""
     proc = subprocess.Popen([str(ROOT / ".venv" / "bin" / "hil"), "run",
                              str(ROOT / "scenarios" / f"{name}.toml"), "--link", "can",
-                             "--mode", "lockstep", "--out", str(out)],
+                             "--mode", "lockstep", "--out", str(out), "--capture-bus"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
     err: list[tuple[float, str]] = []
     out: list[str] = []
@@ -106,8 +107,57 @@ def test_report_case_over_vcan_as_the_demo_flies_it(name: str, tmp_path: Path) -
     assert t_sup is not None and round((t_sup - t_on) * 80) <= round(budget * 80), \
         (name, t_on, t_sup)
     assert int(ts["ctrl.case_id"][-1]) == case_id, name
+    _check_capture(out)                       # the standard tools read our wire
     open_ts = read_timeseries_csv(out / "open_loop" / "timeseries.csv")
     env_open = metrics.envelope(np.abs(open_ts["y.tip_accel_le"]), DT, 0.25)
     if name.startswith("lco"):
         assert 0.5 < metrics.lco_sustained(open_ts["t"], env_open,
                                            open_ts["t"][-1] - 2).mean < 5.0
+
+
+def _decoded_capture(path: Path) -> list[tuple[str, dict[str, float]]]:
+    """candump.log decoded by cantools' own command line with the contract's .dbc, as a
+    test engineer would: (message name, signals) per frame, in capture order."""
+    with path.open("rb") as fh:
+        res = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "cantools", "decode",
+                              "--single-line", str(ROOT / "contracts" / "ase_hil.dbc")],
+                             stdin=fh, capture_output=True, text=True, timeout=300, check=True)
+    frames = []
+    for line in res.stdout.splitlines():
+        if " :: " not in line or "(" not in line.split(" :: ", 1)[1]:
+            continue
+        body = line.split(" :: ", 1)[1]
+        name, _, sigs = body.partition("(")
+        vals = {}
+        for item in sigs.rstrip(")").split(", "):
+            key, _, val = item.partition(": ")
+            vals[key] = float(val.split()[0])
+        frames.append((name, vals))
+    return frames
+
+
+def _check_capture(out: Path) -> None:
+    """`candump -L vcan0` captured the run (--capture-bus, as the demo flies) and `cantools
+    decode contracts/ase_hil.dbc` decodes the capture into the values timeseries.csv holds:
+    every sample's wing-tip accelerations as sent, and every command as received."""
+    frames = _decoded_capture(out / "candump.log")
+    ts = read_timeseries_csv(out / "timeseries.csv")
+    n = len(ts["t"])
+    tips = [v for name, v in frames if name == "SENSOR_TIP"]
+    assert [int(v["SampleCounter"]) for v in tips] == list(range(n))
+    assert np.allclose([v["TipAccelLE"] for v in tips], ts["y.tip_accel_le"], rtol=0, atol=1e-9)
+    assert np.allclose([v["TipAccelTE"] for v in tips], ts["y.tip_accel_te"], rtol=0, atol=1e-9)
+    # each command echoes its sample's counter (8 bits); in lockstep it follows its sample
+    k = -1
+    cmds: dict[int, dict[str, float]] = {}
+    for name, v in frames:
+        if name == "SENSOR_TIP":
+            k = int(v["SampleCounter"])
+        elif name == "SURFACE_CMD" and k >= 0 and int(v["EchoCounter"]) == k % 256:
+            cmds.setdefault(k, v)
+    assert len(cmds) == n, (len(cmds), n)
+    for sig, col in (("AilCmd", "u_cmd.ail"), ("TefCmd", "u_cmd.tef"), ("IlefCmd", "u_cmd.ilef"),
+                     ("OlefCmd", "u_cmd.olef")):
+        got = np.array([cmds[i][sig] for i in range(n)])
+        assert np.allclose(got, ts[col], rtol=0, atol=1e-9), sig
+    assert np.abs([cmds[i]["AilCmd"] for i in range(n)]).max() > 1.0    # the loop acted
