@@ -156,8 +156,8 @@ def _check_capture(out: Path) -> None:
         elif name == "SURFACE_CMD" and k >= 0 and int(v["EchoCounter"]) == k % 256:
             cmds.setdefault(k, v)
     assert len(cmds) == n, (len(cmds), n)
-    for sig, col in (("AilCmd", "u_cmd.ail"), ("TefCmd", "u_cmd.tef"), ("IlefCmd", "u_cmd.ilef"),
-                     ("OlefCmd", "u_cmd.olef")):
+    for sig, col in (("AilCmd", "u.ail.cmd"), ("TefCmd", "u.tef.cmd"), ("IlefCmd", "u.ilef.cmd"),
+                     ("OlefCmd", "u.olef.cmd")):
         got = np.array([cmds[i][sig] for i in range(n)])
         assert np.allclose(got, ts[col], rtol=0, atol=1e-9), sig
     assert np.abs([cmds[i]["AilCmd"] for i in range(n)]).max() > 1.0    # the loop acted
