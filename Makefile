@@ -204,6 +204,7 @@ BENCH_REPEATS ?= 5
 .PHONY: bench
 bench: build
 	$(PY) bench/bench_core.py --repeats $(BENCH_REPEATS)
+	$(PY) bench/bench_loop.py --repeats $(BENCH_REPEATS)
 	$(PY) bench/bench_campaign.py
 	$(PY) bench/write_results.py
 

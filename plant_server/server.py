@@ -37,7 +37,9 @@ Exit codes: 0 normal end, 2 bad configuration, 3 controller lost, 1 internal err
 
 from __future__ import annotations
 
+import cProfile
 import json
+import os
 import socket
 import sys
 import time
@@ -609,6 +611,11 @@ class PlantServer:
         self.tel.close()
 
 
+ENV_PROFILE = "ASE_HIL_PLANT_PROFILE"
+"""If set, the plant's loop runs under cProfile and its stats go to this path
+(bench/bench_loop.py's breakdown of a sample's time; a profiled run is slower)."""
+
+
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 1:
@@ -626,7 +633,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"plant_server: {exc}", file=sys.stderr)
         return 2
     try:
-        return server.run()
+        prof_path = os.environ.get(ENV_PROFILE)
+        if not prof_path:
+            return server.run()
+        prof = cProfile.Profile()          # the loop only: no start-up, no imports
+        try:
+            return prof.runcall(server.run)
+        finally:
+            prof.dump_stats(prof_path)
     finally:
         server.close()
 

@@ -119,3 +119,26 @@ def test_raw_times_are_every_timed_step(bench: Path) -> None:
     assert len(r["step_ns"]) == 2 * r["steps"] and len(r["step_kinds"]) == r["steps"]
     assert r["kinds_stable"] and all(v > 0 for v in r["step_ns"])
     assert all(k & 1 for k in r["step_kinds"])  # bit 0: "all"
+
+
+def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> None:
+    """bench/bench_loop.py at smoke size (one 2 s lockstep and one realtime run over
+    MAVLink, one profiled): every figure is there and the breakdown covers the loop."""
+    res = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "bench/bench_loop.py",
+                          "--repeats", "1", "--realtime-repeats", "1", "--duration", "2",
+                          "--results-dir", str(tmp_path)], cwd=ROOT, capture_output=True,
+                         text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    doc = json.loads((tmp_path / "loop.json").read_text())
+    (run,) = doc["lockstep_mavlink"]
+    assert run["real_time_factor"] > 1.0 and run["latency_us_p50"] > 0
+    assert run["controller"]["steps"] >= 150          # 160 samples, less the engage's
+    (rt,) = doc["realtime_mavlink"]
+    assert rt["wake_err_us_p99"] is not None and abs(rt["real_time_factor"] - 1.0) < 0.1
+    split = doc["breakdown"]
+    assert all(-0.01 <= v <= 1.0 for v in split.values()), split
+    assert abs(sum(split.values()) - 1.0) < 1e-9
+    assert split["plant step (dynamics, friction, actuators, sensors)"] > 0.02
+    # the budgets it checks are either met or listed as missed, never silently skipped
+    assert isinstance(doc["misses"], list)
+    assert "| lockstep, mavlink |" in (tmp_path / "loop.md").read_text()

@@ -1,0 +1,181 @@
+"""The loop (issue 20 deliverable 3): lockstep real-time factor and sensor-to-command latency
+of a 10 s LCO case over MAVLink (and over vcan where the host has it), the realtime lane's
+latency and wake-up figures, and where a sample's time goes.
+
+    .venv/bin/python bench/bench_loop.py [--repeats 5] [--duration 10] [--realtime-repeats 2]
+
+Each run is `hil run` of scenarios/lco_case2.toml stretched to --duration seconds, closed loop
+only (--no-reference), its figures read from summary.json's timing (the plant measures the
+real-time factor over its loop and the latency from a sensor frame's send to the command that
+echoes it; the controller's step time and wake-up error come from its own stop line). min /
+median / max over the repeats. The breakdown is one more lockstep run with the plant under
+cProfile (ASE_HIL_PLANT_PROFILE, plant_server/server.py): its loop's self time by what the
+functions do, as fractions of the loop (a profiled run is slower; its split, not its total,
+is the figure). The can lane is
+measured only where vcan is native: inside the VM lane (TCG) timing is no figure.
+
+Budgets (DESIGN section 6 and issue 20): lockstep at least 100x real time; realtime p99
+latency at most 1 ms. Writes bench/results/loop.md and .json (bench/write_results.py).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pstats
+import statistics
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from write_results import machine_info, write_section
+
+ROOT = Path(__file__).resolve().parents[1]
+HIL = [sys.executable, "-m", "hil.cli"]
+SCENARIO = ROOT / "scenarios" / "lco_case2.toml"
+LOCKSTEP_RTF_MIN = 100.0
+REALTIME_P99_US_MAX = 1000.0
+
+# A sample's time on the plant side, by the loop's callees' cumulative time (they do not
+# nest in each other); what waits for the controller is select()'s own time inside them.
+STEP_PARTS = (("dynamics.py", "step"), ("server.py", "_sense"), ("dynamics.py", "fcs_step"))
+PUBLISH_PARTS = (("server.py", "_publish"),)
+SEND_PARTS = (("server.py", "_wire"),)
+RECEIVE_PARTS = (("plant_link.py", "poll"), ("ground_station.py", "wait_status"),
+                 ("ground_station.py", "drain"))
+
+
+def _scenario(tmp: Path, duration_s: float) -> Path:
+    text = SCENARIO.read_text().replace("duration_s = 8.0", f"duration_s = {duration_s:g}")
+    p = tmp / "lco_case2_bench.toml"
+    p.write_text(text)
+    return p
+
+
+def _run(scn: Path, out: Path, link: str, mode: str,
+         env: dict[str, str] | None = None) -> dict[str, Any]:
+    cmd = [*HIL, "run", str(scn), "--link", link, "--mode", mode, "--no-reference",
+           "--out", str(out), "--force"]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False,
+                       env={**os.environ, **(env or {})})
+    if p.returncode not in (0, 1):
+        raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}\n{p.stderr[-3000:]}")
+    return json.loads((out / "summary.json").read_text())["timing"]
+
+
+def _stats(values: list[float]) -> tuple[float, float, float]:
+    return min(values), statistics.median(values), max(values)
+
+
+def breakdown(prof: Path) -> tuple[dict[str, float], float]:
+    """Fractions of the plant loop's time (the profile holds the loop only: plant_server.server
+    runs PlantServer.run under cProfile) by what it does, and the loop's total (s)."""
+    raw: dict[tuple[str, int, str], tuple[Any, ...]] = pstats.Stats(str(prof)).stats  # type: ignore[attr-defined]
+
+    def cum(parts: tuple[tuple[str, str], ...]) -> float:
+        return sum(v[3] for (f, _l, fn), v in raw.items()
+                   if any(f.endswith(suffix) and fn == name for suffix, name in parts))
+
+    loop = cum((("server.py", "run"),))
+    wait = sum(v[2] for (f, _l, fn), v in raw.items() if f == "~" and "select.select" in fn)
+    split = {
+        "plant step (dynamics, friction, actuators, sensors)": cum(STEP_PARTS),
+        "telemetry publish (JSON, HMAC tag, Zenoh put)": cum(PUBLISH_PARTS),
+        "sensor frame encode and send": cum(SEND_PARTS),
+        "waiting for the controller's answer (select)": wait,
+        "command and status receive and decode": cum(RECEIVE_PARTS) - wait,
+    }
+    split["the rest of the loop (timeline, faults, bookkeeping)"] = loop - sum(split.values())
+    return {k: v / loop for k, v in split.items()}, loop
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--realtime-repeats", type=int, default=2)
+    ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--results-dir", type=Path, default=ROOT / "bench" / "results")
+    ns = ap.parse_args()
+    from hil.vmlane import host_has_vcan
+
+    links = ["mavlink", *(["can"] if host_has_vcan() else [])]
+    data: dict[str, Any] = {"duration_s": ns.duration, "repeats": ns.repeats,
+                            "machine": machine_info(("hil/", "plant_server/", "ase_wire/",
+                                                     "firmware_c/"))}
+    misses: list[str] = []
+    rows: list[str] = []
+    with tempfile.TemporaryDirectory() as td:
+        tmp = Path(td)
+        scn = _scenario(tmp, ns.duration)
+        for link in links:
+            runs = [_run(scn, tmp / f"{link}-{i}", link, "lockstep") for i in range(ns.repeats)]
+            rtf = _stats([r["real_time_factor"] for r in runs])
+            p50 = _stats([r["latency_us_p50"] for r in runs])
+            p99 = _stats([r["latency_us_p99"] for r in runs])
+            mx = _stats([r["latency_us_max"] for r in runs])
+            step = _stats([r["controller"]["step_us_p50"] for r in runs if r.get("controller")])
+            data[f"lockstep_{link}"] = runs
+            rows.append(f"| lockstep, {link} | {rtf[0]:.1f} / {rtf[1]:.1f} / {rtf[2]:.1f} | "
+                        f"{p50[1]:.0f} | {p99[1]:.0f} | {mx[1]:.0f} | {step[1]:.1f} | "
+                        f">= {LOCKSTEP_RTF_MIN:g}x |")
+            if rtf[1] < LOCKSTEP_RTF_MIN:
+                misses.append(f"lockstep over {link}: {rtf[1]:.1f}x real time (median), "
+                              f"budget >= {LOCKSTEP_RTF_MIN:g}x")
+        rt = [_run(scn, tmp / f"rt-{i}", "mavlink", "realtime")
+              for i in range(ns.realtime_repeats)]
+        data["realtime_mavlink"] = rt
+        if rt:
+            p50 = _stats([r["latency_us_p50"] for r in rt])
+            p99 = _stats([r["latency_us_p99"] for r in rt])
+            mx = _stats([r["latency_us_max"] for r in rt])
+            rows.append(f"| realtime, mavlink | 1.0 | {p50[1]:.0f} | {p99[0]:.0f} / {p99[1]:.0f}"
+                        f" / {p99[2]:.0f} | {mx[1]:.0f} | "
+                        f"{statistics.median(r['controller']['step_us_p50'] for r in rt):.1f} |"
+                        f" p99 <= {REALTIME_P99_US_MAX:g} us |")
+            if p99[1] > REALTIME_P99_US_MAX:
+                misses.append(f"realtime over mavlink: latency p99 {p99[1]:.0f} us (median), "
+                              f"budget <= {REALTIME_P99_US_MAX:g} us")
+            wake = [(r["wake_err_us_p99"], r["wake_err_us_max"], r["plant_overruns"],
+                     (r.get("controller") or {}).get("deadline_misses")) for r in rt]
+        prof = tmp / "plant.prof"
+        _run(scn, tmp / "profiled", "mavlink", "lockstep", {"ASE_HIL_PLANT_PROFILE": str(prof)})
+        split, loop_s = breakdown(prof)
+    data["breakdown"] = split
+    md = [
+        f"scenarios/lco_case2.toml stretched to {ns.duration:g} s, closed loop only, "
+        f"{ns.repeats} lockstep repeat(s) per link and {ns.realtime_repeats} realtime; "
+        "min / median / max where three figures stand, else the median. Latency: a sensor "
+        "frame's send to the command echoing it (us, the plant's clock); step: the "
+        "controller's own step time p50 (us, its stop line)."
+        + ("" if "can" in links else " The can lane is not measured here: this kernel has no "
+           "vcan, and in the VM lane (TCG) time is no figure."),
+        "",
+        "| run | real-time factor | latency p50 | p99 | max | step p50 | budget |",
+        "|---|---|---|---|---|---|---|",
+        *rows,
+    ]
+    if rt:
+        md += ["", "Realtime wake-ups (plant tick lateness p99 / max us, plant overruns, "
+               "controller deadline misses), per run: " + "; ".join(
+                   f"{a:.0f} / {b:.0f}, {c}, {d}" for a, b, c, d in wake) + "."]
+    md += ["", f"Where a lockstep sample's time goes on the plant side (one profiled run, its "
+           f"loop {loop_s:.2f} s under cProfile; fractions of the loop's self time, "
+           "start-up and imports not in it):", "", "| what | share |", "|---|---|",
+           *(f"| {k} | {v * 100:.0f} % |" for k, v in sorted(split.items(),
+                                                            key=lambda kv: -kv[1])),
+           "", "The plant is one Python process; waiting is the controller's step, its "
+           "sockets and the scheduler's hand-overs between the two processes and the "
+           "recorder's thread."]
+    text = "\n".join(md)
+    write_section("loop", "The loop: lockstep speed, latency, and where a sample's time goes",
+                  text, data, misses, ns.results_dir)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
