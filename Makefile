@@ -205,7 +205,14 @@ BENCH_REPEATS ?= 5
 bench: build
 	$(PY) bench/bench_core.py --repeats $(BENCH_REPEATS)
 	$(PY) bench/bench_loop.py --repeats $(BENCH_REPEATS)
+	$(PY) bench/bench_soak.py --duration 60
 	$(PY) bench/bench_campaign.py
+	$(PY) bench/write_results.py
+
+# The 10-minute realtime soak (issue 20): zero missed deadlines, on an otherwise idle machine.
+.PHONY: bench-soak
+bench-soak: build
+	$(PY) bench/bench_soak.py --duration 600
 	$(PY) bench/write_results.py
 
 clean:
