@@ -28,7 +28,7 @@ static void open_app(const char *mode)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", plant.port);
     char *argv[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", (char *)mode,
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp};
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp};
     rac_params_default(&prm);
     CHECK(args_parse((int)(sizeof argv / sizeof argv[0]), argv, &cfg, &prm, err, sizeof err) ==
           ARGS_OK);

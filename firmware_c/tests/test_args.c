@@ -12,7 +12,7 @@ static args_config cfg;
 static char err[512];
 
 /* the required options, for the tests of one more option */
-#define BASE0 "ase_rac", "--case", "c", "--link", "can", "--mode", "realtime", "--mav-bind", \
+#define BASE0 "ase_rac", "--case", "c", "--link", "can", "--mode", "realtime", "--mav-unsigned", "--mav-bind", \
               "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"
 
 static args_status parse(int argc, char **argv)
@@ -30,7 +30,7 @@ static bool err_has(const char *s)
 static void test_good(void)
 {
     char *a[] = {"ase_rac", "--case", "lco1", "--link", "mavlink", "--mode", "realtime",
-                 "--mav-bind", "127.0.0.1:14560", "--gcs-peer", "127.0.0.1:14550",
+                 "--mav-unsigned", "--mav-bind", "127.0.0.1:14560", "--gcs-peer", "127.0.0.1:14550",
                  "--plant-peer=127.0.0.2:14570", "--engage", "--param", "kappa=0.25",
                  "--param=window=12", "--duration-s", "2.5", "--rx-window-ms=8",
                  "--timeout-fault-periods", "3", "--idle-timeout-s", "0"};
@@ -46,7 +46,7 @@ static void test_good(void)
     CHECK(strcmp(cfg.iface, "vcan0") == 0);
 
     char *b[] = {"ase_rac", "--case", "x", "--link", "can", "--iface", "can0", "--mode",
-                 "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:1"};
+                 "lockstep", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:1"};
     CHECK(parse(ARGC(b), b) == ARGS_OK);
     CHECK(cfg.link == ARGS_LINK_CAN && cfg.mode == RT_LOCKSTEP && !cfg.has_plant_peer);
     CHECK(strcmp(cfg.iface, "can0") == 0 && cfg.mav_bind.port == 0u);
@@ -109,27 +109,27 @@ static void test_params(void)
 
 static void test_required(void)
 {
-    char *no_case[] = {"ase_rac", "--link", "can", "--mode", "lockstep", "--mav-bind",
+    char *no_case[] = {"ase_rac", "--link", "can", "--mode", "lockstep", "--mav-unsigned", "--mav-bind",
                        "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
     CHECK(parse(ARGC(no_case), no_case) == ARGS_ERROR && err_has("--case"));
-    char *no_link[] = {"ase_rac", "--case", "c", "--mode", "lockstep", "--mav-bind",
+    char *no_link[] = {"ase_rac", "--case", "c", "--mode", "lockstep", "--mav-unsigned", "--mav-bind",
                        "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
     CHECK(parse(ARGC(no_link), no_link) == ARGS_ERROR && err_has("--link"));
-    char *no_mode[] = {"ase_rac", "--case", "c", "--link", "can", "--mav-bind",
+    char *no_mode[] = {"ase_rac", "--case", "c", "--link", "can", "--mav-unsigned", "--mav-bind",
                        "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
     CHECK(parse(ARGC(no_mode), no_mode) == ARGS_ERROR && err_has("--mode"));
     char *no_bind[] = {"ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep",
                        "--gcs-peer", "127.0.0.1:2"};
     CHECK(parse(ARGC(no_bind), no_bind) == ARGS_ERROR && err_has("--mav-bind"));
     char *no_gcs[] = {"ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep",
-                      "--mav-bind", "127.0.0.1:1"};
+                      "--mav-unsigned", "--mav-bind", "127.0.0.1:1"};
     CHECK(parse(ARGC(no_gcs), no_gcs) == ARGS_ERROR && err_has("--gcs-peer"));
     char *no_plant[] = {"ase_rac", "--case", "c", "--link", "mavlink", "--mode", "lockstep",
-                        "--mav-bind", "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
+                        "--mav-unsigned", "--mav-bind", "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"};
     CHECK(parse(ARGC(no_plant), no_plant) == ARGS_ERROR && err_has("--plant-peer"));
 }
 
-#define BASE "ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep", "--mav-bind", \
+#define BASE "ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep", "--mav-unsigned", "--mav-bind", \
              "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"
 
 static void test_bad_values(void)
@@ -182,8 +182,35 @@ static void test_bad_values(void)
     CHECK(parse(ARGC(a23), a23) == ARGS_ERROR);
 }
 
+/* Signing: a key file or an explicit --mav-unsigned, never neither, never both. */
+#define NOSIGN "ase_rac", "--case", "c", "--link", "can", "--mode", "lockstep", "--mav-bind", \
+               "127.0.0.1:1", "--gcs-peer", "127.0.0.1:2"
+
+static void test_signing_options(void)
+{
+    char *none[] = {NOSIGN};
+    CHECK(parse(ARGC(none), none) == ARGS_ERROR && err_has("--mav-key FILE is required") &&
+          err_has("--mav-unsigned"));
+    char *key[] = {NOSIGN, "--mav-key", "k.hex"};
+    CHECK(parse(ARGC(key), key) == ARGS_OK && !cfg.mav_unsigned &&
+          strcmp(cfg.mav_key_file, "k.hex") == 0);
+    char *key_eq[] = {NOSIGN, "--mav-key=k2"};
+    CHECK(parse(ARGC(key_eq), key_eq) == ARGS_OK && strcmp(cfg.mav_key_file, "k2") == 0);
+    char *uns[] = {NOSIGN, "--mav-unsigned"};
+    CHECK(parse(ARGC(uns), uns) == ARGS_OK && cfg.mav_unsigned && cfg.mav_key_file == NULL);
+    char *both[] = {NOSIGN, "--mav-unsigned", "--mav-key", "k"};
+    CHECK(parse(ARGC(both), both) == ARGS_ERROR && err_has("exclude each other"));
+    char *empty[] = {NOSIGN, "--mav-key", ""};
+    CHECK(parse(ARGC(empty), empty) == ARGS_ERROR && err_has("--mav-key: empty"));
+    char *val[] = {NOSIGN, "--mav-unsigned=1"};
+    CHECK(parse(ARGC(val), val) == ARGS_ERROR && err_has("takes no value"));
+    char *novalue[] = {NOSIGN, "--mav-key"};
+    CHECK(parse(ARGC(novalue), novalue) == ARGS_ERROR && err_has("needs a value"));
+}
+
 int main(void)
 {
+    test_signing_options();
     test_good();
     test_rt_options();
     test_params();

@@ -60,7 +60,7 @@ static void test_lockstep(void)
     (void)snprintf(case_name, sizeof case_name, "%s", g_case->name);
     open_peers(&gcs, &plant, gp, pp, sizeof gp);
     char *argv[] = {"ase_rac", "--case", case_name, "--link", "mavlink", "--mode", "lockstep",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--idle-timeout-s", "20", NULL};
     CHECK(child_start(&c, argv) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -136,7 +136,7 @@ static void test_realtime(void)
     (void)snprintf(case_name, sizeof case_name, "%s", g_case->name);
     open_peers(&gcs, &plant, gp, pp, sizeof gp);
     char *argv[] = {"ase_rac", "--case", case_name, "--link", "mavlink", "--mode", "realtime",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--engage", "--duration-s", "2", NULL};
     CHECK(child_start(&c, argv) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));

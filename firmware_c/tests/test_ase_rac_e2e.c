@@ -106,7 +106,7 @@ static void test_lockstep_session(void)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", plant.port);
     char *argv[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "lockstep",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--engage", "--idle-timeout-s", "20", NULL};
     CHECK(child_start(&c, argv) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -204,7 +204,7 @@ static void test_realtime(void)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", plant.port);
     char *argv[] = {"ase_rac", "--case", "fake_p4", "--link", "mavlink", "--mode", "realtime",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--engage", "--duration-s", "3", NULL};
     CHECK(child_start(&c, argv) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -258,33 +258,33 @@ static void test_exit_codes(void)
     CHECK(run_quick(bad, &c) == 2 && strstr(c.text, "bogus") != NULL);
 
     char *unknown[] = {"ase_rac", "--case", "nope", "--link", "mavlink", "--mode", "lockstep",
-                       "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                       "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                        "--plant-peer", "127.0.0.1:9", NULL};
     CHECK(run_quick(unknown, &c) == 2 && strstr(c.text, "unknown case 'nope'") != NULL &&
           strstr(c.text, "fake_p2") != NULL);
 
     char *badparam[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode",
-                        "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                        "lockstep", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                         "--plant-peer", "127.0.0.1:9", "--param", "kappa=2", NULL};
     CHECK(run_quick(badparam, &c) == 2 && strstr(c.text, "--param kappa") != NULL &&
           strstr(c.text, "(0, 1)") != NULL);
     /* each value in range, the pair not: rac_params_check's cross-field rule */
     char *crossparam[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode",
-                          "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                          "lockstep", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                           "--plant-peer", "127.0.0.1:9", "--param", "switch_on_g=0.5",
                           "--param", "osc_g=1", NULL};
     CHECK(run_quick(crossparam, &c) == 2 && strstr(c.text, "rac_params_check") != NULL);
     char *roparam[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode",
-                       "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                       "lockstep", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                        "--plant-peer", "127.0.0.1:9", "--param", "dt=0.01", NULL};
     CHECK(run_quick(roparam, &c) == 2 && strstr(c.text, "read-only") != NULL);
     char *rtboth[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode",
-                      "realtime", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                      "realtime", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                       "--plant-peer", "127.0.0.1:9", "--no-rt", "--rt-priority", "10", NULL};
     CHECK(run_quick(rtboth, &c) == 2 && strstr(c.text, "exclude") != NULL);
 
     char *idle[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "lockstep",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                     "--plant-peer", "127.0.0.1:9", "--idle-timeout-s", "0.5", NULL};
     const int64_t t0 = rt_now_ns();
     CHECK(run_quick(idle, &c) == 3 && strstr(c.text, "idle timeout") != NULL);
@@ -292,7 +292,7 @@ static void test_exit_codes(void)
 
     /* CAN lane where the kernel has no CAN (or no such interface): runtime failure */
     char *can[] = {"ase_rac", "--case", "fake_p2", "--link", "can", "--iface", "nosuchcan7",
-                   "--mode", "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer",
+                   "--mode", "lockstep", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer",
                    "127.0.0.1:9", NULL};
     CHECK(run_quick(can, &c) == 1 && strstr(c.text, "CAN") != NULL);
 
@@ -302,14 +302,14 @@ static void test_exit_codes(void)
     CHECK(peer_open(&taken, MAVLINK_COMM_3) == 0);
     (void)snprintf(tp, sizeof tp, "127.0.0.1:%u", taken.port);
     char *busy[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "lockstep",
-                    "--mav-bind", tp, "--gcs-peer", "127.0.0.1:9", "--plant-peer",
+                    "--mav-unsigned", "--mav-bind", tp, "--gcs-peer", "127.0.0.1:9", "--plant-peer",
                     "127.0.0.1:9", NULL};
     CHECK(run_quick(busy, &c) == 1 && strstr(c.text, "bind") != NULL);
     peer_close(&taken);
 
     /* SIGINT works like SIGTERM */
     char *run[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "realtime",
-                   "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
+                   "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", "127.0.0.1:9",
                    "--plant-peer", "127.0.0.1:9", NULL};
     CHECK(child_start(&c, run) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -360,7 +360,7 @@ static void test_rt_paths(void)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", plant.port);
     char *argv[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "realtime",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--engage", "--duration-s", "1.5", NULL};
 
     /* root can only be denied with CAP_SETPCAP (to drop from the bounding set) */
@@ -394,7 +394,7 @@ static void test_rt_paths(void)
     }
 
     char *norta[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "realtime",
-                     "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                     "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                      "--no-rt", "--duration-s", "0.5", NULL};
     CHECK(child_start(&c, norta) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -402,7 +402,7 @@ static void test_rt_paths(void)
     CHECK(child_wait(&c, 8000) == 0 && count_of(c.text, "ase_rac: warning:") == 0u);
 
     char *prio[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "realtime",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--rt-priority", "7", "--duration-s", "0.5", NULL};
     CHECK(child_start(&c, prio) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -436,7 +436,7 @@ static void test_realtime_overrun(void)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", plant.port);
     char *argv[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "realtime",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--engage", "--duration-s", "2.5", NULL};
     CHECK(child_start(&c, argv) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));
@@ -495,7 +495,7 @@ static void test_params_session(void)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", plant.port);
     char *argv[] = {"ase_rac", "--case", "fake_p2", "--link", "mavlink", "--mode", "lockstep",
-                    "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
+                    "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--plant-peer", pp,
                     "--engage", "--param", "kappa=0.125", "--idle-timeout-s", "20", NULL};
     CHECK(child_start(&c, argv) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 5000));

@@ -126,7 +126,7 @@ int main(int argc, char **argv)
     (void)snprintf(gp, sizeof gp, "127.0.0.1:%u", gcs.port);
     (void)snprintf(ifarg, sizeof ifarg, "%s", iface);
     char *args[] = {"ase_rac", "--case", "fake_p2", "--link", "can", "--iface", ifarg, "--mode",
-                    "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--engage",
+                    "lockstep", "--mav-unsigned", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp, "--engage",
                     "--idle-timeout-s", "30", NULL};
     CHECK(child_start(&c, args) == 0);
     CHECK(child_expect(&c, "ase_rac: start", 10000));

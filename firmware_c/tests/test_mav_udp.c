@@ -1,7 +1,11 @@
 /* test_mav_udp.c - the MAVLink/UDP module over real loopback sockets: engage command and
    its ACK, sensor decoding, targeting, bad CRC, truncation, garbage, what we send, and the
    wire rules of the parameter protocol against a fake backend. */
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mav_peer.h"
 #include "mav_udp.h"
@@ -457,6 +461,240 @@ static void test_params(void)
     hs.param_count = b_count;
 }
 
+/* ---- signing ------------------------------------------------------------------------ */
+
+static const uint8_t key_a[MAV_KEY_LEN] = {
+    0x00, 0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0x88, 0x99, 0xaa, 0xbb, 0xcc, 0xdd, 0xee, 0xff,
+    0x0f, 0x1e, 0x2d, 0x3c, 0x4b, 0x5a, 0x69, 0x78, 0x87, 0x96, 0xa5, 0xb4, 0xc3, 0xd2, 0xe1, 0xf0};
+#define KEY_A_HEX "00112233445566778899AABBCCDDEEFF0f1e2d3c4b5a69788796a5b4c3d2e1f0"
+
+/* A key file in the working directory (the build tree) with this text and mode. */
+static int key_file(char path[32], const char *text, mode_t mode)
+{
+    strcpy(path, "mav_key_XXXXXX");
+    const int fd = mkstemp(path);
+    if (fd < 0) {
+        return -1;
+    }
+    const size_t n = strlen(text);
+    const int ok = write(fd, text, n) == (ssize_t)n && fchmod(fd, mode) == 0;
+    (void)close(fd);
+    return ok ? 0 : -1;
+}
+
+static void test_key_file(void)
+{
+    char path[32];
+    char err[256];
+    uint8_t key[MAV_KEY_LEN];
+
+    CHECK(key_file(path, KEY_A_HEX "\n", 0600) == 0);
+    CHECK(mav_key_load(path, key, err, sizeof err) == 0 && memcmp(key, key_a, MAV_KEY_LEN) == 0);
+    CHECK(chmod(path, 0400) == 0 && mav_key_load(path, key, err, sizeof err) == 0);
+    CHECK(chmod(path, 0640) == 0 && mav_key_load(path, key, err, sizeof err) != 0 &&
+          strstr(err, "chmod 600") != NULL && strstr(err, path) != NULL);
+    CHECK(chmod(path, 0604) == 0 && mav_key_load(path, key, err, sizeof err) != 0);
+    (void)unlink(path);
+    CHECK(mav_key_load(path, key, err, sizeof err) != 0 && strstr(err, path) != NULL);
+
+    const char *bad[] = {"0011", KEY_A_HEX "00", "g0112233445566778899AABBCCDDEEFF0f1e2d3c4b5a69788796a5b4c3d2e1f0",
+                         KEY_A_HEX " x", ""};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        CHECK(key_file(path, bad[i], 0600) == 0);
+        CHECK(mav_key_load(path, key, err, sizeof err) != 0 && strstr(err, "64 hex digits") != NULL);
+        (void)unlink(path);
+    }
+}
+
+/* A signing sender (a ground station with a key): its own status and signing state. */
+typedef struct {
+    mavlink_signing_t signing;
+    mavlink_status_t status;
+} signer;
+
+static void signer_init(signer *s, const uint8_t key[MAV_KEY_LEN], uint8_t link_id,
+                        uint64_t timestamp)
+{
+    memset(s, 0, sizeof *s);
+    memcpy(s->signing.secret_key, key, MAV_KEY_LEN);
+    s->signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+    s->signing.link_id = link_id;
+    s->signing.timestamp = timestamp;
+    s->status.signing = &s->signing;
+}
+
+static void signed_engage(signer *s, uint8_t sysid, mavlink_message_t *msg, float param1)
+{
+    (void)mavlink_msg_command_long_pack_status(sysid, PEER_COMPID, &s->status, msg, 1, 0,
+                                               MAV_CMD_ASE_ENGAGE, 0, param1, 0, 0, 0, 0, 0, 0);
+}
+
+static mav_udp ms; /* a signing controller */
+static unsigned refusals_seen;
+static mav_refusal last_refusal;
+
+static void on_refused(void *user, const mav_refusal *r)
+{
+    (void)user;
+    refusals_seen++;
+    last_refusal = *r;
+}
+
+static unsigned drain_signed(void)
+{
+    struct pollfd pf = {ms.fd, POLLIN, 0};
+    (void)poll(&pf, 1, 500);
+    return mav_udp_drain(&ms, &hs);
+}
+
+static void send_signed_to(const mav_peer *from, const mavlink_message_t *msg)
+{
+    CHECK(peer_send(from, ms.bound_port, msg) == 0);
+}
+
+static void test_signing(mav_udp_config cfg)
+{
+    mavlink_message_t msg;
+    mav_peer stranger;
+    signer good, forger, old;
+    char err[160];
+    char b[16];
+    uint8_t raw[MAVLINK_MAX_PACKET_LEN];
+
+    CHECK(peer_open(&stranger, MAVLINK_COMM_2) == 0);
+    cfg.bind.port = 0;
+    cfg.chan = MAVLINK_COMM_3;
+    cfg.sign = true;
+    memcpy(cfg.key, key_a, MAV_KEY_LEN);
+    CHECK(mav_udp_open(&ms, &cfg, err, sizeof err) == 0);
+    ms.on_refused = on_refused;
+    const uint64_t now = mav_sign_time_now();
+    CHECK(now > 100000ull * 3600u * 24u * 365u * 10u); /* after 2025: a real clock */
+    hs.param_count = b_count;
+    hs.param_get = b_get;
+    hs.param_set = b_set;
+    const unsigned engages0 = log_.engages, disengages0 = log_.disengages;
+    peer_flush(&gcs);
+
+    /* unsigned disengage from the ground station's port, and from a stranger's port and
+       system id, broadcast target: refused, counted, not acknowledged */
+    pack_engage(&msg, 0.0f, 1);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 0u);
+    (void)mavlink_msg_command_long_pack(77, 1, &msg, 0, 0, MAV_CMD_ASE_ENGAGE, 0, 0.0f, 0, 0, 0,
+                                        0, 0, 0);
+    send_signed_to(&stranger, &msg);
+    CHECK(drain_signed() == 0u);
+    CHECK(ms.n.unsigned_refused == 2u && log_.disengages == disengages0);
+    CHECK(refusals_seen == 2u && strcmp(last_refusal.why, "unsigned") == 0 &&
+          last_refusal.sysid == 77u && last_refusal.msgid == MAVLINK_MSG_ID_COMMAND_LONG &&
+          last_refusal.from_port == stranger.port && last_refusal.from_addr == 0x7F000001u);
+    CHECK(!peer_recv(&gcs, MAVLINK_MSG_ID_COMMAND_ACK, &msg, 100));
+
+    /* signed with another key (a forged signature): refused as bad_signature */
+    uint8_t key_b[MAV_KEY_LEN];
+    memcpy(key_b, key_a, MAV_KEY_LEN);
+    key_b[31] ^= 1u;
+    signer_init(&forger, key_b, 0, now);
+    signed_engage(&forger, 77, &msg, 0.0f);
+    CHECK((msg.incompat_flags & MAVLINK_IFLAG_SIGNED) != 0u);
+    send_signed_to(&stranger, &msg);
+    CHECK(drain_signed() == 0u && ms.n.bad_signature == 1u && log_.disengages == disengages0);
+    CHECK(strcmp(last_refusal.why, "bad_signature") == 0);
+
+    /* a signature block with the right key and a payload altered after signing (CRC fixed) */
+    signer_init(&good, key_a, 0, now);
+    signed_engage(&good, PEER_SYSID, &msg, 1.0f);
+    uint16_t n = mavlink_msg_to_send_buffer(raw, &msg);
+    raw[10] ^= 0x40u; /* param1's low byte */
+    uint16_t crc = crc_calculate(raw + 1, (uint16_t)(MAVLINK_CORE_HEADER_LEN + msg.len));
+    crc_accumulate(MAVLINK_MSG_ID_COMMAND_LONG_CRC, &crc);
+    raw[MAVLINK_NUM_HEADER_BYTES + msg.len] = (uint8_t)(crc & 0xFFu);
+    raw[MAVLINK_NUM_HEADER_BYTES + msg.len + 1u] = (uint8_t)(crc >> 8);
+    CHECK(peer_send_raw(&gcs, ms.bound_port, raw, n) == 0);
+    CHECK(drain_signed() == 0u && ms.n.bad_signature == 2u && ms.n.parse_errors == 0u);
+
+    /* signed with the key: accepted, acknowledged */
+    signed_engage(&good, PEER_SYSID, &msg, 1.0f);
+    n = mavlink_msg_to_send_buffer(raw, &msg);
+    CHECK(peer_send_raw(&gcs, ms.bound_port, raw, n) == 0);
+    CHECK(drain_signed() == 1u && log_.engages == engages0 + 1u && ms.n.signed_ok == 1u);
+    expect_ack(MAV_CMD_ASE_ENGAGE, MAV_RESULT_ACCEPTED);
+
+    /* the same bytes again (a replay), from the ground station's port and from another */
+    CHECK(peer_send_raw(&gcs, ms.bound_port, raw, n) == 0);
+    CHECK(drain_signed() == 0u);
+    CHECK(peer_send_raw(&stranger, ms.bound_port, raw, n) == 0);
+    CHECK(drain_signed() == 0u && ms.n.replayed == 2u && log_.engages == engages0 + 1u);
+    CHECK(strcmp(last_refusal.why, "replayed") == 0);
+
+    /* an older timestamp of the same stream, validly signed: refused */
+    signer_init(&old, key_a, 0, now - 100u);
+    signed_engage(&old, PEER_SYSID, &msg, 0.0f);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 0u && ms.n.replayed == 3u && log_.disengages == disengages0);
+    /* a new stream (another link id) two minutes behind our clock: refused; one 30 s behind
+       is a new stream within the minute: accepted */
+    signer_init(&old, key_a, 7, now - 120u * 100000u);
+    signed_engage(&old, PEER_SYSID, &msg, 0.0f);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 0u && ms.n.replayed == 4u && log_.disengages == disengages0);
+    signer_init(&old, key_a, 8, now - 30u * 100000u);
+    signed_engage(&old, PEER_SYSID, &msg, 0.0f);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 1u && log_.disengages == disengages0 + 1u && ms.n.signed_ok == 2u);
+
+    /* parameter write from a stranger, unsigned: refused before the backend sees it */
+    const unsigned set_calls0 = prm_set_calls;
+    const float alpha0 = prm_vals[0];
+    (void)mavlink_msg_param_set_pack(66, 1, &msg, 1, 1, id16("alpha", b), 0.001f,
+                                     MAV_PARAM_TYPE_REAL32);
+    send_signed_to(&stranger, &msg);
+    CHECK(drain_signed() == 0u && prm_set_calls == set_calls0 && prm_vals[0] == alpha0);
+    CHECK(ms.n.unsigned_refused == 3u);
+    (void)mavlink_msg_param_request_list_pack(66, 1, &msg, 1, 1); /* reads too */
+    send_signed_to(&stranger, &msg);
+    CHECK(drain_signed() == 0u && ms.n.unsigned_refused == 4u && ms.n.param_values == 0u);
+    /* ... and signed: set */
+    (void)mavlink_msg_param_set_pack_status(PEER_SYSID, PEER_COMPID, &good.status, &msg, 1, 1,
+                                            id16("alpha", b), 2.5f, MAV_PARAM_TYPE_REAL32);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 1u && prm_set_calls == set_calls0 + 1u && prm_vals[0] == 2.5f);
+    CHECK(ms.n.signed_ok == 3u);
+
+    /* unsigned HEARTBEAT and the plant's unsigned ASE_HIL_SENSOR are taken; a sensor sample
+       from elsewhere is still foreign */
+    const unsigned sensors0 = log_.sensors;
+    (void)mavlink_msg_heartbeat_pack(PEER_SYSID, PEER_COMPID, &msg, MAV_TYPE_GCS,
+                                     MAV_AUTOPILOT_INVALID, 0, 0, MAV_STATE_ACTIVE);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 1u && ms.n.heartbeats == 1u);
+    pack_sensor(&msg, 5, 0.25f, 0.5f, 0xF);
+    send_signed_to(&plant, &msg);
+    CHECK(drain_signed() == 1u && log_.sensors == sensors0 + 1u);
+    send_signed_to(&stranger, &msg);
+    CHECK(drain_signed() == 1u && log_.sensors == sensors0 + 1u && ms.n.foreign_sensor == 1u);
+    CHECK(ms.n.unsigned_refused == 4u && refusals_seen == 10u);
+    CHECK(ms.n.parse_errors == 0u && ms.n.truncated == 0u);
+
+    /* the refusal leaves the parser clean: a good message in the same datagram after a
+       refused one is taken */
+    uint8_t two[2u * MAVLINK_MAX_PACKET_LEN];
+    pack_engage(&msg, 0.0f, 1);
+    uint16_t len1 = mavlink_msg_to_send_buffer(two, &msg);
+    signed_engage(&good, PEER_SYSID, &msg, 0.0f);
+    len1 = (uint16_t)(len1 + mavlink_msg_to_send_buffer(two + len1, &msg));
+    CHECK(peer_send_raw(&gcs, ms.bound_port, two, len1) == 0);
+    CHECK(drain_signed() == 1u && ms.n.unsigned_refused == 5u &&
+          log_.disengages == disengages0 + 2u);
+
+    mav_udp_close(&ms);
+    peer_close(&stranger);
+    hs.param_count = NULL;
+    hs.param_get = NULL;
+    hs.param_set = NULL;
+}
+
 int main(void)
 {
     mav_udp_config cfg;
@@ -491,6 +729,8 @@ int main(void)
     test_sensor_and_errors();
     test_send();
     test_params();
+    test_key_file();
+    test_signing(cfg);
     mav_udp_close(&m);
     peer_close(&gcs);
     peer_close(&plant);

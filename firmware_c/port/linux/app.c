@@ -177,6 +177,28 @@ static uint8_t on_engage(void *user, bool engage)
     return MAV_RESULT_ACCEPTED;
 }
 
+/* A message refused by the signing check: one log line each for the first
+   APP_REFUSAL_LINES, then every APP_REFUSAL_EVERY-th (a flood must not fill the disk); the
+   counters have them all. hil reads these lines as events (hil/run.py). */
+#define APP_REFUSAL_LINES 20u
+#define APP_REFUSAL_EVERY 1000u
+static void on_refused(void *user, const mav_refusal *r)
+{
+    app *a = user;
+    const mav_udp_counters *n = &a->mav.n;
+    const uint32_t total = n->unsigned_refused + n->bad_signature + n->replayed +
+                           n->streams_full;
+    if (total <= APP_REFUSAL_LINES || total % APP_REFUSAL_EVERY == 0u) {
+        const double t = (double)(rt_now_ns() - a->t_start_ns) * 1e-9;
+        (void)fprintf(stderr,
+                      "ase_rac: refused %s msgid=%u sysid=%u compid=%u from=%u.%u.%u.%u:%u "
+                      "t=%.3f total=%u\n",
+                      r->why, (unsigned)r->msgid, r->sysid, r->compid, r->from_addr >> 24,
+                      (r->from_addr >> 16) & 0xFFu, (r->from_addr >> 8) & 0xFFu,
+                      r->from_addr & 0xFFu, r->from_port, t, (unsigned)total);
+    }
+}
+
 static bool hook_drain(void *ctx)
 {
     app *a = ctx;
@@ -371,9 +393,19 @@ int app_open(app *a, const args_config *cfg, rac_controller *c, char *err, size_
     mc.sysid = APP_MAV_SYSID;
     mc.compid = APP_MAV_COMPID;
     mc.chan = (uint8_t)MAVLINK_COMM_0;
-    if (mav_udp_open(&a->mav, &mc, err, errlen) != 0) {
+    if (cfg->mav_key_file != NULL) {
+        if (mav_key_load(cfg->mav_key_file, mc.key, err, errlen) != 0) {
+            return -1;
+        }
+        mc.sign = true;
+    }
+    const int opened = mav_udp_open(&a->mav, &mc, err, errlen);
+    memset(mc.key, 0, sizeof mc.key);
+    if (opened != 0) {
         return -1;
     }
+    a->mav.on_refused = on_refused;
+    a->mav.refused_user = a;
     if (a->use_can && can_socket_open(&a->can, cfg->iface, err, errlen) != 0) {
         mav_udp_close(&a->mav);
         return -1;
@@ -436,6 +468,8 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   "repeated=%u stale=%u skipped=%u jump_held=%u resyncs=%u bad_length=%u "
                   "unknown_id=%u error_frames=%u "
                   "bad_value=%u sensor_invalid=%u mav_parse_errors=%u foreign_sensor=%u "
+                  "mav_signing=%s mav_signed_ok=%u mav_unsigned=%u mav_bad_signature=%u "
+                  "mav_replayed=%u mav_streams_full=%u "
                   "tx_errors=%llu "
                   "param_sets=%llu param_refused=%llu "
                   "deadline_misses=%u ticks_skipped=%u "
@@ -448,6 +482,8 @@ void app_print_summary(const app *a, FILE *f, const char *reason)
                   g->rx_errors, g->sensor_timeouts, g->repeated, g->stale, g->skipped,
                   g->jump_held, g->resyncs, g->bad_length, g->unknown_id, g->error_frames, g->bad_value, g->sensor_invalid,
                   a->mav.n.parse_errors, a->mav.n.foreign_sensor,
+                  a->mav.cfg.sign ? "on" : "off", a->mav.n.signed_ok, a->mav.n.unsigned_refused,
+                  a->mav.n.bad_signature, a->mav.n.replayed, a->mav.n.streams_full,
                   (unsigned long long)a->n.tx_errors,
                   (unsigned long long)a->n.param_sets, (unsigned long long)a->n.param_refused,
                   a->rt.deadline_misses, a->rt.ticks_skipped, wake_us(&a->rt.wake, 0.5),

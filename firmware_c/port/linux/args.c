@@ -20,6 +20,7 @@ void args_usage(FILE *f)
         "usage: ase_rac --case NAME --link can|mavlink [--iface vcan0]\n"
         "               --mode lockstep|realtime --mav-bind 127.0.0.1:PORT\n"
         "               --gcs-peer 127.0.0.1:PORT [--plant-peer 127.0.0.1:PORT]\n"
+        "               --mav-key FILE | --mav-unsigned\n"
         "               [--engage] [--param NAME=VALUE ...] [--duration-s N]\n"
         "               [--idle-timeout-s N] [--rx-window-ms N] [--timeout-fault-periods N]\n"
         "               [--rt-priority N | --no-rt]\n"
@@ -31,6 +32,11 @@ void args_usage(FILE *f)
         "  --mav-bind         our MAVLink UDP address (PORT 0 = any free port, printed)\n"
         "  --gcs-peer         ground station: HEARTBEAT, ASE_CTRL_STATUS\n"
         "  --plant-peer       plant (required with --link mavlink): ASE_HIL_COMMAND\n"
+        "                     out, ASE_HIL_SENSOR taken only from this address and port\n"
+        "  --mav-key FILE     MAVLink 2 signing key: 64 hex digits, mode 0600; every message\n"
+        "                     we act on but HEARTBEAT and ASE_HIL_SENSOR must be signed\n"
+        "                     with it (unsigned, bad signature, replay: refused, counted)\n"
+        "  --mav-unsigned     no signing: anyone on the host commands us (bench use only)\n"
         "  --engage           engage at start, as MAV_CMD_ASE_ENGAGE param1=1\n"
         "  --param NAME=VALUE set a controller parameter (repeatable; the MAVLink parameter\n"
         "                     names, docs/linux_port.md; read-only ones are refused)\n"
@@ -193,6 +199,11 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
                 cfg->has_plant_peer = true;
             }
         }
+    } else if (strcmp(opt, "--mav-key") == 0) {
+        if (val[0] == '\0') {
+            return bad(err, errlen, "--mav-key: empty file name");
+        }
+        cfg->mav_key_file = val;
     } else if (strcmp(opt, "--param") == 0) {
         return apply_param(val, prm, err, errlen);
     } else if (strcmp(opt, "--duration-s") == 0 || strcmp(opt, "--idle-timeout-s") == 0 ||
@@ -230,6 +241,7 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
 static bool takes_value(const char *opt)
 {
     return strcmp(opt, "--engage") != 0 && strcmp(opt, "--no-rt") != 0 &&
+           strcmp(opt, "--mav-unsigned") != 0 &&
            strcmp(opt, "--help") != 0 && strcmp(opt, "-h") != 0;
 }
 
@@ -266,6 +278,8 @@ args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_param
                 cfg->engage = true;
             } else if (strcmp(opt, "--no-rt") == 0) {
                 cfg->rt = false;
+            } else if (strcmp(opt, "--mav-unsigned") == 0) {
+                cfg->mav_unsigned = true;
             } else { /* --help or -h */
                 cfg->help = true;
                 return ARGS_OK;
@@ -303,6 +317,14 @@ args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_param
     }
     if (!cfg->rt && seen.rt_priority) {
         return bad(err, errlen, "--no-rt and --rt-priority exclude each other");
+    }
+    if (cfg->mav_key_file != NULL && cfg->mav_unsigned) {
+        return bad(err, errlen, "--mav-key and --mav-unsigned exclude each other");
+    }
+    if (cfg->mav_key_file == NULL && !cfg->mav_unsigned) {
+        return bad(err, errlen,
+                   "--mav-key FILE is required (the ground-station link's signing key; "
+                   "--mav-unsigned for a bench without one)");
     }
     return ARGS_OK;
 }

@@ -28,6 +28,8 @@ typedef struct {
     mav_endpoint gcs_peer;
     mav_endpoint plant_peer;
     bool has_plant_peer;
+    const char *mav_key_file;   /* --mav-key: the ground-station link's signing key file */
+    bool mav_unsigned;          /* --mav-unsigned: no signing (bench use); one of the two */
     bool engage;                /* engage at start (as MAV_CMD_ASE_ENGAGE 1 would) */
     double duration_s;          /* 0 = run until SIGINT/SIGTERM */
     double idle_timeout_s;      /* lockstep: exit 3 after this long without a sample; 0 = never */

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #define MAV_RX_BUF 2048u       /* several MAVLink 2 packets (<= 280 B each) per datagram */
@@ -47,6 +49,85 @@ int mav_parse_endpoint(const char *text, mav_endpoint *ep, char *err, size_t err
     return 0;
 }
 
+static int hex_digit(int c)
+{
+    if (c >= '0' && c <= '9') {
+        return c - '0';
+    }
+    if (c >= 'a' && c <= 'f') {
+        return c - 'a' + 10;
+    }
+    if (c >= 'A' && c <= 'F') {
+        return c - 'A' + 10;
+    }
+    return -1;
+}
+
+int mav_key_load(const char *path, uint8_t key[MAV_KEY_LEN], char *err, size_t errlen)
+{
+    char text[2u * MAV_KEY_LEN + 64u];
+    struct stat st;
+    const int fd = open(path, O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) {
+        (void)snprintf(err, errlen, "--mav-key %s: %s", path, strerror(errno));
+        return -1;
+    }
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        (void)snprintf(err, errlen, "--mav-key %s: not a regular file", path);
+        (void)close(fd);
+        return -1;
+    }
+    if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0u) {
+        (void)snprintf(err, errlen,
+                       "--mav-key %s: mode %03o lets others read or change the key "
+                       "(chmod 600 it)", path, (unsigned)(st.st_mode & 0777u));
+        (void)close(fd);
+        return -1;
+    }
+    const ssize_t n = read(fd, text, sizeof text);
+    (void)close(fd);
+    size_t len = (n > 0) ? (size_t)n : 0u;
+    while (len > 0u && (text[len - 1u] == '\n' || text[len - 1u] == '\r' ||
+                        text[len - 1u] == ' ' || text[len - 1u] == '\t')) {
+        len--;
+    }
+    if (n < 0 || len != 2u * MAV_KEY_LEN) {
+        (void)snprintf(err, errlen, "--mav-key %s: not 64 hex digits (a 32-byte key)", path);
+        return -1;
+    }
+    for (size_t i = 0; i < MAV_KEY_LEN; ++i) {
+        const int hi = hex_digit((unsigned char)text[2u * i]);
+        const int lo = hex_digit((unsigned char)text[2u * i + 1u]);
+        if (hi < 0 || lo < 0) {
+            (void)snprintf(err, errlen, "--mav-key %s: not 64 hex digits (a 32-byte key)",
+                           path);
+            memset(key, 0, MAV_KEY_LEN);
+            return -1;
+        }
+        key[i] = (uint8_t)((unsigned)hi * 16u + (unsigned)lo);
+    }
+    memset(text, 0, sizeof text);
+    return 0;
+}
+
+uint64_t mav_sign_time_now(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_REALTIME, &ts) != 0 || ts.tv_sec < MAV_SIGN_EPOCH_UNIX_S) {
+        return 0u;
+    }
+    return (uint64_t)(ts.tv_sec - MAV_SIGN_EPOCH_UNIX_S) * 100000u +
+           (uint64_t)ts.tv_nsec / 10000u;
+}
+
+/* The messages taken unsigned when signing is on: heartbeats (they only count as alive) and
+   the loop's sensor samples (restricted to the plant peer's address and port instead). */
+static bool accept_unsigned(const mavlink_status_t *status, uint32_t msgid)
+{
+    (void)status;
+    return msgid == MAVLINK_MSG_ID_HEARTBEAT || msgid == MAVLINK_MSG_ID_ASE_HIL_SENSOR;
+}
+
 static struct sockaddr_in to_sockaddr(const mav_endpoint *ep)
 {
     struct sockaddr_in sa;
@@ -82,6 +163,19 @@ int mav_udp_open(mav_udp *m, const mav_udp_config *cfg, char *err, size_t errlen
         m->bound_port = ntohs(sa.sin_port);
     }
     mavlink_reset_channel_status(cfg->chan);
+    mavlink_status_t *chan = mavlink_get_channel_status(cfg->chan);
+    if (cfg->sign) {
+        memcpy(m->signing.secret_key, cfg->key, MAV_KEY_LEN);
+        m->signing.link_id = cfg->chan;
+        m->signing.flags = 0u; /* what we send is not signed */
+        m->signing.timestamp = mav_sign_time_now();
+        m->signing.accept_unsigned_callback = accept_unsigned;
+        chan->signing = &m->signing;
+        chan->signing_streams = &m->streams;
+    } else {
+        chan->signing = NULL;
+        chan->signing_streams = NULL;
+    }
     return 0;
 }
 
@@ -91,6 +185,12 @@ void mav_udp_close(mav_udp *m)
         (void)close(m->fd);
     }
     m->fd = -1;
+    mavlink_status_t *chan = mavlink_get_channel_status(m->cfg.chan);
+    if (chan->signing == &m->signing) {
+        chan->signing = NULL;
+        chan->signing_streams = NULL;
+    }
+    memset(m->signing.secret_key, 0, sizeof m->signing.secret_key);
 }
 
 static unsigned send_msg(mav_udp *m, const struct sockaddr_in *to, const mavlink_message_t *msg)
@@ -361,23 +461,74 @@ static void dispatch(mav_udp *m, const mav_udp_handlers *h, const mavlink_messag
     }
 }
 
-/* Parse one datagram byte by byte. UDP keeps messages whole, so a parser left mid-message
-   at the end of a datagram means a truncated message: count it and start clean. */
+/* A message the signing check refused (MAVLINK_FRAMING_BAD_SIGNATURE): counted by why. */
+static void refused(mav_udp *m, const mavlink_message_t *msg, const struct sockaddr_in *from)
+{
+    mav_refusal r;
+    memset(&r, 0, sizeof r);
+    if ((msg->incompat_flags & MAVLINK_IFLAG_SIGNED) == 0u) {
+        m->n.unsigned_refused++;
+        r.why = "unsigned";
+    } else if (m->signing.last_status == MAVLINK_SIGNING_STATUS_OLD_TIMESTAMP ||
+               m->signing.last_status == MAVLINK_SIGNING_STATUS_REPLAY) {
+        m->n.replayed++;
+        r.why = "replayed";
+    } else if (m->signing.last_status == MAVLINK_SIGNING_STATUS_TOO_MANY_STREAMS) {
+        m->n.streams_full++;
+        r.why = "streams_full";
+    } else {
+        m->n.bad_signature++;
+        r.why = "bad_signature";
+    }
+    if (m->on_refused != NULL) {
+        r.msgid = msg->msgid;
+        r.sysid = msg->sysid;
+        r.compid = msg->compid;
+        r.from_addr = ntohl(from->sin_addr.s_addr);
+        r.from_port = ntohs(from->sin_port);
+        m->on_refused(m->refused_user, &r);
+    }
+}
+
+/* Parse one datagram byte by byte (mavlink_parse_char's steps, with the framing result kept
+   so a refused signature is told from a bad CRC). UDP keeps messages whole, so a parser left
+   mid-message at the end of a datagram means a truncated message: count it and start clean. */
 static unsigned parse_datagram(mav_udp *m, const mav_udp_handlers *h, const uint8_t *buf,
                                size_t len, const struct sockaddr_in *from)
 {
     mavlink_message_t msg;
     mavlink_status_t st;
     mavlink_status_t *chan = mavlink_get_channel_status(m->cfg.chan);
+    mavlink_message_t *rx = mavlink_get_channel_buffer(m->cfg.chan);
     unsigned handled = 0;
 
     for (size_t i = 0; i < len; ++i) {
-        const uint8_t got = mavlink_parse_char(m->cfg.chan, buf[i], &msg, &st);
+        const uint8_t got = mavlink_frame_char(m->cfg.chan, buf[i], &msg, &st);
         /* the parser moves its error count into st on every byte */
         m->n.parse_errors += st.packet_rx_drop_count;
         if (got == MAVLINK_FRAMING_OK) {
+            if ((msg.incompat_flags & MAVLINK_IFLAG_SIGNED) != 0u && m->cfg.sign &&
+                m->signing.last_status == MAVLINK_SIGNING_STATUS_OK) {
+                m->n.signed_ok++;
+                m->signing.last_status = MAVLINK_SIGNING_STATUS_NONE;
+            }
             dispatch(m, h, &msg, from);
             handled++;
+        } else if (got == MAVLINK_FRAMING_BAD_CRC || got == MAVLINK_FRAMING_BAD_SIGNATURE) {
+            if (got == MAVLINK_FRAMING_BAD_CRC) {
+                m->n.parse_errors++;
+            } else {
+                refused(m, rx, from);
+                m->signing.last_status = MAVLINK_SIGNING_STATUS_NONE;
+            }
+            /* as mavlink_parse_char: start over, at this byte if it is a start of frame */
+            chan->msg_received = MAVLINK_FRAMING_INCOMPLETE;
+            chan->parse_state = MAVLINK_PARSE_STATE_IDLE;
+            if (buf[i] == MAVLINK_STX) {
+                chan->parse_state = MAVLINK_PARSE_STATE_GOT_STX;
+                rx->len = 0;
+                mavlink_start_checksum(rx);
+            }
         }
     }
     /* a bad CRC on the last byte is only noted in the channel status: collect it */
@@ -396,6 +547,12 @@ unsigned mav_udp_drain(mav_udp *m, const mav_udp_handlers *h)
     uint8_t buf[MAV_RX_BUF];
     unsigned handled = 0;
 
+    if (m->cfg.sign) { /* a new stream is judged against the wall clock, not our start */
+        const uint64_t now = mav_sign_time_now();
+        if (now > m->signing.timestamp) {
+            m->signing.timestamp = now;
+        }
+    }
     for (unsigned k = 0; k < MAV_MAX_DGRAMS_PER_DRAIN; ++k) {
         struct sockaddr_in from;
         socklen_t flen = sizeof from;

@@ -3,8 +3,19 @@
  * (HEARTBEAT, COMMAND_LONG MAV_CMD_ASE_ENGAGE -> COMMAND_ACK, ASE_CTRL_STATUS, the parameter
  * protocol) and, in the mavlink lane, the HIL loop itself (ASE_HIL_SENSOR in,
  * ASE_HIL_COMMAND out).
- * One non-blocking socket bound to --mav-bind; every received byte goes through
- * mavlink_parse_char; what the messages mean is left to the caller's handlers.
+ * One non-blocking socket bound to --mav-bind; every received byte goes through the
+ * generated parser; what the messages mean is left to the caller's handlers.
+ *
+ * Signing (MAVLink 2 message signing, https://mavlink.io/en/guide/message_signing.html; the
+ * generated mavlink_helpers.h and mavlink_sha256.h do the SHA-256 and the timestamp rules):
+ * with a key (cfg.sign), every message we act on must be signed with it, except HEARTBEAT
+ * and ASE_HIL_SENSOR (the loop, taken only from the plant peer's address and port; see
+ * docs/security.md for why it is not signed). An unsigned one, one whose signature does not
+ * match the key, and one whose timestamp is not newer than the last of its stream (sysid,
+ * compid, link id) or, for a new stream, more than a minute older than ours, are refused
+ * before dispatch and counted (unsigned, bad_signature, replayed). Our timestamp follows the
+ * wall clock (10 us units since 2015-01-01) and the newest accepted one. What we send is not
+ * signed. Without a key nothing is checked (ase_rac --mav-unsigned, bench use).
  */
 #ifndef RAC_PORT_MAV_UDP_H
 #define RAC_PORT_MAV_UDP_H
@@ -19,6 +30,9 @@
 #define MAV_TO_GCS 0x1u
 #define MAV_TO_PLANT 0x2u
 #define MAV_PARAM_ID_LEN 16u /* param_id: NUL-terminated only when shorter */
+#define MAV_KEY_LEN 32u      /* the signing secret key */
+/* 2015-01-01T00:00:00Z in Unix seconds: the signing timestamp's epoch */
+#define MAV_SIGN_EPOCH_UNIX_S 1420070400LL
 
 typedef struct {
     uint32_t addr; /* IPv4, host byte order */
@@ -33,6 +47,8 @@ typedef struct {
     uint8_t sysid;  /* our MAVLink system id */
     uint8_t compid; /* our component id */
     uint8_t chan;   /* mavlink parser/sequence channel (MAVLINK_COMM_n) */
+    bool sign;      /* refuse what is not signed with key (see above) */
+    uint8_t key[MAV_KEY_LEN];
 } mav_udp_config;
 
 /* One parameter as the protocol carries it (value: C cast to float). */
@@ -87,18 +103,47 @@ typedef struct {
     uint32_t param_errors;  /* PARAM_ERROR sent */
     uint32_t tx_messages;
     uint32_t tx_errors;
+    /* signing (cfg.sign): refused before dispatch, none of them counted in messages */
+    uint32_t signed_ok;      /* signed messages whose signature and timestamp passed */
+    uint32_t unsigned_refused; /* unsigned (not HEARTBEAT or ASE_HIL_SENSOR) */
+    uint32_t bad_signature;  /* signed, but not with our key (or altered) */
+    uint32_t replayed;       /* timestamp not newer than its stream's last, or a new stream
+                                more than a minute behind ours */
+    uint32_t streams_full;   /* a new (validly signed) stream when MAVLINK_MAX_SIGNING_STREAMS
+                                (16) are in use */
 } mav_udp_counters;
+
+/* The last message refused by the signing check (for the caller's log line). */
+typedef struct {
+    uint32_t msgid;
+    uint8_t sysid, compid;
+    uint32_t from_addr; /* IPv4, host byte order */
+    uint16_t from_port;
+    const char *why;    /* "unsigned", "bad_signature", "replayed", "streams_full" */
+} mav_refusal;
 
 typedef struct {
     int fd;
     mav_udp_config cfg;
     uint16_t bound_port; /* actual port (useful when bind.port was 0) */
     mav_udp_counters n;
+    mavlink_signing_t signing;         /* the parser's channel points here (cfg.sign) */
+    mavlink_signing_streams_t streams; /* must not move after mav_udp_open */
+    /* called for each refusal (may be NULL): the caller logs it */
+    void (*on_refused)(void *user, const mav_refusal *r);
+    void *refused_user;
 } mav_udp;
 
 /* Parse "A.B.C.D:PORT"; only 127.0.0.0/8 is accepted (this rig talks loopback only).
    0 on success, -1 with a message. */
 int mav_parse_endpoint(const char *text, mav_endpoint *ep, char *err, size_t errlen);
+
+/* Read a signing key file: 64 hex digits (upper or lower case), then optional whitespace,
+   nothing else; the file must not be readable or writable by group or others (mode 0600 or
+   0400). 0 on success, -1 with a message naming the file. */
+int mav_key_load(const char *path, uint8_t key[MAV_KEY_LEN], char *err, size_t errlen);
+/* Our signing timestamp now: 10 us units since 2015-01-01 (CLOCK_REALTIME). */
+uint64_t mav_sign_time_now(void);
 
 int mav_udp_open(mav_udp *m, const mav_udp_config *cfg, char *err, size_t errlen);
 void mav_udp_close(mav_udp *m);
