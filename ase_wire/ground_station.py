@@ -3,7 +3,10 @@
 The rig engages the controller from it before a run (COMMAND_LONG MAV_CMD_ASE_ENGAGE,
 answered by COMMAND_ACK), then hands the same port to the plant, which receives the
 controller's status and heartbeats through it and sends the timeline's pilot engage and
-disengage at exact samples.
+disengage at exact samples. With a signing key (ase_wire/signing.py) its commands are
+signed; the controller refuses unsigned ones. Every PARAM_VALUE it hears (the controller
+sends one to the ground station whenever anyone sets a parameter) is kept in
+`param_values`, for the plant to record as an event.
 """
 
 from __future__ import annotations
@@ -19,9 +22,10 @@ from ase_wire.names import STATUS_COUNTERS
 class GroundStation:
     """A MAVLink ground station on 127.0.0.1:`port` talking to the controller's port."""
 
-    def __init__(self, port: int, controller_port: int, status_modulus: int = 1 << 32) -> None:
+    def __init__(self, port: int, controller_port: int, status_modulus: int = 1 << 32,
+                 key: bytes | None = None, link_id: int = 0) -> None:
         self.ep = MavEndpoint(("127.0.0.1", port), ("127.0.0.1", controller_port), SYSID_GCS,
-                              COMPID_GCS)
+                              COMPID_GCS, key=key, link_id=link_id)
         self.controller_port = controller_port
         self.modulus = status_modulus
         """ASE_CTRL_STATUS.sample echoes the sample counter modulo this (the link's)."""
@@ -33,6 +37,8 @@ class GroundStation:
         self.statuses = 0
         self.status_waits_missed = 0
         self._acks: list[Any] = []
+        self.param_values: list[tuple[str, float]] = []
+        """PARAM_VALUEs heard since the last `take_param_values` (name, value)."""
 
     def _take(self, msgs: list[Any]) -> None:
         for m in msgs:
@@ -48,6 +54,14 @@ class GroundStation:
                 self.heartbeats += 1
             elif kind == "COMMAND_ACK":
                 self._acks.append(m)
+            elif kind == "PARAM_VALUE":
+                pid = m.param_id
+                name = pid.decode("ascii", "replace") if isinstance(pid, bytes) else str(pid)
+                self.param_values.append((name.rstrip("\0"), float(m.param_value)))
+
+    def take_param_values(self) -> list[tuple[str, float]]:
+        out, self.param_values = self.param_values, []
+        return out
 
     def drain(self, timeout_s: float = 0.0) -> None:
         self._take(self.ep.poll(timeout_s))

@@ -2,6 +2,9 @@
 
 One UDP socket per endpoint; `MavEndpoint.poll` parses every datagram and returns decoded
 messages. Bad bytes are counted by the generated parser (CRC, unknown IDs), never raised.
+With a signing key (`key`), everything the endpoint sends is signed (MAVLink 2 signing,
+ase_wire/signing.py); what it receives is taken signed or not (the controller does not sign
+what it sends: docs/security.md).
 """
 
 from __future__ import annotations
@@ -11,6 +14,7 @@ import socket
 from typing import Any
 
 from ase_wire.generated import ase_hil_mavlink as mav
+from ase_wire.signing import KEY_LEN, sign_timestamp_now
 
 SYSID_CONTROLLER = 1
 SYSID_PLANT = 2
@@ -28,7 +32,7 @@ class _Sink:
 
 class MavEndpoint:
     def __init__(self, bind: tuple[str, int], peer: tuple[str, int] | None,
-                 sysid: int, compid: int) -> None:
+                 sysid: int, compid: int, key: bytes | None = None, link_id: int = 0) -> None:
         if not bind[0].startswith("127."):
             raise ValueError(f"MAVLink endpoint {bind} is not on loopback")
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -38,6 +42,8 @@ class MavEndpoint:
         self.mav = mav.MAVLink(_Sink(), srcSystem=sysid, srcComponent=compid)
         self.mav.robust_parsing = True
         self.bad_messages = 0
+        if key is not None:
+            sign_outgoing(self.mav, key, link_id)
 
     @property
     def port(self) -> int:
@@ -72,6 +78,18 @@ class MavEndpoint:
 
     def close(self) -> None:
         self.sock.close()
+
+
+def sign_outgoing(link: Any, key: bytes, link_id: int) -> None:
+    """Sign what `link` (a generated MAVLink object) sends from now on with `key`, timestamps
+    from the wall clock; it still takes what it receives unsigned."""
+    if len(key) != KEY_LEN:
+        raise ValueError(f"a MAVLink signing key is {KEY_LEN} bytes, not {len(key)}")
+    link.signing.secret_key = key
+    link.signing.link_id = link_id
+    link.signing.sign_outgoing = True
+    link.signing.timestamp = sign_timestamp_now()
+    link.signing.allow_unsigned_callback = lambda _mav, _msgid: True
 
 
 def free_udp_port() -> int:

@@ -77,6 +77,10 @@ class PlantConfig(_Strict):
     slow_factor: Positive = 1.0
     """Wall-clock timeouts are stretched by this (the emulated VM lane)."""
     gcs: GroundStationConfig | None = None
+    mav_key_file: str | None = None
+    """The ground-station link's MAVLink signing key file (ase_wire/signing.py): the plant's
+    engage and disengage are signed with it. None: unsigned (a controller run with
+    --mav-unsigned)."""
     rig_fd: int | None = None
     """The rig control channel (a Unix socket the runner passes), for controller events."""
     rig_timeout_s: Positive = 30.0

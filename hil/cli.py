@@ -1,7 +1,7 @@
 """The `hil` command line.
 
     hil run SCENARIO.toml [--link can|mavlink] [--mode lockstep|realtime] [--open-loop]
-            [--seed N] [--out DIR [--force]] [--no-reference]
+            [--seed N] [--out DIR [--force]] [--no-reference] [--mav-key FILE]
     hil flutter WING.toml [--json] [--plot FILE]
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
@@ -26,6 +26,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from ase_wire.signing import KeyFileError, load_key
 from hil import suite
 from hil.campaign import cli as campaign_cli
 from hil.run import (
@@ -115,12 +116,19 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
     opts = RunOptions(scenario_path=path, link=link, mode=ns.mode, open_loop=ns.open_loop,
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
                       reference=not ns.no_reference, iface=ns.iface, case=ns.case,
+                      mav_key=Path(ns.mav_key) if ns.mav_key else None,
                       progress=PlantTimeProgress(scn.scenario.name, scn.scenario.duration_s))
     if ns.case:
         try:
             prepare_scenario(opts)        # a bad --case is bad input (exit 2), said at once
         except ScenarioError as exc:
             print(f"hil run: --case {ns.case}: {exc}", file=sys.stderr)
+            return 2
+    if opts.mav_key is not None:
+        try:
+            load_key(opts.mav_key)
+        except KeyFileError as exc:
+            print(f"hil run: --mav-key: {exc}", file=sys.stderr)
             return 2
     if opts.out is not None:
         try:        # after every input check: a refused run leaves the last one's outputs
@@ -173,6 +181,9 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--force", action="store_true",
                    help="reuse a non-empty --out: clear the previous run's outputs there")
     r.add_argument("--iface", default="vcan0")
+    r.add_argument("--mav-key", metavar="FILE",
+                   help="the ground-station link's MAVLink signing key (64 hex digits, mode "
+                        "0600; default: a fresh key for each flight)")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
     r.add_argument("--report-path-as", help=argparse.SUPPRESS)   # the VM lane's final folder

@@ -15,16 +15,19 @@ from typing import Any
 
 from ase_wire.ground_station import GroundStation
 from ase_wire.names import DT
+from ase_wire.signing import LINK_ID_RIG
 
 
 class ControllerError(RuntimeError):
     """The controller could not be engaged, or is not running when asked to stop."""
 
 
-def engage_controller(gcs_port: int, controller_port: int, engage: bool, timeout_s: float) -> None:
-    """Engage (or disengage) the controller from the ground-station port; ControllerError
-    if it refuses or does not acknowledge within timeout_s."""
-    gcs = GroundStation(gcs_port, controller_port)
+def engage_controller(gcs_port: int, controller_port: int, engage: bool, timeout_s: float,
+                      key: bytes | None = None) -> None:
+    """Engage (or disengage) the controller from the ground-station port, signed with `key`
+    (ase_wire/signing.py) if given; ControllerError if it refuses or does not acknowledge
+    within timeout_s (a controller that wants a signature ignores an unsigned command)."""
+    gcs = GroundStation(gcs_port, controller_port, key=key, link_id=LINK_ID_RIG)
     try:
         ok, outcome = gcs.engage(engage, timeout_s)
     finally:

@@ -25,6 +25,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import uuid
 from collections.abc import Callable, Mapping, Sequence
@@ -36,8 +37,10 @@ import numpy as np
 
 from ase_wire.names import DT
 from ase_wire.plant_config import CanLinkConfig, GroundStationConfig, MavlinkLinkConfig, PlantConfig
+from ase_wire.signing import KeyFileError, load_key, new_key_file
 from ase_wire.telemetry import tcp_endpoint
 from hil import vmlane
+from hil.controller_log import read_controller_log
 from hil.controller_process import (
     ControllerError,
     ControllerProcess,
@@ -122,6 +125,9 @@ class RunOptions:
     events: Sequence[Mapping[str, Any]] | None = None  # appended to the timeline
     case: str | None = None                           # fly this plant (name or case file)
     progress: Progress | None = None
+    mav_key: Path | None = None
+    """The ground-station link's signing key file (ase_wire/signing.py); None: a fresh
+    key per flight, in a private temporary folder removed after it."""
 
 
 @dataclass
@@ -172,10 +178,24 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     rig_sock, rig_child = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     n_samples = max(1, round(scn.scenario.duration_s / DT))
     phase = "open-loop" if open_loop else "closed-loop"
+    key_dir: str | None = None
+    if opts.mav_key is not None:
+        key_path = opts.mav_key.resolve()
+    else:      # per flight, readable by this user only (the folder 0700, the file 0600)
+        key_dir = tempfile.mkdtemp(prefix="hil-mav-key-")
+        key_path = new_key_file(Path(key_dir) / "mav_key.hex")
+    try:
+        key = load_key(key_path)
+    except KeyFileError as exc:
+        if key_dir is not None:
+            shutil.rmtree(key_dir, ignore_errors=True)
+        lease.release()
+        raise RigError(str(exc)) from exc
     cmd = [str(CONTROLLER_BIN), "--case", scn.controller_model,
            "--link", link,
            "--mode", mode, "--mav-bind", f"127.0.0.1:{ctrl_port}",
-           "--gcs-peer", f"127.0.0.1:{gcs_port}", "--idle-timeout-s", "0"]
+           "--gcs-peer", f"127.0.0.1:{gcs_port}", "--idle-timeout-s", "0",
+           "--mav-key", str(key_path)]
     if link == "can":
         cmd += ["--iface", opts.iface]
     else:
@@ -189,7 +209,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         proc = ctrl.start()
         if scn.controller.engage and not open_loop:
             try:
-                engage_controller(gcs_port, ctrl_port, True, 10.0 * slow)
+                engage_controller(gcs_port, ctrl_port, True, 10.0 * slow, key=key)
             except ControllerError as exc:
                 if proc.poll() is not None:
                     raise RigError(f"{describe_exit(proc, 'controller ase_rac')} at start:\n"
@@ -205,6 +225,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             link=(CanLinkConfig(iface=opts.iface) if link == "can" else
                   MavlinkLinkConfig(plant_port=plant_port, controller_port=ctrl_port)),
             gcs=GroundStationConfig(port=gcs_port, controller_port=ctrl_port),
+            mav_key_file=str(key_path),
             rig_fd=rig_child.fileno(), rig_timeout_s=30.0 * slow,
             open_loop=open_loop, events=scn.plant_events())
         cfg_path = out / "plant_config.json"
@@ -248,10 +269,16 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         rig_child.close()
         stats = recorder.close() if recorder is not None else None
         lease.release()
+        if key_dir is not None:
+            shutil.rmtree(key_dir, ignore_errors=True)
     if opts.progress is not None:
         opts.progress(phase, 1.0)
     samples, events, end = read_mcap(mcap_path)
+    clog = read_controller_log(out / "controller.log")
+    events = events + clog["refusals"]   # no plant time: the controller's own clock
     return {"samples": samples, "events": events, "end": end, "failure": failure,
+            "controller_link": {"signing": clog["signing"], **clog["counters"],
+                                "param_changes": clog["param_changes"]},
             "recorder": stats.as_dict() if stats is not None else {}, "link": link,
             "mode": mode, "seed": seed, "controller_cmd": shlex.join(cmd)}
 
@@ -348,6 +375,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
     if raw["failure"] or not n:
         summary.update({"passed": False, "error": raw["failure"] or "no samples recorded",
                         "metrics": {}, "expectations": [], "timing": _timing(raw, series),
+                        "controller_link": raw["controller_link"],
                         "events": raw["events"]})
         (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
         if n:
@@ -373,6 +401,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
         "passed": all(r["passed"] for r in rows),
         "metrics": m, "expectations": rows, "timing": _timing(raw, series),
         "settings": settings,
+        "controller_link": raw["controller_link"],
         "events": raw["events"],
     })
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")

@@ -62,6 +62,7 @@ from ase_wire.names import (
 )
 from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
 from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
+from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryPublisher
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
@@ -182,8 +183,10 @@ class PlantServer:
         self.gcs: GroundStation | None = None
         if cfg.gcs is not None:
             # the CAN status frame carries the sample counter's low 16 bits
+            key = None if cfg.mav_key_file is None else load_key(cfg.mav_key_file)
             self.gcs = GroundStation(cfg.gcs.port, cfg.gcs.controller_port,
-                                     256 * 256 if self.link_kind == "can" else 1 << 32)
+                                     256 * 256 if self.link_kind == "can" else 1 << 32,
+                                     key=key, link_id=LINK_ID_PLANT)
         self.rig: RigControl | None = None
         if cfg.rig_fd is not None:
             self.rig = RigControl(cfg.rig_fd, cfg.rig_timeout_s)
@@ -195,6 +198,7 @@ class PlantServer:
         self.controller_down = False
         self.gust: DrydenGust | None = None
         self.events_now = 0
+        self.param_seen: dict[str, float] = {}
 
     # ------------------------------------------------------------------ configuration
 
@@ -252,6 +256,20 @@ class PlantServer:
                 "armed", "logged_off")
             self._event(k, "switch_on" if on else f"mode_{label}", f"controller mode {label}")
             self.last_mode = mode
+
+    def _param_events(self, k: int) -> None:
+        """A PARAM_VALUE the controller sent the ground station: someone set (or tried to
+        set) a parameter, or a held change came into force. Recorded when the value is new."""
+        if self.gcs is None:
+            return
+        for name, value in self.gcs.take_param_values():
+            if self.param_seen.get(name) == value:
+                continue
+            before = self.param_seen.get(name)
+            self.param_seen[name] = value
+            was = "" if before is None else f" (was {before:g})"
+            self._event(k, "param_value", f"controller parameter {name} = {value:g}{was}",
+                        name=name, value=value, before=before)
 
     def _absorb_gcs(self) -> None:
         if self.gcs is not None:
@@ -507,6 +525,7 @@ class PlantServer:
             elif self.gcs is not None:
                 self.gcs.drain(0.0)
             self._absorb_gcs()
+            self._param_events(k)
             latency = None
             if got is not None:
                 u = np.array(got.u_deg, dtype=float)
