@@ -16,6 +16,10 @@ https://mavlink.io/en/services/parameter.html (docs/linux_port.md has the table)
 - while the loop is switched on: a surface limit is in force at the next step, a gain of the
   adaptive law is held (prm_pending) until the loop is off, a window size is refused until the
   controller is disengaged at neutral.
+
+The controller runs with a signing key (`--mav-key`, as `hil run` starts it) and this ground
+station signs what it sends (ase_wire/signing.py); tests/test_mav_signing.py has what an
+unsigned or wrongly signed sender gets.
 """
 
 from __future__ import annotations
@@ -39,6 +43,7 @@ from ase_wire.mavlink_codec import (
     SYSID_PLANT,
     MavEndpoint,
 )
+from ase_wire.signing import LINK_ID_RIG, load_key, new_key_file
 from hil.ports import PortLease
 from hil.run import CONTROLLER_BIN
 
@@ -156,14 +161,17 @@ def rig(tmp_path: Path) -> Iterator[Rig]:
     lease = PortLease(3)
     ctrl_port, gcs_port, plant_port = lease.ports
     log = tmp_path / "controller.log"
+    key_file = new_key_file(tmp_path / "mav_key.hex")
     cmd = [str(CONTROLLER_BIN), "--case", CASE, "--link", "mavlink", "--mode", "lockstep",
+           "--mav-key", str(key_file),
            "--mav-bind", f"127.0.0.1:{ctrl_port}", "--gcs-peer", f"127.0.0.1:{gcs_port}",
            "--plant-peer", f"127.0.0.1:{plant_port}", "--idle-timeout-s", "0",
            # switch on at once on the test's 0.5 g oscillation (block 8's impact test)
            "--param", "switch_on_g=0.2", "--param", "osc_g=0.1", "--param", "kappa=0.25",
            # synthetic samples no design predicts: the model gate would refuse the design
            "--param", "guard_model_gate=0"]
-    gcs = MavEndpoint(("127.0.0.1", gcs_port), ("127.0.0.1", ctrl_port), SYSID_GCS, COMPID_GCS)
+    gcs = MavEndpoint(("127.0.0.1", gcs_port), ("127.0.0.1", ctrl_port), SYSID_GCS, COMPID_GCS,
+                      key=load_key(key_file), link_id=LINK_ID_RIG)
     plant = MavEndpoint(("127.0.0.1", plant_port), ("127.0.0.1", ctrl_port), SYSID_PLANT,
                         COMPID_PLANT)
     with log.open("wb") as fh:

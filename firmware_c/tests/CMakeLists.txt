@@ -56,8 +56,21 @@ if(RAC_HAVE_CORE)
            COMMAND sh -c "\"$1\" --link bogus 2>/dev/null; test $? -eq 2" sh $<TARGET_FILE:ase_rac>)
   add_test(NAME ase_rac_unknown_case
            COMMAND sh -c "\"$1\" --case no_such_case --link mavlink --mode lockstep \
---mav-bind 127.0.0.1:0 --gcs-peer 127.0.0.1:9 --plant-peer 127.0.0.1:9 2>/dev/null; test $? -eq 2"
-                   sh $<TARGET_FILE:ase_rac>)
+--mav-unsigned --mav-bind 127.0.0.1:0 --gcs-peer 127.0.0.1:9 --plant-peer 127.0.0.1:9 \
+2>&1 | grep -q 'unknown case'" sh $<TARGET_FILE:ase_rac>)
+  # signing: neither --mav-key nor --mav-unsigned, a key file others can read, a key file
+  # that is not 64 hex digits: exit 2 with the reason (docs/linux_port.md)
+  set(RAC_ARGS0 "--case lco_case1 --link mavlink --mode lockstep --mav-bind 127.0.0.1:0 \
+--gcs-peer 127.0.0.1:9 --plant-peer 127.0.0.1:9")
+  add_test(NAME ase_rac_needs_a_key
+           COMMAND sh -c "out=$(\"$1\" ${RAC_ARGS0} 2>&1); test $? -eq 2 && \
+echo \"$out\" | grep -q -- '--mav-key FILE is required'" sh $<TARGET_FILE:ase_rac>)
+  add_test(NAME ase_rac_key_file_refused
+           COMMAND sh -c "k=ase_rac_key_test.hex; rm -f $k; printf '%064d\\n' 0 > $k; \
+chmod 644 $k; out=$(\"$1\" ${RAC_ARGS0} --mav-key $k 2>&1); rc=$?; \
+test $rc -eq 2 && echo \"$out\" | grep -q 'chmod 600' || exit 1; \
+printf '%063d\\n' 0 > $k; chmod 600 $k; out=$(\"$1\" ${RAC_ARGS0} --mav-key $k 2>&1); rc=$?; \
+rm -f $k; test $rc -eq 2 && echo \"$out\" | grep -q '64 hex digits'" sh $<TARGET_FILE:ase_rac>)
   add_executable(test_ase_rac_contract test_ase_rac_contract.c)
   target_compile_options(test_ase_rac_contract PRIVATE ${RAC_WARNINGS})
   target_link_libraries(test_ase_rac_contract PRIVATE rac_port_linux rac_core)

@@ -109,6 +109,18 @@ int main(int argc, char **argv)
         args_usage(stdout);
         return EXIT_OK;
     }
+    if (cfg.mav_key_file != NULL) { /* a bad key file is a bad argument: said here, exit 2 */
+        uint8_t key[MAV_KEY_LEN];
+        const int bad_key = mav_key_load(cfg.mav_key_file, key, err, sizeof err);
+        memset(key, 0, sizeof key);
+        if (bad_key != 0) {
+            (void)fprintf(stderr, "ase_rac: %s\n", err);
+            return EXIT_USAGE;
+        }
+    } else {
+        (void)fprintf(stderr, "ase_rac: --mav-unsigned: the ground-station link takes "
+                              "commands and parameter writes from anyone on this host\n");
+    }
     const rac_status pst = rac_params_check(&prm);
     if (pst != RAC_OK) {
         (void)fprintf(stderr, "ase_rac: parameters rejected by rac_params_check (status %d); "
