@@ -688,6 +688,18 @@ static void test_signing(mav_udp_config cfg)
     CHECK(drain_signed() == 1u && ms.n.unsigned_refused == 5u &&
           log_.disengages == disengages0 + 2u);
 
+    /* a signed message corrupted on the wire: one CRC error (its signature is read, not
+       parsed as a new frame), no truncation, and the parser takes the next one */
+    const uint32_t errors0 = ms.n.parse_errors;
+    signed_engage(&good, PEER_SYSID, &msg, 1.0f);
+    n = mavlink_msg_to_send_buffer(raw, &msg);
+    raw[11] ^= 0x01u;
+    CHECK(peer_send_raw(&gcs, ms.bound_port, raw, n) == 0);
+    CHECK(drain_signed() == 0u && ms.n.parse_errors == errors0 + 1u && ms.n.truncated == 0u);
+    signed_engage(&good, PEER_SYSID, &msg, 1.0f);
+    send_signed_to(&gcs, &msg);
+    CHECK(drain_signed() == 1u && log_.engages == engages0 + 2u);
+
     mav_udp_close(&ms);
     peer_close(&stranger);
     hs.param_count = NULL;

@@ -506,6 +506,9 @@ static unsigned parse_datagram(mav_udp *m, const mav_udp_handlers *h, const uint
         const uint8_t got = mavlink_frame_char(m->cfg.chan, buf[i], &msg, &st);
         /* the parser moves its error count into st on every byte */
         m->n.parse_errors += st.packet_rx_drop_count;
+        if (chan->parse_state == MAVLINK_PARSE_STATE_SIGNATURE_WAIT_BAD_CRC) {
+            continue; /* a bad CRC with a signature to come: judged once, after it */
+        }
         if (got == MAVLINK_FRAMING_OK) {
             if ((msg.incompat_flags & MAVLINK_IFLAG_SIGNED) != 0u && m->cfg.sign &&
                 m->signing.last_status == MAVLINK_SIGNING_STATUS_OK) {

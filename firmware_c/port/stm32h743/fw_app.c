@@ -33,7 +33,9 @@ void fw_app_init(fw_app *a, rac_controller *c, const fw_io *io)
     const cs_sink sink = {a, step_pre, step_post, step_status, step_command};
     cs_init(&a->loop, c, FW_TIMEOUT_FAULT_PERIODS, &sink);
     cmd_init(&a->enc);
-    fw_mav_init(&a->mav, FW_MAV_SYSID, FW_MAV_COMPID, mav_write, a, on_engage, a);
+    static const uint8_t key[FW_MAV_KEY_LEN] = FW_MAV_KEY;
+    fw_mav_init(&a->mav, FW_MAV_SYSID, FW_MAV_COMPID, mav_write, a, on_engage, a, key,
+                (uint64_t)FW_MAV_SIGN_TIME0);
 }
 
 void fw_app_can_frame(fw_app *a, const link_can_frame *f)
@@ -167,6 +169,7 @@ void fw_app_period(fw_app *a, uint32_t missed)
 {
     a->n.periods += 1u + missed;
     a->n.deadline_misses += missed;
+    fw_mav_tick(&a->mav, (1u + missed) * FW_MAV_SIGN_UNITS_PER_PERIOD);
     /* a fresh sample, or held data once the timeouts have raised the fault */
     const bool fresh = cs_ready(&a->loop);
     if (fresh || cs_timeout(&a->loop)) {

@@ -26,8 +26,16 @@ _Static_assert(MAVLINK_MSG_ID_COMMAND_LONG_LEN == 33, FW_MAV_STALE);
 _Static_assert(offsetof(mavlink_command_long_t, target_system) == 30, FW_MAV_STALE);
 _Static_assert(offsetof(mavlink_command_long_t, target_component) == 31, FW_MAV_STALE);
 
+/* Taken unsigned when signing is on: heartbeats only (they just count). */
+static bool accept_unsigned(const mavlink_status_t *status, uint32_t msgid)
+{
+    (void)status;
+    return msgid == MAVLINK_MSG_ID_HEARTBEAT;
+}
+
 void fw_mav_init(fw_mav *m, uint8_t sysid, uint8_t compid, fw_mav_write_fn write, void *write_ctx,
-                 fw_mav_engage_fn on_engage, void *user)
+                 fw_mav_engage_fn on_engage, void *user, const uint8_t *key,
+                 uint64_t timestamp0)
 {
     memset(m, 0, sizeof *m);
     m->sysid = sysid;
@@ -36,6 +44,34 @@ void fw_mav_init(fw_mav *m, uint8_t sysid, uint8_t compid, fw_mav_write_fn write
     m->write_ctx = write_ctx;
     m->on_engage = on_engage;
     m->user = user;
+    if (key != NULL) {
+        memcpy(m->signing.secret_key, key, FW_MAV_KEY_LEN);
+        m->signing.timestamp = timestamp0;
+        m->signing.accept_unsigned_callback = accept_unsigned;
+        m->status.signing = &m->signing;
+        m->status.signing_streams = &m->streams;
+    }
+}
+
+void fw_mav_tick(fw_mav *m, uint32_t units)
+{
+    m->signing.timestamp += units;
+}
+
+/* A message the signing check refused: counted by why. */
+static void refused(fw_mav *m)
+{
+    if ((m->rx.incompat_flags & MAVLINK_IFLAG_SIGNED) == 0u) {
+        m->n.unsigned_refused++;
+    } else if (m->signing.last_status == MAVLINK_SIGNING_STATUS_OLD_TIMESTAMP ||
+               m->signing.last_status == MAVLINK_SIGNING_STATUS_REPLAY) {
+        m->n.replayed++;
+    } else if (m->signing.last_status == MAVLINK_SIGNING_STATUS_TOO_MANY_STREAMS) {
+        m->n.streams_full++;
+    } else {
+        m->n.bad_signature++;
+    }
+    m->signing.last_status = MAVLINK_SIGNING_STATUS_NONE;
 }
 
 static void send(fw_mav *m, const mavlink_message_t *msg)
@@ -113,12 +149,21 @@ void fw_mav_rx(fw_mav *m, const uint8_t *buf, size_t len)
 {
     for (size_t i = 0u; i < len; ++i) {
         const uint8_t got = mavlink_frame_char_buffer(&m->rx, &m->status, buf[i], NULL, NULL);
+        if (m->status.parse_state == MAVLINK_PARSE_STATE_SIGNATURE_WAIT_BAD_CRC) {
+            continue; /* a bad CRC with a signature to come: judged once, after it */
+        }
         if (got == MAVLINK_FRAMING_OK) {
+            if (m->signing.last_status == MAVLINK_SIGNING_STATUS_OK) {
+                m->n.signed_ok++;
+                m->signing.last_status = MAVLINK_SIGNING_STATUS_NONE;
+            }
             dispatch(m);
         } else if (got == MAVLINK_FRAMING_BAD_CRC && mavlink_get_msg_entry(m->rx.msgid) == NULL) {
             m->n.unhandled++; /* an id we have no CRC_EXTRA for: not ours, not corrupt */
-        } else if (got == MAVLINK_FRAMING_BAD_CRC || got == MAVLINK_FRAMING_BAD_SIGNATURE) {
+        } else if (got == MAVLINK_FRAMING_BAD_CRC) {
             m->n.parse_errors++;
+        } else if (got == MAVLINK_FRAMING_BAD_SIGNATURE) {
+            refused(m);
         }
     }
 }

@@ -20,6 +20,7 @@
 #include "fw_config.h"
 #include "rac/rac_controller.h"
 #include "rac_design_table.h"
+#include "sign_frame.h"
 #include "test_util.h"
 
 static rac_controller g_c;
@@ -161,15 +162,51 @@ static mav_seen parse_out(void)
     return s;
 }
 
+/* A ground station that signs with a key, link id and timestamp of its own (sign_frame.h);
+   g_gcs signs with the image's key (fw_config.h: the test key in this build). */
+typedef struct {
+    const uint8_t *key;
+    uint8_t link_id;
+    uint64_t timestamp; /* of its next message */
+} signer;
+
+static const uint8_t k_key[FW_MAV_KEY_LEN] = FW_MAV_KEY;
+static signer g_gcs;
+
+static uint16_t finish(const signer *sg, uint8_t *buf, const mavlink_message_t *msg,
+                       uint8_t crc_extra)
+{
+    const uint16_t len = mavlink_msg_to_send_buffer(buf, msg);
+    return sg == NULL ? len : sign_frame(buf, len, crc_extra, sg->key, sg->link_id, sg->timestamp);
+}
+
+/* MAV_CMD_ASE_ENGAGE, signed by sg (NULL: unsigned); sg's timestamp then advances. */
+static uint16_t pack_engage(signer *sg, uint8_t *buf, float param1)
+{
+    mavlink_message_t msg;
+    mavlink_status_t st;
+    memset(&st, 0, sizeof st);
+    (void)mavlink_msg_command_long_pack_status(255u, 190u, &st, &msg, FW_MAV_SYSID, FW_MAV_COMPID,
+                                               MAV_CMD_ASE_ENGAGE, 0u, param1, 0.0f, 0.0f, 0.0f,
+                                               0.0f, 0.0f, 0.0f);
+    const uint16_t len = finish(sg, buf, &msg, MAVLINK_MSG_ID_COMMAND_LONG_CRC);
+    if (sg != NULL) {
+        sg->timestamp++;
+    }
+    return len;
+}
+
 static void gcs_command_long(uint8_t target, uint16_t command, float param1, bool corrupt)
 {
     mavlink_message_t msg;
     mavlink_status_t st;
     memset(&st, 0, sizeof st);
-    (void)mavlink_msg_command_long_pack_status(255u, 190u, &st, &msg, target, FW_MAV_COMPID, command,
-                                               0u, param1, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f);
+    (void)mavlink_msg_command_long_pack_status(255u, 190u, &st, &msg, target, FW_MAV_COMPID,
+                                               command, 0u, param1, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
+                                               0.0f);
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
-    const uint16_t len = mavlink_msg_to_send_buffer(buf, &msg);
+    const uint16_t len = finish(&g_gcs, buf, &msg, MAVLINK_MSG_ID_COMMAND_LONG_CRC);
+    g_gcs.timestamp++;
     if (corrupt) {
         buf[12] ^= 0x40u;
     }
@@ -182,6 +219,9 @@ static void setup(void)
     rac_params_default(&prm);
     CHECK(rac_init(&g_c, rac_design_find("lco_case1"), &prm) == RAC_OK);
     fw_app_init(&g_a, &g_c, &k_io);
+    g_gcs.key = k_key;
+    g_gcs.link_id = 0u;
+    g_gcs.timestamp = 1000000u;
     g_n_mav = 0u;
     g_can_heartbeats = 0u;
     g_can_refuse = false;
@@ -215,7 +255,8 @@ static void test_engage_and_commands(void)
                                               MAV_CMD_ASE_ENGAGE, 0u, 0u, 1.0f, 0.0f, 0.0f, 0.0f,
                                               0, 0, 0.0f);
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
-    uint16_t len = mavlink_msg_to_send_buffer(buf, &msg);
+    uint16_t len = finish(&g_gcs, buf, &msg, MAVLINK_MSG_ID_COMMAND_INT_CRC);
+    g_gcs.timestamp++;
     fw_app_mav_bytes(&g_a, buf, len);
     s = parse_out();
     CHECK(s.acks == 1u && s.last_ack_result == MAV_RESULT_COMMAND_LONG_ONLY);
@@ -230,6 +271,7 @@ static void test_engage_and_commands(void)
     len = mavlink_msg_to_send_buffer(buf, &msg);
     fw_app_mav_bytes(&g_a, buf, len);
     CHECK(g_a.mav.n.heartbeats == 1u);
+    CHECK(g_a.mav.n.signed_ok == 5u && g_a.mav.n.unsigned_refused == 0u);
 
     /* per period: CTRL_STATUS then SURFACE_CMD, the command echoing the sample counter */
     for (uint16_t k = 0u; k < 10u; ++k) {
@@ -306,8 +348,83 @@ static void test_counters_and_rates(void)
     CHECK(g_a.n.tx_errors == 2u); /* CTRL_STATUS and SURFACE_CMD refused */
 }
 
+/* Signing (fw_mav.h): only COMMAND_* signed with the key act; the rest is counted. */
+static void test_signing(void)
+{
+    uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+    uint8_t again[MAVLINK_MAX_PACKET_LEN];
+    signer sg;
+    setup();
+
+    /* unsigned engage (the spoofed command of the finding): refused, no ACK */
+    uint16_t len = pack_engage(NULL, buf, 1.0f);
+    fw_app_mav_bytes(&g_a, buf, len);
+    mav_seen s = parse_out();
+    CHECK(s.acks == 0u && !g_c.engaged && g_a.mav.n.unsigned_refused == 1u);
+    /* signed with another key (forged): refused */
+    uint8_t other[FW_MAV_KEY_LEN];
+    memcpy(other, k_key, sizeof other);
+    other[0] ^= 0x80u;
+    sg = (signer){other, 0u, 1000000u};
+    len = pack_engage(&sg, buf, 1.0f);
+    fw_app_mav_bytes(&g_a, buf, len);
+    s = parse_out();
+    CHECK(s.acks == 0u && !g_c.engaged && g_a.mav.n.bad_signature == 1u);
+    /* signed with the key: engaged, acknowledged */
+    len = pack_engage(&g_gcs, buf, 1.0f);
+    memcpy(again, buf, len);
+    fw_app_mav_bytes(&g_a, buf, len);
+    s = parse_out();
+    CHECK(s.acks == 1u && s.last_ack_result == MAV_RESULT_ACCEPTED && g_c.engaged);
+    CHECK(g_a.mav.n.signed_ok == 1u);
+    /* disengage, then the captured engage replayed: refused, stays disengaged */
+    len = pack_engage(&g_gcs, buf, 0.0f);
+    fw_app_mav_bytes(&g_a, buf, len);
+    CHECK(parse_out().acks == 1u && !g_c.engaged);
+    fw_app_mav_bytes(&g_a, again, len);
+    s = parse_out();
+    CHECK(s.acks == 0u && !g_c.engaged && g_a.mav.n.replayed == 1u);
+    /* our clock runs with the periods: two minutes of them, then a new stream (another link
+       id) stamped at the ground station's start, now 2 minutes old, is refused; one within
+       the minute is taken */
+    for (unsigned k = 0u; k < 120u * FW_CONTROL_HZ; ++k) {
+        fw_mav_tick(&g_a.mav, FW_MAV_SIGN_UNITS_PER_PERIOD);
+    }
+    CHECK(g_a.mav.signing.timestamp >= 1000000u + 120u * 100000u);
+    sg = (signer){k_key, 5u, g_a.mav.signing.timestamp - 120u * 100000u};
+    len = pack_engage(&sg, buf, 1.0f);
+    fw_app_mav_bytes(&g_a, buf, len);
+    CHECK(parse_out().acks == 0u && !g_c.engaged && g_a.mav.n.replayed == 2u);
+    sg = (signer){k_key, 6u, g_a.mav.signing.timestamp - 30u * 100000u};
+    len = pack_engage(&sg, buf, 1.0f);
+    fw_app_mav_bytes(&g_a, buf, len);
+    CHECK(parse_out().acks == 1u && g_c.engaged && g_a.mav.n.signed_ok == 3u);
+    /* streams: 2 in use (link ids 0 and 6; 5 was refused, not kept); two more fill the 4,
+       the next is refused as streams_full */
+    for (uint8_t id = 10u; id < 13u; ++id) {
+        sg = (signer){k_key, id, g_a.mav.signing.timestamp + 10u};
+        len = pack_engage(&sg, buf, 1.0f);
+        fw_app_mav_bytes(&g_a, buf, len);
+        (void)parse_out();
+    }
+    CHECK(g_a.mav.streams.num_signing_streams == MAVLINK_MAX_SIGNING_STREAMS);
+    CHECK(g_a.mav.n.signed_ok == 5u && g_a.mav.n.streams_full == 1u);
+    /* a signed message corrupted on the wire: a CRC error, not a refusal */
+    len = pack_engage(&g_gcs, buf, 0.0f);
+    buf[12] ^= 0x01u;
+    fw_app_mav_bytes(&g_a, buf, len);
+    CHECK(parse_out().acks == 0u && g_c.engaged && g_a.mav.n.parse_errors == 1u);
+    CHECK(g_a.mav.n.unsigned_refused == 1u && g_a.mav.n.bad_signature == 1u &&
+          g_a.mav.n.replayed == 2u);
+    /* the parser is clean after all of it: the next signed command acts */
+    len = pack_engage(&g_gcs, buf, 0.0f);
+    fw_app_mav_bytes(&g_a, buf, len);
+    CHECK(parse_out().acks == 1u && !g_c.engaged);
+}
+
 int main(void)
 {
+    test_signing();
     test_engage_and_commands();
     test_timeouts_and_fault();
     test_counters_and_rates();
