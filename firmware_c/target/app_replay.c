@@ -6,6 +6,9 @@
  * rac_lco_case1's y, as the plant sends it: SENSOR_TIP + SENSOR_FUS per sample (DBC
  * packing, CRC-8), after a MAVLink COMMAND_LONG MAV_CMD_ASE_ENGAGE from a ground station;
  * one fw_app_period per sample; FW_CASE "auto" (block 5 on the whole design table).
+ * The engage is signed (fw_config.h's key: the public test key in this build) and its
+ * reception (parse, signature check, dispatch, the ACK) is counted in instructions; an
+ * unsigned copy of it must be refused.
  * Checks: the engage is ACKed (ACCEPTED); per period exactly CTRL_STATUS then SURFACE_CMD,
  * the command's counter byte the sample's, its mode the host replay's, its four commands
  * the host replay's to within half the DBC's 0.0125 deg step (+ WIRE_TOL_DEG in single
@@ -26,11 +29,13 @@
 #include "crc8.h"
 #include "fw_app.h"
 #include "fw_config.h"
+#include "insn_count.h"
 #include "rac/rac_controller.h"
 #include "rac_design_table.h"
 #include "rac_vectors.h"
 #include "replay.h"
 #include "semihost.h"
+#include "sign_frame.h"
 
 #define SURFACE_LSB_DEG 0.0125
 #define MAX_FRAMES 8u
@@ -118,9 +123,12 @@ static link_can_frame fus(uint16_t counter)
     return f;
 }
 
-/* A ground station's COMMAND_LONG MAV_CMD_ASE_ENGAGE, through the firmware's parser. */
+/* A ground station's COMMAND_LONG MAV_CMD_ASE_ENGAGE, signed with the image's key, through
+   the firmware's parser (after an unsigned copy, which must be refused); the signed one's
+   reception counted in instructions (QEMU -icount, calibrated as target/replay.c does). */
 static void gcs_engage(void)
 {
+    static const uint8_t key[FW_MAV_KEY_LEN] = FW_MAV_KEY;
     mavlink_message_t msg;
     mavlink_status_t st;
     memset(&st, 0, sizeof st);
@@ -128,10 +136,26 @@ static void gcs_engage(void)
                                                MAV_CMD_ASE_ENGAGE, 0u, 1.0f, 0.0f, 0.0f, 0.0f,
                                                0.0f, 0.0f, 0.0f);
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
-    const uint16_t len = mavlink_msg_to_send_buffer(buf, &msg);
+    uint16_t len = mavlink_msg_to_send_buffer(buf, &msg);
     g_n_mav_out = 0u;
+    fw_app_mav_bytes(&g_app, buf, len);
+    if (g_n_mav_out != 0u || g_app.mav.n.unsigned_refused != 1u || g_app.c->engaged) {
+        fail("an unsigned MAV_CMD_ASE_ENGAGE was not refused");
+    }
+    len = sign_frame(buf, len, MAVLINK_MSG_ID_COMMAND_LONG_CRC, key, 0u, 1000000u);
+    insn_count_init();
+    const uint32_t loop_ticks = insn_count_known_loop(100000u); /* 200 000 instructions */
+    const uint32_t per_tick = loop_ticks == 0u ? 0u : (200000u + loop_ticks / 2u) / loop_ticks;
     fw_app_mav_bytes(&g_app, buf, 3u); /* split: the parser keeps its state */
+    const uint32_t t0 = insn_count_ticks();
     fw_app_mav_bytes(&g_app, buf + 3, (size_t)(len - 3u));
+    const uint32_t ticks = insn_count_elapsed(t0, insn_count_ticks());
+    (void)printf("signed COMMAND_LONG received (parse, SHA-256 signature check, dispatch, "
+                 "ACK): %lu instructions (+-%lu)\n",
+                 (unsigned long)(ticks * per_tick), (unsigned long)per_tick);
+    if (g_app.mav.n.signed_ok != 1u) {
+        fail("the signed MAV_CMD_ASE_ENGAGE did not pass the signature check");
+    }
     /* parse what came back; the image's CRC_EXTRA table (fw_mav.h) has only what it
        receives, so the ACK's checksum is checked here with the dialect's CRC_EXTRA */
     mavlink_message_t in;
