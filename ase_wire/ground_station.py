@@ -24,8 +24,9 @@ class GroundStation:
 
     def __init__(self, port: int, controller_port: int, status_modulus: int = 1 << 32,
                  key: bytes | None = None, link_id: int = 0) -> None:
+        # what the controller sends (ACK, status, PARAM_VALUE) only from its own port
         self.ep = MavEndpoint(("127.0.0.1", port), ("127.0.0.1", controller_port), SYSID_GCS,
-                              COMPID_GCS, key=key, link_id=link_id)
+                              COMPID_GCS, key=key, link_id=link_id, only_peer=True)
         self.controller_port = controller_port
         self.modulus = status_modulus
         """ASE_CTRL_STATUS.sample echoes the sample counter modulo this (the link's)."""

@@ -32,7 +32,8 @@ class _Sink:
 
 class MavEndpoint:
     def __init__(self, bind: tuple[str, int], peer: tuple[str, int] | None,
-                 sysid: int, compid: int, key: bytes | None = None, link_id: int = 0) -> None:
+                 sysid: int, compid: int, key: bytes | None = None, link_id: int = 0,
+                 only_peer: bool = False) -> None:
         if not bind[0].startswith("127."):
             raise ValueError(f"MAVLink endpoint {bind} is not on loopback")
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -42,6 +43,10 @@ class MavEndpoint:
         self.mav = mav.MAVLink(_Sink(), srcSystem=sysid, srcComponent=compid)
         self.mav.robust_parsing = True
         self.bad_messages = 0
+        self.only_peer = only_peer
+        """Take datagrams from `peer`'s address and port only (the others are counted in
+        `foreign` and dropped): on loopback nobody else can send from that port."""
+        self.foreign = 0
         if key is not None:
             sign_outgoing(self.mav, key, link_id)
 
@@ -60,9 +65,13 @@ class MavEndpoint:
         ready, _, _ = select.select([self.sock], [], [], max(timeout_s, 0.0))
         while ready:
             try:
-                data, _addr = self.sock.recvfrom(4096)
+                data, addr = self.sock.recvfrom(4096)
             except BlockingIOError:
                 break
+            if self.only_peer and (addr[0], addr[1]) != self.peer:
+                self.foreign += 1
+                ready, _, _ = select.select([self.sock], [], [], 0.0)
+                continue
             try:
                 msgs = self.mav.parse_buffer(data) or []
             except mav.MAVError:

@@ -171,7 +171,9 @@ class MavPlantLink(PlantLink):
     echo_modulus = 1 << 32
 
     def __init__(self, bind: tuple[str, int], controller: tuple[str, int]) -> None:
-        self.ep = MavEndpoint(bind, controller, SYSID_PLANT, COMPID_PLANT)
+        # commands only from the controller's own address and port (as the controller takes
+        # sensor samples only from ours): anything else is counted and dropped
+        self.ep = MavEndpoint(bind, controller, SYSID_PLANT, COMPID_PLANT, only_peer=True)
 
     def wire_values(self, k: int, y: dict[str, float],
                     valid: int = SENSORS_VALID_ALL) -> dict[str, float]:
@@ -203,7 +205,7 @@ class MavPlantLink(PlantLink):
         return out
 
     def counters(self) -> dict[str, int]:
-        return {"bad_messages": self.ep.bad_messages}
+        return {"bad_messages": self.ep.bad_messages, "foreign_datagrams": self.ep.foreign}
 
     def close(self) -> None:
         self.ep.close()

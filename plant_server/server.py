@@ -595,7 +595,8 @@ class PlantServer:
             "link_counters": self.link.counters(),
             "gcs": None if self.gcs is None else {
                 "statuses": self.gcs.statuses, "heartbeats": self.gcs.heartbeats,
-                "status_waits_missed": self.gcs.status_waits_missed, **self.gcs.counters},
+                "status_waits_missed": self.gcs.status_waits_missed,
+                "foreign_datagrams": self.gcs.ep.foreign, **self.gcs.counters},
             "lost_at_k": lost_at,
         })
         return rc

@@ -137,7 +137,8 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
     sysid 66 is accepted (the key is the authority, not the sysid) and recorded (a
     param_value event in the recording, controller_link.param_changes); the same bytes sent
     again are a replay and refused; a signed disengage timestamped two minutes ago on a new
-    stream is refused as a replay; the aileron is clipped from the set on. In realtime, so
+    stream is refused as a replay; the aileron is clipped from the set on. Forged
+    ASE_HIL_COMMAND and PARAM_VALUE sent to the plant's ports are dropped. In realtime, so
     the flight lasts its 8 s and the set lands mid-flight (a lockstep flight takes less than
     a second of wall time, after the plant's start-up)."""
     key_file = write_key_file(tmp_path / "run.key", secrets.token_bytes(32))
@@ -155,6 +156,17 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
         old = _link(66, key, 6)
         old.signing.timestamp = sign_timestamp_now() - 120 * 100_000
         s.sendto(_disengage(old), ("127.0.0.1", port))   # recorded two minutes ago
+        # and the other direction: a forged full-deflection command to the plant's loop
+        # port, a forged PARAM_VALUE to the ground station's: not from the controller's
+        # port, so dropped and counted by the plant
+        cfg = json.loads((out / "plant_config.json").read_text())
+        fake = _link(SYSID_CONTROLLER)
+        for i in range(5):
+            s.sendto(bytes(fake.ase_hil_command_encode(400 + i, 30.0, 30.0, 30.0, 30.0)
+                           .pack(fake)), ("127.0.0.1", cfg["link"]["plant_port"]))
+            s.sendto(bytes(fake.param_value_encode(b"u_limit_ail_deg", 99.0,
+                                                   mav.MAV_PARAM_TYPE_REAL32, 30, 10)
+                           .pack(fake)), ("127.0.0.1", cfg["gcs"]["port"]))
         assert proc.poll() is None, "the run ended before the attack was over"
     summary = _finish(proc, out)
     link = summary["controller_link"]
@@ -168,7 +180,10 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
     log = (out / "controller.log").read_text()
     assert "disengaged by ground station" not in log
     # in the recording itself, at the sample the plant heard it
-    _, events, _ = read_mcap(out / "recording.mcap")
+    _, events, end = read_mcap(out / "recording.mcap")
+    assert end is not None
+    assert end["link_counters"]["foreign_datagrams"] == 5, end["link_counters"]
+    assert end["gcs"]["foreign_datagrams"] == 5, end["gcs"]
     pv = [e for e in events if e["kind"] == "param_value" and e["name"] == "u_limit_ail_deg"]
     assert len(pv) == 1 and abs(pv[0]["value"] - 0.001) < 1e-6 and pv[0]["k"] > 0, pv
     assert any(e["kind"] == "param_value" for e in summary["events"])
