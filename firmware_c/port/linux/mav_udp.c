@@ -65,7 +65,7 @@ static int hex_digit(int c)
 
 int mav_key_load(const char *path, uint8_t key[MAV_KEY_LEN], char *err, size_t errlen)
 {
-    char text[2u * MAV_KEY_LEN + 64u];
+    char text[MAV_KEY_HEX_LEN + 64u];
     struct stat st;
     const int fd = open(path, O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
     if (fd < 0) {
@@ -91,7 +91,7 @@ int mav_key_load(const char *path, uint8_t key[MAV_KEY_LEN], char *err, size_t e
                         text[len - 1u] == ' ' || text[len - 1u] == '\t')) {
         len--;
     }
-    if (n < 0 || len != 2u * MAV_KEY_LEN) {
+    if (n < 0 || len != MAV_KEY_HEX_LEN) {
         (void)snprintf(err, errlen, "--mav-key %s: not 64 hex digits (a 32-byte key)", path);
         return -1;
     }

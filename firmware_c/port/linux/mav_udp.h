@@ -30,7 +30,8 @@
 #define MAV_TO_GCS 0x1u
 #define MAV_TO_PLANT 0x2u
 #define MAV_PARAM_ID_LEN 16u /* param_id: NUL-terminated only when shorter */
-#define MAV_KEY_LEN 32u      /* the signing secret key */
+#define MAV_KEY_LEN 32u      /* the signing secret key, bytes */
+#define MAV_KEY_HEX_LEN ((size_t)2u * MAV_KEY_LEN) /* in a key file */
 /* 2015-01-01T00:00:00Z in Unix seconds: the signing timestamp's epoch */
 #define MAV_SIGN_EPOCH_UNIX_S 1420070400LL
 
