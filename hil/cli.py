@@ -77,6 +77,14 @@ def print_summary(summary: dict[str, Any], out: Path, report: bool = True) -> No
     con.print(f"timing: real-time factor {_fmt(tm.get('real_time_factor'))}, "
               f"sensor->command latency p50 {_fmt(tm.get('latency_us_p50'))} us, "
               f"p99 {_fmt(tm.get('latency_us_p99'))} us, max {_fmt(tm.get('latency_us_max'))} us")
+    cl = summary.get("controller_link") or {}
+    refused = {k: int(cl.get(f"mav_{k}", 0)) for k in ("unsigned", "bad_signature", "replayed",
+                                                          "streams_full")}
+    if any(refused.values()) or cl.get("param_changes"):
+        what = ", ".join(f"{v} {k}" for k, v in refused.items() if v) or "none"
+        sets = "; ".join(f"{p['name']}={p['value']}" for p in cl.get("param_changes", []))
+        con.print(f"[yellow]ground-station link[/]: refused {what}"
+                  + (f"; parameters set over MAVLink: {escape(sets)}" if sets else ""))
     if report:
         con.print(f"report: {out / 'report.html'}")
 

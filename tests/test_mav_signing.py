@@ -191,3 +191,24 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
     ts = read_series(out)
     after = ts["t"] > pv[0]["t"] + 0.05
     assert after.any() and float(abs(ts["u.ail.cmd"][after]).max()) <= 0.001 + 1e-6
+
+
+def test_a_key_file_others_can_read_is_bad_input(tmp_path: Path) -> None:
+    """`hil run --mav-key` checks the file as ase_rac does: exit 2, naming it, before
+    anything flies."""
+    key_file = tmp_path / "loose.key"
+    key_file.write_text(secrets.token_bytes(32).hex() + "\n")
+    key_file.chmod(0o644)
+    res = subprocess.run([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
+                          "--link", "mavlink", "--no-reference", "--out", str(tmp_path / "run"),
+                          "--mav-key", str(key_file)], capture_output=True, text=True,
+                         timeout=120)
+    assert res.returncode == 2, res.stderr
+    assert "chmod 600" in res.stderr and str(key_file) in res.stderr
+    assert not (tmp_path / "run" / "summary.json").exists()
+    key_file.chmod(0o600)
+    key_file.write_text("00" * 31 + "\n")
+    res = subprocess.run([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
+                          "--mav-key", str(key_file), "--out", str(tmp_path / "run")],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2 and "64 hex digits" in res.stderr, res.stderr
