@@ -58,6 +58,10 @@ class MavEndpoint:
         dest = peer or self.peer
         if dest is None:
             raise ValueError("no MAVLink peer to send to")
+        if self.mav.signing.sign_outgoing:
+            # never behind the wall clock: a controller started (or restarted) since takes a
+            # new stream only within a minute of its clock
+            self.mav.signing.timestamp = max(self.mav.signing.timestamp, sign_timestamp_now())
         self.sock.sendto(msg.pack(self.mav), dest)
 
     def poll(self, timeout_s: float) -> list[Any]:

@@ -24,6 +24,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 from ase_wire.generated import ase_hil_mavlink as mav
 from ase_wire.mavlink_codec import sign_outgoing
 from ase_wire.signing import load_key, sign_timestamp_now, write_key_file
@@ -212,3 +214,36 @@ def test_a_key_file_others_can_read_is_bad_input(tmp_path: Path) -> None:
                           "--mav-key", str(key_file), "--out", str(tmp_path / "run")],
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 2 and "64 hex digits" in res.stderr, res.stderr
+
+
+def test_the_python_side_signs_as_the_spec_says(tmp_path: Path) -> None:
+    """MavEndpoint with a key: what it sends verifies with that key (pymavlink's own check,
+    which refuses unsigned and wrongly signed), its timestamp is the wall clock's even after
+    a long pause (a controller restarted since takes a new stream only within a minute of
+    its clock), and a key file is written 0600 and read back."""
+    from ase_wire.mavlink_codec import MavEndpoint
+    from ase_wire.signing import new_key_file
+
+    key = load_key(new_key_file(tmp_path / "k.hex"))
+    assert (os.stat(tmp_path / "k.hex").st_mode & 0o777) == 0o600
+    rx_sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx_sock.bind(("127.0.0.1", 0))
+    port = rx_sock.getsockname()[1]
+    tx = MavEndpoint(("127.0.0.1", 0), ("127.0.0.1", port), 255, 190, key=key, link_id=2)
+    try:
+        tx.mav.signing.timestamp = sign_timestamp_now() - 3600 * 100_000   # an hour behind
+        tx.send(tx.mav.heartbeat_encode(6, 8, 0, 0, 4))
+        data = rx_sock.recv(512)
+        checker = _link(1)
+        checker.signing.secret_key = key                   # verifies, takes nothing unsigned
+        msgs = checker.parse_buffer(data) or []
+        assert [m.get_type() for m in msgs] == ["HEARTBEAT"]
+        stamp = int.from_bytes(data[-12:-6], "little")
+        assert data[-13] == 2 and abs(stamp - sign_timestamp_now()) < 5 * 100_000
+        wrong = _link(1)
+        wrong.signing.secret_key = secrets.token_bytes(32)
+        with pytest.raises(mav.MAVError, match="Invalid signature"):
+            wrong.parse_buffer(data)
+    finally:
+        tx.close()
+        rx_sock.close()
