@@ -16,7 +16,8 @@ Payloads are strict JSON (RFC 8259): non-finite floats are sent as ``null``.
 
 Authentication: the recorder listens on loopback, where any local process can connect and
 publish under a run's keys (the run id is in the world-readable plant_config.json). With a
-per-run key (32 random bytes in a file only the run's user can read: :func:`write_key_file`)
+per-run key (32 random bytes in a file only the run's user can read, in the format of
+ase_wire/signing.py's key files)
 every message carries, as its Zenoh attachment, the HMAC-SHA256 of its key expression and
 payload (:func:`message_tag`); a recorder given the key records only messages whose tag
 verifies and counts the others. It is not encryption: anyone on the host who can connect
@@ -30,13 +31,10 @@ import hmac
 import json
 import logging
 import math
-import os
 import re
-import secrets
 import socket
 import time
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any, Literal
 
 import zenoh
@@ -185,40 +183,6 @@ def counter_of(obj: dict[str, Any]) -> int:
 
 
 # --------------------------------------------------------------------------- publisher
-
-
-KEY_BYTES = 32
-
-
-def new_key() -> bytes:
-    """A run's telemetry key: 32 bytes from the OS's CSPRNG."""
-    return secrets.token_bytes(KEY_BYTES)
-
-
-def write_key_file(path: str | Path, key: bytes) -> None:
-    """The key as 64 hex digits in a new file of mode 0600 (refuses an existing file: a
-    planted file could be world-readable or a link)."""
-    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o600)
-    with os.fdopen(fd, "w", encoding="ascii") as fh:
-        fh.write(key.hex() + "\n")
-
-
-def read_key_file(path: str | Path) -> bytes:
-    """The key of write_key_file; TelemetryError if unreadable, malformed, or readable by
-    others than its owner."""
-    p = Path(path)
-    try:
-        mode = p.stat().st_mode
-        text = p.read_text(encoding="ascii").strip()
-        key = bytes.fromhex(text)
-    except (OSError, UnicodeDecodeError, ValueError) as exc:
-        raise TelemetryError(f"telemetry key file {p}: {exc}") from exc
-    if mode & 0o077:
-        raise TelemetryError(f"telemetry key file {p}: mode {mode & 0o777:o}, readable by "
-                             "others (must be 0600)")
-    if len(key) != KEY_BYTES:
-        raise TelemetryError(f"telemetry key file {p}: {len(key)} bytes, not {KEY_BYTES}")
-    return key
 
 
 def message_tag(key: bytes, key_expr: str, data: bytes) -> bytes:

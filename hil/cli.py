@@ -1,8 +1,8 @@
 """The `hil` command line.
 
     hil run SCENARIO.toml [--link can|mavlink] [--mode lockstep|realtime] [--open-loop]
-            [--seed N] [--out DIR [--force]] [--no-reference] [--live [PORT]]
-            [--capture-bus]
+            [--seed N] [--out DIR [--force]] [--no-reference] [--mav-key FILE]
+            [--live [PORT]] [--capture-bus]
     hil flutter WING.toml [--json] [--plot FILE]
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
@@ -27,6 +27,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
+from ase_wire.signing import KeyFileError, load_key
 from hil import suite
 from hil.campaign import cli as campaign_cli
 from hil.live import LiveView
@@ -84,6 +85,14 @@ def print_summary(summary: dict[str, Any], out: Path, report: bool = True) -> No
                   f"{_fmt(tm.get('wake_err_us_max'))} us, {tm.get('plant_overruns')} overruns; "
                   f"controller deadline misses {c.get('deadline_misses')}, wake-up error p99 "
                   f"{_fmt(c.get('wake_err_us_p99'))} us, max {_fmt(c.get('wake_err_us_max'))} us")
+    cl = summary.get("controller_link") or {}
+    refused = {k: int(cl.get(f"mav_{k}", 0)) for k in ("unsigned", "bad_signature", "replayed",
+                                                          "streams_full")}
+    if any(refused.values()) or cl.get("param_changes"):
+        what = ", ".join(f"{v} {k}" for k, v in refused.items() if v) or "none"
+        sets = "; ".join(f"{p['name']}={p['value']}" for p in cl.get("param_changes", []))
+        con.print(f"[yellow]ground-station link[/]: refused {what}"
+                  + (f"; parameters set over MAVLink: {escape(sets)}" if sets else ""))
     if report:
         con.print(f"report: {out / 'report.html'}")
 
@@ -124,12 +133,19 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
                       seed=ns.seed, out=Path(ns.out).resolve() if ns.out else None,
                       reference=not ns.no_reference, iface=ns.iface, case=ns.case,
                       capture_bus=ns.capture_bus,
+                      mav_key=Path(ns.mav_key) if ns.mav_key else None,
                       progress=PlantTimeProgress(scn.scenario.name, scn.scenario.duration_s))
     if ns.case:
         try:
             prepare_scenario(opts)        # a bad --case is bad input (exit 2), said at once
         except ScenarioError as exc:
             print(f"hil run: --case {ns.case}: {exc}", file=sys.stderr)
+            return 2
+    if opts.mav_key is not None:
+        try:
+            load_key(opts.mav_key)
+        except KeyFileError as exc:
+            print(f"hil run: --mav-key: {exc}", file=sys.stderr)
             return 2
     if opts.out is not None:
         try:        # after every input check: a refused run leaves the last one's outputs
@@ -203,6 +219,9 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--force", action="store_true",
                    help="reuse a non-empty --out: clear the previous run's outputs there")
     r.add_argument("--iface", default="vcan0")
+    r.add_argument("--mav-key", metavar="FILE",
+                   help="the ground-station link's MAVLink signing key (64 hex digits, mode "
+                        "0600; default: a fresh key for each flight)")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
     r.add_argument("--live", nargs="?", const=8765, type=int, metavar="PORT",

@@ -37,15 +37,16 @@ import numpy as np
 
 from ase_wire.names import DT
 from ase_wire.plant_config import CanLinkConfig, GroundStationConfig, MavlinkLinkConfig, PlantConfig
-from ase_wire.telemetry import new_key, tcp_endpoint, write_key_file
+from ase_wire.signing import KeyFileError, load_key, new_key_file
+from ase_wire.telemetry import tcp_endpoint
 from hil import vmlane
+from hil.controller_log import read_controller_log
 from hil.controller_process import (
     ControllerError,
     ControllerProcess,
     describe_exit,
     engage_controller,
     stop,
-    stop_summary,
     tail,
 )
 from hil.judge import compute_metrics, judge, rbf_baseline_series
@@ -128,6 +129,9 @@ class RunOptions:
     progress: Progress | None = None
     live: LiveView | None = None                      # serve the telemetry live (--live)
     capture_bus: bool = False       # the can lane: `candump -L` of the bus into candump.log
+    mav_key: Path | None = None
+    """The ground-station link's signing key file (ase_wire/signing.py); None: a fresh
+    key per flight, in a private temporary folder removed after it."""
 
 
 @dataclass
@@ -202,24 +206,35 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     rig_sock, rig_child = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     n_samples = max(1, round(scn.scenario.duration_s / DT))
     phase = "open-loop" if open_loop else "closed-loop"
+    # The flight's keys, in a folder of its own only this user can enter (mkdtemp: 0700; the
+    # files 0600), never among the run's world-readable outputs, removed when the flight
+    # ends: the ground-station link's signing key (unless --mav-key names one) and the
+    # telemetry key the plant tags its messages with (ase_wire/telemetry.py).
+    key_dir = Path(tempfile.mkdtemp(prefix="hil-keys-"))
+    key_path = (opts.mav_key.resolve() if opts.mav_key is not None
+                else new_key_file(key_dir / "mav_key.hex"))
+    tel_key_path = new_key_file(key_dir / "telemetry.key")
+    try:
+        key = load_key(key_path)
+        tel_key = load_key(tel_key_path)
+    except KeyFileError as exc:
+        shutil.rmtree(key_dir, ignore_errors=True)
+        lease.release()
+        raise RigError(str(exc)) from exc
     cmd = [str(CONTROLLER_BIN), "--case", scn.controller_model,
            "--link", link,
            "--mode", mode, "--mav-bind", f"127.0.0.1:{ctrl_port}",
-           "--gcs-peer", f"127.0.0.1:{gcs_port}", "--idle-timeout-s", "0"]
+           "--gcs-peer", f"127.0.0.1:{gcs_port}", "--idle-timeout-s", "0",
+           "--mav-key", str(key_path)]
     if link == "can":
         cmd += ["--iface", opts.iface]
     else:
         cmd += ["--plant-peer", f"127.0.0.1:{plant_port}"]
     for name, value in sorted(scn.controller.params.items()):
         cmd += ["--param", f"{name}={value:g}"]
-    # The run's telemetry key, in a folder of its own only this user can enter (mkdtemp:
-    # 0700), never in the run's world-readable outputs; removed when the run ends.
-    key_dir = Path(tempfile.mkdtemp(prefix="ase-hil-key-"))
-    key = new_key()
-    write_key_file(key_dir / "telemetry.key", key)
     try:
         recorder = TelemetryRecorder(
-            run_id, tcp_endpoint(zport), mcap_path, key=key,
+            run_id, tcp_endpoint(zport), mcap_path, key=tel_key,
             sink=None if opts.live is None else opts.live.sink(
                 "open_loop" if open_loop else "closed_loop"))
         ctrl_log = out / "controller.log"
@@ -227,7 +242,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         proc = ctrl.start()
         if scn.controller.engage and not open_loop:
             try:
-                engage_controller(gcs_port, ctrl_port, True, 10.0 * slow)
+                engage_controller(gcs_port, ctrl_port, True, 10.0 * slow, key=key)
             except ControllerError as exc:
                 if proc.poll() is not None:
                     raise RigError(f"{describe_exit(proc, 'controller ase_rac')} at start:\n"
@@ -238,12 +253,13 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             initial_modal_m=scn.initial.modal_amplitude_m,
             initial_critical_m=scn.initial.critical_mode_m, mode=mode, fcs=scn.plant.fcs,
             run_id=run_id, zenoh_connect=tcp_endpoint(zport),
-            telemetry_key_file=str(key_dir / "telemetry.key"),
+            telemetry_key_file=str(tel_key_path),
             lockstep_timeout_s=2.0 * slow, controller_lost_grace_s=0.5,
             status_wait_s=0.05 * slow, slow_factor=slow,
             link=(CanLinkConfig(iface=opts.iface) if link == "can" else
                   MavlinkLinkConfig(plant_port=plant_port, controller_port=ctrl_port)),
             gcs=GroundStationConfig(port=gcs_port, controller_port=ctrl_port),
+            mav_key_file=str(key_path),
             rig_fd=rig_child.fileno(), rig_timeout_s=30.0 * slow,
             open_loop=open_loop, events=scn.plant_events())
         cfg_path = out / "plant_config.json"
@@ -298,10 +314,14 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
     if opts.progress is not None:
         opts.progress(phase, 1.0)
     samples, events, end = read_mcap(mcap_path)
+    clog = read_controller_log(out / "controller.log")
+    events = events + clog["refusals"]   # no plant time: the controller's own clock
     return {"samples": samples, "events": events, "end": end, "failure": failure,
+            "controller_link": {"signing": clog["signing"], **clog["counters"],
+                                "param_changes": clog["param_changes"]},
             "recorder": stats.as_dict() if stats is not None else {}, "link": link,
             "mode": mode, "seed": seed, "controller_cmd": shlex.join(cmd),
-            "controller_end": stop_summary(out / "controller.log")}
+            "controller_end": clog["stop"]}
 
 
 def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
@@ -400,6 +420,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
     if raw["failure"] or not n:
         summary.update({"passed": False, "error": raw["failure"] or "no samples recorded",
                         "metrics": {}, "expectations": [], "timing": _timing(raw, series),
+                        "controller_link": raw["controller_link"],
                         "events": raw["events"]})
         (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
         if n:
@@ -425,6 +446,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
         "passed": all(r["passed"] for r in rows),
         "metrics": m, "expectations": rows, "timing": _timing(raw, series),
         "settings": settings,
+        "controller_link": raw["controller_link"],
         "events": raw["events"],
     })
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import secrets
 import signal
 import subprocess
 import sys
@@ -21,11 +22,8 @@ from ase_wire.telemetry import (
     free_tcp_port,
     key_expr,
     message_tag,
-    new_key,
-    read_key_file,
     run_selector,
     tcp_endpoint,
-    write_key_file,
     zenoh_config,
 )
 from hil.recorder import TelemetryRecorder, read_mcap
@@ -310,11 +308,11 @@ def test_a_keyed_recorder_records_only_the_plants_tagged_messages(tmp_path: Path
     readable plant_config.json); with the run's key only tagged messages are recorded.
     Untagged and wrongly tagged ones are counted and kept on /invalid, and a tag made for
     one stream does not verify on another."""
-    key = new_key()
+    key = secrets.token_bytes(32)
     path = tmp_path / "keyed.mcap"
     with TelemetryRecorder("keyed", endpoint, path, key=key) as rec:
         with TelemetryPublisher("keyed", endpoint) as stranger, \
-                TelemetryPublisher("keyed", endpoint, key=new_key()) as guesser, \
+                TelemetryPublisher("keyed", endpoint, key=secrets.token_bytes(32)) as guesser, \
                 TelemetryPublisher("keyed", endpoint, key=key) as plant:
             for k in range(100, 110):               # future samples, before the genuine ones
                 forged = make_sample(k)
@@ -356,19 +354,3 @@ def test_a_duplicate_that_disagrees_is_a_conflict(tmp_path: Path, endpoint: str)
             assert rec.wait_end(5.0) is not None
         stats = rec.close()
     assert stats.duplicates == 2 and stats.conflicts == 1 and stats.samples == 10
-
-
-def test_the_key_file_is_private_and_checked(tmp_path: Path) -> None:
-    key = new_key()
-    p = tmp_path / "k"
-    write_key_file(p, key)
-    assert p.stat().st_mode & 0o777 == 0o600 and read_key_file(p) == key
-    with pytest.raises(FileExistsError):
-        write_key_file(p, key)                       # never over a planted file
-    p.chmod(0o644)
-    with pytest.raises(TelemetryError, match="readable by others"):
-        read_key_file(p)
-    short = tmp_path / "short"
-    write_key_file(short, b"\x01" * 8)
-    with pytest.raises(TelemetryError, match="8 bytes"):
-        read_key_file(short)
