@@ -120,7 +120,8 @@ def _decoded_capture(path: Path) -> list[tuple[str, dict[str, float]]]:
     test engineer would: (message name, signals) per frame, in capture order."""
     with path.open("rb") as fh:
         res = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "cantools", "decode",
-                              "--single-line", str(ROOT / "contracts" / "ase_hil.dbc")],
+                              "--single-line", "--no-decode-choices",
+                              str(ROOT / "contracts" / "ase_hil.dbc")],
                              stdin=fh, capture_output=True, text=True, timeout=300, check=True)
     frames = []
     for line in res.stdout.splitlines():
