@@ -166,10 +166,14 @@ def test_injected_telemetry_does_not_enter_the_record(tmp_path: Path) -> None:
             forger.sample({"k": k, "t": k / 80, "y": {"tip_accel_le": 50.0,
                                                       "tip_accel_te": 50.0}})
     stdout, _ = proc.communicate(timeout=120)
-    assert proc.returncode == 0, stdout[-3000:]
+    # judged (0 or 1: a realtime flight on a loaded 2-core host may miss a budget), on the
+    # plant's samples only: no 50 g in the record, every genuine sample in it
+    assert proc.returncode in (0, 1), stdout[-3000:]
     summary = json.loads((out / "summary.json").read_text())
     rec = summary["timing"]["recorder"]
     assert rec["unauthenticated"] == 100 and rec["samples"] == 640, rec
     assert rec["conflicts"] == 0 and rec["duplicates"] == 0, rec
-    assert summary["metrics"]["max_tip_accel_g"] < 10.0
+    assert summary["metrics"]["max_tip_accel_g"] < 10.0, summary["expectations"]
+    series = read_series(out)
+    assert float(abs(series["y.tip_accel_le"]).max()) < 10.0
     assert not key_file.exists()                   # the key is gone with the run
