@@ -73,6 +73,7 @@ __all__ = [
     "g_method_sweep",
     "pk_method",
     "plot_vg_vf",
+    "plot_vg_vf_compare",
     "refine_crossings",
 ]
 
@@ -590,6 +591,47 @@ def plot_vg_vf(result: FlutterResult, path: str | Path, title: str = "",
     ax_f.grid(True, alpha=0.3)
     if len(result.modes) <= 12:
         ax_g.legend(fontsize=8, ncol=2, loc="lower left")
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def plot_vg_vf_compare(results: dict[str, FlutterResult], path: str | Path, title: str = "",
+                       damping_limits: tuple[float, float] = (-0.6, 0.3)) -> Path:
+    """V-g and V-f of several analyses of one wing on one figure: a colour per in-vacuo mode,
+    a line style per analysis (the first dashed, the second solid, ...), the crossings marked
+    with the analysis's own marker. Agg backend, format from the suffix of `path`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # after use("Agg")
+
+    out = Path(path)
+    fig, (ax_g, ax_f) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 7.0))
+    styles, marks = ("--", "-", ":", "-."), ("o", "x", "s", "^")
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, (label, res) in enumerate(results.items()):
+        ls, mk = styles[i % len(styles)], marks[i % len(marks)]
+        for j, mode in enumerate(res.modes):
+            col = colours[int(mode) % len(colours)]
+            ax_g.plot(res.velocities, res.damping[:, j], ls, lw=1.3, color=col,
+                      label=f"{label}, mode {int(mode) + 1}" if len(res.modes) <= 6 else None)
+            ax_f.plot(res.velocities, res.freq_hz[:, j], ls, lw=1.3, color=col)
+        for vc, fc, _ in res.crossings():
+            ax_g.plot([vc], [0.0], mk, color="k", ms=7, mfc="none")
+            ax_f.plot([vc], [fc], mk, color="k", ms=7, mfc="none")
+        ax_g.plot([], [], ls, color="k", label=f"{label}")
+    ax_g.axhline(0.0, color="k", lw=0.8)
+    ax_g.set_ylim(*damping_limits)
+    ax_g.set_ylabel("damping g = 2 Re(p)/Im(p)")
+    ax_f.set_ylabel("frequency [Hz]")
+    ax_f.set_xlabel("speed [m/s]")
+    ax_g.set_title(title or " / ".join(results))
+    ax_g.grid(True, alpha=0.3)
+    ax_f.grid(True, alpha=0.3)
+    ax_g.legend(fontsize=7, ncol=2, loc="lower left")
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)

@@ -6,10 +6,17 @@
                 structural_damping (viscous ratio, default 0)
     [flow]      density_kg_m3 or altitude_m (ISA); optional mach (Prandtl-Glauert applied only
                 when given: the Goland check is incompressible)
-    [analysis]  method = "pk" | "g", optional n_modes (default 6), speed range
+    [analysis]  method = "pk" | "g", optional n_modes (default 6), speed range;
+                aero = "strip" (default) | "dlm"; for "dlm" optional dlm_chordwise,
+                dlm_spanwise (boxes of the half wing, default 10 x 20) and dlm_symmetry
+                ("symmetric" default: the mirror-image left half; "antisymmetric"; "none")
 
 The wing is built and analysed by the very code that builds the aircraft: the beam elements of
-structure.py, the strips of strip.py, the solvers of flutter.py.
+structure.py, the strips of strip.py (or the doublet lattice of dlm.py), the solvers of
+flutter.py. For the DLM the uniform wing's planform is a parallelogram: the semi-span
+semi_span_m across the stream, the leading edge swept by sweep_deg, the streamwise chord
+chord_m / cos(sweep) (chord_m is normal to the elastic axis, as the strips take it), the
+beam along the elastic axis at its chord fraction.
 """
 
 from __future__ import annotations
@@ -29,6 +36,7 @@ from pydantic import (
     model_validator,
 )
 
+from plant_server.aeroelastic import dlm, flutter
 from plant_server.aeroelastic.aeromodel import AeroelasticModel
 from plant_server.aeroelastic.analysis import analyse_model
 from plant_server.aeroelastic.atmosphere import isa
@@ -107,6 +115,12 @@ class AnalysisSection(_Strict):
     speed_min_mps: float = Field(default=20.0, gt=0)
     speed_max_mps: float = Field(default=300.0, gt=0)
     n_speeds: int = Field(default=140, ge=10, le=2000)
+    aero: Literal["strip", "dlm"] = "strip"
+    # 10 x 20: the Goland wing's flutter speed moves 0.5 % from 8 x 16 and 0.3 % on to 12 x 24
+    # (docs/model.md, "Doublet-lattice aerodynamics"); each k costs ~0.3 s at this size.
+    dlm_chordwise: int = Field(default=10, ge=2, le=40)
+    dlm_spanwise: int = Field(default=20, ge=2, le=80)
+    dlm_symmetry: Literal["symmetric", "antisymmetric", "none"] = "symmetric"
 
     @model_validator(mode="after")
     def _a_range(self) -> AnalysisSection:
@@ -213,6 +227,30 @@ def _check_grid(wf: WingFile, coarse: Any, fine: Any) -> None:
         "narrower range")
 
 
+def uniform_planform(w: WingSection) -> tuple[dlm.Planform, float]:
+    """The DLM planform of a uniform wing and the x of its elastic axis at the root (module
+    docstring): a parallelogram of streamwise chord chord_m / cos(sweep)."""
+    sweep = np.deg2rad(w.sweep_deg)
+    c = w.chord_m / np.cos(sweep)
+    return dlm.Planform(w.semi_span_m, c, c, w.sweep_deg), w.elastic_axis * c
+
+
+def dlm_system(wf: WingFile, model: AeroelasticModel,
+               k_grid: np.ndarray | None = None) -> tuple[flutter.FlutterSystem, dlm.PanelMesh]:
+    """The uniform wing's flutter system on doublet-lattice GAFs (dlm.py) and its mesh."""
+    a = wf.analysis
+    kg = dlm.K_GRID if k_grid is None else np.asarray(k_grid, dtype=float)
+    planform, x_axis = uniform_planform(wf.wing)
+    mesh = dlm.build_mesh(planform, a.dlm_chordwise, a.dlm_spanwise)
+    motion = dlm.model_motion(mesh, model.fe, model.basis, x_axis)
+    mach = wf.flow.mach or 0.0
+    q = dlm.generalised_forces(mesh, motion, kg, model.b_ref, mach, a.dlm_symmetry)
+    system = flutter.FlutterSystem(M=model.mass(), K=model.stiffness(), C=model.damping(),
+                                   k_grid=kg, Q=q, b_ref=model.b_ref, rho=wf.flow.density,
+                                   mach=mach)
+    return system, mesh
+
+
 def analyse(wf: WingFile) -> dict[str, Any]:
     """Flutter of a uniform wing: the `hil flutter --json` document. What it cannot answer
     is a WingFileError naming the field: fewer modes than asked, modes at 0 Hz, a speed grid
@@ -220,9 +258,18 @@ def analyse(wf: WingFile) -> dict[str, Any]:
     model, omega = uniform_model(wf.wing, wf.analysis.n_modes)
     _check_modes(wf, omega)
     a = wf.analysis
+    extra: dict[str, Any] = {}
+    if a.aero == "dlm":
+        system, mesh = dlm_system(wf, model)
+        extra = {"dlm": {"boxes_chordwise": mesh.n_chordwise,
+                         "boxes_spanwise": mesh.n_spanwise, "symmetry": a.dlm_symmetry,
+                         "k_grid": [float(k) for k in system.k_grid]}}
+        solve = flutter.pk_method if a.method == "pk" else flutter.g_method
 
     def sweep(n: int) -> Any:
         speeds = np.linspace(a.speed_min_mps, a.speed_max_mps, n)
+        if a.aero == "dlm":
+            return solve(system, speeds)
         return analyse_model(model, wf.flow.density, speeds, mach=wf.flow.mach or 0.0,
                              method=a.method)
 
@@ -235,5 +282,7 @@ def analyse(wf: WingFile) -> dict[str, Any]:
         "density_kg_m3": wf.flow.density,
         "mach": wf.flow.mach,
         "method": wf.analysis.method,
+        "aero": a.aero,
+        **extra,
         "result": res,
     }

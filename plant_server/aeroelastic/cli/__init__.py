@@ -1,7 +1,7 @@
 """The model pipeline's commands, kept apart from the library they drive (as cantools keeps
 its subparsers): `hil flutter`, `hil screen`, `hil models build`.
 
-    hil flutter WING.toml [--json] [--plot FILE.png]
+    hil flutter WING.toml [--json] [--plot FILE.png] [--compare]   (--compare: strip and DLM)
     hil screen [--json] [--out DIR | --check DIR]   massive hole screening (32 holes, pseudo hole)
     hil models build [--out DIR] [--only NAME,...] [--check | --restamp]
     hil models build-case --from NAME [inputs ...] [--out FILE | --cache DIR]   a dispersed wing
@@ -26,6 +26,9 @@ def add_parsers(sub: Any) -> None:
     f.add_argument("wing")
     f.add_argument("--json", action="store_true", help="print the result as JSON")
     f.add_argument("--plot", help="write the V-g / V-f plot to this PNG")
+    f.add_argument("--compare", action="store_true",
+                   help="analyse with strip theory and with the doublet-lattice method and "
+                        "print both side by side (the file's [analysis] aero is overridden)")
     s = sub.add_parser("screen", help="massive screening of 32 hole locations (pseudo hole)")
     s.add_argument("--json", action="store_true")
     what = s.add_mutually_exclusive_group()      # a check writes nothing
