@@ -346,8 +346,9 @@ def beam_spline(mesh: PanelMesh, fe: WingFE, x_axis_root: float,
 def surface_motion(mesh: PanelMesh, names: Sequence[str] | None = None) -> PanelMotion:
     """Columns of unit rotations of the control surfaces about their hinge lines (trailing
     edge down positive for "te", leading edge down positive for "le"); the rest of the wing
-    at rest. A point a distance d aft of the hinge line (normal to it) moves by -d delta, so
-    the streamwise slope is -cos(hinge sweep) delta on the surface."""
+    at rest. A point a distance d aft of the hinge line (normal to it, d > 0 aft) moves by
+    -d delta on a trailing-edge surface and by +d delta on a leading-edge flap (d < 0 there:
+    down), so the streamwise slope is -/+ cos(hinge sweep) delta on the surface."""
     sel = [s for s in mesh.surfaces if names is None or s.name in names]
     cols = [np.zeros((mesh.n, len(sel))) for _ in range(3)]
     for c, s in enumerate(sel):
@@ -355,10 +356,11 @@ def surface_motion(mesh: PanelMesh, names: Sequence[str] | None = None) -> Panel
         t = (p1 - p0)[:2] / np.linalg.norm((p1 - p0)[:2])
         nrm = np.array([t[1], -t[0]])             # in-plane normal pointing aft
         idx = mesh.groups[s.name]
+        sign = -1.0 if s.kind == "te" else 1.0
         for out, pts in ((0, mesh.points("l")), (1, mesh.points("j"))):
             d = (pts[idx, :2] - p0[:2]) @ nrm
-            cols[out][idx, c] = -d
-        cols[2][idx, c] = -nrm[0]
+            cols[out][idx, c] = sign * d
+        cols[2][idx, c] = sign * nrm[0]
     return PanelMotion(*cols)
 
 

@@ -36,6 +36,25 @@ def _flutter_line(fl: dict[str, Any]) -> str:
             f"({TWO_PI * fl['frequency_hz']:.2f} rad/s), mode {fl['mode']}")
 
 
+def compare_lines(name: str, docs: dict[str, dict[str, Any]]) -> list[str]:
+    """The side-by-side text of `--compare` from its two documents (strip, dlm)."""
+    s, d = docs["strip"], docs["dlm"]
+    lines = [f"{name}: density {s['density_kg_m3']:.4f} kg/m^3, method {s['method']}, "
+             f"mach {s['mach'] if s['mach'] is not None else '-'}",
+             "natural frequencies (Hz): " + ", ".join(f"{f:.3f}" for f in
+                                                      s["natural_frequencies_hz"])]
+    w = 48
+    lines.append(f"{'':10}{_aero_label(s):<{w}}{_aero_label(d)}")
+    for i in range(max(len(s["flutter"]), len(d["flutter"]), 1)):
+        cells = [_flutter_line(doc["flutter"][i]) if i < len(doc["flutter"])
+                 else ("no flutter in the speed range" if i == 0 else "") for doc in (s, d)]
+        lines.append(f"{'flutter:' if i == 0 else '':10}{cells[0]:<{w}}{cells[1]}")
+    if s["flutter"] and d["flutter"]:
+        ratio = d["flutter"][0]["speed_mps"] / s["flutter"][0]["speed_mps"]
+        lines.append(f"first flutter speed, DLM / strip: {ratio:.3f}")
+    return lines
+
+
 def _compare(ns: argparse.Namespace, wf: WingFile) -> int:
     docs = {aero: analyse(_with_aero(wf, aero)) for aero in ("strip", "dlm")}
     results = {aero: doc.pop("result") for aero, doc in docs.items()}
@@ -46,21 +65,7 @@ def _compare(ns: argparse.Namespace, wf: WingFile) -> int:
     if ns.json:
         print(json.dumps(docs))
         return 0
-    s, d = docs["strip"], docs["dlm"]
-    print(f"{name}: density {s['density_kg_m3']:.4f} kg/m^3, method {s['method']}, "
-          f"mach {s['mach'] if s['mach'] is not None else '-'}")
-    print("natural frequencies (Hz): " + ", ".join(f"{f:.3f}" for f in
-                                                   s["natural_frequencies_hz"]))
-    w = 48
-    print(f"{'':10}{_aero_label(s):<{w}}{_aero_label(d)}")
-    n = max(len(s["flutter"]), len(d["flutter"]), 1)
-    for i in range(n):
-        cells = [_flutter_line(doc["flutter"][i]) if i < len(doc["flutter"])
-                 else ("no flutter in the speed range" if i == 0 else "") for doc in (s, d)]
-        print(f"{'flutter:' if i == 0 else '':10}{cells[0]:<{w}}{cells[1]}")
-    if s["flutter"] and d["flutter"]:
-        ratio = d["flutter"][0]["speed_mps"] / s["flutter"][0]["speed_mps"]
-        print(f"first flutter speed, DLM / strip: {ratio:.3f}")
+    print("\n".join(compare_lines(name, docs)))
     return 0
 
 
