@@ -43,9 +43,10 @@ and solving the full lattice (tests/test_dlm.py checks it to round-off) at half 
 evaluations. PanelAero's own `xz_symmetry=True` option mirrors the boxes as right-to-left
 boxes with flipped normals; its VLM part handles that, but the DLM kernel takes the mirrored
 boxes' dihedral as 0 instead of 180 deg, so their oscillatory increment enters with the wrong
-sign (measured in tests/test_dlm.py and docs/model.md). It is not used here. Only planar
-lattices (z = 0) are built, as the mirror images of non-planar boxes would need their own
-dihedral.
+sign: on the Goland wing it gives 155.3 m/s on 6 x 12 boxes where both halves give 164.4
+(tests/test_dlm.py, tools/dlm_convergence.py, docs/model.md). It is not used here. Only
+planar lattices (z = 0) are built, as the mirror images of non-planar boxes would need their
+own dihedral.
 """
 
 from __future__ import annotations
@@ -482,8 +483,8 @@ def datcom_lift_slope(aspect_ratio: float, tan_half_chord_sweep: float, mach: fl
 # The reduced frequencies (k = omega b_ref / V) at which `hil flutter` tabulates the DLM's
 # GAF: fewer than analysis.K_GRID's 20 (each k costs a kernel evaluation of every box pair:
 # 0.3 s at 10 x 20 boxes); flutter.py interpolates between them with a cubic spline. On the
-# Goland wing this grid and analysis.K_GRID give the same flutter point within 1e-4
-# (tools/dlm_convergence.py), as does the 7-point grid of tests/test_dlm.py.
+# Goland wing (6 x 12 boxes) this grid and analysis.K_GRID give the same flutter point within
+# 3e-5, the 6-point grid of tests/test_dlm.py within 7e-5 (tools/dlm_convergence.py).
 K_GRID = np.array([0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.65, 0.9, 1.2, 1.6, 2.2])
 
 

@@ -116,7 +116,8 @@ class AnalysisSection(_Strict):
     speed_max_mps: float = Field(default=300.0, gt=0)
     n_speeds: int = Field(default=140, ge=10, le=2000)
     aero: Literal["strip", "dlm"] = "strip"
-    # 10 x 20: the Goland wing's flutter speed moves 0.5 % from 8 x 16 and 0.3 % on to 12 x 24
+    # 10 x 20: the Goland wing's flutter speed moves 0.5 % from 8 x 16 and 0.3 % on to 12 x 24,
+    # but the series converges as 1/n: its limit (about 170 m/s) is 1.9 % above 10 x 20
     # (docs/model.md, "Doublet-lattice aerodynamics"); each k costs ~0.3 s at this size.
     dlm_chordwise: int = Field(default=10, ge=2, le=40)
     dlm_spanwise: int = Field(default=20, ge=2, le=80)
