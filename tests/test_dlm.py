@@ -169,6 +169,12 @@ def test_mesh_with_surfaces_has_hinge_lines_and_groups() -> None:
             assert np.all(frac[idx] <= hf + 1e-12)
             assert frac[idx].max() == pytest.approx(hf, abs=1e-12)
         assert not np.any((frac.min(axis=1) < hf - 1e-12) & (frac.max(axis=1) > hf + 1e-12))
+        # and the group is every box on that side within the surface's span
+        mid_f, mid_eta = frac.mean(axis=1), c[:, :, 1].mean(axis=1) / pf.semi_span_m
+        side = mid_f > hf if s.kind == "te" else mid_f < hf
+        np.testing.assert_array_equal(
+            np.sort(idx), np.flatnonzero(side & (mid_eta > s.eta0) & (mid_eta < s.eta1)))
+        assert h0[0] == pytest.approx(pf.point(hf, h0[1]))
         assert h0[1] == pytest.approx(s.eta0 * pf.semi_span_m)
         assert h1[1] == pytest.approx(s.eta1 * pf.semi_span_m)
     # a trailing-edge surface down lifts the wing; the leading-edge flap down lowers the lift
@@ -185,8 +191,8 @@ def test_mesh_with_surfaces_has_hinge_lines_and_groups() -> None:
 
 def test_beam_spline_rigid_motions() -> None:
     """Unit heave of every node: z = 1, slope 0. Unit twist of every node (nose up): z = -d
-    (d aft of the axis, normal to it), streamwise slope -cos(sweep); for a swept beam the
-    bending slope theta enters the streamwise slope with sin(sweep)."""
+    (d aft of the axis, normal to it), streamwise slope -cos(sweep). A linear bending: the
+    bending slope enters the streamwise slope with sin(sweep)."""
     wf = load_wing(ROOT / "examples" / "goland.toml")
     for sweep in (0.0, 20.0):
         w = wf.wing.model_copy(update={"sweep_deg": sweep})
@@ -207,6 +213,17 @@ def test_beam_spline_rigid_motions() -> None:
             np.testing.assert_allclose(z @ twist, -d, atol=1e-12)
         np.testing.assert_allclose(sp.slope_j @ heave, 0.0, atol=1e-9)
         np.testing.assert_allclose(sp.slope_j @ twist, -np.cos(lam), atol=1e-9)
+        # a linear bending w = s (theta = 1: exact in the Hermite elements, and so is its rigid
+        # continuation beyond the ends): z = s of the arm's root, streamwise slope sin(sweep)
+        # (bending up washes a swept-back wing's streamwise sections out)
+        nodes = fe.spec.nodes_s
+        ramp = np.zeros(fe.n_full)
+        ramp[[lab.index(f"w{i}") for i in range(fe.n_nodes)]] = nodes
+        ramp[[lab.index(f"th{i}") for i in range(fe.n_nodes)]] = 1.0
+        pj = mesh.points("j")
+        np.testing.assert_allclose(sp.z_j @ ramp, (pj[:, 0] - x_ea) * np.sin(lam)
+                                   + pj[:, 1] * np.cos(lam), atol=1e-9)
+        np.testing.assert_allclose(sp.slope_j @ ramp, np.sin(lam), atol=1e-9)
 
 
 # --- Goland --------------------------------------------------------------------------------------

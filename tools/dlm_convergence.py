@@ -14,11 +14,11 @@ roots tracked from 100 to 220 m/s and the crossing refined to zero damping:
   sweep) at M 0 and 0.8 against the DATCOM / Helmbold-Polhamus estimate.
 
 Writes docs/dlm/convergence.json, docs/dlm/goland_mesh.png and docs/dlm/goland_vg.png (the
-strip / DLM V-g and V-f at rho = 1.02) and prints a table. About 3 min on one core.
+strip / DLM V-g and V-f at rho = 1.02) and prints a table. About 1.5 min (1 min CPU).
 
     .venv/bin/python tools/dlm_convergence.py [--quick] [--out docs/dlm]
 
---quick stops the mesh series at 12 x 24 and skips the plots' fine meshes (about 30 s).
+--quick stops the mesh series at 12 x 24 and the lift-slope series at 12 x 24 (about 20 s).
 """
 
 from __future__ import annotations
@@ -102,24 +102,28 @@ def plots(out: Path, series: list[dict[str, float]], vg: dict[str, flutter.Flutt
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.0, 3.6))
-    n = np.array([s["boxes"] for s in series])
-    a1.plot(n, [s["speed_mps"] for s in series], "o-", label="DLM (PanelAero), p-k")
-    a1.axhspan(165 * 0.97, 165 * 1.03, color="0.85", label="165 m/s +- 3 %")
-    a1.axhline(163.8, color="0.4", ls=":", lw=1, label="UVLM 163.8-166, DLM+Roger 164.5-164.8")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.0, 3.8))
+    inv = np.array([1.0 / s["ny"] for s in series])
+    for ax, key, target, lab in ((a1, "speed_mps", 165.0, "flutter speed [m/s]"),
+                                 (a2, "omega_rad_s", 69.5, "flutter frequency [rad/s]")):
+        val = np.array([s[key] for s in series])
+        ax.axhspan(0.97 * target, 1.03 * target, color="0.88", label=f"{target:g} +- 3 %")
+        ax.plot(inv, val, "o-", label="DLM (PanelAero), p-k")
+        slope = (val[-1] - val[-2]) / (inv[-1] - inv[-2])      # the 1/n line of the finest two
+        lim = val[-1] - slope * inv[-1]
+        ax.plot([0.0, inv[-1]], [lim, val[-1]], "k--", lw=1, label=f"1/n limit {lim:.1f}")
+        for s, x, y in zip(series, inv, val, strict=True):
+            ax.annotate(f"{s['nx']}x{s['ny']}", (x, y), fontsize=6, xytext=(3, 3),
+                        textcoords="offset points")
+        ax.set_xlim(left=0.0)
+        ax.set_xlabel("1 / spanwise boxes (chordwise boxes = half of them)")
+        ax.set_ylabel(lab)
+        ax.grid(True, alpha=0.3)
+    a1.axhline(163.8, color="0.4", ls=":", lw=1, label="UVLM 163.8 / 166, DLM+Roger 164.5")
     a1.axhline(166.0, color="0.4", ls=":", lw=1)
-    a1.set_xscale("log")
-    a1.set_xlabel("boxes on the half wing")
-    a1.set_ylabel("flutter speed [m/s]")
-    a1.legend(fontsize=7)
-    a1.grid(True, alpha=0.3)
-    a2.plot(n, [s["omega_rad_s"] for s in series], "o-")
-    a2.axhspan(69.5 * 0.97, 69.5 * 1.03, color="0.85", label="69.5 rad/s +- 3 %")
-    a2.set_xscale("log")
-    a2.set_xlabel("boxes on the half wing")
-    a2.set_ylabel("flutter frequency [rad/s]")
-    a2.legend(fontsize=7)
-    a2.grid(True, alpha=0.3)
+    a1.axhline(164.5, color="0.4", ls=":", lw=1)
+    a1.legend(fontsize=6, loc="lower left")
+    a2.legend(fontsize=6, loc="upper left")
     fig.suptitle("Goland wing, DLM, rho = 1.02 kg/m^3, incompressible (chordwise x spanwise "
                  "= n x 2n)", fontsize=9)
     fig.tight_layout()
