@@ -5,6 +5,7 @@
 * PanelAero's AIC at k ~ 0 against its steady VLM lift slope (flat rectangular wing).
 * The lift slope of a swept trapezoidal planform (aspect ratio 3.5, 25 deg sweep) at M 0 and
   M 0.8 against the DATCOM / Helmbold-Polhamus lifting-surface estimate (within 5 %).
+* The unsteady lift of an aspect-ratio-20 wing against Theodorsen's strips (the k convention).
 * The mesh builder, the beam spline and the control-surface columns.
 * The Goland wing with DLM, incompressible, rho = 1.02 kg/m^3 (the density of SHARPy's Goland
   flutter test, ../shared/reference/benchmarks.md): flutter within 3 % of 165 m/s and
@@ -27,6 +28,7 @@ import numpy as np
 import pytest
 
 from plant_server.aeroelastic import dlm, flutter
+from plant_server.aeroelastic.strip import StripSet, strip_gaf
 from plant_server.aeroelastic.wingfile import load_wing, uniform_model, uniform_planform
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -139,6 +141,40 @@ def test_datcom_formula_values() -> None:
     # issue 23's number: A 3.5, 25 deg half-chord sweep, M 0.9: about 4.4 /rad
     assert dlm.datcom_lift_slope(3.5, np.tan(np.deg2rad(25.0)), 0.9) == pytest.approx(4.40,
                                                                                        abs=0.01)
+
+
+# --- unsteady: the 2-D limit ------------------------------------------------------------------
+def test_high_aspect_ratio_wing_approaches_theodorsen_strips() -> None:
+    """A rigid rectangle of aspect ratio 20 (chord 1 m, both halves), plunging and pitching
+    about its quarter chord: the DLM's lift (the plunge row of Q) against strip theory
+    (Theodorsen, no tip loss) on flutter.py's k. The lift is 3-D-reduced a little and in
+    phase with Theodorsen's: measured on 4 x 20 boxes a half, |DLM / strip| 0.94-0.99 and
+    phases within 3.1 deg for k = 0.1-1, 0.876 for the steady lift due to pitch (lifting-line
+    A / (A + 2) = 0.91). A reduced frequency mis-scaled by PanelAero's omega / V in 1/m
+    against omega b / V would shift the phases by tens of degrees."""
+    c, b, x_ea = 1.0, 0.5, 0.25
+    m = dlm.build_mesh(dlm.Planform(10.0, c, c), 4, 20)
+
+    def rigid(which: str) -> np.ndarray:
+        return np.stack([np.ones(m.n), -(m.points(which)[:, 0] - x_ea)], axis=1)   # w, -x th
+
+    mot = dlm.PanelMotion(rigid("l"), rigid("j"),
+                          np.stack([np.zeros(m.n), -np.ones(m.n)], axis=1))
+    k = np.array([0.0, 0.1, 0.3, 0.6, 1.0])
+    q_dlm = dlm.generalised_forces(m, mot, k, b)
+    ns = 40
+    edges = np.linspace(0.0, 10.0, ns + 1)
+    strips = StripSet(y=0.5 * (edges[1:] + edges[:-1]), width=np.diff(edges), b=np.full(ns, b),
+                      a=np.full(ns, (x_ea / c - 0.5) / 0.5), c=np.full(ns, np.nan),
+                      surface=np.full(ns, -1), cos_sweep=np.ones(ns))
+    shapes = np.zeros((ns, 3, 2))
+    shapes[:, 0, 0] = 1.0 / b                        # plunge: w / b per metre
+    shapes[:, 1, 1] = 1.0                            # pitch: alpha, nose up
+    q_strip = strip_gaf(strips, shapes, k, ref_semichord=b)
+    assert q_dlm[0, 0, 1].real / q_strip[0, 0, 1].real == pytest.approx(0.876, abs=0.02)
+    ratio = q_dlm[1:, 0, :] / q_strip[1:, 0, :]      # lift due to plunge and to pitch
+    assert np.all((np.abs(ratio) > 0.90) & (np.abs(ratio) < 1.0)), np.abs(ratio)
+    assert np.all(np.abs(np.angle(ratio, deg=True)) < 4.0), np.angle(ratio, deg=True)
 
 
 # --- mesh, spline, surfaces ---------------------------------------------------------------------
