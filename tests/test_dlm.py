@@ -333,3 +333,21 @@ def test_hil_flutter_compare(tmp_path: Path) -> None:
     assert "strip theory" in text_out and "DLM 6 x 12 boxes, symmetric root" in text_out
     assert f"{strip['speed_mps']:.2f} m/s" in text_out and f"{dl['speed_mps']:.2f} m/s" in text_out
     assert "DLM / strip" in text_out
+
+
+def test_wing_file_refuses_unknown_aero_and_meshes(tmp_path: Path) -> None:
+    from plant_server.aeroelastic.wingfile import WingFileError
+
+    text = (ROOT / "examples" / "goland_dlm.toml").read_text()
+    for old, new, field in (('aero = "dlm"', 'aero = "vlm"', "analysis.aero"),
+                            ("dlm_spanwise = 20", "dlm_spanwise = 1", "analysis.dlm_spanwise"),
+                            ('dlm_symmetry = "symmetric"', 'dlm_symmetry = "mirror"',
+                             "analysis.dlm_symmetry")):
+        wing = tmp_path / "w.toml"
+        wing.write_text(text.replace(old, new))
+        with pytest.raises(WingFileError, match=field):
+            load_wing(wing)
+    wf = load_wing(ROOT / "examples" / "goland_dlm.toml")
+    assert (wf.analysis.aero, wf.analysis.dlm_chordwise, wf.analysis.dlm_spanwise) == \
+        ("dlm", 10, 20)
+    assert load_wing(ROOT / "examples" / "goland.toml").analysis.aero == "strip"   # default
