@@ -54,13 +54,20 @@ from __future__ import annotations
 import copy
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from types import ModuleType
 from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from plant_server.aeroelastic.structure import WingFE
+# panelaero.DLM calls np.seterr(all="ignore") for the whole process on import (its kernels meet
+# expected singularities), which would silence every other module's float warnings: the state
+# is put back at once, and the kernels run under np.errstate(all="ignore") instead (`_ajj`).
+_NP_ERR = np.geterr()
+from panelaero import DLM, VLM  # noqa: E402
+
+np.seterr(**_NP_ERR)
+
+from plant_server.aeroelastic.structure import WingFE  # noqa: E402
 
 FArray = NDArray[np.float64]
 CArray = NDArray[np.complex128]
@@ -368,30 +375,16 @@ def surface_motion(mesh: PanelMesh, names: Sequence[str] | None = None) -> Panel
 # --------------------------------------------------------------------------------------------
 # Influence coefficients and generalised forces
 # --------------------------------------------------------------------------------------------
-def _panelaero() -> tuple[ModuleType, ModuleType]:
-    """PanelAero's VLM and DLM modules. Imported on first use, and numpy's error state put
-    back: panelaero.DLM calls np.seterr(all="ignore") for the whole process on import (its
-    kernels meet expected singularities), which would silence every other module's float
-    warnings. The kernels run under np.errstate(all="ignore") instead (`_ajj`)."""
-    state = np.geterr()
-    try:
-        from panelaero import DLM, VLM
-    finally:
-        np.seterr(**state)
-    return VLM, DLM
-
-
 def _ajj(grid: dict[str, object], mach: float, k_pa: float) -> CArray:
     """PanelAero's normalwash AIC, steady VLM part plus the DLM's oscillatory increment
     (as DLM.calc_Qjjs assembles it; both modify their input, hence the copies)."""
-    vlm, dlm_ = _panelaero()
     with np.errstate(all="ignore"):
-        a_vlm, _ = vlm.calc_Ajj(aerogrid=copy.deepcopy(grid), Ma=mach)
+        a_vlm, _ = VLM.calc_Ajj(aerogrid=copy.deepcopy(grid), Ma=mach)
         if k_pa == 0.0:
             a = np.asarray(a_vlm, dtype=complex)
         else:
-            a = np.asarray(a_vlm + dlm_.calc_Ajj(aerogrid=copy.deepcopy(grid), Ma=mach, k=k_pa,
-                                                 method="parabolic"), dtype=complex)
+            a = np.asarray(a_vlm + DLM.calc_Ajj(aerogrid=copy.deepcopy(grid), Ma=mach, k=k_pa,
+                                                method="parabolic"), dtype=complex)
     if not np.all(np.isfinite(a)):
         raise ValueError("the doublet-lattice AIC is not finite: a degenerate box or a "
                          "normalwash point on a vortex line")

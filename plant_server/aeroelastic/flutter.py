@@ -603,6 +603,7 @@ def plot_vg_vf_compare(results: dict[str, FlutterResult], path: str | Path, titl
     """V-g and V-f of several analyses of one wing on one figure: a colour per in-vacuo mode,
     a line style per analysis (the first dashed, the second solid, ...), the crossings marked
     with the analysis's own marker. Agg backend, format from the suffix of `path`."""
+    # matplotlib only when a plot is asked for: the pipeline itself runs without it
     import matplotlib
 
     matplotlib.use("Agg")
