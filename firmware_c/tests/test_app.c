@@ -144,7 +144,7 @@ static bool pending_announced(float expect)
     (void)hk.drain(hk.ctx);
     while (peer_recv(&gcs, MAVLINK_MSG_ID_PARAM_VALUE, &msg, 500)) {
         mavlink_msg_param_value_decode(&msg, &v);
-        if (strncmp(v.param_id, "prm_pending", 16) == 0) {
+        if (strncmp(v.param_id, "PRM_PENDING", 16) == 0) {
             return v.param_value == expect && v.param_type == MAV_PARAM_TYPE_UINT16;
         }
     }
@@ -157,34 +157,34 @@ static void test_params(void)
     open_app("lockstep");
     const uint16_t n = a.mav_h.param_count(a.mav_h.user);
     CHECK(n == prm_count() + APP_PARAM_EXTRA);
-    CHECK(index_of("kappa") == 0u && index_of("hist_q") == prm_count() + APP_PARAM_HIST_Q);
-    CHECK(index_of("prm_pending") == prm_count() + APP_PARAM_PENDING);
-    CHECK(value_of("hist_q") == 2.0f && value_of("prm_pending") == 0.0f); /* fake_p2: q 2 */
-    CHECK(value_of("window") == (float)ctrl.prm.window);
+    CHECK(index_of("KAPPA") == 0u && index_of("HIST_Q") == prm_count() + APP_PARAM_HIST_Q);
+    CHECK(index_of("PRM_PENDING") == prm_count() + APP_PARAM_PENDING);
+    CHECK(value_of("HIST_Q") == 2.0f && value_of("PRM_PENDING") == 0.0f); /* fake_p2: q 2 */
+    CHECK(value_of("WINDOW") == (float)ctrl.prm.window);
     mav_param p;
     CHECK(!a.mav_h.param_get(a.mav_h.user, n, &p));
 
     /* refused, whatever the mode: read-only, wrong type, out of range, cross-field */
     const rac_params before = ctrl.prm;
-    CHECK(set("dt", 0.01f) == MAV_PARAM_ERROR_READ_ONLY);
-    CHECK(set("hist_q", 3.0f) == MAV_PARAM_ERROR_READ_ONLY);
-    CHECK(set("prm_pending", 0.0f) == MAV_PARAM_ERROR_READ_ONLY);
-    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("window"), 8.0f, MAV_PARAM_TYPE_REAL32) ==
+    CHECK(set("DT", 0.01f) == MAV_PARAM_ERROR_READ_ONLY);
+    CHECK(set("HIST_Q", 3.0f) == MAV_PARAM_ERROR_READ_ONLY);
+    CHECK(set("PRM_PENDING", 0.0f) == MAV_PARAM_ERROR_READ_ONLY);
+    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("WINDOW"), 8.0f, MAV_PARAM_TYPE_REAL32) ==
           MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
-    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("kappa"), 0.25f, MAV_PARAM_TYPE_INT32) ==
+    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("KAPPA"), 0.25f, MAV_PARAM_TYPE_INT32) ==
           MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
-    CHECK(set("kappa", 1.5f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
-    CHECK(set("window", 8.5f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
-    CHECK(set("window", 33.0f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
-    CHECK(set("kappa", NAN) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
-    CHECK(set("osc_g", 5.0f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE); /* > switch_on_g */
+    CHECK(set("KAPPA", 1.5f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    CHECK(set("WINDOW", 8.5f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    CHECK(set("WINDOW", 33.0f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    CHECK(set("KAPPA", NAN) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    CHECK(set("OSC_G", 5.0f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE); /* > switch_on_g */
     CHECK(memcmp(&before, &ctrl.prm, sizeof before) == 0 && a.n.param_refused == 10u);
     CHECK(memcmp(&before, &a.prm_cfg, sizeof before) == 0 && a.n.param_sets == 0u);
 
     /* never engaged (OFF): every settable parameter is in force at once */
-    CHECK(set("r_weight", 1.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.r_weight == 1.0);
-    CHECK(set("window", 16.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.window == 16u);
-    CHECK(value_of("window") == 16.0f && value_of("prm_pending") == 0.0f);
+    CHECK(set("R_WEIGHT", 1.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.r_weight == 1.0);
+    CHECK(set("WINDOW", 16.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.window == 16u);
+    CHECK(value_of("WINDOW") == 16.0f && value_of("PRM_PENDING") == 0.0f);
 
     /* engaged and switched on (the fake goes ACTIVE on its first step) */
     CHECK(a.mav_h.on_engage(a.mav_h.user, true) == MAV_RESULT_ACCEPTED);
@@ -193,41 +193,41 @@ static void test_params(void)
     peer_flush(&gcs);
 
     /* a switch-on parameter is held: accepted and reported, not in force */
-    CHECK(set("r_weight", 2.0f) == MAV_PARAM_ERROR_NO_ERROR);
-    CHECK(value_of("r_weight") == 2.0f && ctrl.prm.r_weight == 1.0);
-    CHECK(a.prm_pending == 1u && value_of("prm_pending") == 1.0f && pending_announced(1.0f));
-    CHECK(set("kappa", 0.25f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.kappa == 0.5);
+    CHECK(set("R_WEIGHT", 2.0f) == MAV_PARAM_ERROR_NO_ERROR);
+    CHECK(value_of("R_WEIGHT") == 2.0f && ctrl.prm.r_weight == 1.0);
+    CHECK(a.prm_pending == 1u && value_of("PRM_PENDING") == 1.0f && pending_announced(1.0f));
+    CHECK(set("KAPPA", 0.25f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.kappa == 0.5);
     CHECK(a.prm_pending == 2u && pending_announced(2.0f));
     CHECK(step(2, 1.0f, &cmd) && cmd.ail == -1.0f && cmd.tef == -2.0f); /* old gain */
     /* an immediate one is in force for the next step */
-    CHECK(set("u_limit_ail_deg", 0.5f) == MAV_PARAM_ERROR_NO_ERROR);
+    CHECK(set("U_LIMIT_AIL_DEG", 0.5f) == MAV_PARAM_ERROR_NO_ERROR);
     CHECK(ctrl.prm.u_limit_deg[0] == (rac_real)0.5f && a.prm_pending == 2u);
     CHECK(step(3, 1.0f, &cmd) && cmd.ail == -0.5f && cmd.tef == -2.0f);
     /* a window size is refused while engaged: the GCS keeps the old value */
-    CHECK(set("window", 8.0f) == MAV_PARAM_ERROR_PERMISSION_DENIED);
-    CHECK(value_of("window") == 16.0f && ctrl.prm.window == 16u);
-    CHECK(set("stfa_window", 20.0f) == MAV_PARAM_ERROR_PERMISSION_DENIED);
+    CHECK(set("WINDOW", 8.0f) == MAV_PARAM_ERROR_PERMISSION_DENIED);
+    CHECK(value_of("WINDOW") == 16.0f && ctrl.prm.window == 16u);
+    CHECK(set("STFA_WINDOW", 20.0f) == MAV_PARAM_ERROR_PERMISSION_DENIED);
     /* setting a held one back to its value in force: nothing held any more for it */
-    CHECK(set("kappa", 0.5f) == MAV_PARAM_ERROR_NO_ERROR && a.prm_pending == 1u);
+    CHECK(set("KAPPA", 0.5f) == MAV_PARAM_ERROR_NO_ERROR && a.prm_pending == 1u);
     CHECK(pending_announced(1.0f));
 
     /* pilot disengage: the loop is off, the held change comes into force */
     CHECK(a.mav_h.on_engage(a.mav_h.user, false) == MAV_RESULT_ACCEPTED);
     CHECK(ctrl.prm.r_weight == 2.0 && a.prm_pending == 0u && pending_announced(0.0f));
     /* the last command was not neutral yet: still refused */
-    CHECK(set("window", 8.0f) == MAV_PARAM_ERROR_PERMISSION_DENIED);
+    CHECK(set("WINDOW", 8.0f) == MAV_PARAM_ERROR_PERMISSION_DENIED);
     CHECK(step(4, 1.0f, &cmd) && cmd.ail == 0.0f && cmd.olef == 0.0f);
     /* disengaged at neutral: accepted, the histories restart (the fake's sample count) */
     CHECK(ctrl.rep.samples > 0u);
-    CHECK(set("window", 8.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.window == 8u);
+    CHECK(set("WINDOW", 8.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.window == 8u);
     CHECK(ctrl.rep.samples == 0u && rac_get_report(&ctrl)->mode == RAC_MODE_OFF);
-    CHECK(value_of("window") == 8.0f);
+    CHECK(value_of("WINDOW") == 8.0f);
     /* engaged again: the next switch-on flies the new gain */
     CHECK(a.mav_h.on_engage(a.mav_h.user, true) == MAV_RESULT_ACCEPTED);
     CHECK(step(5, 1.0f, &cmd) && cmd.ail == -0.5f && cmd.tef == -4.0f && cmd.olef == -8.0f);
 
     /* while faulted (not switched on) a held change comes into force at once */
-    CHECK(set("r_weight", 3.0f) == MAV_PARAM_ERROR_NO_ERROR && a.prm_pending == 1u);
+    CHECK(set("R_WEIGHT", 3.0f) == MAV_PARAM_ERROR_NO_ERROR && a.prm_pending == 1u);
     CHECK(step(6, NAN, &cmd) && cmd.ail == 0.0f); /* NaN: faulted sample */
     CHECK(rac_get_report(&ctrl)->mode == RAC_MODE_FAULT);
     CHECK(ctrl.prm.r_weight == 3.0 && a.prm_pending == 0u);

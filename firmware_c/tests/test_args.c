@@ -1,5 +1,6 @@
 /* test_args.c - the ase_rac command line: required options, forms, every error path, the
    real-time options and --param against the parameter table (names, aliases, ranges). */
+#include <math.h>
 #include <string.h>
 
 #include "args.h"
@@ -105,6 +106,14 @@ static void test_params(void)
     CHECK(parse(ARGC(f), f) == ARGS_ERROR && err_has("read-only"));
     char *g[] = {BASE0, "--param", "q=3"}; /* the design's q is no parameter */
     CHECK(parse(ARGC(g), g) == ARGS_ERROR && err_has("unknown parameter"));
+    /* names in any case: the wire's OSC_G, the scenarios' osc_g, the aliases */
+    char *h[] = {BASE0, "--param", "OSC_G=0.3", "--param", "Kappa=0.2", "--param",
+                 "U_LIMIT_DEG=6", "--param", "SELECT_MIN_SAMPLES=7"};
+    CHECK(parse(ARGC(h), h) == ARGS_OK);
+    CHECK(fabs((double)prm.osc_g - 0.3) < 1e-6 && fabs((double)prm.kappa - 0.2) < 1e-6);
+    CHECK(prm.u_limit_deg[0] == 6 && prm.u_limit_deg[2] == 6 && prm.select_min_samples == 7u);
+    char *i[] = {BASE0, "--param", "OSC_G=40"};
+    CHECK(parse(ARGC(i), i) == ARGS_ERROR && err_has("OSC_G") && err_has("(0, 32.767]"));
 }
 
 static void test_required(void)
@@ -151,7 +160,7 @@ static void test_bad_values(void)
     char *a8[] = {BASE, "--gcs-peer", "127.0.0.1:0"};
     CHECK(parse(ARGC(a8), a8) == ARGS_ERROR && err_has("port 0"));
     char *a9[] = {BASE, "--param", "bogus=1"};
-    CHECK(parse(ARGC(a9), a9) == ARGS_ERROR && err_has("bogus") && err_has("kappa"));
+    CHECK(parse(ARGC(a9), a9) == ARGS_ERROR && err_has("bogus") && err_has("KAPPA"));
     char *a10[] = {BASE, "--param", "kappa=abc"};
     CHECK(parse(ARGC(a10), a10) == ARGS_ERROR && err_has("not a number"));
     char *a11[] = {BASE, "--param", "kappa"};

@@ -506,45 +506,48 @@ static void test_params_session(void)
     CHECK(peer_send(&gcs, port, &msg) == 0);
     unsigned got = 0, count = 0;
     unsigned char seen[64] = {0};
+    bool kappa_seen = false;
     while (peer_recv(&gcs, MAVLINK_MSG_ID_PARAM_VALUE, &msg, 1000)) {
         mavlink_msg_param_value_decode(&msg, &v);
         count = v.param_count;
         CHECK(v.param_index < 64u && !seen[v.param_index]);
         seen[v.param_index % 64u] = 1;
-        if (strncmp(v.param_id, "kappa", 16) == 0) {
+        if (strncmp(v.param_id, "KAPPA", 16) == 0) { /* the wire's upper case */
             CHECK(v.param_value == 0.125f && v.param_type == MAV_PARAM_TYPE_REAL32);
+            kappa_seen = true;
         }
         if (++got == count) {
             break;
         }
     }
-    CHECK(count >= 30u && got == count);
+    CHECK(count >= 30u && got == count && kappa_seen);
 
     send_sample(&plant, port, 1, 1.0f);
     CHECK(recv_step(&plant, &cmd, &st, 2000) && st.mode == ASE_CTRL_MODE_ACTIVE);
     CHECK(cmd.ail == -1.0f && cmd.tef == -2.0f);
     peer_flush(&gcs);
-    /* switched on: the gain is held (accepted, announced as pending) */
+    /* switched on: the gain is held (accepted, announced as pending); an id in lower case
+       is the same parameter, answered by its name */
     param_set(&gcs, port, "r_weight", 2.0f, MAV_PARAM_TYPE_REAL32);
-    CHECK(param_value(&gcs, "r_weight", &v, 2000) && v.param_value == 2.0f);
-    CHECK(param_value(&gcs, "prm_pending", &v, 2000) && v.param_value == 1.0f);
+    CHECK(param_value(&gcs, "R_WEIGHT", &v, 2000) && v.param_value == 2.0f);
+    CHECK(param_value(&gcs, "PRM_PENDING", &v, 2000) && v.param_value == 1.0f);
     /* the clip is immediate */
-    param_set(&gcs, port, "u_limit_tef_deg", 1.5f, MAV_PARAM_TYPE_REAL32);
-    CHECK(param_value(&gcs, "u_limit_tef_deg", &v, 2000) && v.param_value == 1.5f);
+    param_set(&gcs, port, "U_LIMIT_TEF_DEG", 1.5f, MAV_PARAM_TYPE_REAL32);
+    CHECK(param_value(&gcs, "U_LIMIT_TEF_DEG", &v, 2000) && v.param_value == 1.5f);
     send_sample(&plant, port, 2, 1.0f);
     CHECK(recv_step(&plant, &cmd, &st, 2000) && cmd.ail == -1.0f && cmd.tef == -1.5f);
     /* a window size is refused while engaged: the old value, and why */
-    param_set(&gcs, port, "window", 8.0f, MAV_PARAM_TYPE_UINT16);
-    CHECK(param_value(&gcs, "window", &v, 2000) && v.param_value == 24.0f);
+    param_set(&gcs, port, "WINDOW", 8.0f, MAV_PARAM_TYPE_UINT16);
+    CHECK(param_value(&gcs, "WINDOW", &v, 2000) && v.param_value == 24.0f);
     CHECK(param_error(&gcs, &e, 2000) && e.error == MAV_PARAM_ERROR_PERMISSION_DENIED);
     /* pilot disengage: the held gain comes into force */
     pack_engage(&msg, 0.0f, 1);
     CHECK(peer_send(&gcs, port, &msg) == 0);
-    CHECK(param_value(&gcs, "prm_pending", &v, 2000) && v.param_value == 0.0f);
+    CHECK(param_value(&gcs, "PRM_PENDING", &v, 2000) && v.param_value == 0.0f);
     send_sample(&plant, port, 3, 1.0f);
     CHECK(recv_step(&plant, &cmd, &st, 2000) && cmd.ail == 0.0f && st.mode == ASE_CTRL_MODE_OFF);
-    param_set(&gcs, port, "window", 8.0f, MAV_PARAM_TYPE_UINT16);
-    CHECK(param_value(&gcs, "window", &v, 2000) && v.param_value == 8.0f);
+    param_set(&gcs, port, "WINDOW", 8.0f, MAV_PARAM_TYPE_UINT16);
+    CHECK(param_value(&gcs, "WINDOW", &v, 2000) && v.param_value == 8.0f);
     pack_engage(&msg, 1.0f, 1);
     CHECK(peer_send(&gcs, port, &msg) == 0);
     CHECK(peer_recv(&gcs, MAVLINK_MSG_ID_COMMAND_ACK, &msg, 2000));
@@ -553,9 +556,9 @@ static void test_params_session(void)
 
     CHECK(kill(c.pid, SIGTERM) == 0);
     CHECK(child_wait(&c, 5000) == 0);
-    CHECK(strstr(c.text, "param r_weight=2 (held until the loop is off") != NULL);
+    CHECK(strstr(c.text, "param R_WEIGHT=2 (held until the loop is off") != NULL);
     CHECK(strstr(c.text, "1 held parameter change now in force") != NULL);
-    CHECK(strstr(c.text, "param window=8 (in force, its estimation window restarted)"));
+    CHECK(strstr(c.text, "param WINDOW=8 (in force, its estimation window restarted)"));
     CHECK(strstr(c.text, " param_sets=3 param_refused=1 ") != NULL);
     peer_close(&gcs);
     peer_close(&plant);

@@ -396,6 +396,13 @@ static void test_params(void)
     CHECK(v.param_type == MAV_PARAM_TYPE_UINT16 && id_is(v.param_id, "exactly_16_chars"));
     send_read(&gcs, "alpha\0xxxxxxxxxx", -1, 1, 1);
     CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 0u);
+    /* the name in another case is the same parameter, answered by the table's name */
+    send_read(&gcs, id16("AlPhA", b), -1, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 0u && id_is(v.param_id, "alpha"));
+    send_read(&gcs, "EXACTLY_16_CHARS", -1, 1, 1);
+    CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 1u);
+    send_read(&gcs, id16("alph@", b), -1, 1, 1); /* '@' is not 'A' in another case */
+    CHECK(recv_error(&gcs, &e, 1000) && e.error == MAV_PARAM_ERROR_DOES_NOT_EXIST);
     /* read by index: the id is ignored */
     send_read(&gcs, id16("no_such_thing", b), 2, 1, 1);
     CHECK(recv_value(&gcs, &v, 1000) && v.param_index == 2u && id_is(v.param_id, "ro"));

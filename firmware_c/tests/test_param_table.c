@@ -22,6 +22,10 @@ static void test_names(void)
         CHECK(e != NULL && e->name != NULL && strcmp(prm_name(i), e->name) == 0);
         const size_t len = strlen(e->name);
         CHECK(len >= 1u && len <= PRM_NAME_MAX); /* fits a param_id */
+        for (size_t k = 0; k < len; ++k) { /* the MAVLink convention: upper case, digits, _ */
+            const char c = e->name[k];
+            CHECK((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_');
+        }
         exactly16 += (len == PRM_NAME_MAX) ? 1u : 0u;
         CHECK(e->type == PRM_TYPE_REAL32 || e->type == PRM_TYPE_UINT16 ||
               e->type == PRM_TYPE_UINT8);
@@ -30,28 +34,28 @@ static void test_names(void)
             CHECK(strlen(e->alias) > PRM_NAME_MAX); /* only where the field name is too long */
             CHECK(prm_index(e->alias) == (int)i);
         }
-        for (unsigned j = 0; j < i; ++j) { /* unique, also against the aliases */
+        for (unsigned j = 0; j < i; ++j) { /* unique in any case, also against the aliases */
             const prm_info *o = prm_at(j);
-            CHECK(strcmp(o->name, e->name) != 0);
-            CHECK(o->alias == NULL || strcmp(o->alias, e->name) != 0);
-            CHECK(e->alias == NULL || strcmp(e->alias, o->name) != 0);
+            CHECK(!prm_same_name(o->name, e->name));
+            CHECK(o->alias == NULL || !prm_same_name(o->alias, e->name));
+            CHECK(e->alias == NULL || !prm_same_name(e->alias, o->name));
         }
     }
     CHECK(exactly16 >= 3u); /* u_limit_ilef_deg, u_limit_olef_deg, guard_regularise, ... */
     /* the table does not change: same count and names however often it is read */
-    CHECK(prm_count() == n && strcmp(prm_name(0), "kappa") == 0 &&
-          strcmp(prm_name(1), "window") == 0);
+    CHECK(prm_count() == n && strcmp(prm_name(0), "KAPPA") == 0 &&
+          strcmp(prm_name(1), "WINDOW") == 0);
 
     /* param_id: 16 bytes, NUL-terminated only when shorter */
     const char olef[PRM_NAME_MAX] = {'u', '_', 'l', 'i', 'm', 'i', 't', '_',
                                      'o', 'l', 'e', 'f', '_', 'd', 'e', 'g'};
-    CHECK(prm_index_id(olef) == idx("u_limit_olef_deg"));
+    CHECK(prm_index_id(olef) == idx("U_LIMIT_OLEF_DEG"));
     char id[PRM_NAME_MAX];
     memset(id, 0, sizeof id);
-    memcpy(id, "kappa", 5);
-    CHECK(prm_index_id(id) == idx("kappa"));
+    memcpy(id, "KAPPA", 5);
+    CHECK(prm_index_id(id) == idx("KAPPA"));
     memcpy(id, "kappa\0junk_after", PRM_NAME_MAX); /* bytes after the NUL do not count */
-    CHECK(prm_index_id(id) == idx("kappa"));
+    CHECK(prm_index_id(id) == idx("KAPPA"));
     memset(id, 0, sizeof id);
     memcpy(id, "kappaX", 6);
     CHECK(prm_index_id(id) == -1);
@@ -61,37 +65,50 @@ static void test_names(void)
     memset(id, 0, sizeof id);
     memcpy(id, "u_limit_olef_de", 15);
     CHECK(prm_index_id(id) == -1);
-    memcpy(id, "guard_regularise", PRM_NAME_MAX);
-    CHECK(prm_index_id(id) == idx("guard_regularise"));
+    memcpy(id, "GUARD_REGULARISE", PRM_NAME_MAX);
+    CHECK(prm_index_id(id) == idx("GUARD_REGULARISE"));
     memcpy(id, "guard_bound_adap", PRM_NAME_MAX); /* the long alias is not a wire name */
     CHECK(prm_index_id(id) == -1);
     CHECK(prm_index("nope") == -1 && prm_index(NULL) == -1 && prm_index_id(NULL) == -1);
+
+    /* any case, by name, alias and param_id (scenarios and --param write osc_g) */
+    CHECK(idx("osc_g") == idx("OSC_G") && idx("Osc_G") == idx("OSC_G") && idx("OSC_G") >= 0);
+    CHECK(idx("GUARD_BOUND_ADAPTATION") == idx("GUARD_TRUST") && idx("GUARD_TRUST") >= 0);
+    CHECK(idx("osc_g ") == -1 && idx("osc_") == -1 && idx("") == -1);
+    memset(id, 0, sizeof id);
+    memcpy(id, "osc_g", 5);
+    CHECK(prm_index_id(id) == idx("OSC_G"));
+    memcpy(id, "u_limit_ilef_deg", PRM_NAME_MAX);
+    CHECK(prm_index_id(id) == idx("U_LIMIT_ILEF_DEG"));
+    CHECK(prm_same_name("abc_Z9", "ABC_z9") && !prm_same_name("abc", "abcd") &&
+          !prm_same_name("abc", NULL) && !prm_same_name(NULL, NULL) &&
+          !prm_same_name("a@", "a`")); /* only letters fold: '@' and '`' are not a pair */
 }
 
 static void test_types_and_when(void)
 {
-    CHECK(prm_at((unsigned)idx("kappa"))->type == PRM_TYPE_REAL32);
-    CHECK(prm_at((unsigned)idx("window"))->type == PRM_TYPE_UINT16);
-    CHECK(prm_at((unsigned)idx("stfa_window"))->type == PRM_TYPE_UINT16);
-    CHECK(prm_at((unsigned)idx("select_min_samp"))->type == PRM_TYPE_UINT16);
-    CHECK(prm_at((unsigned)idx("guard_divergence"))->type == PRM_TYPE_UINT8);
-    CHECK(prm_at((unsigned)idx("guard_trust"))->type == PRM_TYPE_UINT8);
-    CHECK(prm_at((unsigned)idx("u_limit_ail_deg"))->type == PRM_TYPE_REAL32);
+    CHECK(prm_at((unsigned)idx("KAPPA"))->type == PRM_TYPE_REAL32);
+    CHECK(prm_at((unsigned)idx("WINDOW"))->type == PRM_TYPE_UINT16);
+    CHECK(prm_at((unsigned)idx("STFA_WINDOW"))->type == PRM_TYPE_UINT16);
+    CHECK(prm_at((unsigned)idx("SELECT_MIN_SAMP"))->type == PRM_TYPE_UINT16);
+    CHECK(prm_at((unsigned)idx("GUARD_DIVERGENCE"))->type == PRM_TYPE_UINT8);
+    CHECK(prm_at((unsigned)idx("GUARD_TRUST"))->type == PRM_TYPE_UINT8);
+    CHECK(prm_at((unsigned)idx("U_LIMIT_AIL_DEG"))->type == PRM_TYPE_REAL32);
 
     /* the documented when-classes (docs/linux_port.md) */
-    static const char *const now[] = {"switch_on_g", "osc_g", "growth_ratio", "growth_window_s",
-                                      "osc_hold_s", "logoff_g", "logoff_time_s",
-                                      "u_limit_ail_deg", "u_limit_tef_deg", "u_limit_ilef_deg",
-                                      "u_limit_olef_deg", "fade_time_s", "diverge_ratio",
-                                      "diverge_grace_s", "select_threshold", "gross_ratio"};
-    static const char *const at_on[] = {"kappa", "mpe_lambda", "q_weight", "r_weight",
-                                        "guard_regularise", "guard_trust", "theta_trust",
-                                        "guard_input_ref", "guard_divergence",
-                                        "select_min_samp", "mpe_qr", "guard_model_gate",
-                                        "gate_max_error", "gate_min_samples", "gate_repick",
-                                        "guard_gross",
-                                        "soft_start_n", "soft_start_from"};
-    static const char *const disengaged[] = {"window", "stfa_window"};
+    static const char *const now[] = {"SWITCH_ON_G", "OSC_G", "GROWTH_RATIO", "GROWTH_WINDOW_S",
+                                      "OSC_HOLD_S", "LOGOFF_G", "LOGOFF_TIME_S",
+                                      "U_LIMIT_AIL_DEG", "U_LIMIT_TEF_DEG", "U_LIMIT_ILEF_DEG",
+                                      "U_LIMIT_OLEF_DEG", "FADE_TIME_S", "DIVERGE_RATIO",
+                                      "DIVERGE_GRACE_S", "SELECT_THRESHOLD", "GROSS_RATIO"};
+    static const char *const at_on[] = {"KAPPA", "MPE_LAMBDA", "Q_WEIGHT", "R_WEIGHT",
+                                        "GUARD_REGULARISE", "GUARD_TRUST", "THETA_TRUST",
+                                        "GUARD_INPUT_REF", "GUARD_DIVERGENCE",
+                                        "SELECT_MIN_SAMP", "MPE_QR", "GUARD_MODEL_GATE",
+                                        "GATE_MAX_ERROR", "GATE_MIN_SAMPLES", "GATE_REPICK",
+                                        "GUARD_GROSS",
+                                        "SOFT_START_N", "SOFT_START_FROM"};
+    static const char *const disengaged[] = {"WINDOW", "STFA_WINDOW"};
     unsigned seen = 0;
     for (unsigned i = 0; i < sizeof now / sizeof now[0]; ++i, ++seen) {
         CHECK(idx(now[i]) >= 0 && prm_at((unsigned)idx(now[i]))->when == PRM_WHEN_NOW);
@@ -103,7 +120,7 @@ static void test_types_and_when(void)
         CHECK(idx(disengaged[i]) >= 0 &&
               prm_at((unsigned)idx(disengaged[i]))->when == PRM_WHEN_DISENGAGED);
     }
-    CHECK(prm_at((unsigned)idx("dt"))->when == PRM_WHEN_NEVER);
+    CHECK(prm_at((unsigned)idx("DT"))->when == PRM_WHEN_NEVER);
     CHECK(seen + 1u == prm_count()); /* every entry is in one of the lists */
 }
 
@@ -113,40 +130,40 @@ static void test_set_get(void)
     double v;
     memset(&p, 0, sizeof p);
 
-    CHECK(prm_set(&p, "kappa", 0.25) == PRM_OK && p.kappa == (rac_real)0.25);
-    CHECK(prm_set(&p, "kappa", 0.0) == PRM_E_VALUE && prm_set(&p, "kappa", 1.0) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "KAPPA", 0.25) == PRM_OK && p.kappa == (rac_real)0.25);
+    CHECK(prm_set(&p, "KAPPA", 0.0) == PRM_E_VALUE && prm_set(&p, "KAPPA", 1.0) == PRM_E_VALUE);
     CHECK(p.kappa == (rac_real)0.25);
-    CHECK(prm_set(&p, "window", 32) == PRM_OK && p.window == 32u);
-    CHECK(prm_set(&p, "window", 3.5) == PRM_E_VALUE && p.window == 32u);
-    CHECK(prm_set(&p, "window", -1) == PRM_E_VALUE);
-    CHECK(prm_set(&p, "window", 70000) == PRM_E_VALUE);
-    CHECK(prm_set(&p, "window", 33) == PRM_E_VALUE && prm_set(&p, "window", 3) == PRM_E_VALUE);
-    CHECK(prm_set(&p, "window", 4) == PRM_OK && p.window == 4u);
-    CHECK(prm_set(&p, "guard_regularise", 1) == PRM_OK && p.guard_regularise);
-    CHECK(prm_set(&p, "guard_regularise", 0) == PRM_OK && !p.guard_regularise);
+    CHECK(prm_set(&p, "WINDOW", 32) == PRM_OK && p.window == 32u);
+    CHECK(prm_set(&p, "WINDOW", 3.5) == PRM_E_VALUE && p.window == 32u);
+    CHECK(prm_set(&p, "WINDOW", -1) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "WINDOW", 70000) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "WINDOW", 33) == PRM_E_VALUE && prm_set(&p, "WINDOW", 3) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "WINDOW", 4) == PRM_OK && p.window == 4u);
+    CHECK(prm_set(&p, "GUARD_REGULARISE", 1) == PRM_OK && p.guard_regularise);
+    CHECK(prm_set(&p, "GUARD_REGULARISE", 0) == PRM_OK && !p.guard_regularise);
     CHECK(prm_set(&p, "guard_bound_adaptation", 2) == PRM_E_VALUE);
     CHECK(prm_set(&p, "guard_bound_adaptation", 1) == PRM_OK && p.guard_bound_adaptation);
-    CHECK(prm_set(&p, "guard_trust", 0) == PRM_OK && !p.guard_bound_adaptation);
+    CHECK(prm_set(&p, "GUARD_TRUST", 0) == PRM_OK && !p.guard_bound_adaptation);
     CHECK(prm_set(&p, "guard_input_reference", 1) == PRM_OK && p.guard_input_reference);
     CHECK(prm_set(&p, "select_min_samples", 12) == PRM_OK && p.select_min_samples == 12u);
     CHECK(prm_set(&p, "u_limit_deg", 8) == PRM_OK);
     CHECK(p.u_limit_deg[0] == 8 && p.u_limit_deg[1] == 8 && p.u_limit_deg[3] == 8);
-    CHECK(prm_set(&p, "u_limit_deg", 31) == PRM_E_VALUE && p.u_limit_deg[2] == 8);
-    CHECK(prm_set(&p, "u_limit_tef_deg", 5) == PRM_OK);
+    CHECK(prm_set(&p, "U_LIMIT_DEG", 31) == PRM_E_VALUE && p.u_limit_deg[2] == 8);
+    CHECK(prm_set(&p, "U_LIMIT_TEF_DEG", 5) == PRM_OK);
     CHECK(p.u_limit_deg[1] == 5 && p.u_limit_deg[0] == 8 && p.u_limit_deg[2] == 8);
-    CHECK(prm_set(&p, "u_limit_olef_deg", 3) == PRM_OK && p.u_limit_deg[3] == 3);
-    CHECK(prm_set(&p, "u_limit_olef_deg", 0) == PRM_E_VALUE && p.u_limit_deg[3] == 3);
-    CHECK(prm_set(&p, "theta_trust", (double)NAN) == PRM_E_VALUE);
-    CHECK(prm_set(&p, "theta_trust", (double)INFINITY) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "U_LIMIT_OLEF_DEG", 3) == PRM_OK && p.u_limit_deg[3] == 3);
+    CHECK(prm_set(&p, "U_LIMIT_OLEF_DEG", 0) == PRM_E_VALUE && p.u_limit_deg[3] == 3);
+    CHECK(prm_set(&p, "THETA_TRUST", (double)NAN) == PRM_E_VALUE);
+    CHECK(prm_set(&p, "THETA_TRUST", (double)INFINITY) == PRM_E_VALUE);
     CHECK(prm_set(&p, "nope", 1) == PRM_E_NAME);
     p.dt = (rac_real)0.0125;
-    CHECK(prm_set(&p, "dt", 0.01) == PRM_E_READONLY && p.dt == (rac_real)0.0125);
-    CHECK(prm_set(&p, "dt", 0.0125) == PRM_E_READONLY); /* even its own value */
-    CHECK(prm_get(&p, "dt", &v) == PRM_OK && v == (double)(rac_real)0.0125);
+    CHECK(prm_set(&p, "DT", 0.01) == PRM_E_READONLY && p.dt == (rac_real)0.0125);
+    CHECK(prm_set(&p, "DT", 0.0125) == PRM_E_READONLY); /* even its own value */
+    CHECK(prm_get(&p, "DT", &v) == PRM_OK && v == (double)(rac_real)0.0125);
 
-    CHECK(prm_get(&p, "window", &v) == PRM_OK && v == 4.0);
-    CHECK(prm_get(&p, "kappa", &v) == PRM_OK && v == 0.25);
-    CHECK(prm_get(&p, "guard_regularise", &v) == PRM_OK && v == 0.0);
+    CHECK(prm_get(&p, "WINDOW", &v) == PRM_OK && v == 4.0);
+    CHECK(prm_get(&p, "KAPPA", &v) == PRM_OK && v == 0.25);
+    CHECK(prm_get(&p, "GUARD_REGULARISE", &v) == PRM_OK && v == 0.0);
     CHECK(prm_get(&p, "guard_bound_adaptation", &v) == PRM_OK && v == 0.0);
     CHECK(prm_get(&p, "nope", &v) == PRM_E_NAME);
     CHECK(prm_set_at(&p, prm_count(), 1.0) == PRM_E_NAME);
@@ -225,9 +242,9 @@ static void test_differences(void)
     rac_params_default(&a);
     b = a;
     CHECK(prm_differences(&a, &b) == 0u);
-    CHECK(prm_set(&b, "kappa", 0.125) == PRM_OK && prm_differences(&a, &b) == 1u);
-    CHECK(prm_set(&b, "u_limit_ilef_deg", 2) == PRM_OK && prm_differences(&a, &b) == 2u);
-    CHECK(prm_set(&b, "guard_divergence", a.guard_divergence ? 0 : 1) == PRM_OK);
+    CHECK(prm_set(&b, "KAPPA", 0.125) == PRM_OK && prm_differences(&a, &b) == 1u);
+    CHECK(prm_set(&b, "U_LIMIT_ILEF_DEG", 2) == PRM_OK && prm_differences(&a, &b) == 2u);
+    CHECK(prm_set(&b, "GUARD_DIVERGENCE", a.guard_divergence ? 0 : 1) == PRM_OK);
     CHECK(prm_differences(&a, &b) == 3u && prm_differences(&b, &a) == 3u);
 }
 
@@ -236,13 +253,13 @@ static void test_differences(void)
 static void make_room(rac_params *p, unsigned i, double v)
 {
     const char *name = prm_name(i);
-    if (strcmp(name, "osc_g") == 0) {
+    if (strcmp(name, "OSC_G") == 0) {
         p->switch_on_g = (rac_real)32.767;
-    } else if (strcmp(name, "switch_on_g") == 0) {
+    } else if (strcmp(name, "SWITCH_ON_G") == 0) {
         p->osc_g = (rac_real)v;
-    } else if (strcmp(name, "select_min_samp") == 0) {
+    } else if (strcmp(name, "SELECT_MIN_SAMP") == 0) {
         p->stfa_window = (uint16_t)RAC_STFA_N_MAX;
-    } else if (strcmp(name, "stfa_window") == 0) {
+    } else if (strcmp(name, "STFA_WINDOW") == 0) {
         p->select_min_samples = 4u;
     }
 }

@@ -95,12 +95,12 @@ static bool on_param_get(void *user, uint16_t index, mav_param *out)
     }
     switch (index - prm_count()) {
     case APP_PARAM_HIST_Q:
-        put_id(out->id, "hist_q");
+        put_id(out->id, "HIST_Q");
         out->value = (float)rac_get_q(a->c);
         out->type = MAV_PARAM_TYPE_UINT8;
         return true;
     case APP_PARAM_PENDING:
-        put_id(out->id, "prm_pending");
+        put_id(out->id, "PRM_PENDING");
         out->value = (float)a->prm_pending;
         out->type = MAV_PARAM_TYPE_UINT16;
         return true;

@@ -30,8 +30,8 @@
 #define APP_MAV_COMPID 1u /* MAV_COMP_ID_AUTOPILOT1 */
 #define APP_CAN_NODE_ID 1u
 /* Read-only parameters after the param_table entries (index prm_count() + k). */
-#define APP_PARAM_HIST_Q 0u     /* "hist_q": the design's I/O history length q */
-#define APP_PARAM_PENDING 1u    /* "prm_pending": configured values not yet in force */
+#define APP_PARAM_HIST_Q 0u     /* "HIST_Q": the design's I/O history length q */
+#define APP_PARAM_PENDING 1u    /* "PRM_PENDING": configured values not yet in force */
 #define APP_PARAM_EXTRA 2u
 
 /* The step's own counters (steps, fault/held steps, step errors, overwritten samples,

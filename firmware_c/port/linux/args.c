@@ -113,7 +113,7 @@ static args_status apply_param(const char *nv, rac_params *prm, char *err, size_
         return bad(err, errlen, "--param %s: read-only", name);
     case PRM_E_VALUE:
     default: {
-        const int i = prm_index(strcmp(name, "u_limit_deg") == 0 ? "u_limit_ail_deg" : name);
+        const int i = prm_index(prm_same_name(name, PRM_ALL_SURFACES) ? "U_LIMIT_AIL_DEG" : name);
         const prm_info *e = prm_at(i < 0 ? 0u : (unsigned)i);
         const char *kind = "a number";
         if (e->type == PRM_TYPE_UINT8) {

@@ -318,14 +318,29 @@ static void param_error(mav_udp *m, const struct sockaddr_in *to, const mavlink_
     m->n.param_errors++;
 }
 
-/* The entry named by a param_id (16 bytes, NUL-terminated only when shorter); -1 if none. */
+/* ASCII only, no locale: 'a'..'z' to 'A'..'Z', every other byte as it is */
+static char upper_ascii(char c)
+{
+    return (c >= 'a' && c <= 'z') ? (char)(c - 'a' + 'A') : c;
+}
+
+/* The entry named by a param_id (16 bytes, NUL-terminated only when shorter); -1 if none.
+   Case is ignored (the table is upper case, as the MAVLink ecosystem's; a ground station
+   that sends osc_g means OSC_G: docs/linux_port.md). */
 static int param_find(const mav_udp_handlers *h, const char id[MAV_PARAM_ID_LEN])
 {
     const uint16_t n = h->param_count(h->user);
     for (uint16_t i = 0; i < n; ++i) {
         mav_param p;
-        if (param_get(h, i, &p) && memcmp(p.id, id, MAV_PARAM_ID_LEN) == 0) {
-            return (int)i; /* both zero-padded: equal bytes is equal names */
+        if (!param_get(h, i, &p)) {
+            continue;
+        }
+        bool same = true; /* both zero-padded: equal bytes (but case) is equal names */
+        for (unsigned k = 0; same && k < MAV_PARAM_ID_LEN; ++k) {
+            same = upper_ascii(p.id[k]) == upper_ascii(id[k]);
+        }
+        if (same) {
+            return (int)i;
         }
     }
     return -1;

@@ -1,5 +1,6 @@
 /* param_table.c - see param_table.h. A field added to rac_params needs its line here to be
-   settable (append it: the order is the MAVLink param_index). */
+   settable (append it: the order is the MAVLink param_index). Names are the MAVLink
+   ecosystem's upper case (ArduPilot, PX4, MAVProxy); every lookup ignores case. */
 #include "param_table.h"
 
 #include <math.h>
@@ -24,8 +25,8 @@ typedef struct {
 
 #define OPEN true
 #define SHUT false
-#define REAL(field, when, lo, lo_open, hi, hi_open)                                     \
-    {{#field, NULL, PRM_TYPE_REAL32, when, lo, hi, lo_open, hi_open}, K_REAL,             \
+#define REAL(name, field, when, lo, lo_open, hi, hi_open)                               \
+    {{name, NULL, PRM_TYPE_REAL32, when, lo, hi, lo_open, hi_open}, K_REAL,               \
      offsetof(rac_params, field)}
 #define U16(name, alias, field, when, lo, hi)                                           \
     {{name, alias, PRM_TYPE_UINT16, when, lo, hi, SHUT, SHUT}, K_U16, offsetof(rac_params, field)}
@@ -33,54 +34,55 @@ typedef struct {
     {{name, alias, PRM_TYPE_UINT8, when, 0.0, 1.0, SHUT, SHUT}, K_BOOL,                   \
      offsetof(rac_params, field)}
 #define ULIMIT(label, idx)                                                              \
-    {{"u_limit_" label "_deg", NULL, PRM_TYPE_REAL32, PRM_WHEN_NOW, 0.0, 30.0, OPEN, SHUT},  \
+    {{"U_LIMIT_" label "_DEG", NULL, PRM_TYPE_REAL32, PRM_WHEN_NOW, 0.0, 30.0, OPEN, SHUT},  \
      K_REAL, offsetof(rac_params, u_limit_deg) + (idx) * sizeof(rac_real)}
 
 /* The ranges are rac_params_check's single-field rules (the same open/closed ends), with an
    upper sanity bound where the core has none; its cross-field rules (osc_g <= switch_on_g,
    select_min_samp <= stfa_window) stay with it. test_param_table checks both agree. */
 static const prm_entry table[] = {
-    REAL(kappa, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, OPEN),
-    U16("window", NULL, window, PRM_WHEN_DISENGAGED, 4.0, (double)RAC_S_MAX),
-    REAL(mpe_lambda, PRM_WHEN_SWITCH_ON, 0.0, SHUT, BIG, SHUT),
-    REAL(q_weight, PRM_WHEN_SWITCH_ON, 0.0, OPEN, BIG, SHUT),
-    REAL(r_weight, PRM_WHEN_SWITCH_ON, 0.0, OPEN, BIG, SHUT),
-    REAL(switch_on_g, PRM_WHEN_NOW, 0.0, OPEN, TIP_G_MAX, SHUT),
-    REAL(osc_g, PRM_WHEN_NOW, 0.0, OPEN, TIP_G_MAX, SHUT),
-    REAL(growth_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
-    REAL(growth_window_s, PRM_WHEN_NOW, DT_80HZ, SHUT, GROWTH_WINDOW_MAX_S, SHUT),
-    REAL(osc_hold_s, PRM_WHEN_NOW, 0.0, OPEN, 60.0, SHUT),
-    REAL(logoff_g, PRM_WHEN_NOW, 0.0, SHUT, TIP_G_MAX, SHUT),
-    REAL(logoff_time_s, PRM_WHEN_NOW, 0.0, OPEN, 600.0, SHUT),
-    ULIMIT("ail", 0u),
-    ULIMIT("tef", 1u),
-    ULIMIT("ilef", 2u),
-    ULIMIT("olef", 3u),
-    FLAG("guard_regularise", NULL, guard_regularise, PRM_WHEN_SWITCH_ON),
-    FLAG("guard_trust", "guard_bound_adaptation", guard_bound_adaptation, PRM_WHEN_SWITCH_ON),
-    REAL(theta_trust, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 10.0, SHUT),
-    FLAG("guard_input_ref", "guard_input_reference", guard_input_reference,
+    REAL("KAPPA", kappa, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, OPEN),
+    U16("WINDOW", NULL, window, PRM_WHEN_DISENGAGED, 4.0, (double)RAC_S_MAX),
+    REAL("MPE_LAMBDA", mpe_lambda, PRM_WHEN_SWITCH_ON, 0.0, SHUT, BIG, SHUT),
+    REAL("Q_WEIGHT", q_weight, PRM_WHEN_SWITCH_ON, 0.0, OPEN, BIG, SHUT),
+    REAL("R_WEIGHT", r_weight, PRM_WHEN_SWITCH_ON, 0.0, OPEN, BIG, SHUT),
+    REAL("SWITCH_ON_G", switch_on_g, PRM_WHEN_NOW, 0.0, OPEN, TIP_G_MAX, SHUT),
+    REAL("OSC_G", osc_g, PRM_WHEN_NOW, 0.0, OPEN, TIP_G_MAX, SHUT),
+    REAL("GROWTH_RATIO", growth_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
+    REAL("GROWTH_WINDOW_S", growth_window_s, PRM_WHEN_NOW, DT_80HZ, SHUT, GROWTH_WINDOW_MAX_S,
+         SHUT),
+    REAL("OSC_HOLD_S", osc_hold_s, PRM_WHEN_NOW, 0.0, OPEN, 60.0, SHUT),
+    REAL("LOGOFF_G", logoff_g, PRM_WHEN_NOW, 0.0, SHUT, TIP_G_MAX, SHUT),
+    REAL("LOGOFF_TIME_S", logoff_time_s, PRM_WHEN_NOW, 0.0, OPEN, 600.0, SHUT),
+    ULIMIT("AIL", 0u),
+    ULIMIT("TEF", 1u),
+    ULIMIT("ILEF", 2u),
+    ULIMIT("OLEF", 3u),
+    FLAG("GUARD_REGULARISE", NULL, guard_regularise, PRM_WHEN_SWITCH_ON),
+    FLAG("GUARD_TRUST", "guard_bound_adaptation", guard_bound_adaptation, PRM_WHEN_SWITCH_ON),
+    REAL("THETA_TRUST", theta_trust, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 10.0, SHUT),
+    FLAG("GUARD_INPUT_REF", "guard_input_reference", guard_input_reference,
          PRM_WHEN_SWITCH_ON),
-    REAL(fade_time_s, PRM_WHEN_NOW, 0.0, OPEN, 10.0, SHUT),
-    FLAG("guard_divergence", NULL, guard_divergence, PRM_WHEN_SWITCH_ON),
-    REAL(diverge_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
-    REAL(diverge_grace_s, PRM_WHEN_NOW, 0.0, SHUT, 60.0, SHUT),
+    REAL("FADE_TIME_S", fade_time_s, PRM_WHEN_NOW, 0.0, OPEN, 10.0, SHUT),
+    FLAG("GUARD_DIVERGENCE", NULL, guard_divergence, PRM_WHEN_SWITCH_ON),
+    REAL("DIVERGE_RATIO", diverge_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
+    REAL("DIVERGE_GRACE_S", diverge_grace_s, PRM_WHEN_NOW, 0.0, SHUT, 60.0, SHUT),
     /* >= 4: the core's 3 with select_min_samp (>= 4) <= stfa_window */
-    U16("stfa_window", NULL, stfa_window, PRM_WHEN_DISENGAGED, 4.0, (double)RAC_STFA_N_MAX),
-    U16("select_min_samp", "select_min_samples", select_min_samples, PRM_WHEN_SWITCH_ON, 4.0,
+    U16("STFA_WINDOW", NULL, stfa_window, PRM_WHEN_DISENGAGED, 4.0, (double)RAC_STFA_N_MAX),
+    U16("SELECT_MIN_SAMP", "select_min_samples", select_min_samples, PRM_WHEN_SWITCH_ON, 4.0,
         (double)RAC_STFA_N_MAX),
-    REAL(select_threshold, PRM_WHEN_NOW, 0.0, SHUT, BIG, SHUT),
-    FLAG("mpe_qr", NULL, mpe_qr, PRM_WHEN_SWITCH_ON),
-    FLAG("guard_model_gate", NULL, guard_model_gate, PRM_WHEN_SWITCH_ON),
-    REAL(gate_max_error, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, SHUT),
-    U16("gate_min_samples", NULL, gate_min_samples, PRM_WHEN_SWITCH_ON, 4.0, (double)RAC_S_MAX),
-    FLAG("gate_repick", NULL, gate_repick, PRM_WHEN_SWITCH_ON),
-    FLAG("guard_gross", NULL, guard_gross, PRM_WHEN_SWITCH_ON),
-    REAL(gross_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
-    U16("soft_start_n", NULL, soft_start_n, PRM_WHEN_SWITCH_ON, 0.0, 80.0),
-    REAL(soft_start_from, PRM_WHEN_SWITCH_ON, 0.0, SHUT, 1.0, SHUT),
+    REAL("SELECT_THRESHOLD", select_threshold, PRM_WHEN_NOW, 0.0, SHUT, BIG, SHUT),
+    FLAG("MPE_QR", NULL, mpe_qr, PRM_WHEN_SWITCH_ON),
+    FLAG("GUARD_MODEL_GATE", NULL, guard_model_gate, PRM_WHEN_SWITCH_ON),
+    REAL("GATE_MAX_ERROR", gate_max_error, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, SHUT),
+    U16("GATE_MIN_SAMPLES", NULL, gate_min_samples, PRM_WHEN_SWITCH_ON, 4.0, (double)RAC_S_MAX),
+    FLAG("GATE_REPICK", NULL, gate_repick, PRM_WHEN_SWITCH_ON),
+    FLAG("GUARD_GROSS", NULL, guard_gross, PRM_WHEN_SWITCH_ON),
+    REAL("GROSS_RATIO", gross_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
+    U16("SOFT_START_N", NULL, soft_start_n, PRM_WHEN_SWITCH_ON, 0.0, 80.0),
+    REAL("SOFT_START_FROM", soft_start_from, PRM_WHEN_SWITCH_ON, 0.0, SHUT, 1.0, SHUT),
     /* the loop period is fixed at 80 Hz by the plant: listed, not settable */
-    REAL(dt, PRM_WHEN_NEVER, DT_80HZ, SHUT, DT_80HZ, SHUT),
+    REAL("DT", dt, PRM_WHEN_NEVER, DT_80HZ, SHUT, DT_80HZ, SHUT),
 };
 
 #define TABLE_LEN (sizeof table / sizeof table[0])
@@ -100,11 +102,37 @@ const char *prm_name(unsigned i)
     return (i < TABLE_LEN) ? table[i].info.name : NULL;
 }
 
+/* ASCII only, no locale: 'a'..'z' to 'A'..'Z', every other byte as it is */
+static char upper(char c)
+{
+    return (c >= 'a' && c <= 'z') ? (char)(c - 'a' + 'A') : c;
+}
+
+/* The first n bytes of a and b equal, ignoring ASCII case (n bytes must be readable). */
+static bool same_n(const char *a, const char *b, size_t n)
+{
+    for (size_t k = 0; k < n; ++k) {
+        if (upper(a[k]) != upper(b[k])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+bool prm_same_name(const char *a, const char *b)
+{
+    if (a == NULL || b == NULL) {
+        return false;
+    }
+    const size_t n = strlen(a);
+    return strlen(b) == n && same_n(a, b, n);
+}
+
 int prm_index(const char *name)
 {
     for (size_t i = 0; name != NULL && i < TABLE_LEN; ++i) {
         const prm_info *e = &table[i].info;
-        if (strcmp(e->name, name) == 0 || (e->alias != NULL && strcmp(e->alias, name) == 0)) {
+        if (prm_same_name(e->name, name) || prm_same_name(e->alias, name)) {
             return (int)i;
         }
     }
@@ -116,8 +144,8 @@ int prm_index_id(const char id[PRM_NAME_MAX])
     for (size_t i = 0; id != NULL && i < TABLE_LEN; ++i) {
         const char *name = table[i].info.name;
         const size_t n = strlen(name); /* <= PRM_NAME_MAX: test_param_table */
-        if (n <= PRM_NAME_MAX && memcmp(id, name, n) == 0 &&
-            (n == PRM_NAME_MAX || id[n] == '\0')) {
+        /* id[0..n-1] are not NUL where they match a name byte, so same_n reads no further */
+        if (n <= PRM_NAME_MAX && same_n(id, name, n) && (n == PRM_NAME_MAX || id[n] == '\0')) {
             return (int)i;
         }
     }
@@ -209,8 +237,8 @@ prm_status prm_get_at(const rac_params *prm, unsigned i, double *v)
 
 prm_status prm_set(rac_params *prm, const char *name, double value)
 {
-    if (name != NULL && strcmp(name, "u_limit_deg") == 0) {
-        const int first = prm_index("u_limit_ail_deg");
+    if (prm_same_name(name, PRM_ALL_SURFACES)) {
+        const int first = prm_index("U_LIMIT_AIL_DEG");
         for (unsigned k = 0; k < RAC_M; ++k) { /* all or nothing: one range */
             if (prm_check((unsigned)first + k, value) != PRM_OK) {
                 return PRM_E_VALUE;

@@ -5,8 +5,10 @@
  * The table is fixed at compile time: the same count, order, names and types in every run
  * (the MAVLink parameter protocol needs that invariant for param_index and param_count).
  * Each entry has
- *   - a name of at most PRM_NAME_MAX characters (the MAVLink param_id), the rac_params field
- *     name where that fits; a longer field name is kept as a command-line alias;
+ *   - a name of at most PRM_NAME_MAX characters (the MAVLink param_id): the rac_params field
+ *     name in upper case where that fits (the MAVLink ecosystem's convention: ArduPilot, PX4,
+ *     MAVProxy), a longer field name kept as a command-line alias; every lookup, by name,
+ *     alias or param_id, ignores ASCII case (osc_g, OSC_G and Osc_G are one parameter);
  *   - a type, numerically equal to MAV_PARAM_TYPE (values travel as a C cast to float:
  *     MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_C_CAST);
  *   - a range, checked here; the core's rac_params_check() adds the cross-field rules;
@@ -70,10 +72,14 @@ typedef enum {
 unsigned prm_count(void);
 const prm_info *prm_at(unsigned i);
 const char *prm_name(unsigned i);
-/* Index of a NUL-terminated name or command-line alias; -1 if unknown. */
+/* The command-line name of the four surface limits at once (prm_set). */
+#define PRM_ALL_SURFACES "U_LIMIT_DEG"
+/* Two NUL-terminated names equal, ignoring ASCII case (false if either is NULL). */
+bool prm_same_name(const char *a, const char *b);
+/* Index of a NUL-terminated name or command-line alias, any case; -1 if unknown. */
 int prm_index(const char *name);
-/* Index of a MAVLink param_id: 16 bytes, NUL-terminated only when shorter; -1 if unknown.
-   The alias is not accepted here (the wire name is the table name). */
+/* Index of a MAVLink param_id: 16 bytes, NUL-terminated only when shorter, any case; -1 if
+   unknown. The alias is not accepted here (the wire name is the table name). */
 int prm_index_id(const char id[PRM_NAME_MAX]);
 
 /* Is v a value of entry i (finite, integer / 0-1 for its type, inside its range)? */
@@ -82,7 +88,7 @@ prm_status prm_check(unsigned i, double v);
 prm_status prm_set_at(rac_params *prm, unsigned i, double v);
 /* Read entry i. */
 prm_status prm_get_at(const rac_params *prm, unsigned i, double *v);
-/* By name or alias, for the command line: also "u_limit_deg" (all four surfaces at once,
+/* By name or alias, any case, for the command line: also PRM_ALL_SURFACES (all four at once,
    command line only). Range checks as prm_set_at; cross-field rules are rac_params_check's. */
 prm_status prm_set(rac_params *prm, const char *name, double value);
 prm_status prm_get(const rac_params *prm, const char *name, double *value);
