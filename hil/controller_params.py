@@ -6,6 +6,11 @@ it at load with the file, line and parameter instead. The table is
 firmware_c/src/link/param_table.c (names, aliases, kinds, ranges; docs/linux_port.md section
 4), with rac_params_check's cross-field rules; tests/test_bad_input.py checks it against
 that source, so a parameter added there and not here fails a test, not a run.
+
+Names: the MAVLink parameter id is the upper-case form (OSC_G; the MAVLink ecosystem's
+convention: ArduPilot, PX4, MAVProxy), at most 16 characters; wherever a human types one
+(scenario files, campaign overrides, ``--param``, a ground station's ``param set``) it is
+matched without regard to case, so ``osc_g = 0.3`` in a scenario is OSC_G on the wire.
 """
 
 from __future__ import annotations
@@ -68,51 +73,61 @@ def _flag(name: str, default: float, alias: str | None = None) -> Param:
 
 OPEN, SHUT = True, False
 TABLE: tuple[Param, ...] = (
-    _real("kappa", 0.0, OPEN, 1.0, OPEN, 0.3),
-    _integer("window", 4, 32, 32),
-    _real("mpe_lambda", 0.0, SHUT, BIG, SHUT, 1000.0),
-    _real("q_weight", 0.0, OPEN, BIG, SHUT, 1.0),
-    _real("r_weight", 0.0, OPEN, BIG, SHUT, 1.0),
-    _real("switch_on_g", 0.0, OPEN, TIP_G_MAX, SHUT, 1.5),
-    _real("osc_g", 0.0, OPEN, TIP_G_MAX, SHUT, 0.2),
-    _real("growth_ratio", 1.0, OPEN, 100.0, SHUT, 1.2),
-    _real("growth_window_s", DT, SHUT, GROWTH_WINDOW_MAX_S, SHUT, 0.5),
-    _real("osc_hold_s", 0.0, OPEN, 60.0, SHUT, 1.0),
-    _real("logoff_g", 0.0, SHUT, TIP_G_MAX, SHUT, 0.05),
-    _real("logoff_time_s", 0.0, OPEN, 600.0, SHUT, 2.0),
-    _real("u_limit_ail_deg", 0.0, OPEN, 30.0, SHUT, 25.0),
-    _real("u_limit_tef_deg", 0.0, OPEN, 30.0, SHUT, 20.0),
-    _real("u_limit_ilef_deg", 0.0, OPEN, 30.0, SHUT, 10.0),
-    _real("u_limit_olef_deg", 0.0, OPEN, 30.0, SHUT, 10.0),
-    _flag("guard_regularise", 1),
-    _flag("guard_trust", 1, alias="guard_bound_adaptation"),
-    _real("theta_trust", 0.0, OPEN, 10.0, SHUT, 0.2),
-    _flag("guard_input_ref", 1, alias="guard_input_reference"),
-    _real("fade_time_s", 0.0, OPEN, 10.0, SHUT, 0.25),
-    _flag("guard_divergence", 1),
-    _real("diverge_ratio", 1.0, OPEN, 100.0, SHUT, 2.0),
-    _real("diverge_grace_s", 0.0, SHUT, 60.0, SHUT, 0.5),
-    _integer("stfa_window", 4, 64, 40),
-    _integer("select_min_samp", 4, 64, 16, alias="select_min_samples"),
-    _real("select_threshold", 0.0, SHUT, BIG, SHUT, 10.0),
-    _flag("mpe_qr", 0),
-    _flag("guard_model_gate", 1),
-    _real("gate_max_error", 0.0, OPEN, 1.0, SHUT, 0.1),
-    _integer("gate_min_samples", 4, 32, 16),
-    _flag("gate_repick", 0),
-    _flag("guard_gross", 1),
-    _real("gross_ratio", 1.0, OPEN, 100.0, SHUT, 3.0),
-    _integer("soft_start_n", 0, 80, 4),
-    _real("soft_start_from", 0.0, SHUT, 1.0, SHUT, 0.5),
-    Param("dt", "read-only", DT, DT, default=DT),
+    _real("KAPPA", 0.0, OPEN, 1.0, OPEN, 0.3),
+    _integer("WINDOW", 4, 32, 32),
+    _real("MPE_LAMBDA", 0.0, SHUT, BIG, SHUT, 1000.0),
+    _real("Q_WEIGHT", 0.0, OPEN, BIG, SHUT, 1.0),
+    _real("R_WEIGHT", 0.0, OPEN, BIG, SHUT, 1.0),
+    _real("SWITCH_ON_G", 0.0, OPEN, TIP_G_MAX, SHUT, 1.5),
+    _real("OSC_G", 0.0, OPEN, TIP_G_MAX, SHUT, 0.2),
+    _real("GROWTH_RATIO", 1.0, OPEN, 100.0, SHUT, 1.2),
+    _real("GROWTH_WINDOW_S", DT, SHUT, GROWTH_WINDOW_MAX_S, SHUT, 0.5),
+    _real("OSC_HOLD_S", 0.0, OPEN, 60.0, SHUT, 1.0),
+    _real("LOGOFF_G", 0.0, SHUT, TIP_G_MAX, SHUT, 0.05),
+    _real("LOGOFF_TIME_S", 0.0, OPEN, 600.0, SHUT, 2.0),
+    _real("U_LIMIT_AIL_DEG", 0.0, OPEN, 30.0, SHUT, 25.0),
+    _real("U_LIMIT_TEF_DEG", 0.0, OPEN, 30.0, SHUT, 20.0),
+    _real("U_LIMIT_ILEF_DEG", 0.0, OPEN, 30.0, SHUT, 10.0),
+    _real("U_LIMIT_OLEF_DEG", 0.0, OPEN, 30.0, SHUT, 10.0),
+    _flag("GUARD_REGULARISE", 1),
+    _flag("GUARD_TRUST", 1, alias="guard_bound_adaptation"),
+    _real("THETA_TRUST", 0.0, OPEN, 10.0, SHUT, 0.2),
+    _flag("GUARD_INPUT_REF", 1, alias="guard_input_reference"),
+    _real("FADE_TIME_S", 0.0, OPEN, 10.0, SHUT, 0.25),
+    _flag("GUARD_DIVERGENCE", 1),
+    _real("DIVERGE_RATIO", 1.0, OPEN, 100.0, SHUT, 2.0),
+    _real("DIVERGE_GRACE_S", 0.0, SHUT, 60.0, SHUT, 0.5),
+    _integer("STFA_WINDOW", 4, 64, 40),
+    _integer("SELECT_MIN_SAMP", 4, 64, 16, alias="select_min_samples"),
+    _real("SELECT_THRESHOLD", 0.0, SHUT, BIG, SHUT, 10.0),
+    _flag("MPE_QR", 0),
+    _flag("GUARD_MODEL_GATE", 1),
+    _real("GATE_MAX_ERROR", 0.0, OPEN, 1.0, SHUT, 0.1),
+    _integer("GATE_MIN_SAMPLES", 4, 32, 16),
+    _flag("GATE_REPICK", 0),
+    _flag("GUARD_GROSS", 1),
+    _real("GROSS_RATIO", 1.0, OPEN, 100.0, SHUT, 3.0),
+    _integer("SOFT_START_N", 0, 80, 4),
+    _real("SOFT_START_FROM", 0.0, SHUT, 1.0, SHUT, 0.5),
+    Param("DT", "read-only", DT, DT, default=DT),
 )
 # `u_limit_deg` sets the four surface limits at once (as ase_rac takes it)
-ALL_SURFACES = Param("u_limit_deg", "real", 0.0, 30.0, True, False, 25.0)
-_BY_NAME = {n: p for p in (*TABLE, ALL_SURFACES) for n in (p.name, p.alias) if n is not None}
+ALL_SURFACES = Param("U_LIMIT_DEG", "real", 0.0, 30.0, True, False, 25.0)
+# by the upper-case form: names are matched without regard to case (ase_rac's prm_index)
+_BY_NAME = {n.upper(): p for p in (*TABLE, ALL_SURFACES) for n in (p.name, p.alias)
+            if n is not None}
+# the two read-only entries the Linux port adds after the table (port/linux/app.c)
+PORT_EXTRA: tuple[str, ...] = ("HIST_Q", "PRM_PENDING")
+
+
+def canonical(name: str) -> str:
+    """The case-insensitive form a name is matched in (ASCII upper case, as ase_rac's)."""
+    return "".join(chr(ord(c) - 32) if "a" <= c <= "z" else c for c in name)
 
 
 def lookup(name: str) -> Param | None:
-    return _BY_NAME.get(name)
+    """The entry of a name or alias in any case (osc_g, OSC_G), or None."""
+    return _BY_NAME.get(canonical(name))
 
 
 def _values(params: Mapping[str, float]) -> dict[str, float]:
@@ -121,15 +136,15 @@ def _values(params: Mapping[str, float]) -> dict[str, float]:
     for name, value in params.items():
         p = lookup(name)
         if p is ALL_SURFACES:
-            out.update({q.name: value for q in TABLE if q.name.startswith("u_limit_")})
+            out.update({q.name: value for q in TABLE if q.name.startswith("U_LIMIT_")})
         elif p is not None:
             out[p.name] = value
     return out
 
 
 # rac_params_check's rules between parameters (the table's own ranges are per parameter)
-CROSS_RULES: tuple[tuple[str, str], ...] = (("osc_g", "switch_on_g"),
-                                            ("select_min_samp", "stfa_window"))
+CROSS_RULES: tuple[tuple[str, str], ...] = (("OSC_G", "SWITCH_ON_G"),
+                                            ("SELECT_MIN_SAMP", "STFA_WINDOW"))
 """(a, b): a <= b."""
 
 
@@ -138,7 +153,7 @@ def problems(params: Mapping[str, float]) -> Iterator[tuple[str, str]]:
     for name, value in params.items():
         p = lookup(name)
         if p is None:
-            near = difflib.get_close_matches(name, list(_BY_NAME), n=1)
+            near = difflib.get_close_matches(canonical(name), list(_BY_NAME), n=1)
             hint = f" (did you mean {near[0]!r}?)" if near else ""
             yield name, (f"no controller parameter {name!r}{hint}; the table is in "
                          "docs/linux_port.md section 4")
@@ -151,6 +166,9 @@ def problems(params: Mapping[str, float]) -> Iterator[tuple[str, str]]:
     for name in params:
         p = lookup(name)
         if p is not None:
+            if p.name in written:    # osc_g and OSC_G (or a name and its alias): which one?
+                yield name, (f"{p.name} is written twice ({written[p.name]!r} and {name!r}: "
+                             "names are matched in any case, aliases included)")
             written[p.name] = name
     for a, b in CROSS_RULES:
         if values[a] > values[b] and (a in written or b in written):

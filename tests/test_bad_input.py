@@ -233,12 +233,12 @@ def test_flutter_refuses_non_physical_magnitudes(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("params", "field", "says"), [
     ("kappa = 1.0", "kappa", "outside (0, 1)"),
-    ("kapa = 0.5", "kapa", "did you mean 'kappa'"),
+    ("kapa = 0.5", "kapa", "did you mean 'KAPPA'"),
     ("window = 16.5", "window", "an integer in [4, 32]"),
     ("guard_trust = 0.5", "guard_trust", "0 or 1"),
     ("dt = 0.0125", "dt", "read-only"),
     ("u_limit_deg = 31.0", "u_limit_deg", "outside (0, 30]"),
-    ("switch_on_g = 1.5, osc_g = 2.0", "osc_g", "osc_g <= switch_on_g"),
+    ("switch_on_g = 1.5, osc_g = 2.0", "osc_g", "OSC_G <= SWITCH_ON_G"),
 ])
 def test_a_bad_controller_parameter_is_refused_by_the_checker(
         tmp_path: Path, params: str, field: str, says: str) -> None:
@@ -295,9 +295,9 @@ def test_the_checkers_parameter_table_is_the_firmwares() -> None:
     for m in re.finditer(r"^\s*(REAL|U16|FLAG|ULIMIT)\((.*?)\),?\s*$", body, re.M | re.S):
         args = [a.strip() for a in m.group(2).replace("\n", " ").split(",")]
         if m.group(1) == "REAL":
-            name, when, lo, lo_open, hi, hi_open = args
+            name, _field, when, lo, lo_open, hi, hi_open = args
             kind = "read-only" if when == "PRM_WHEN_NEVER" else "real"
-            firmware.append((name, None, kind, num(lo), lo_open == "OPEN", num(hi),
+            firmware.append((name.strip('"'), None, kind, num(lo), lo_open == "OPEN", num(hi),
                              hi_open == "OPEN"))
         elif m.group(1) == "U16":
             name, al, _field, _when, lo, hi = args
@@ -307,11 +307,42 @@ def test_the_checkers_parameter_table_is_the_firmwares() -> None:
             name, al, _field, _when = args
             firmware.append((name.strip('"'), alias(al), "flag", 0.0, False, 1.0, False))
         else:
-            firmware.append((f"u_limit_{args[0].strip(chr(34))}_deg", None, "real", 0.0, True,
+            firmware.append((f"U_LIMIT_{args[0].strip(chr(34))}_DEG", None, "real", 0.0, True,
                              30.0, False))
     mine = [(p.name, p.alias, p.kind, p.lo, p.lo_open, p.hi, p.hi_open) for p in cp.TABLE]
+    assert len(firmware) == 37
     assert mine == [(n, a, k, pytest.approx(lo), lo_o, pytest.approx(hi), hi_o)
                     for n, a, k, lo, lo_o, hi, hi_o in firmware]
+    # the port's two read-only entries after the table (port/linux/app.c)
+    app = (ROOT / "firmware_c" / "port" / "linux" / "app.c").read_text()
+    assert re.findall(r'put_id\(out->id, "(\w+)"\)', app) == list(cp.PORT_EXTRA)
+
+
+def test_parameter_ids_follow_the_mavlink_convention_and_any_case_is_the_same() -> None:
+    """Upper-case ids of at most 16 characters (MAVProxy, ArduPilot and PX4 work in upper
+    case: issue 22), unique in any case; a name written in any case is that parameter."""
+    import re
+
+    from hil import controller_params as cp
+
+    ids = [p.name for p in cp.TABLE] + list(cp.PORT_EXTRA)
+    assert all(re.fullmatch(r"[A-Z][A-Z0-9_]{0,15}", i) for i in ids), ids
+    assert len({i.upper() for i in ids}) == len(ids)
+    for p in cp.TABLE:
+        assert cp.lookup(p.name) is p and cp.lookup(p.name.lower()) is p
+        if p.alias is not None:
+            assert len(p.alias) > 16 and cp.lookup(p.alias.upper()) is p
+    assert cp.lookup("Osc_G") is cp.lookup("osc_g") is cp.TABLE[6]
+    assert cp.lookup("osc_g ") is None and cp.lookup("osc") is None
+    assert cp.lookup("u_limit_deg") is cp.lookup("U_LIMIT_DEG") is cp.ALL_SURFACES
+    # the checker in either case: the cross rule, a range, an unknown name's hint
+    assert [n for n, _ in cp.problems({"OSC_G": 2.0})] == ["OSC_G"]
+    assert [n for n, _ in cp.problems({"osc_g": 2.0, "SWITCH_ON_G": 2.5})] == []
+    assert [n for n, _ in cp.problems({"Kappa": 1.0})] == ["Kappa"]
+    assert "did you mean 'OSC_G'" in dict(cp.problems({"osc_gg": 0.1}))["osc_gg"]
+    assert "written twice" in dict(cp.problems({"osc_g": 0.1, "OSC_G": 0.2}))["OSC_G"]
+    assert "written twice" in dict(cp.problems({"guard_trust": 1, "guard_bound_adaptation": 0}))[
+        "guard_bound_adaptation"]
 
 
 # ----------------------------------------------------------------------------- --out reuse

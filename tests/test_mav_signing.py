@@ -35,7 +35,7 @@ from hil.timeseries import read_series
 ROOT = Path(__file__).resolve().parents[1]
 HIL = ROOT / ".venv" / "bin" / "hil"
 SYSID_CONTROLLER = 1
-LIMITS = ("u_limit_ail_deg", "u_limit_ilef_deg", "u_limit_olef_deg", "u_limit_tef_deg")
+LIMITS = ("U_LIMIT_AIL_DEG", "U_LIMIT_ILEF_DEG", "U_LIMIT_OLEF_DEG", "U_LIMIT_TEF_DEG")
 
 
 class _Sink:
@@ -151,7 +151,7 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", 0))
         time.sleep(3.0)                          # the plant is up and flying (t about 2 s)
-        signed = _param_set(_link(66, key, 5), "u_limit_ail_deg", 0.001)
+        signed = _param_set(_link(66, key, 5), "U_LIMIT_AIL_DEG", 0.001)
         s.sendto(signed, ("127.0.0.1", port))
         time.sleep(0.2)
         s.sendto(signed, ("127.0.0.1", port))            # a replay of a captured message
@@ -166,7 +166,7 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
         for i in range(5):
             s.sendto(bytes(fake.ase_hil_command_encode(400 + i, 30.0, 30.0, 30.0, 30.0)
                            .pack(fake)), ("127.0.0.1", cfg["link"]["plant_port"]))
-            s.sendto(bytes(fake.param_value_encode(b"u_limit_ail_deg", 99.0,
+            s.sendto(bytes(fake.param_value_encode(b"U_LIMIT_AIL_DEG", 99.0,
                                                    mav.MAV_PARAM_TYPE_REAL32, 30, 10)
                            .pack(fake)), ("127.0.0.1", cfg["gcs"]["port"]))
         assert proc.poll() is None, "the run ended before the attack was over"
@@ -175,7 +175,7 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
     assert link["param_sets"] == 1 and link["mav_replayed"] == 2, link
     assert link["mav_unsigned"] == 0 and link["mav_bad_signature"] == 0, link
     assert [(p["name"], p["value"]) for p in link["param_changes"]] == [
-        ("u_limit_ail_deg", 0.001)]
+        ("U_LIMIT_AIL_DEG", 0.001)]
     refused = [e for e in summary["events"] if e["kind"] == "mav_refused"]
     assert [e["why"] for e in refused] == ["replayed", "replayed"]
     assert [e["msg"] for e in refused] == ["PARAM_SET", "COMMAND_LONG"]
@@ -186,7 +186,7 @@ def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) ->
     assert end is not None
     assert end["link_counters"]["foreign_datagrams"] == 5, end["link_counters"]
     assert end["gcs"]["foreign_datagrams"] == 5, end["gcs"]
-    pv = [e for e in events if e["kind"] == "param_value" and e["name"] == "u_limit_ail_deg"]
+    pv = [e for e in events if e["kind"] == "param_value" and e["name"] == "U_LIMIT_AIL_DEG"]
     assert len(pv) == 1 and abs(pv[0]["value"] - 0.001) < 1e-6 and pv[0]["k"] > 0, pv
     assert any(e["kind"] == "param_value" for e in summary["events"])
     # the set acted: the aileron command is within 0.001 deg from then on

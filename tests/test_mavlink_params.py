@@ -205,47 +205,51 @@ def test_list_is_complete_typed_and_invariant(rig: Rig) -> None:
     names = [first[i].param_id for i in range(n)]
     assert len(set(names)) == n and all(1 <= len(x) <= 16 for x in names)
     types = {first[i].param_id: first[i].param_type for i in range(n)}
-    for name in ("kappa", "q_weight", "r_weight", "switch_on_g", "osc_g", "logoff_g",
-                 "logoff_time_s", "u_limit_ail_deg", "theta_trust", "dt"):
+    for name in ("KAPPA", "Q_WEIGHT", "R_WEIGHT", "SWITCH_ON_G", "OSC_G", "LOGOFF_G",
+                 "LOGOFF_TIME_S", "U_LIMIT_AIL_DEG", "THETA_TRUST", "DT"):
         assert types[name] == REAL32, name
-    for name in ("window", "stfa_window", "select_min_samp", "prm_pending"):
+    for name in ("WINDOW", "STFA_WINDOW", "SELECT_MIN_SAMP", "PRM_PENDING"):
         assert types[name] == UINT16, name
-    for name in ("guard_regularise", "guard_trust", "guard_divergence", "hist_q"):
+    for name in ("GUARD_REGULARISE", "GUARD_TRUST", "GUARD_DIVERGENCE", "HIST_Q"):
         assert types[name] == UINT8, name
-    assert "u_limit_olef_deg" in names and "guard_regularise" in names   # exactly 16 chars
+    assert "U_LIMIT_OLEF_DEG" in names and "GUARD_REGULARISE" in names   # exactly 16 chars
     values = {first[i].param_id: first[i].param_value for i in range(n)}
-    assert values["kappa"] == pytest.approx(0.25, abs=F32_EPS)           # --param kappa=0.25
-    assert values["dt"] == pytest.approx(1 / 80, abs=F32_EPS)
-    assert 2 <= values["hist_q"] <= 4 and values["prm_pending"] == 0
+    assert values["KAPPA"] == pytest.approx(0.25, abs=F32_EPS)           # --param kappa=0.25
+    assert values["DT"] == pytest.approx(1 / 80, abs=F32_EPS)
+    assert 2 <= values["HIST_Q"] <= 4 and values["PRM_PENDING"] == 0
     # integer parameters travel as a C cast to float (not bytewise): 32 is 32.0
-    assert values["window"] == float(int(values["window"])) and values["window"] >= 4
+    assert values["WINDOW"] == float(int(values["WINDOW"])) and values["WINDOW"] >= 4
     # the same list again, and after sets (one accepted, one refused)
     assert _signature(rig.listing()) == _signature(first)
-    rig.set_answer("r_weight", 2.0, REAL32)
-    rig.set_answer("kappa", 7.0, REAL32)
+    rig.set_answer("R_WEIGHT", 2.0, REAL32)
+    rig.set_answer("KAPPA", 7.0, REAL32)
     again = rig.listing()
     assert _signature(again) == _signature(first)
-    assert again[names.index("r_weight")].param_value == pytest.approx(2.0)
-    assert again[names.index("kappa")].param_value == pytest.approx(0.25, abs=F32_EPS)
+    assert again[names.index("R_WEIGHT")].param_value == pytest.approx(2.0)
+    assert again[names.index("KAPPA")].param_value == pytest.approx(0.25, abs=F32_EPS)
 
 
 def test_read_by_name_and_by_index(rig: Rig) -> None:
     listing = rig.listing()
     n = len(listing)
     index = {m.param_id: i for i, m in listing.items()}
-    rig.read("kappa")
-    v = rig.value("kappa")
-    assert v is not None and v.param_index == index["kappa"] and v.param_count == n
-    rig.read("u_limit_olef_deg")                       # 16 chars: no NUL on the wire
-    v = rig.value("u_limit_olef_deg")
-    assert v is not None and v.param_index == index["u_limit_olef_deg"]
+    rig.read("KAPPA")
+    v = rig.value("KAPPA")
+    assert v is not None and v.param_index == index["KAPPA"] and v.param_count == n
+    rig.read("U_LIMIT_OLEF_DEG")                       # 16 chars: no NUL on the wire
+    v = rig.value("U_LIMIT_OLEF_DEG")
+    assert v is not None and v.param_index == index["U_LIMIT_OLEF_DEG"]
     rig.read(b"window\x00junk_after")                  # what follows a NUL does not count
-    v = rig.value("window")
-    assert v is not None and v.param_index == index["window"]
-    rig.read("no_such_thing", index["hist_q"])         # an index: the name is ignored
-    v = rig.value("hist_q")
-    assert v is not None and v.param_index == index["hist_q"]
-    for name, idx in (("no_such_thing", -1), ("kappa", n), ("kappa", -2), ("kapp", -1)):
+    v = rig.value("WINDOW")
+    assert v is not None and v.param_index == index["WINDOW"]
+    rig.read("osc_g")                    # the id in lower case: the same parameter, its name
+    v = rig.value("OSC_G")
+    assert v is not None and v.param_index == index["OSC_G"]
+    assert all(i.isupper() and len(i) <= 16 for i in index), sorted(index)
+    rig.read("no_such_thing", index["HIST_Q"])         # an index: the name is ignored
+    v = rig.value("HIST_Q")
+    assert v is not None and v.param_index == index["HIST_Q"]
+    for name, idx in (("no_such_thing", -1), ("KAPPA", n), ("KAPPA", -2), ("kapp", -1)):
         rig.drain(rig.gcs)
         rig.read(name, idx)
         e = rig.error()
@@ -256,27 +260,27 @@ def test_read_by_name_and_by_index(rig: Rig) -> None:
 
 
 def test_set_is_answered_with_the_value_held(rig: Rig) -> None:
-    v, e = rig.set_answer("q_weight", 3.5, REAL32)
+    v, e = rig.set_answer("Q_WEIGHT", 3.5, REAL32)
     assert v.param_value == 3.5 and e is None and v.param_type == REAL32
-    rig.read("q_weight")
-    v = rig.value("q_weight")
+    rig.read("Q_WEIGHT")
+    v = rig.value("Q_WEIGHT")
     assert v is not None and v.param_value == 3.5
-    v, e = rig.set_answer("window", 16, UINT16)
+    v, e = rig.set_answer("WINDOW", 16, UINT16)
     assert v.param_value == 16.0 and e is None
 
     refused = [  # name, value, type, reason; the value held must come back unchanged
-        ("kappa", 1.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # kappa < 1
-        ("kappa", math.nan, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
-        ("window", 33, UINT16, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # RAC_S_MAX 32
-        ("window", 8.5, UINT16, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),    # not an integer
-        ("window", 8, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),      # wrong type
-        ("q_weight", 2, mav.MAV_PARAM_TYPE_INT32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
-        ("guard_trust", 2, UINT8, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),  # 0 or 1
-        ("osc_g", 0.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # > switch_on_g
-        ("u_limit_olef_deg", 31, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
-        ("dt", 0.01, REAL32, mav.MAV_PARAM_ERROR_READ_ONLY),
-        ("hist_q", 3, UINT8, mav.MAV_PARAM_ERROR_READ_ONLY),
-        ("prm_pending", 0, UINT16, mav.MAV_PARAM_ERROR_READ_ONLY),
+        ("KAPPA", 1.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # kappa < 1
+        ("KAPPA", math.nan, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
+        ("WINDOW", 33, UINT16, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # RAC_S_MAX 32
+        ("WINDOW", 8.5, UINT16, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),    # not an integer
+        ("WINDOW", 8, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),      # wrong type
+        ("Q_WEIGHT", 2, mav.MAV_PARAM_TYPE_INT32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
+        ("GUARD_TRUST", 2, UINT8, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),  # 0 or 1
+        ("OSC_G", 0.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # > switch_on_g
+        ("U_LIMIT_OLEF_DEG", 31, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
+        ("DT", 0.01, REAL32, mav.MAV_PARAM_ERROR_READ_ONLY),
+        ("HIST_Q", 3, UINT8, mav.MAV_PARAM_ERROR_READ_ONLY),
+        ("PRM_PENDING", 0, UINT16, mav.MAV_PARAM_ERROR_READ_ONLY),
     ]
     for name, value, ptype, reason in refused:
         rig.read(name)
@@ -301,16 +305,16 @@ def test_set_is_answered_with_the_value_held(rig: Rig) -> None:
 def test_requests_for_other_targets_are_ignored(rig: Rig) -> None:
     rig.drain(rig.gcs)
     for target in ((42, COMPID_CONTROLLER), (SYSID_CONTROLLER, 7), (42, 0)):
-        rig.set("r_weight", 5.0, REAL32, target)
-        rig.read("r_weight", -1, target)
+        rig.set("R_WEIGHT", 5.0, REAL32, target)
+        rig.read("R_WEIGHT", -1, target)
         rig.gcs.send(rig.gcs.mav.param_request_list_encode(*target))
     assert rig.wait(rig.gcs, lambda m: m.get_type() in ("PARAM_VALUE", "PARAM_ERROR"),
                     QUIET_S) is None
-    rig.read("r_weight", -1, (SYSID_CONTROLLER, 0))     # component 0: every component
-    v = rig.value("r_weight")
+    rig.read("R_WEIGHT", -1, (SYSID_CONTROLLER, 0))     # component 0: every component
+    v = rig.value("R_WEIGHT")
     assert v is not None and v.param_value == 1.0       # never set by the ones above
-    rig.read("r_weight", -1, (0, 0))                    # system 0: every system
-    assert rig.value("r_weight") is not None
+    rig.read("R_WEIGHT", -1, (0, 0))                    # system 0: every system
+    assert rig.value("R_WEIGHT") is not None
 
 
 def test_changes_while_the_loop_is_switched_on(rig: Rig) -> None:
@@ -323,7 +327,7 @@ def test_changes_while_the_loop_is_switched_on(rig: Rig) -> None:
     assert max(abs(a) for a in rig.ail) > 0.05          # the loop commands the aileron
 
     # a surface limit: in force from the next step
-    v, e = rig.set_answer("u_limit_ail_deg", 0.05, REAL32)
+    v, e = rig.set_answer("U_LIMIT_AIL_DEG", 0.05, REAL32)
     assert e is None and v.param_value == pytest.approx(0.05)
     rig.ail.clear()
     for _ in range(40):
@@ -333,34 +337,34 @@ def test_changes_while_the_loop_is_switched_on(rig: Rig) -> None:
 
     # a gain of the adaptive law: accepted and reported, held until the loop is off
     rig.drain(rig.gcs)
-    rig.set("r_weight", 1.5, REAL32)
-    v = rig.value("r_weight")
+    rig.set("R_WEIGHT", 1.5, REAL32)
+    v = rig.value("R_WEIGHT")
     assert v is not None and v.param_value == 1.5
-    pending = rig.value("prm_pending")                  # announced after the answer
+    pending = rig.value("PRM_PENDING")                  # announced after the answer
     assert pending is not None and pending.param_value == 1
     rig.step()
-    assert "param r_weight=1.5 (held until the loop is off" in rig.stderr()
+    assert "param R_WEIGHT=1.5 (held until the loop is off" in rig.stderr()
 
     # a window size: refused while engaged, the GCS keeps seeing the value held
-    v, e = rig.set_answer("window", 16, UINT16)
+    v, e = rig.set_answer("WINDOW", 16, UINT16)
     assert v.param_value == 32 and e is not None
     assert e.error == mav.MAV_PARAM_ERROR_PERMISSION_DENIED
 
     # pilot disengage: the loop is off, the held gain comes into force
     rig.drain(rig.gcs)
     rig.engage(False)
-    pending = rig.value("prm_pending")
+    pending = rig.value("PRM_PENDING")
     assert pending is not None and pending.param_value == 0
     assert "1 held parameter change now in force" in rig.stderr()
     # once the disengage fade has brought the commands to neutral, the window may change
     for _ in range(40):
         st, cmd = rig.step()
     assert st.mode == mav.ASE_CTRL_MODE_OFF and cmd.ail == 0.0 and cmd.tef == 0.0
-    v, e = rig.set_answer("window", 16, UINT16)
+    v, e = rig.set_answer("WINDOW", 16, UINT16)
     assert e is None and v.param_value == 16
     st, _ = rig.step()
     assert st.mode == mav.ASE_CTRL_MODE_OFF              # restarted histories, still off
-    assert "param window=16 (in force, its estimation window restarted)" in rig.stderr()
+    assert "param WINDOW=16 (in force, its estimation window restarted)" in rig.stderr()
     # engaged again, the loop switches on with the new parameters and the limit still holds
     rig.engage(True)
     rig.ail.clear()
