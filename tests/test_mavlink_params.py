@@ -111,7 +111,7 @@ class Rig:
         """PARAM_SET, then its PARAM_VALUE and (if refused) its PARAM_ERROR."""
         self.drain(self.gcs)
         self.set(name, value, ptype)
-        v = self.value(name)
+        v = self.value(name.upper())                 # answered by the table's (upper-case) id
         assert v is not None, f"PARAM_SET {name} not answered with PARAM_VALUE"
         return v, self.error(QUIET_S)
 
@@ -267,13 +267,22 @@ def test_set_is_answered_with_the_value_held(rig: Rig) -> None:
     assert v is not None and v.param_value == 3.5
     v, e = rig.set_answer("WINDOW", 16, UINT16)
     assert v.param_value == 16.0 and e is None
+    # REAL32 for an integer entry, as MAVProxy sends every set (C cast, as ArduPilot takes it);
+    # a lower-case id is the same parameter
+    v, e = rig.set_answer("window", 12, REAL32)
+    assert v.param_value == 12.0 and e is None and v.param_type == UINT16
+    assert v.param_id == "WINDOW"
+    v, e = rig.set_answer("GUARD_GROSS", 0, REAL32)
+    assert v.param_value == 0.0 and e is None and v.param_type == UINT8
 
     refused = [  # name, value, type, reason; the value held must come back unchanged
         ("KAPPA", 1.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # kappa < 1
         ("KAPPA", math.nan, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
         ("WINDOW", 33, UINT16, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # RAC_S_MAX 32
         ("WINDOW", 8.5, UINT16, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),    # not an integer
-        ("WINDOW", 8, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),      # wrong type
+        ("WINDOW", 8, UINT8, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),       # wrong type
+        ("WINDOW", 8.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),    # REAL32: integer
+        ("GUARD_TRUST", 0.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),  # 0 or 1
         ("Q_WEIGHT", 2, mav.MAV_PARAM_TYPE_INT32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),
         ("GUARD_TRUST", 2, UINT8, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),  # 0 or 1
         ("OSC_G", 0.5, REAL32, mav.MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE),     # > switch_on_g
@@ -299,7 +308,7 @@ def test_set_is_answered_with_the_value_held(rig: Rig) -> None:
     assert e is not None and e.error == mav.MAV_PARAM_ERROR_DOES_NOT_EXIST
     assert e.param_id == "no_such_thing" and e.param_index == -1
     assert rig.wait(rig.gcs, lambda m: m.get_type() == "PARAM_VALUE", QUIET_S) is None
-    assert "param_sets=2 param_refused=12 " in _stop(rig)
+    assert "param_sets=4 param_refused=14 " in _stop(rig)
 
 
 def test_requests_for_other_targets_are_ignored(rig: Rig) -> None:

@@ -169,8 +169,13 @@ static void test_params(void)
     CHECK(set("DT", 0.01f) == MAV_PARAM_ERROR_READ_ONLY);
     CHECK(set("HIST_Q", 3.0f) == MAV_PARAM_ERROR_READ_ONLY);
     CHECK(set("PRM_PENDING", 0.0f) == MAV_PARAM_ERROR_READ_ONLY);
-    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("WINDOW"), 8.0f, MAV_PARAM_TYPE_REAL32) ==
+    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("WINDOW"), 8.0f, MAV_PARAM_TYPE_UINT8) ==
           MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    /* REAL32 is taken for an integer entry (MAVProxy's sets), but an integer still */
+    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("WINDOW"), 8.5f, MAV_PARAM_TYPE_REAL32) ==
+          MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
+    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("GUARD_GROSS"), 0.5f,
+                            MAV_PARAM_TYPE_REAL32) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
     CHECK(a.mav_h.param_set(a.mav_h.user, index_of("KAPPA"), 0.25f, MAV_PARAM_TYPE_INT32) ==
           MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
     CHECK(set("KAPPA", 1.5f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
@@ -178,12 +183,14 @@ static void test_params(void)
     CHECK(set("WINDOW", 33.0f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
     CHECK(set("KAPPA", NAN) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
     CHECK(set("OSC_G", 5.0f) == MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE); /* > switch_on_g */
-    CHECK(memcmp(&before, &ctrl.prm, sizeof before) == 0 && a.n.param_refused == 10u);
+    CHECK(memcmp(&before, &ctrl.prm, sizeof before) == 0 && a.n.param_refused == 12u);
     CHECK(memcmp(&before, &a.prm_cfg, sizeof before) == 0 && a.n.param_sets == 0u);
 
     /* never engaged (OFF): every settable parameter is in force at once */
     CHECK(set("R_WEIGHT", 1.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.r_weight == 1.0);
-    CHECK(set("WINDOW", 16.0f) == MAV_PARAM_ERROR_NO_ERROR && ctrl.prm.window == 16u);
+    CHECK(a.mav_h.param_set(a.mav_h.user, index_of("WINDOW"), 16.0f, MAV_PARAM_TYPE_REAL32) ==
+              MAV_PARAM_ERROR_NO_ERROR &&
+          ctrl.prm.window == 16u); /* REAL32, C cast: MAVProxy's set of a UINT16 */
     CHECK(value_of("WINDOW") == 16.0f && value_of("PRM_PENDING") == 0.0f);
 
     /* engaged and switched on (the fake goes ACTIVE on its first step) */
@@ -232,7 +239,7 @@ static void test_params(void)
     CHECK(rac_get_report(&ctrl)->mode == RAC_MODE_FAULT);
     CHECK(ctrl.prm.r_weight == 3.0 && a.prm_pending == 0u);
     CHECK(step(7, 1.0f, &cmd) && cmd.tef == -6.0f);
-    CHECK(a.n.param_sets == 8u && a.n.param_refused == 13u);
+    CHECK(a.n.param_sets == 8u && a.n.param_refused == 15u);
     app_close(&a);
 }
 

@@ -122,8 +122,11 @@ static uint8_t on_param_set(void *user, uint16_t index, float value, uint8_t typ
     if (e == NULL || e->when == PRM_WHEN_NEVER) {
         return refuse(a, MAV_PARAM_ERROR_READ_ONLY);
     }
-    /* MAV_PARAM_ERROR has no "wrong type": a value of another type does not fit the range */
-    if (type != e->type) {
+    /* MAV_PARAM_ERROR has no "wrong type": a value of another type does not fit the range.
+       REAL32 is taken for every entry, the value C-cast (as ArduPilot takes a set): MAVProxy
+       sends every set of a non-PX4 autopilot as REAL32; prm_set_at still wants an integer
+       (or 0/1) for an integer (or flag) entry. */
+    if (type != e->type && type != MAV_PARAM_TYPE_REAL32) {
         return refuse(a, MAV_PARAM_ERROR_VALUE_OUT_OF_RANGE);
     }
     const double v = (double)value;
