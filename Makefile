@@ -17,7 +17,7 @@ APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
 APT_TEST_NORECOMMENDS := chromium-headless-shell
 STAMP := build/.stamps
 
-.PHONY: all setup deps deps-test venv build generate check-generated check-models test test-c test-py test-vm demo clean \
+.PHONY: all setup deps deps-test venv mavproxy build generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 
 all: build
@@ -47,6 +47,18 @@ $(STAMP)/venv: pyproject.toml constraints.txt | $(STAMP)
 	@touch $@
 
 venv: $(STAMP)/venv
+
+# MAVProxy, a real ground station, for tests/test_mavproxy.py: its core only. Its wheel declares
+# vtk, opencv-python, matplotlib and quantized-mesh-tile for the map and 3D modules, which a
+# headless `mavproxy.py --master=udpin:...` never loads: installed without its dependencies,
+# plus the three its core imports (pymavlink and numpy are the venv's already); pinned in
+# constraints.txt.
+MAVPROXY_PACKAGES := MAVProxy pynmeagps pyserial defusedxml
+$(STAMP)/mavproxy: $(STAMP)/venv constraints.txt
+	$(PY) -m pip install -q --no-deps -c constraints.txt $(MAVPROXY_PACKAGES)
+	@touch $@
+
+mavproxy: $(STAMP)/mavproxy
 
 setup: deps venv
 
@@ -102,7 +114,7 @@ test-c: build
 # Two workers (pytest-xdist), a test file per worker (module fixtures built once): the lockstep
 # scenario runs judge plant time, never wall time, so they do not care who shares the cores.
 PYTEST_WORKERS ?= 2
-test-py: build deps-test
+test-py: build deps-test mavproxy
 	$(VENV)/bin/ruff check ase_wire plant_server rac hil tests tools bench
 	$(VENV)/bin/pytest -q -m "not vm" -n $(PYTEST_WORKERS) --dist loadfile
 
