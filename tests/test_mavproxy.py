@@ -158,9 +158,12 @@ def test_mavproxy_reads_sets_and_engages_the_controller_signed(tmp_path: Path) -
                 "--mav-bind", f"127.0.0.1:{ctrl_port}", "--gcs-peer", f"127.0.0.1:{gcs_port}",
                 "--plant-peer", f"127.0.0.1:{plant_port}", "--idle-timeout-s", "0",
                 "--param", "osc_g=0.1"]         # lower case, as the scenarios write it
-    # headless, no stream requests, no MAVFTP attempt (ase_rac has none: MAVProxy would wait
-    # for it to time out before PARAM_REQUEST_LIST), its state in the tmp folder
+    # headless, loopback only, no stream requests; only the modules the test uses (the
+    # default set has terrain, adsb, ... which would reach out on their own), no MAVFTP
+    # attempt (ase_rac has none: MAVProxy would wait for it to time out before
+    # PARAM_REQUEST_LIST); its state in the tmp folder
     mp_cmd = [str(MAVPROXY), f"--master=udpin:127.0.0.1:{gcs_port}", "--streamrate=-1",
+              "--default-modules=log,signing,param,cmdlong",
               f"--state-basedir={state}", f"--cmd=set param_ftp 0; signing key {passphrase}"]
     env = {k: v for k, v in os.environ.items() if not k.startswith("DISPLAY")}
     env.update(HOME=str(state), MPLBACKEND="Agg", PYTHONUNBUFFERED="1")
