@@ -66,10 +66,11 @@ build: setup
 	cmake -S firmware_c -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	cmake --build $(BUILD) -j2
 
-# Regenerate every codec and the design table from the contracts and the model database.
+# Regenerate every codec, the design table and the docs' parameter table from their sources.
 generate: venv
 	$(PY) tools/generate_codecs.py
 	$(PY) -m rac.design
+	$(PY) tools/param_table.py
 
 # CI: generated files must be fresh.
 # - The codecs are regenerated and compared byte for byte.
@@ -80,6 +81,8 @@ generate: venv
 #   about 1 min). `make check-models` rebuilds all 13 cases (about 8 min on 2 cores): run it
 #   after a pipeline change, or `hil models build --restamp` after one that moves no number.
 # - Its table, docs/model_database.md, is regenerated from it and compared byte for byte.
+# - The parameter table of docs/linux_port.md section 4 is tools/param_table.py's (from
+#   hil/controller_params.py, itself held to firmware_c/src/link/param_table.c by a test).
 # - The massive screening (docs/screening/screening.json) is rerun and compared as the
 #   database is (about 1 min).
 # - The design table (an optimisation's result) is recomputed without rewriting it: theta0,
@@ -103,6 +106,7 @@ check-generated: venv
 	@echo "docs/model_database.md is the committed database's table"
 	$(HIL) screen --check docs/screening
 	$(PY) -m rac.design --check
+	$(PY) tools/param_table.py --check
 
 # The whole model database rebuilt and compared (after a change of the pipeline).
 check-models: venv

@@ -21,6 +21,9 @@ from dataclasses import dataclass
 from typing import Literal
 
 Kind = Literal["real", "integer", "flag", "read-only"]
+When = Literal["now", "switch-on", "disengaged", "read-only"]
+"""When a change made while the controller runs takes effect (param_table.h's prm_when;
+docs/linux_port.md section 3)."""
 
 TIP_G_MAX = 32.767          # the wing-tip accelerometers' wire range (contracts/ase_hil.dbc)
 BIG = 1e6                   # the table's sanity bound of the unbounded weights
@@ -38,6 +41,7 @@ class Param:
     hi_open: bool = False
     default: float = 0.0
     alias: str | None = None
+    when: When = "now"
 
     def range_text(self) -> str:
         left, right = "(" if self.lo_open else "[", ")" if self.hi_open else "]"
@@ -59,25 +63,26 @@ class Param:
 
 
 def _real(name: str, lo: float, lo_open: bool, hi: float, hi_open: bool,
-          default: float) -> Param:
-    return Param(name, "real", lo, hi, lo_open, hi_open, default)
+          default: float, when: When = "now") -> Param:
+    return Param(name, "real", lo, hi, lo_open, hi_open, default, when=when)
 
 
-def _integer(name: str, lo: float, hi: float, default: float, alias: str | None = None) -> Param:
-    return Param(name, "integer", lo, hi, default=default, alias=alias)
+def _integer(name: str, lo: float, hi: float, default: float, alias: str | None = None,
+             when: When = "switch-on") -> Param:
+    return Param(name, "integer", lo, hi, default=default, alias=alias, when=when)
 
 
 def _flag(name: str, default: float, alias: str | None = None) -> Param:
-    return Param(name, "flag", 0.0, 1.0, default=default, alias=alias)
+    return Param(name, "flag", 0.0, 1.0, default=default, alias=alias, when="switch-on")
 
 
 OPEN, SHUT = True, False
 TABLE: tuple[Param, ...] = (
-    _real("KAPPA", 0.0, OPEN, 1.0, OPEN, 0.3),
-    _integer("WINDOW", 4, 32, 32),
-    _real("MPE_LAMBDA", 0.0, SHUT, BIG, SHUT, 1000.0),
-    _real("Q_WEIGHT", 0.0, OPEN, BIG, SHUT, 1.0),
-    _real("R_WEIGHT", 0.0, OPEN, BIG, SHUT, 1.0),
+    _real("KAPPA", 0.0, OPEN, 1.0, OPEN, 0.3, when="switch-on"),
+    _integer("WINDOW", 4, 32, 32, when="disengaged"),
+    _real("MPE_LAMBDA", 0.0, SHUT, BIG, SHUT, 1000.0, when="switch-on"),
+    _real("Q_WEIGHT", 0.0, OPEN, BIG, SHUT, 1.0, when="switch-on"),
+    _real("R_WEIGHT", 0.0, OPEN, BIG, SHUT, 1.0, when="switch-on"),
     _real("SWITCH_ON_G", 0.0, OPEN, TIP_G_MAX, SHUT, 1.5),
     _real("OSC_G", 0.0, OPEN, TIP_G_MAX, SHUT, 0.2),
     _real("GROWTH_RATIO", 1.0, OPEN, 100.0, SHUT, 1.2),
@@ -91,25 +96,25 @@ TABLE: tuple[Param, ...] = (
     _real("U_LIMIT_OLEF_DEG", 0.0, OPEN, 30.0, SHUT, 10.0),
     _flag("GUARD_REGULARISE", 1),
     _flag("GUARD_TRUST", 1, alias="guard_bound_adaptation"),
-    _real("THETA_TRUST", 0.0, OPEN, 10.0, SHUT, 0.2),
+    _real("THETA_TRUST", 0.0, OPEN, 10.0, SHUT, 0.2, when="switch-on"),
     _flag("GUARD_INPUT_REF", 1, alias="guard_input_reference"),
     _real("FADE_TIME_S", 0.0, OPEN, 10.0, SHUT, 0.25),
     _flag("GUARD_DIVERGENCE", 1),
     _real("DIVERGE_RATIO", 1.0, OPEN, 100.0, SHUT, 2.0),
     _real("DIVERGE_GRACE_S", 0.0, SHUT, 60.0, SHUT, 0.5),
-    _integer("STFA_WINDOW", 4, 64, 40),
+    _integer("STFA_WINDOW", 4, 64, 40, when="disengaged"),
     _integer("SELECT_MIN_SAMP", 4, 64, 16, alias="select_min_samples"),
     _real("SELECT_THRESHOLD", 0.0, SHUT, BIG, SHUT, 10.0),
     _flag("MPE_QR", 0),
     _flag("GUARD_MODEL_GATE", 1),
-    _real("GATE_MAX_ERROR", 0.0, OPEN, 1.0, SHUT, 0.1),
+    _real("GATE_MAX_ERROR", 0.0, OPEN, 1.0, SHUT, 0.1, when="switch-on"),
     _integer("GATE_MIN_SAMPLES", 4, 32, 16),
     _flag("GATE_REPICK", 0),
     _flag("GUARD_GROSS", 1),
     _real("GROSS_RATIO", 1.0, OPEN, 100.0, SHUT, 3.0),
     _integer("SOFT_START_N", 0, 80, 4),
-    _real("SOFT_START_FROM", 0.0, SHUT, 1.0, SHUT, 0.5),
-    Param("DT", "read-only", DT, DT, default=DT),
+    _real("SOFT_START_FROM", 0.0, SHUT, 1.0, SHUT, 0.5, when="switch-on"),
+    Param("DT", "read-only", DT, DT, default=DT, when="read-only"),
 )
 # `u_limit_deg` sets the four surface limits at once (as ase_rac takes it)
 ALL_SURFACES = Param("U_LIMIT_DEG", "real", 0.0, 30.0, True, False, 25.0)

@@ -288,6 +288,9 @@ def test_the_checkers_parameter_table_is_the_firmwares() -> None:
         tok = tok.strip()
         return consts[tok] if tok in consts else float(tok)
 
+    whens = {"PRM_WHEN_NOW": "now", "PRM_WHEN_SWITCH_ON": "switch-on",
+             "PRM_WHEN_DISENGAGED": "disengaged", "PRM_WHEN_NEVER": "read-only"}
+
     def alias(tok: str) -> str | None:
         return None if tok.strip() == "NULL" else tok.strip().strip('"')
 
@@ -298,21 +301,23 @@ def test_the_checkers_parameter_table_is_the_firmwares() -> None:
             name, _field, when, lo, lo_open, hi, hi_open = args
             kind = "read-only" if when == "PRM_WHEN_NEVER" else "real"
             firmware.append((name.strip('"'), None, kind, num(lo), lo_open == "OPEN", num(hi),
-                             hi_open == "OPEN"))
+                             hi_open == "OPEN", whens[when]))
         elif m.group(1) == "U16":
-            name, al, _field, _when, lo, hi = args
+            name, al, _field, when, lo, hi = args
             firmware.append((name.strip('"'), alias(al), "integer", num(lo), False, num(hi),
-                             False))
+                             False, whens[when]))
         elif m.group(1) == "FLAG":
-            name, al, _field, _when = args
-            firmware.append((name.strip('"'), alias(al), "flag", 0.0, False, 1.0, False))
+            name, al, _field, when = args
+            firmware.append((name.strip('"'), alias(al), "flag", 0.0, False, 1.0, False,
+                             whens[when]))
         else:
             firmware.append((f"U_LIMIT_{args[0].strip(chr(34))}_DEG", None, "real", 0.0, True,
-                             30.0, False))
-    mine = [(p.name, p.alias, p.kind, p.lo, p.lo_open, p.hi, p.hi_open) for p in cp.TABLE]
+                             30.0, False, "now"))   # ULIMIT: PRM_WHEN_NOW
+    mine = [(p.name, p.alias, p.kind, p.lo, p.lo_open, p.hi, p.hi_open, p.when)
+            for p in cp.TABLE]
     assert len(firmware) == 37
-    assert mine == [(n, a, k, pytest.approx(lo), lo_o, pytest.approx(hi), hi_o)
-                    for n, a, k, lo, lo_o, hi, hi_o in firmware]
+    assert mine == [(n, a, k, pytest.approx(lo), lo_o, pytest.approx(hi), hi_o, w)
+                    for n, a, k, lo, lo_o, hi, hi_o, w in firmware]
     # the port's two read-only entries after the table (port/linux/app.c)
     app = (ROOT / "firmware_c" / "port" / "linux" / "app.c").read_text()
     assert re.findall(r'put_id\(out->id, "(\w+)"\)', app) == list(cp.PORT_EXTRA)
@@ -435,3 +440,25 @@ def test_a_scenario_without_expectations_is_refused_unless_it_says_so(tmp_path: 
     both.write_text(meant.read_text() + SHORT)
     refused(hil("run", str(both), "--link", "mavlink", "--out", str(tmp_path / "o3")),
             "both.toml:", "scenario.expect_nothing", "1 [[expect]]")
+
+
+def test_the_docs_parameter_table_is_generated_from_the_checkers_table() -> None:
+    """docs/linux_port.md section 4 is tools/param_table.py's output (make check-generated):
+    a parameter, range or default changed here and not there fails."""
+    import subprocess
+    import sys
+
+    tool = ROOT / "tools" / "param_table.py"
+    r = subprocess.run([sys.executable, str(tool), "--check"], capture_output=True, text=True,
+                       check=False)
+    assert r.returncode == 0, r.stderr
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import param_table
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    doc = (ROOT / "docs" / "linux_port.md").read_text()
+    assert "| 6 | `OSC_G` | REAL32 | (0, 32.767], <= `SWITCH_ON_G` | 0.2 | now |" in doc
+    stale = doc.replace("| 1 | `WINDOW` | UINT16 | [4, 32] | 32 |",
+                        "| 1 | `window` | UINT16 | [4, 32] | 32 |")
+    assert stale != doc and param_table.render(stale) == doc
