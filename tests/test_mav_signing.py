@@ -135,7 +135,7 @@ def test_spoofed_commands_and_parameter_writes_are_refused(tmp_path: Path) -> No
 
 
 def test_signed_writes_are_taken_and_recorded_replays_are_not(tmp_path: Path) -> None:
-    """With the run's key (given with --mav-key): a PARAM_SET u_limit_ail_deg = 0.001 from
+    """With the run's key (given with --mav-key): a PARAM_SET U_LIMIT_AIL_DEG = 0.001 from
     sysid 66 is accepted (the key is the authority, not the sysid) and recorded (a
     param_value event in the recording, controller_link.param_changes); the same bytes sent
     again are a replay and refused; a signed disengage timestamped two minutes ago on a new
