@@ -319,9 +319,10 @@ static void param_error(mav_udp *m, const struct sockaddr_in *to, const mavlink_
 }
 
 /* ASCII only, no locale: 'a'..'z' to 'A'..'Z', every other byte as it is */
-static char upper_ascii(char c)
+static int upper_ascii(char c)
 {
-    return (c >= 'a' && c <= 'z') ? (char)(c - 'a' + 'A') : c;
+    const int x = (unsigned char)c;
+    return (x >= 'a' && x <= 'z') ? x - ('a' - 'A') : x;
 }
 
 /* The entry named by a param_id (16 bytes, NUL-terminated only when shorter); -1 if none.

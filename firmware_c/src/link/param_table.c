@@ -103,9 +103,10 @@ const char *prm_name(unsigned i)
 }
 
 /* ASCII only, no locale: 'a'..'z' to 'A'..'Z', every other byte as it is */
-static char upper(char c)
+static int upper(char c)
 {
-    return (c >= 'a' && c <= 'z') ? (char)(c - 'a' + 'A') : c;
+    const int x = (unsigned char)c;
+    return (x >= 'a' && x <= 'z') ? x - ('a' - 'A') : x;
 }
 
 /* The first n bytes of a and b equal, ignoring ASCII case (n bytes must be readable). */
