@@ -663,7 +663,8 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
                    engage: bool | None = None, case: str | None = None) -> Scenario:
     """A copy of `scn` with run overrides applied and validated like the file itself.
 
-    ``params`` are merged over the scenario's controller parameters; ``events`` are appended
+    ``params`` are merged over the scenario's controller parameters (by parameter, in any
+    case: ``OSC_G`` replaces the file's ``osc_g``); ``events`` are appended
     to its timeline; ``case`` flies another plant (a database name, or a case file: a relative
     path is taken from the working directory), the controller still told the scenario's
     case (``Scenario.controller_model``, when the scenario names none). An invalid override names
@@ -675,7 +676,16 @@ def with_overrides(scn: Scenario, *, duration_s: float | None = None, seed: int 
     if seed is not None:
         doc["scenario"]["seed"] = seed
     if params:
-        doc["controller"]["params"] = {**doc["controller"].get("params", {}), **params}
+        # an override replaces the scenario's value of that parameter however either is
+        # written (osc_g, OSC_G, an alias): names are matched in any case
+        def target(name: str) -> str:
+            p = controller_params.lookup(name)
+            return p.name if p is not None else controller_params.canonical(name)
+
+        over = {target(n) for n in params}
+        base = {n: v for n, v in doc["controller"].get("params", {}).items()
+                if target(n) not in over}
+        doc["controller"]["params"] = {**base, **params}
     if engage is not None:
         doc["controller"]["engage"] = engage
     if case is not None:

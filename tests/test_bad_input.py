@@ -462,3 +462,18 @@ def test_the_docs_parameter_table_is_generated_from_the_checkers_table() -> None
     stale = doc.replace("| 1 | `WINDOW` | UINT16 | [4, 32] | 32 |",
                         "| 1 | `window` | UINT16 | [4, 32] | 32 |")
     assert stale != doc and param_table.render(stale) == doc
+
+
+def test_a_run_override_replaces_the_scenarios_parameter_in_any_case() -> None:
+    """`hil run --param OSC_G=0.3` over a scenario's ``osc_g = 1.5``: one parameter, the
+    override's value (not "written twice")."""
+    from hil.scenario import load_scenario, with_overrides
+
+    scn = load_scenario(ROOT / "scenarios" / "lco_case1.toml")
+    assert "osc_g" in scn.controller.params
+    new = with_overrides(scn, params={"OSC_G": 0.3, "Guard_Bound_Adaptation": 0})
+    assert new.controller.params["OSC_G"] == 0.3 and "osc_g" not in new.controller.params
+    assert new.controller.params["Guard_Bound_Adaptation"] == 0
+    assert {k: v for k, v in new.controller.params.items()
+            if k not in ("OSC_G", "Guard_Bound_Adaptation")} == {
+        k: v for k, v in scn.controller.params.items() if k != "osc_g"}
