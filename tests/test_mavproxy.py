@@ -180,10 +180,9 @@ def test_mavproxy_reads_sets_and_engages_the_controller_signed(tmp_path: Path) -
         con.expect(r"Detected vehicle 1:1", timeout_s=15.0)
         m = con.expect(r"Received (\d+) parameters", timeout_s=15.0)
         assert int(m.group(1)) == n == 39
-        parm = state / "mav.parm"
-        deadline = time.monotonic() + 5.0
-        while not parm.is_file() and time.monotonic() < deadline:
-            time.sleep(0.05)
+        m = con.expect(r"Saved (\d+) parameters to (\S+)", m.start())   # written, closed
+        parm = Path(m.group(2))
+        assert int(m.group(1)) == n and parm.parent == state
         saved = [ln.split()[0] for ln in parm.read_text().splitlines() if ln.strip()]
         assert sorted(saved) == sorted([p.name for p in cp.TABLE] + list(cp.PORT_EXTRA))
 
