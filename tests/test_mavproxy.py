@@ -24,7 +24,8 @@ as its ground station on the port `--gcs-peer` names, driven through its stdin:
   seen by MAVProxy in the controller's HEARTBEAT (ARMED, DISARMED).
 
 MAVProxy's state (mav.tlog, mav.parm, ~/.mavproxy) goes into the test's tmp folder
-(`--state-basedir`, its cwd, HOME): nothing into the repository.
+(`--state-basedir`, HOME); its working directory (another tmp folder) stays empty: with
+those two set, nothing lands in the folder it is started from (the repository).
 """
 
 from __future__ import annotations
@@ -152,7 +153,9 @@ def test_mavproxy_reads_sets_and_engages_the_controller_signed(tmp_path: Path) -
     ctrl_port, gcs_port, plant_port, check_port = lease.ports
     log = tmp_path / "controller.log"
     state = tmp_path / "mavproxy"
+    cwd = tmp_path / "cwd"            # as a repository would be: MAVProxy must leave it alone
     state.mkdir()
+    cwd.mkdir()
     ctrl_cmd = [str(CONTROLLER_BIN), "--case", "lco_case1", "--link", "mavlink",
                 "--mode", "lockstep", "--mav-key", str(key_file),
                 "--mav-bind", f"127.0.0.1:{ctrl_port}", "--gcs-peer", f"127.0.0.1:{gcs_port}",
@@ -172,7 +175,7 @@ def test_mavproxy_reads_sets_and_engages_the_controller_signed(tmp_path: Path) -
     with log.open("wb") as fh:
         ctrl = subprocess.Popen(ctrl_cmd, stderr=fh)
     mp = subprocess.Popen(mp_cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, cwd=state, env=env, text=True, bufsize=1)
+                          stderr=subprocess.STDOUT, cwd=cwd, env=env, text=True, bufsize=1)
     con = Console(mp)
     try:
         # the fetch: every parameter of the table, by PARAM_REQUEST_LIST
@@ -249,7 +252,8 @@ def test_mavproxy_reads_sets_and_engages_the_controller_signed(tmp_path: Path) -
     assert int(stop["mav_replayed"]) == 0 and int(stop["mav_streams_full"]) == 0, stop
     assert int(stop["mav_signed_ok"]) >= 6, stop
     assert int(stop["param_sets"]) == 2 and int(stop["param_refused"]) == 0, stop
-    # MAVProxy's state stayed in the tmp folder
+    # MAVProxy's state went to --state-basedir and HOME, none into its working directory
     assert (state / "mav.tlog").is_file()
+    assert list(cwd.iterdir()) == []
     assert not any((ROOT / f).exists() for f in ("mav.tlog", "mav.tlog.raw", "mav.parm"))
     print(f"MAVProxy test: {time.monotonic() - t0:.1f} s")
