@@ -9,8 +9,9 @@ that source, so a parameter added there and not here fails a test, not a run.
 
 Names: the MAVLink parameter id is the upper-case form (OSC_G; the MAVLink ecosystem's
 convention: ArduPilot, PX4, MAVProxy), at most 16 characters; wherever a human types one
-(scenario files, campaign overrides, ``--param``, a ground station's ``param set``) it is
-matched without regard to case, so ``osc_g = 0.3`` in a scenario is OSC_G on the wire.
+(scenario files and the campaigns that fly them, ``hil run --param``, ``ase_rac --param``, a
+ground station's ``param set``) it is matched without regard to case, so ``osc_g = 0.3`` in
+a scenario is OSC_G on the wire.
 """
 
 from __future__ import annotations
