@@ -3,7 +3,9 @@
 #   ctest --test-dir build/firmware_c
 # Options: -DRAC_SANITIZE=ON (ASan+UBSan), -DRAC_WERROR=OFF (warnings not fatal),
 #          -DRAC_COVERAGE=ON (gcc --coverage, for `make test-c-cov`),
-#          -DRAC_BENCH=OFF (no rac_bench, the core's step-time benchmark: bench/README.md).
+#          -DRAC_BENCH=OFF (no rac_bench, the core's step-time benchmark: bench/README.md),
+#          -DRAC_FUZZ=ON (clang only: libFuzzer harnesses of fuzz/, every library instrumented
+#          for coverage with ASan+UBSan; `make test-fuzz`, fuzz/README.md).
 # The quality lanes (clang, ASan+UBSan, 32 bit, coverage, lint) are in the Makefile and
 # docs/quality.md.
 cmake_minimum_required(VERSION 3.20)
@@ -33,6 +35,18 @@ endif()
 
 if(RAC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer (fuzz/): the libraries get coverage instrumentation (fuzzer-no-link) and the
+# sanitizers; only the harnesses link the fuzzer's main. Not with gcc, not in the default build.
+option(RAC_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
+if(RAC_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAC_FUZZ needs clang (-DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -122,6 +136,10 @@ if(RAC_BENCH AND RAC_HAVE_CORE)
   else()
     message(STATUS "rac_bench NOT built: no Python 3 for tools/vectors_to_c.py")
   endif()
+endif()
+
+if(RAC_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- tests ------------------------------------------------------------------------------
