@@ -223,7 +223,8 @@ class RacReference:
         """Outside IDENTIFYING/ACTIVE: the last command faded by dt / fade_time_s per sample."""
         if self.fade > 0:
             self.fade = max(0.0, self.fade - self.prm.dt / self.prm.fade_time_s)
-        return self.u_last * self.fade
+        # inside the saturation in force, as the C core (a limit lowered during the fade)
+        return np.clip(self.u_last * self.fade, -self.prm.u_limit_deg, self.prm.u_limit_deg)
 
     # --- block 9: log-off -------------------------------------------------------------
     def open_loop_test_step(self) -> bool:

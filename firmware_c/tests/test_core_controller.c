@@ -496,6 +496,47 @@ static void test_disengage_fade(void)
     CHECK(g_c.mode == RAC_MODE_OFF && g_c.fade == (rac_real)0);
 }
 
+/* A saturation limit lowered during a fade (PARAM_SET u_limit_*_deg is in force from the
+   next step, in any mode) holds at once: the faded command never exceeds it, and still
+   reaches neutral within fade_time_s. Found by firmware_c/fuzz/fuzz_control_step.c: the
+   fade went on from the last command, above the new limit, for up to fade_time_s. */
+static void test_fade_within_lowered_limit(void)
+{
+    for (int disengage = 0; disengage <= 1; ++disengage) {
+        plant pl;
+        rac_real u[RAC_M];
+        to_active(&pl, u);
+        const double big = max_abs(u, RAC_M);
+        CHECK(big > 1e-4);
+        if (disengage) {
+            rac_engage(&g_c, false);
+        } else {
+            rac_fault(&g_c, true);
+        }
+        rac_params prm = g_c.prm;
+        for (unsigned i = 0; i < RAC_M; ++i) {
+            prm.u_limit_deg[i] = (rac_real)(0.25 * big);
+        }
+        CHECK(rac_set_params(&g_c, &prm) == RAC_OK);
+        const unsigned n_fade = (unsigned)ceil((double)(prm.fade_time_s / prm.dt) - 1e-9);
+        double first = 0.0;
+        for (unsigned k = 1; k <= n_fade + 2u; ++k) {
+            rac_real y[RAC_P_MAX];
+            plant_y(&pl, y);
+            CHECK(rac_step(&g_c, y, u) == RAC_OK);
+            for (unsigned i = 0; i < RAC_M; ++i) {
+                CHECK(fabs((double)u[i]) <= (double)prm.u_limit_deg[i]);
+            }
+            if (k == 1u) {
+                first = max_abs(u, RAC_M);
+            }
+            plant_step(&pl, u);
+        }
+        CHECK(first == (double)prm.u_limit_deg[0]); /* held at the new limit, not dropped */
+        CHECK(max_abs(u, RAC_M) == 0.0);               /* and neutral after the fade */
+    }
+}
+
 static void test_nonfinite_input(void)
 {
     plant pl;
@@ -1115,6 +1156,7 @@ int main(void)
     test_saturation();
     test_fault_fade();
     test_disengage_fade();
+    test_fade_within_lowered_limit();
     test_nonfinite_input();
     test_divergence_guard();
     test_logoff();

@@ -597,7 +597,10 @@ static void neutral_or_fade(rac_controller *c, rac_real *u)
         }
     }
     for (uint16_t i = 0u; i < RAC_M; ++i) {
-        u[i] = c->u_last[i] * c->fade;
+        /* inside the saturation in force: a limit lowered during the fade holds at once */
+        const rac_real lim = c->prm.u_limit_deg[i];
+        const rac_real v = c->u_last[i] * c->fade;
+        u[i] = v > lim ? lim : (v < -lim ? -lim : v);
     }
 }
 
