@@ -18,8 +18,10 @@
  *   5 a parameter write, as PARAM_SET does (app.c): index byte, float; the table's range
  *     check, the core's cross-field check, then rac_set_params.
  * Invariants: every command sent is finite and |u[i]| <= u_limit_deg[i] of the parameters
- * in force (or of those before a write: the fade goes from the last command); a fresh step
- * echoes the counter of the sample it stepped on; the steps counted are the steps taken.
+ * in force at that step, in every mode (a fade included: the finding fixed in
+ * rac_controller.c's neutral_or_fade, docs/quality.md); a fresh step echoes the counter of
+ * the sample it stepped on; the steps counted are the steps taken; a write the table and
+ * rac_params_check accept, the core accepts.
  */
 #include "fuzz_util.h"
 
@@ -35,22 +37,21 @@
 
 typedef struct {
     rac_controller *c;
-    rac_real limit[RAC_M]; /* the loosest limits in force since the last command */
     uint32_t commands;
     uint32_t last_echo;
 } sink_ctx;
 
 static rac_controller g_c;
 
+/* The command of a step, checked against the saturation in force at that step (the core
+   reads its parameters at the step; nothing changes them between the step and here). */
 static void on_command(void *ctx, const rac_real u[RAC_M], uint32_t echo)
 {
     sink_ctx *k = ctx;
     const rac_params *p = rac_get_params(k->c);
     for (unsigned i = 0; i < RAC_M; ++i) {
-        const rac_real lim = k->limit[i] > p->u_limit_deg[i] ? k->limit[i] : p->u_limit_deg[i];
         FZ_CHECK(isfinite(u[i]));
-        FZ_CHECK(fabs((double)u[i]) <= (double)lim * (1.0 + 1e-6));
-        k->limit[i] = p->u_limit_deg[i];
+        FZ_CHECK(fabs((double)u[i]) <= (double)p->u_limit_deg[i]);
     }
     k->commands++;
     k->last_echo = echo;
@@ -96,7 +97,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     memset(&k, 0, sizeof k);
     k.c = &g_c;
-    memcpy(k.limit, prm.u_limit_deg, sizeof k.limit);
     const cs_sink sink = {&k, NULL, NULL, NULL, on_command};
     cs_init(&s, &g_c, timeout_periods, &sink);
 
@@ -156,13 +156,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             const double v = (double)fz_f32(&rd);
             rac_params next = *rac_get_params(&g_c);
             if (prm_set_at(&next, i, v) == PRM_OK && rac_params_check(&next) == RAC_OK) {
-                const rac_params *now = rac_get_params(&g_c);
-                for (unsigned m = 0; m < RAC_M; ++m) { /* the fade starts from the old limit */
-                    if (now->u_limit_deg[m] > k.limit[m]) {
-                        k.limit[m] = now->u_limit_deg[m];
-                    }
-                }
-                (void)rac_set_params(&g_c, &next);
+                FZ_CHECK(rac_set_params(&g_c, &next) == RAC_OK);
             }
             break;
         }

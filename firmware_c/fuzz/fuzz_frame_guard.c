@@ -14,8 +14,8 @@
  * Invariants (besides ASan/UBSan): what the guard delivers is fresh (never the last
  * delivered counter again, never more than FG_JUMP_WINDOW ahead unless a resync was
  * counted); a delivered good sample has every used sensor finite and flagged valid; a
- * dropped or pending frame changes neither the last delivered counter nor the delivered
- * counts; accepted and faulted count exactly the samples delivered.
+ * dropped or pending frame changes neither the last delivered counter (unless it confirmed
+ * a jump: a resync) nor the delivered counts; accepted and faulted count exactly the samples delivered.
  */
 #include "fuzz_util.h"
 
@@ -31,13 +31,18 @@ typedef struct {
     bool have;
     uint32_t counter;
     uint32_t samples, faulted;
+    uint32_t resyncs; /* s->n.resyncs at the last delivery */
 } delivered;
 
 static void check_result(const fg_state *before, const fg_state *s, fg_result r,
                          const link_sample *out, uint32_t mask, delivered *d)
 {
     if (r == FG_NONE || r == FG_DROPPED) {
-        FZ_CHECK(s->have_last == before->have_last && s->last == before->last);
+        /* a confirmed jump (a resync) is adopted on the frame that confirms it, even when
+           that frame is a first half still waiting for its partner */
+        if (s->n.resyncs == before->n.resyncs) {
+            FZ_CHECK(s->have_last == before->have_last && s->last == before->last);
+        }
         FZ_CHECK(s->n.accepted == before->n.accepted && s->n.faulted == before->n.faulted);
         return;
     }
@@ -46,13 +51,14 @@ static void check_result(const fg_state *before, const fg_state *s, fg_result r,
     if (d->have) {
         const uint32_t step = (out->counter - d->counter) & mask;
         FZ_CHECK(step != 0u); /* never the same sample twice */
-        if (s->n.resyncs == before->n.resyncs) {
+        if (s->n.resyncs == d->resyncs) { /* no jump adopted since the last delivery */
             FZ_CHECK(step <= FG_JUMP_WINDOW);
             FZ_CHECK(out->gap == step - 1u);
         }
     }
     d->have = true;
     d->counter = out->counter;
+    d->resyncs = s->n.resyncs;
     if (r == FG_SAMPLE) {
         d->samples++;
         for (unsigned i = 0; i < LINK_NY; ++i) {
