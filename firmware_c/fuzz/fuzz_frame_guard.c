@@ -11,9 +11,9 @@
  *   mavlink lane, op byte: bits 0..1 (0 a counter from the input, 1 the last delivered
  *     counter plus a signed byte, 2 a timeout), then counter or delta, 4 floats (any bit
  *     pattern), valid.
- * Invariants (besides ASan/UBSan): what the guard delivers is fresh (never the last
- * delivered counter again, never more than FG_JUMP_WINDOW ahead unless a resync was
- * counted); a delivered good sample has every used sensor finite and flagged valid; a
+ * Invariants (besides ASan/UBSan): what the guard delivers is fresh (unless a resync was
+ * counted since the last delivery: never the last delivered counter again, never more than
+ * FG_JUMP_WINDOW ahead, and its gap is the counters skipped); a delivered good sample has every used sensor finite and flagged valid; a
  * dropped or pending frame changes neither the last delivered counter (unless it confirmed
  * a jump: a resync) nor the delivered counts; accepted and faulted count exactly the samples delivered.
  */
@@ -50,8 +50,10 @@ static void check_result(const fg_state *before, const fg_state *s, fg_result r,
     FZ_CHECK(s->have_last && s->last == (out->counter & mask));
     if (d->have) {
         const uint32_t step = (out->counter - d->counter) & mask;
-        FZ_CHECK(step != 0u); /* never the same sample twice */
-        if (s->n.resyncs == d->resyncs) { /* no jump adopted since the last delivery */
+        /* no jump adopted since the last delivery (a resync: the sender restarted, so its
+           counters may come again) */
+        if (s->n.resyncs == d->resyncs) {
+            FZ_CHECK(step != 0u); /* never the same sample twice */
             FZ_CHECK(step <= FG_JUMP_WINDOW);
             FZ_CHECK(out->gap == step - 1u);
         }
