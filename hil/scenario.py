@@ -633,6 +633,9 @@ def load_scenario(path: Path) -> Scenario:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"{path}: not valid TOML: {exc}") from exc
+    except RecursionError:            # tomllib recurses per nesting level
+        raise ScenarioError(f"{path}: not valid TOML: arrays or tables nested too "
+                            "deeply") from None
     return parse_scenario(doc, text, path)
 
 

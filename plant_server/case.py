@@ -276,14 +276,14 @@ def load_case_ref(ref: str) -> AseCase:
     with open(ref, encoding="utf-8") as fh:
         try:
             doc = json.load(fh)
-        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
             raise ValueError(f"{ref}: not a JSON case file: {exc}") from None
     if not isinstance(doc, dict):
         raise ValueError(f"{ref}: a case file holds one JSON object (ase-hil-case/1), not a "
                          f"JSON {type(doc).__name__}")
     try:
         return AseCase.from_json(doc)
-    except (KeyError, TypeError, AttributeError, IndexError) as exc:
+    except (KeyError, TypeError, AttributeError, IndexError, RecursionError) as exc:
         raise ValueError(f"{ref}: not a valid ase-hil-case/1 case: {type(exc).__name__} "
                          f"{exc}") from None
     except ValueError as exc:         # the case's own checks: said with the file's name

@@ -123,12 +123,19 @@ class WingFile(_Strict):
 
 def load_wing(path: Path) -> WingFile:
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
         doc = tomllib.loads(text)
     except OSError as exc:
         raise WingFileError(f"{path}: cannot read: {exc.strerror}") from exc
+    except UnicodeDecodeError as exc:
+        line = path.read_bytes()[:exc.start].count(b"\n") + 1
+        raise WingFileError(f"{path}:{line}: not UTF-8 text (byte 0x{exc.object[exc.start]:02x} "
+                            f"at offset {exc.start}); a wing file is UTF-8 TOML") from None
     except tomllib.TOMLDecodeError as exc:
         raise WingFileError(f"{path}: not valid TOML: {exc}") from exc
+    except RecursionError:            # tomllib recurses per nesting level
+        raise WingFileError(f"{path}: not valid TOML: arrays or tables nested too "
+                            "deeply") from None
     try:
         return WingFile.model_validate(doc)
     except ValidationError as exc:
