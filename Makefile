@@ -15,7 +15,7 @@ APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
 STAMP := build/.stamps
 
 .PHONY: all setup deps deps-test venv build generate check-generated check-models test test-c test-py test-vm demo clean \
-        test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov
+        test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov test-fuzz
 
 all: build
 
@@ -184,7 +184,25 @@ test-c-cov: setup
 
 test-c-quality: lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 
-test: check-generated test-c test-c-quality test-py test-vm firmware-test
+# libFuzzer harnesses (firmware_c/fuzz, RAC_FUZZ=ON: clang, ASan+UBSan, every library
+# instrumented), each run FUZZ_SECONDS on its committed seeds plus a working corpus in
+# $(FUZZ_OUT); a crashing input is saved in $(FUZZ_OUT)/crashes/<name>/ and fails the lane;
+# the executions each reached are printed (docs/quality.md "Fuzzing"). 60 s each (the
+# issue's figure): five fuzzers, about 5 min plus a 2 min build on this 2-core machine.
+# The seeds must be what gen_corpus.py writes from the encoders (checked first).
+# `make test-fuzz FUZZ_SECONDS=600 FUZZERS=mav_udp` for a longer look at one.
+BUILD_FUZZ := build/firmware_c_fuzz
+FUZZ_OUT := build/fuzz
+FUZZ_SECONDS ?= 60
+FUZZERS ?= frame_guard param_table control_step mav_udp fw_mav
+test-fuzz: deps-test venv
+	$(PY) firmware_c/fuzz/gen_corpus.py --check
+	cmake -S firmware_c -B $(BUILD_FUZZ) -DCMAKE_C_COMPILER=clang -DRAC_FUZZ=ON \
+	  -DBUILD_TESTING=OFF -DRAC_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD_FUZZ) --target fuzzers -j2
+	firmware_c/fuzz/run_fuzzers.sh $(BUILD_FUZZ)/fuzz $(FUZZ_OUT) $(FUZZ_SECONDS) $(FUZZERS)
+
+test: check-generated test-c test-c-quality test-fuzz test-py test-vm firmware-test
 
 demo: build
 	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="
