@@ -5,7 +5,7 @@
 #          -DRAC_COVERAGE=ON (gcc --coverage, for `make test-c-cov`),
 #          -DRAC_BENCH=OFF (no rac_bench, the core's step-time benchmark: bench/README.md),
 #          -DRAC_FUZZ=ON (clang only: libFuzzer harnesses of fuzz/, every library instrumented
-#          for coverage with ASan+UBSan; `make test-fuzz`, fuzz/README.md).
+#          for coverage with ASan+UBSan; `make test-fuzz`, docs/quality.md "Fuzzing").
 # The quality lanes (clang, ASan+UBSan, 32 bit, coverage, lint) are in the Makefile and
 # docs/quality.md.
 cmake_minimum_required(VERSION 3.20)
