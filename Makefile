@@ -188,7 +188,7 @@ test-c-quality: lint-c test-c-clang test-c-asan test-c-32 test-c-cov
 # instrumented), each run FUZZ_SECONDS on its committed seeds plus a working corpus in
 # $(FUZZ_OUT); a crashing input is saved in $(FUZZ_OUT)/crashes/<name>/ and fails the lane;
 # the executions each reached are printed (docs/quality.md "Fuzzing"). 60 s each (the
-# issue's figure): five fuzzers, about 5 min plus a 2 min build on this 2-core machine.
+# issue's figure): five fuzzers, about 6 min with the build on this 2-core machine.
 # The seeds must be what gen_corpus.py writes from the encoders (checked first).
 # `make test-fuzz FUZZ_SECONDS=600 FUZZERS=mav_udp` for a longer look at one.
 BUILD_FUZZ := build/firmware_c_fuzz
