@@ -13,7 +13,13 @@
  */
 #include "fw_mav.h" /* first: it configures the generated mavlink headers */
 
+#include "fw_config.h"
 #include "fuzz_util.h"
+
+/* The public test key (fw_config.h: never a flight image's): a command must be signed with
+   it; random bytes reach the signature check and its refusals, the corpus's signed frames
+   (gen_corpus.py) the dispatch behind it. */
+static const uint8_t k_key[FW_MAV_KEY_LEN] = FW_MAV_KEY;
 
 typedef struct {
     bool refuse;
@@ -55,7 +61,7 @@ static void run(const uint8_t *p, size_t n, size_t chunk, bool refuse, fw_mav *m
     memset(k, 0, sizeof *k);
     k->hash = 2166136261u;
     k->refuse = refuse;
-    fw_mav_init(m, 1u, 1u, on_write, k, on_engage, k);
+    fw_mav_init(m, 1u, 1u, on_write, k, on_engage, k, k_key, FW_MAV_SIGN_TIME0);
     if (chunk == 0u) {
         fw_mav_rx(m, p, n);
     } else {

@@ -9,10 +9,15 @@
  *
  * Input: byte 0 picks the design (--case); then records until the input ends:
  *   header byte: bits 0..1 the sender (0 plant, 1 ground station, 2 stranger, 3 end of a
- *   period: no datagram, the loop's timeout hook), bit 2 framed; length (u16, cut to what
- *   is left), then the bytes: raw, the datagram as is; framed, a message body the harness
- *   frames with a correct header and CRC: msgid selector, sysid, compid, payload (so the
- *   fuzzer reaches every handler without solving CRC-16/MCRF4XX with CRC_EXTRA).
+ *   period: no datagram, the loop's timeout hook), bit 2 framed, bit 3 signed (framed
+ *   only), bit 4 with the wrong key; length (u16, cut to what is left), then the bytes:
+ *   raw, the datagram as is; framed, a message body the harness frames with a correct
+ *   header and CRC: msgid selector, sysid, compid, payload (so the fuzzer reaches every
+ *   handler without solving CRC-16/MCRF4XX with CRC_EXTRA); signed, MAVLink 2 signed with
+ *   the run's key (link id and a timestamp that only grows: the signature check passes and
+ *   the handlers behind it are reached) or, bit 4, with another key (refused).
+ * ase_rac runs with --mav-key (a key file the harness writes at start, mode 0600), as hil
+ * starts it: the signing check is on the path of every message.
  *   After each datagram the application drains its socket and steps when a sample is
  *   ready, as the lockstep loop does.
  * Invariants: every datagram the port sends is one well-formed MAVLink 2 message (its CRC
@@ -43,6 +48,9 @@ typedef struct {
 } peer;
 
 static peer g_peer[NPEERS];
+static char g_key_path[64];
+static mavlink_signing_t g_sign_good, g_sign_bad; /* the harness's own signers */
+static uint64_t g_sign_time;
 static rac_controller g_ctrl;
 static app g_app;
 
@@ -63,10 +71,32 @@ static int peer_open(peer *p, uint8_t chan)
     return 0;
 }
 
+/* The run's key as ase_rac reads it: 64 hex digits in a 0600 file of a private folder. */
+static void write_key(void)
+{
+    char dir[] = "/tmp/fuzz_mav_udp_XXXXXX";
+    FZ_CHECK(mkdtemp(dir) != NULL);
+    (void)snprintf(g_key_path, sizeof g_key_path, "%s/key", dir);
+    const int fd = open(g_key_path, O_WRONLY | O_CREAT | O_EXCL, 0600);
+    FZ_CHECK(fd >= 0);
+    char hex[2u * MAV_KEY_LEN + 1u];
+    for (unsigned i = 0; i < MAV_KEY_LEN; ++i) {
+        g_sign_good.secret_key[i] = (uint8_t)(0xA5u ^ i);
+        g_sign_bad.secret_key[i] = (uint8_t)(0x5Au ^ i);
+        (void)snprintf(hex + 2u * i, 3, "%02x", g_sign_good.secret_key[i]);
+    }
+    FZ_CHECK(write(fd, hex, 2u * MAV_KEY_LEN) == (ssize_t)(2u * MAV_KEY_LEN));
+    FZ_CHECK(close(fd) == 0);
+    g_sign_good.flags = g_sign_bad.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+    g_sign_good.link_id = g_sign_bad.link_id = 7u;
+    g_sign_time = mav_sign_time_now();
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc;
     (void)argv;
+    write_key();
     for (unsigned i = 0; i < NPEERS; ++i) {
         if (peer_open(&g_peer[i], (uint8_t)(MAVLINK_COMM_1 + i)) != 0) {
             (void)fprintf(stderr, "fuzz_mav_udp: loopback socket: %s\n", strerror(errno));
@@ -119,8 +149,9 @@ static void peer_check_rx(peer *p, unsigned who)
     }
 }
 
-/* A framed message: header and CRC right, the body the fuzzer's. */
-static size_t frame(fz_reader *rd, size_t len, uint8_t *out)
+/* A framed message: header and CRC right (and the signature, when asked), the body the
+   fuzzer's. */
+static size_t frame(fz_reader *rd, size_t len, uint8_t *out, unsigned sign)
 {
     static const uint32_t ids[] = {
         MAVLINK_MSG_ID_HEARTBEAT,          MAVLINK_MSG_ID_COMMAND_LONG,
@@ -146,8 +177,16 @@ static size_t frame(fz_reader *rd, size_t len, uint8_t *out)
         rd->i += len - used - body; /* the rest of the record is skipped */
     }
     msg.msgid = msgid;
-    (void)mavlink_finalize_message_chan(&msg, sysid, compid, MAVLINK_COMM_0, e->min_msg_len,
-                                        e->max_msg_len, e->crc_extra);
+    /* a status of our own: the port's channel (MAVLINK_COMM_0) holds its signing state */
+    mavlink_status_t st;
+    memset(&st, 0, sizeof st);
+    if (sign != 0u) {
+        mavlink_signing_t *s = (sign & 2u) != 0u ? &g_sign_bad : &g_sign_good;
+        s->timestamp = ++g_sign_time; /* never a replay of ours */
+        st.signing = s;
+    }
+    (void)mavlink_finalize_message_buffer(&msg, sysid, compid, &st, e->min_msg_len,
+                                          e->max_msg_len, e->crc_extra);
     return mavlink_msg_to_send_buffer(out, &msg);
 }
 
@@ -164,7 +203,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     (void)snprintf(pp, sizeof pp, "127.0.0.1:%u", g_peer[PEER_PLANT].port);
     char *argv[] = {"ase_rac", "--case", (char *)d->name, "--link", "mavlink", "--mode",
                     "lockstep", "--mav-bind", "127.0.0.1:0", "--gcs-peer", gp,
-                    "--plant-peer", pp};
+                    "--plant-peer", pp, "--mav-key", g_key_path};
     rac_params_default(&prm);
     FZ_CHECK(args_parse((int)(sizeof argv / sizeof argv[0]), argv, &cfg, &prm, err,
                         sizeof err) == ARGS_OK);
@@ -192,7 +231,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint8_t buf[4096];
         size_t n;
         if ((hdr & 4u) != 0u) {
-            n = frame(&rd, len, buf);
+            n = frame(&rd, len, buf, (hdr >> 3) & 3u);
         } else {
             fz_bytes(&rd, buf, len);
             n = len;

@@ -172,13 +172,17 @@ def _dgram(who: int, data: bytes) -> bytes:
     return bytes([who]) + struct.pack("<H", len(data)) + data
 
 
-def _framed(who: int, msg: mav.MAVLink_message, m: mav.MAVLink) -> bytes:
-    """The message's body in the harness's framed form (it adds header and CRC)."""
+SIGNED, WRONG_KEY = 8, 16  # fuzz_mav_udp.c's record header: sign it (with the wrong key)
+
+
+def _framed(who: int, msg: mav.MAVLink_message, m: mav.MAVLink, sign: int = 0) -> bytes:
+    """The message's body in the harness's framed form (it adds header and CRC, and signs
+    it with the run's key for SIGNED, another key for SIGNED | WRONG_KEY)."""
     raw = msg.pack(m)
     body = raw[10:10 + raw[1]]  # MAVLink 2: 10 header bytes, then the payload
     rec = bytes([_SELECTOR[msg.get_msgId()], msg.get_srcSystem(), msg.get_srcComponent()])
     rec += body
-    return bytes([who | 4]) + struct.pack("<H", len(rec)) + rec
+    return bytes([who | 4 | sign]) + struct.pack("<H", len(rec)) + rec
 
 
 def _sensor(m: mav.MAVLink, k: int, amp: float = 0.5, valid: int = 0xF) -> bytes:
@@ -237,6 +241,22 @@ def mav_udp() -> Seeds:
     framed += [_framed(PLANT, plant.ase_hil_sensor_encode(k * 12500, k, 0.5, -0.5, 0.1, 0.0,
                                                           15), plant) for k in range(1, 11)]
     yield "framed", b"\x02" + b"".join(framed) + bytes([PERIOD]) * 3
+    # signed as hil signs: the engage, a parameter write and read, then a run; the same
+    # commands signed with another key in between (refused)
+    signed = [_framed(GCS, gcs.command_long_encode(SYSID, COMPID, mav.MAV_CMD_ASE_ENGAGE, 0,
+                                                   1.0, 0, 0, 0, 0, 0, 0), gcs, SIGNED),
+              _framed(GCS, gcs.param_set_encode(SYSID, COMPID, b"kappa", 0.25,
+                                                mav.MAV_PARAM_TYPE_REAL32), gcs, SIGNED),
+              _framed(GCS, gcs.command_long_encode(SYSID, COMPID, mav.MAV_CMD_ASE_ENGAGE, 0,
+                                                   0.0, 0, 0, 0, 0, 0, 0), gcs,
+                      SIGNED | WRONG_KEY),
+              _framed(GCS, gcs.param_set_encode(SYSID, COMPID, b"u_limit_ail_deg", 0.001,
+                                                mav.MAV_PARAM_TYPE_REAL32), gcs,
+                      SIGNED | WRONG_KEY),
+              _framed(GCS, gcs.param_request_list_encode(SYSID, COMPID), gcs, SIGNED)]
+    signed += [_framed(PLANT, plant.ase_hil_sensor_encode(k * 12500, k, 0.5, -0.5, 0.1, 0.0,
+                                                          15), plant) for k in range(1, 21)]
+    yield "signed", b"\x00" + b"".join(signed) + bytes([PERIOD]) * 2
 
 
 # ---- the flight image's byte stream ------------------------------------------------------
