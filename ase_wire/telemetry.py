@@ -17,10 +17,9 @@ Payloads are strict JSON (RFC 8259): non-finite floats are sent as ``null``.
 Authentication: the recorder listens on loopback, where any local process can connect and
 publish under a run's keys (the run id is in the world-readable plant_config.json). With a
 per-run key (32 random bytes in a file only the run's user can read, in the format of
-ase_wire/signing.py's key files)
-every message carries, as its Zenoh attachment, the HMAC-SHA256 of its key expression and
-payload (:func:`message_tag`); a recorder given the key records only messages whose tag
-verifies and counts the others. It is not encryption: anyone on the host who can connect
+ase_wire/signing.py's key files) every message carries, as its Zenoh attachment, the
+HMAC-SHA256 of its key expression and payload (:func:`message_tag`); a recorder given the
+key records only messages whose tag verifies and counts the others. It is not encryption: anyone on the host who can connect
 reads the telemetry; only the plant holding the key can write the run's record.
 """
 
