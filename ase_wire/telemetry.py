@@ -19,8 +19,9 @@ publish under a run's keys (the run id is in the world-readable plant_config.jso
 per-run key (32 random bytes in a file only the run's user can read, in the format of
 ase_wire/signing.py's key files) every message carries, as its Zenoh attachment, the
 HMAC-SHA256 of its key expression and payload (:func:`message_tag`); a recorder given the
-key records only messages whose tag verifies and counts the others. It is not encryption: anyone on the host who can connect
-reads the telemetry; only the plant holding the key can write the run's record.
+key records only messages whose tag verifies and counts the others. It is not encryption:
+anyone on the host who can connect reads the telemetry; only the plant holding the key can
+write the run's record.
 """
 
 from __future__ import annotations
