@@ -48,19 +48,27 @@ def _controller_counters(log: Path) -> dict[str, str]:
     return dict(kv.split("=", 1) for kv in last.split() if "=" in kv)
 
 
-@pytest.mark.parametrize("mode", ["once", "throughout"])
-def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, mode: str) -> None:
-    """The forged datagram once, at once (before the plant's first sample), or every 20 ms
-    from then until the run ends (mid-run too, whatever the machine's speed)."""
-    out = tmp_path / "run"
+def _fly(out: Path, mode: str = "realtime") -> tuple[subprocess.Popen[str], dict]:
+    """`hil run` of lco_case2 over MAVLink into `out` (closed loop only), returned once the
+    plant's configuration is written (the run's ports, run id and key files are known)."""
     proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
-                             "--link", "mavlink", "--no-reference", "--out", str(out)],
+                             "--link", "mavlink", "--mode", mode, "--no-reference",
+                             "--out", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     cfg_path = out / "plant_config.json"
     deadline = time.monotonic() + 60
     while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.02)
-    port = json.loads(cfg_path.read_text())["link"]["controller_port"]
+    return proc, json.loads(cfg_path.read_text())
+
+
+@pytest.mark.parametrize("mode", ["once", "throughout"])
+def test_a_forged_counter_jump_does_not_stop_the_loop(tmp_path: Path, mode: str) -> None:
+    """The forged datagram once, at once (before the plant's first sample), or every 20 ms
+    from then until the run ends (mid-run too, whatever the machine's speed)."""
+    out = tmp_path / "run"
+    proc, cfg = _fly(out, "lockstep")
+    port = cfg["link"]["controller_port"]
     sent = 0
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         while True:
@@ -99,15 +107,8 @@ def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
     commands neutral after 3 missing samples, keeps listening, takes the controller back
     when it answers again (events controller_lost, controller_back) and flies to the end."""
     out = tmp_path / "run"
-    proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
-                             "--link", "mavlink", "--mode", "realtime", "--no-reference",
-                             "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    cfg_path = out / "plant_config.json"
-    deadline = time.monotonic() + 60
-    while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
-        time.sleep(0.02)
-    pid = _controller_pid(json.loads(cfg_path.read_text())["link"]["controller_port"])
+    proc, cfg = _fly(out)
+    pid = _controller_pid(cfg["link"]["controller_port"])
     time.sleep(3.0)                            # the plant is up and flying (t about 2 s)
     os.kill(pid, signal.SIGSTOP)
     time.sleep(stall_s)
@@ -128,7 +129,10 @@ def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
     # per sample in timing.csv) and the controller's own account (its stop line)
     assert 0.0 <= tm["wake_err_us_p50"] <= tm["wake_err_us_p99"] <= tm["wake_err_us_max"], tm
     ctrl = tm["controller"]
-    assert ctrl is not None and ctrl["reason"] == "signal" and ctrl["steps"] > 500, ctrl
+    # it stepped for every sample but those of the stall (it cannot step while stopped) and
+    # the 80 of the lost-and-back margin above
+    assert ctrl is not None and ctrl["reason"] == "signal", ctrl
+    assert ctrl["steps"] >= 640 - round(stall_s / 0.0125) - 80, ctrl
     for key in ("deadline_misses", "ticks_skipped", "stale", "sensor_timeouts", "counter_errors"):
         assert isinstance(ctrl[key], int) and ctrl[key] >= 0, (key, ctrl)
     assert ctrl["wake_err_us_p50"] <= ctrl["wake_err_us_p99"] <= ctrl["wake_err_us_max"], ctrl
@@ -150,15 +154,7 @@ def test_injected_telemetry_does_not_enter_the_record(tmp_path: Path) -> None:
     from ase_wire.telemetry import TelemetryPublisher
 
     out = tmp_path / "run"
-    proc = subprocess.Popen([str(HIL), "run", str(ROOT / "scenarios" / "lco_case2.toml"),
-                             "--link", "mavlink", "--mode", "realtime", "--no-reference",
-                             "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    cfg_path = out / "plant_config.json"
-    deadline = time.monotonic() + 60
-    while not cfg_path.is_file() and time.monotonic() < deadline and proc.poll() is None:
-        time.sleep(0.02)
-    cfg = json.loads(cfg_path.read_text())
+    proc, cfg = _fly(out)
     key_file = Path(cfg["telemetry_key_file"])
     assert key_file.stat().st_mode & 0o777 == 0o600 and key_file.parent != out
     with TelemetryPublisher(cfg["run_id"], cfg["zenoh_connect"]) as forger:
