@@ -80,14 +80,28 @@ def breakdown(prof: Path) -> tuple[dict[str, float], float]:
         return sum(v[3] for (f, _l, fn), v in raw.items()
                    if any(f.endswith(suffix) and fn == name for suffix, name in parts))
 
+    def match(key: tuple[str, int, str], parts: tuple[tuple[str, str], ...]) -> bool:
+        return any(key[0].endswith(suffix) and key[2] == name for suffix, name in parts)
+
+    def cum_outer(parts: tuple[tuple[str, str], ...]) -> float:
+        """Cumulative time of the parts' calls from outside the parts (wait_status calls
+        drain: counted once)."""
+        return sum(ct for key, v in raw.items() if match(key, parts)
+                   for caller, (_nc, _cc, _tt, ct) in v[4].items() if not match(caller, parts))
+
     loop = cum((("server.py", "run"),))
-    wait = sum(v[2] for (f, _l, fn), v in raw.items() if f == "~" and "select.select" in fn)
+    receive = cum_outer(RECEIVE_PARTS)
+    # select()'s own time, at most what the receiving functions took: a select outside
+    # them (none today, but the profile cannot tell callers' subtrees apart) stays in "the
+    # rest", so no share goes negative
+    wait = min(receive, sum(v[2] for (f, _l, fn), v in raw.items()
+                            if f == "~" and "select.select" in fn))
     split = {
         "plant step (dynamics, friction, actuators, sensors)": cum(STEP_PARTS),
         "telemetry publish (JSON, HMAC tag, Zenoh put)": cum(PUBLISH_PARTS),
         "sensor frame encode and send": cum(SEND_PARTS),
         "waiting for the controller's answer (select)": wait,
-        "command and status receive and decode": cum(RECEIVE_PARTS) - wait,
+        "command and status receive and decode": receive - wait,
     }
     split["the rest of the loop (timeline, faults, bookkeeping)"] = loop - sum(split.values())
     return {k: v / loop for k, v in split.items()}, loop
