@@ -695,6 +695,40 @@ static void test_signing(mav_udp_config cfg)
     CHECK(drain_signed() == 1u && ms.n.unsigned_refused == 5u &&
           log_.disengages == disengages0 + 2u);
 
+    /* a refused frame whose last byte happens to be 0xFD (the start-of-frame byte), followed
+       in the same datagram by a good one: the good one is taken and nothing is truncated.
+       Found by search, so the case is certain, not one run in 256 */
+    const uint32_t truncated0 = ms.n.truncated;
+    const uint32_t bad0 = ms.n.bad_signature;
+    uint16_t nf = 0;
+    for (uint32_t k = 1u; k < 100000u; ++k) {
+        signer_init(&forger, key_b, 0, now + k);
+        signed_engage(&forger, PEER_SYSID, &msg, 0.0f);
+        nf = mavlink_msg_to_send_buffer(two, &msg);
+        if (two[nf - 1u] == MAVLINK_STX) {
+            break;
+        }
+    }
+    CHECK(two[nf - 1u] == MAVLINK_STX);
+    signed_engage(&good, PEER_SYSID, &msg, 1.0f);
+    nf = (uint16_t)(nf + mavlink_msg_to_send_buffer(two + nf, &msg));
+    CHECK(peer_send_raw(&gcs, ms.bound_port, two, nf) == 0);
+    CHECK(drain_signed() == 1u && ms.n.bad_signature == bad0 + 1u &&
+          ms.n.truncated == truncated0 && log_.engages == engages0 + 2u);
+    /* the same with an unsigned frame (taken unsigned: a HEARTBEAT) whose wrong CRC ends in
+       0xFD */
+    const uint32_t pe0 = ms.n.parse_errors;
+    const uint32_t hb0 = ms.n.heartbeats;
+    (void)mavlink_msg_heartbeat_pack(PEER_SYSID, PEER_COMPID, &msg, MAV_TYPE_GCS,
+                                     MAV_AUTOPILOT_INVALID, 0, 0, MAV_STATE_ACTIVE);
+    nf = mavlink_msg_to_send_buffer(two, &msg);
+    two[nf - 2u] = (uint8_t)(two[nf - 2u] ^ 0x5Au);
+    two[nf - 1u] = MAVLINK_STX;
+    nf = (uint16_t)(nf + mavlink_msg_to_send_buffer(two + nf, &msg));
+    CHECK(peer_send_raw(&gcs, ms.bound_port, two, nf) == 0);
+    CHECK(drain_signed() == 1u && ms.n.parse_errors == pe0 + 1u &&
+          ms.n.truncated == truncated0 && ms.n.heartbeats == hb0 + 1u);
+
     /* a signed message corrupted on the wire: one CRC error (its signature is read, not
        parsed as a new frame), no truncation, and the parser takes the next one */
     const uint32_t errors0 = ms.n.parse_errors;
@@ -705,7 +739,7 @@ static void test_signing(mav_udp_config cfg)
     CHECK(drain_signed() == 0u && ms.n.parse_errors == errors0 + 1u && ms.n.truncated == 0u);
     signed_engage(&good, PEER_SYSID, &msg, 1.0f);
     send_signed_to(&gcs, &msg);
-    CHECK(drain_signed() == 1u && log_.engages == engages0 + 2u);
+    CHECK(drain_signed() == 1u && log_.engages == engages0 + 3u);
 
     mav_udp_close(&ms);
     peer_close(&stranger);

@@ -540,14 +540,12 @@ static unsigned parse_datagram(mav_udp *m, const mav_udp_handlers *h, const uint
                 refused(m, rx, from);
                 m->signing.last_status = MAVLINK_SIGNING_STATUS_NONE;
             }
-            /* as mavlink_parse_char: start over, at this byte if it is a start of frame */
+            /* start clean at the next byte. Not as mavlink_parse_char, which restarts a frame
+               at this byte if it is 0xFD: this byte is the judged frame's last (a CRC or
+               signature byte, 0xFD one time in 256), so that restart would report a truncated
+               frame and eat the first bytes of a good message after it in the datagram */
             chan->msg_received = MAVLINK_FRAMING_INCOMPLETE;
             chan->parse_state = MAVLINK_PARSE_STATE_IDLE;
-            if (buf[i] == MAVLINK_STX) {
-                chan->parse_state = MAVLINK_PARSE_STATE_GOT_STX;
-                rx->len = 0;
-                mavlink_start_checksum(rx);
-            }
         }
     }
     /* a bad CRC on the last byte is only noted in the channel status: collect it */
