@@ -16,8 +16,14 @@ APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
 # would bring avahi-daemon (multicast DNS) and a desktop's worth of packages.
 APT_TEST_NORECOMMENDS := chromium-headless-shell
 STAMP := build/.stamps
+NPROC := $(shell nproc 2>/dev/null || echo 2)
+# One progress line per step, with the time since this make started: $(call step,WHAT)
+# (no commas in WHAT).
+T0 := $(shell date +%s)
+step = @printf '== [%4ss] %s\n' "$$(( $$(date +%s) - $(T0) ))" "$(1)"
 
-.PHONY: all setup deps deps-test venv mavproxy build generate check-generated check-models test test-c test-py test-vm demo clean \
+.PHONY: all setup setup-demo deps deps-test venv venv-demo mavproxy build build-controller \
+        mpl-cache generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov test-fuzz
 
 all: build
@@ -35,18 +41,42 @@ define apt_install
 	fi
 endef
 deps: | $(STAMP)
+	$(call step,Debian packages: the demo's set (missing ones only))
 	$(call apt_install,$(APT_PACKAGES))
 deps-test: deps
+	$(call step,Debian packages: the test lanes' toolchains (missing ones only))
 	$(call apt_install,$(APT_TEST_PACKAGES))
 	$(call apt_install,$(APT_TEST_NORECOMMENDS),--no-install-recommends)
 
-$(STAMP)/venv: pyproject.toml constraints.txt | $(STAMP)
-	@test -x $(PY) || python3 -m venv $(VENV) || { apt-get install -y -qq python3-venv && python3 -m venv $(VENV); }
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -c constraints.txt -e '.[dev]'
-	@touch $@
+# The venv in two sets (pyproject.toml, [project.optional-dependencies]):
+#   venv-demo  the runtime and virtme-ng: what `make demo` needs (no Ray, no test tools)
+#   venv       the `test` set: the demo's, Ray, pytest and its plugins, hypothesis, ruff,
+#              gcovr, websockets: what every test lane needs (`make test`, `make build`)
+# Each stamp is named by a hash of pyproject.toml and constraints.txt, so editing either
+# installs again and nothing else does; the test set holds the demo set, so after `make test`
+# a `make demo` installs nothing. A stamp without its .venv (deleted) installs again.
+# pip talks (tools/venv_install.sh: a line per package collected or downloaded; its full
+# output in build/pip-*.log).
+DEPS_KEY := $(shell cat pyproject.toml constraints.txt 2>/dev/null | sha256sum | cut -c1-12)
+VENV_DEMO_STAMP := $(STAMP)/venv-demo-$(DEPS_KEY)
+VENV_TEST_STAMP := $(STAMP)/venv-test-$(DEPS_KEY)
+VENV_MISSING := $(if $(wildcard $(PY)),,venv-missing)
+.PHONY: venv-missing
+venv-missing:
+	@rm -f $(STAMP)/venv-demo-* $(STAMP)/venv-test-*
+$(VENV_DEMO_STAMP): $(VENV_MISSING) | $(STAMP)
+	$(call step,Python venv: the demo set (pip install -e '.[demo]'))
+	@if [ -f $(VENV_TEST_STAMP) ]; then echo "   the test set is installed: it holds the demo set"; \
+	 else tools/venv_install.sh demo build/pip-demo.log; fi
+	@rm -f $(STAMP)/venv-demo-*; touch $@
 
-venv: $(STAMP)/venv
+$(VENV_TEST_STAMP): $(VENV_MISSING) | $(STAMP)
+	$(call step,Python venv: the test set (pip install -e '.[test]'))
+	@tools/venv_install.sh test build/pip-test.log
+	@rm -f $(STAMP)/venv-test-* $(STAMP)/venv-demo-* $(STAMP)/venv; touch $@ $(VENV_DEMO_STAMP)
+
+venv-demo: $(VENV_DEMO_STAMP)
+venv: $(VENV_TEST_STAMP)
 
 # MAVProxy, a real ground station, for tests/test_mavproxy.py: its core only. Its wheel declares
 # vtk, opencv-python, matplotlib and quantized-mesh-tile for the map and 3D modules, which a
@@ -54,17 +84,35 @@ venv: $(STAMP)/venv
 # plus the three its core imports (pymavlink and numpy are the venv's already); pinned in
 # constraints.txt.
 MAVPROXY_PACKAGES := MAVProxy pynmeagps pyserial defusedxml
-$(STAMP)/mavproxy: $(STAMP)/venv constraints.txt
+$(STAMP)/mavproxy: $(VENV_TEST_STAMP) constraints.txt
 	$(PY) -m pip install -q --no-deps -c constraints.txt $(MAVPROXY_PACKAGES)
 	@touch $@
 
 mavproxy: $(STAMP)/mavproxy
 
 setup: deps venv
+setup-demo: deps venv-demo
 
+# Every C target (the test lanes'), or only the controller the demo flies (ase_rac).
+CMAKE_CONFIGURE := cmake -S firmware_c -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 build: setup
-	cmake -S firmware_c -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-	cmake --build $(BUILD) -j2
+	$(call step,C build: every target ($(BUILD)))
+	$(CMAKE_CONFIGURE)
+	cmake --build $(BUILD) -j$(NPROC)
+
+build-controller: deps
+	$(call step,C build: the controller ase_rac ($(BUILD)))
+	@$(CMAKE_CONFIGURE)
+	@cmake --build $(BUILD) --target ase_rac -j$(NPROC) -- --no-print-directory
+
+# The VM lane's matplotlib font cache (hil/vmlane.py: MPLCONFIGDIR=build/vm-mplconfig, the
+# guest sees the host's fonts), built on the host in a second instead of 25 s under TCG; and
+# the rig's own modules byte-compiled on the host, not in the guest. Nothing else changes.
+mpl-cache: venv-demo
+	$(call step,caches for the VM: matplotlib's font list and the rig's byte code)
+	@mkdir -p build/vm-mplconfig
+	@MPLCONFIGDIR=$(CURDIR)/build/vm-mplconfig $(PY) -c 'import matplotlib.font_manager'
+	@$(PY) -m compileall -q -j$(NPROC) ase_wire plant_server rac hil >/dev/null
 
 # Regenerate every codec, the design table and the docs' parameter table from their sources.
 generate: venv
@@ -224,8 +272,10 @@ test-fuzz: deps-test venv
 
 test: check-generated test-c test-c-quality test-fuzz test-py test-vm firmware-test
 
-demo: build
-	@echo "== ase-hil demo: LCO case 1 over SocketCAN (vcan0), lockstep, open and closed loop =="
+# The demo's set only: deps (its Debian packages), venv-demo (no Ray, no test tools), the
+# controller binary alone, then the flight (the VM's boot and both runs talk as they go).
+demo: setup-demo build-controller mpl-cache
+	$(call step,flying LCO case 1 over SocketCAN (vcan0) in lockstep: open loop then closed loop)
 	$(HIL) run scenarios/lco_case1.toml --link can --mode lockstep --out runs/demo_lco_case1 \
 	  --force --capture-bus
 
