@@ -8,6 +8,11 @@ HIL := $(VENV)/bin/hil
 BUILD := build/firmware_c
 # What the demo needs (build the controller, fly the can lane, in a VM where the kernel has no
 # CAN), and what only the test lanes need on top (the C gates, 32 bit, the firmware lanes).
+# The demo's set without its recommends: the VM is headless (vng runs QEMU with -display none
+# -vga none, on the host's root over 9p, no disk image), so qemu-system-x86's GUI (GTK, SDL,
+# Mesa), qemu-utils, OVMF and the kernel's firmware and AppArmor are never used. Simulated
+# against a minimal Debian 12 (apt-get -s): 129 packages, 185 MB to download, instead of 402
+# and 400 MB with the recommends (and 471, 963 MB with the test toolchains, as before issue 22).
 APT_PACKAGES := gcc libc6-dev make cmake python3-venv can-utils iproute2 kmod \
                 qemu-system-x86 linux-image-amd64 busybox-static
 APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
@@ -42,7 +47,7 @@ define apt_install
 endef
 deps: | $(STAMP)
 	$(call step,Debian packages: the demo's set (missing ones only))
-	$(call apt_install,$(APT_PACKAGES))
+	$(call apt_install,$(APT_PACKAGES),--no-install-recommends)
 deps-test: deps
 	$(call step,Debian packages: the test lanes' toolchains (missing ones only))
 	$(call apt_install,$(APT_TEST_PACKAGES))

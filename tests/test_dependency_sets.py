@@ -78,6 +78,8 @@ def test_make_demo_installs_the_demo_set_only() -> None:
     for pkg in ("clang", "cppcheck", "gcc-multilib", "gcc-arm-none-eabi", "qemu-system-arm",
                 "chromium"):
         assert pkg not in out, pkg
+    # its Debian set without the recommends (a headless VM: no GTK, Mesa, OVMF, ...)
+    assert "apt-get install -y -qq --no-install-recommends" in out
     assert "hil run scenarios/lco_case1.toml --link can" in out
 
 
