@@ -87,3 +87,46 @@ def test_make_test_installs_the_test_set_itself() -> None:
     out = dry_run("test")
     assert "venv_install.sh test" in out
     assert "gcc-multilib" in out and "chromium-headless-shell" in out
+
+
+def test_the_venv_stamps_follow_pyproject_and_the_test_set_serves_the_demo(tmp_path: Path) -> None:
+    """In a copy of the Makefile with a stand-in .venv: `make demo` after `make test` installs
+    nothing (the test set's stamp satisfies the demo's), an edit of pyproject.toml installs
+    again, and so does a deleted .venv."""
+    if shutil.which("make") is None:
+        pytest.skip("no make")
+    for rel in ("Makefile", "mk/firmware.mk", "pyproject.toml", "constraints.txt"):
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(ROOT / rel, tmp_path / rel)
+    py = tmp_path / ".venv" / "bin" / "python"
+    py.parent.mkdir(parents=True)
+    py.write_text("#!/bin/sh\nexit 0\n")
+    py.chmod(0o755)
+
+    def make(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(["make", "--no-print-directory", *args], cwd=tmp_path,
+                              capture_output=True, text=True, timeout=60)
+
+    def up_to_date(target: str) -> bool:
+        return make("-q", target).returncode == 0
+
+    assert not up_to_date("venv-demo") and not up_to_date("venv")
+    key = make("-s", "-p", "-q", "venv-demo").stdout
+    m = re.search(r"^DEPS_KEY := (\w+)$", key, re.M)
+    assert m, key[-2000:]
+    stamps = tmp_path / "build" / ".stamps"
+    stamps.mkdir(parents=True)
+    (stamps / f"venv-test-{m.group(1)}").touch()  # as `make venv` leaves it
+    # the demo's stamp is made without pip: the test set holds the demo set
+    res = make("venv-demo")
+    assert res.returncode == 0 and "holds the demo set" in res.stdout, res.stdout + res.stderr
+    assert up_to_date("venv-demo") and up_to_date("venv")
+    # a deleted .venv installs again
+    py.rename(tmp_path / "python.away")
+    assert not up_to_date("venv-demo") and not up_to_date("venv")
+    (tmp_path / "python.away").rename(py)
+    assert up_to_date("venv-demo")
+    # an edited pyproject.toml (or constraints.txt) installs again
+    with open(tmp_path / "pyproject.toml", "a") as fh:
+        fh.write("# edited\n")
+    assert not up_to_date("venv-demo") and not up_to_date("venv")
