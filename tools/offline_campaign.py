@@ -1,0 +1,186 @@
+"""A committed campaign re-flown offline, in minutes: the controller's Python reference on each
+run's own wing, to compare controller settings before a rig campaign (issue 19's inner loop).
+
+    .venv/bin/python tools/offline_campaign.py                          # the default settings
+    .venv/bin/python tools/offline_campaign.py --set select_threshold=1e9 --set gross_ratio=1.5
+    .venv/bin/python tools/offline_campaign.py --candidate require_pick   # a guard under study
+    .venv/bin/python tools/offline_campaign.py --only damage_case3 --json out.json
+
+Each row of a campaign's runs.csv (docs/campaigns/dispersed_wings/ by default) is flown twice
+on its own wing (the case file `hil campaign` built, build/case-cache/<case_key...>.json; a
+row whose wing is not in the cache is skipped and counted): open loop, and closed loop with
+`rac.reference.RacReference` on the whole design table (block 5 picks at switch-on, as the
+rig's `model = "auto"`), from the scenario's own start, for its duration, with the run's
+noise seed. The plant is `plant_server.dynamics.PlantDynamics` without the rig (no link, no
+scenario events: lco_rbf's stick and FCS are not flown). The peaks are the rig's envelope
+(`hil.metrics.envelope`).
+
+How far it reproduces the rig: on the 207-run campaign of 2026-12-21 at the default settings
+it finds 3 of the rig's 4 runs worse than open loop with the same ratios to 0.05 (damage_case3
+draws 0 and 11, damage_case1 draw 14); the rig's fourth, lco_case1 draw 7 at 1.02x, is 1.00x
+here. About 2.5 minutes on two cores (two processes). It judges no budget the way `hil
+campaign` does: "suppressed" below is the envelope under 10 % of its peak within the budget
+after switch-on (DESIGN section 6: LCO 1.0 s, damage 2.0 s) and staying there, the bench's
+own measure (bench/bench_guards.py). A setting that looks better here is then flown on the
+rig (`hil campaign`), which is the measurement of record.
+
+Candidates (`--candidate`) are guards under study, not in the controller:
+* require_pick: the model gate refuses a design block 5 did not pick for this wing (no match
+  by signature), instead of letting the table's first design act if it predicts the window.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import json
+import sys
+import time
+from multiprocessing import Pool
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from ase_wire.names import DT  # noqa: E402
+from hil import metrics  # noqa: E402
+from hil.scenario import SCENARIO_DIR, case_start_m, load_scenario  # noqa: E402
+from plant_server.case import load_case_ref  # noqa: E402
+from plant_server.dynamics import PlantDynamics  # noqa: E402
+from rac.design import DESIGN_JSON, load_design  # noqa: E402
+from rac.reference import MODE_IDENTIFYING, Params, RacReference  # noqa: E402
+
+BUDGET_S = {"lco": 1.0, "damage": 2.0}
+
+
+class RequirePick(RacReference):
+    """Candidate guard: no command from a design block 5 did not pick (see the docstring)."""
+
+    def gate_check(self) -> None:
+        if self.select_pending or len(self.win_phi) < self._gate_need():
+            return
+        if self.table and self.selected < 0 and self.gate_scan == 0:
+            self.gate_error = self._window_error(self.d)
+            self._gate_refuse()
+            return
+        super().gate_check()
+
+
+CANDIDATES: dict[str, type[RacReference]] = {"none": RacReference, "require_pick": RequirePick}
+
+
+def design_table() -> list[Any]:
+    names = json.loads((ROOT / DESIGN_JSON).read_text())["cases"]
+    return [load_design(n) for n in names]
+
+
+def fly(case_file: Path, scenario: str, prm: Params, ctrl_cls: type[RacReference],
+        seconds: float, seed: int, closed: bool) -> tuple[np.ndarray, RacReference, int | None]:
+    plant = PlantDynamics(load_case_ref(str(case_file)), DT, rng=np.random.default_rng(seed))
+    x0 = plant.critical_mode_state(case_start_m(scenario))
+    plant.z[:len(x0)] = x0
+    table = design_table()
+    ctrl = ctrl_cls(table[0], dataclasses.replace(prm))
+    ctrl.set_database(table)
+    ctrl.engage(closed)
+    tip, on = [], None
+    for k in range(round(seconds / DT)):
+        y = plant.sense()
+        u = ctrl.step(y) if closed else np.zeros(4)
+        if on is None and closed and ctrl.mode >= MODE_IDENTIFYING:
+            on = k
+        plant.step(u)
+        tip.append(float(np.max(np.abs(y[:2]))))
+    return metrics.envelope(np.array(tip), DT), ctrl, on
+
+
+def fly_row(job: tuple[dict[str, str], dict[str, Any], str, Path]) -> tuple[str, Any]:
+    row, overrides, candidate, cache = job
+    found = sorted(cache.glob(f"{row['case_key']}*.json"))
+    if not row["case_key"] or not found:
+        return row["run_id"], None
+    scenario = row["scenario"]
+    seconds = load_scenario(SCENARIO_DIR / f"{scenario}.toml").scenario.duration_s
+    prm = dataclasses.replace(Params(), **overrides)
+    seed = int(row["seed"])
+    env_open, _, _ = fly(found[0], scenario, prm, RacReference, seconds, seed, closed=False)
+    env, ctrl, on = fly(found[0], scenario, prm, CANDIDATES[candidate], seconds, seed,
+                        closed=True)
+    peak, sup = float(env.max()), None
+    if on is not None:
+        above = np.nonzero(env[on:] >= 0.1 * peak)[0]
+        last = on + (int(above[-1]) if above.size else -1)
+        if last < env.size - 1:
+            sup = (last + 1 - on) * DT
+    kind = "damage" if scenario.startswith("damage") else "lco"
+    return row["run_id"], {
+        "scenario": scenario, "open_peak_g": float(env_open.max()), "closed_peak_g": peak,
+        "peak_ratio": peak / max(float(env_open.max()), 1e-12),
+        "switch_on_t_s": None if on is None else on * DT, "suppression_time_s": sup,
+        "suppressed_in_budget": sup is not None and sup <= BUDGET_S[kind],
+        "design": ctrl.d.name, "block5_pick": ctrl.selected, "gate_error": ctrl.gate_error,
+        "refused": ctrl.gate_refusals > 0, "logged_off_diverged": ctrl.divergences > 0,
+        "rig_peak_ratio": float(row["peak_ratio"]) if row["peak_ratio"] else None}
+
+
+def parse_set(items: list[str]) -> dict[str, Any]:
+    """NAME=VALUE pairs of rac.reference.Params, each of its default's type."""
+    defaults = Params()
+    out: dict[str, Any] = {}
+    for item in items:
+        name, _, value = item.partition("=")
+        default = getattr(defaults, name, None)
+        if not isinstance(default, (bool, int, float)) or not value:
+            raise SystemExit(f"--set {item!r}: expected NAME=VALUE, NAME a scalar field of "
+                             f"rac.reference.Params")
+        try:
+            if isinstance(default, bool):
+                out[name] = value.lower() in ("1", "true", "yes", "on")
+            else:
+                out[name] = type(default)(float(value))
+        except ValueError:
+            raise SystemExit(f"--set {item!r}: {value!r} is not a number") from None
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=Path,
+                    default=ROOT / "docs/campaigns/dispersed_wings/runs.csv")
+    ap.add_argument("--cache", type=Path, default=ROOT / "build/case-cache")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a controller parameter (rac.reference.Params field)")
+    ap.add_argument("--candidate", choices=sorted(CANDIDATES), default="none")
+    ap.add_argument("--only", default="", help="fly only the rows of this scenario")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--json", type=Path, help="write every run's figures here")
+    args = ap.parse_args()
+    overrides = parse_set(args.set)
+    with args.runs.open() as f:
+        rows = [r for r in csv.DictReader(f) if not args.only or r["scenario"] == args.only]
+    t0 = time.monotonic()
+    jobs = [(r, overrides, args.candidate, args.cache) for r in rows]
+    with Pool(max(1, args.jobs)) as pool:
+        res = dict(pool.map(fly_row, jobs, chunksize=4))
+    flown = {k: v for k, v in res.items() if v}
+    worse = sorted(((v["peak_ratio"], k) for k, v in flown.items()
+                    if v["peak_ratio"] > 1.0 + 1e-9), reverse=True)
+    print(f"{len(flown)} of {len(rows)} runs flown ({len(rows) - len(flown)} without their "
+          f"wing in {args.cache}) in {time.monotonic() - t0:.0f} s; settings "
+          f"{overrides or 'default'}, candidate {args.candidate}")
+    print(f"suppressed within budget: {sum(v['suppressed_in_budget'] for v in flown.values())}; "
+          f"refused by the model gate: {sum(v['refused'] for v in flown.values())}; "
+          f"logged off diverged: {sum(v['logged_off_diverged'] for v in flown.values())}")
+    print(f"worse than open loop: {len(worse)}"
+          + "".join(f"\n  {k}: {r:.2f}x ({flown[k]['design']})" for r, k in worse))
+    if args.json:
+        args.json.write_text(json.dumps(res, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
