@@ -17,7 +17,7 @@ APT_TEST_PACKAGES := clang clang-tidy cppcheck gcc-multilib libc6-dev-i386 \
 APT_TEST_NORECOMMENDS := chromium-headless-shell
 STAMP := build/.stamps
 
-.PHONY: all setup deps deps-test venv mavproxy build generate check-generated check-models test test-c test-py test-vm demo clean \
+.PHONY: all setup deps deps-test venv mavproxy nastran build generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov test-fuzz
 
 all: build
@@ -59,6 +59,18 @@ $(STAMP)/mavproxy: $(STAMP)/venv constraints.txt
 	@touch $@
 
 mavproxy: $(STAMP)/mavproxy
+
+# pyNastran, for `hil models export-bdf` (the Nastran SOL 145 deck) and tests/test_export_bdf.py.
+# Its newest wheel (1.4.1) declares numpy < 2, which the venv's numpy 2 does not meet, though
+# the BDF reader and writer work on it (plant_server/nastran/export.py puts back the one alias
+# it reads, numpy.in1d): installed without its dependencies, plus the three it imports
+# (numpy, scipy and matplotlib are the venv's already); pinned in constraints.txt.
+NASTRAN_PACKAGES := pyNastran cpylog docopt-ng colorama
+$(STAMP)/nastran: $(STAMP)/venv constraints.txt
+	$(PY) -m pip install -q --no-deps -c constraints.txt $(NASTRAN_PACKAGES)
+	@touch $@
+
+nastran: $(STAMP)/nastran
 
 setup: deps venv
 
@@ -118,7 +130,7 @@ test-c: build
 # Two workers (pytest-xdist), a test file per worker (module fixtures built once): the lockstep
 # scenario runs judge plant time, never wall time, so they do not care who shares the cores.
 PYTEST_WORKERS ?= 2
-test-py: build deps-test mavproxy
+test-py: build deps-test mavproxy nastran
 	$(VENV)/bin/ruff check ase_wire plant_server rac hil tests tools bench
 	$(VENV)/bin/pytest -q -m "not vm" -n $(PYTEST_WORKERS) --dist loadfile
 

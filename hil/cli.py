@@ -7,6 +7,7 @@
     hil screen [--json] [--out DIR | --check DIR]
     hil models build [--out DIR] [--only NAMES] [--check]
     hil models build-case --from CASE [inputs ...]     one dispersed wing (docs/campaigns.md)
+    hil models export-bdf CASE --out FILE.bdf          a Nastran SOL 145 deck (docs/model.md)
     hil suite [DIR|FILES ...] [--jobs N]
     hil campaign CAMPAIGN.toml [--out DIR] [--address ADDR] [--resume]
 

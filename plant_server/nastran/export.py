@@ -66,8 +66,13 @@ from plant_server.aeroelastic.pipeline import N_SPEEDS as PIPELINE_SPEEDS
 from plant_server.aeroelastic.pipeline import first_flutter as pipeline_first_flutter
 from plant_server.aeroelastic.strip import StripSet
 from plant_server.aeroelastic.structure import PointMass, WingFE, WingSpec
-from plant_server.aeroelastic.wingfile import WingFileError, load_wing, uniform_model, \
-    uniform_planform
+from plant_server.aeroelastic.wingfile import (
+    WingFile,
+    WingFileError,
+    load_wing,
+    uniform_model,
+    uniform_planform,
+)
 
 Array = NDArray[np.float64]
 
@@ -225,7 +230,11 @@ def case_deck(name: str, boxes: tuple[int, int] = DEFAULT_BOXES) -> WingDeck:
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise ExportError(f"{path}: no flight condition: {exc}") from exc
     spec, acft, structure = case_spec(name)
-    mesh, origin = aircraft_mesh(*boxes)
+    try:
+        mesh, origin = aircraft_mesh(*boxes)
+    except ValueError as exc:
+        raise ExportError(f"{boxes[0]} x {boxes[1]} boxes: {exc} (every hinge line and "
+                          "surface edge is a box line)") from exc
     notes = [f"structure: {structure}"]
     if (corr := ac.transonic_correction(acft.stores)) is not None:
         notes.append(f"not in the deck: the transonic shock-lag correction "
@@ -317,11 +326,12 @@ def build_bdf(deck: WingDeck) -> Any:
         f"TITLE = {deck.title}", "ECHO = NONE", f"SPC = {SPC_ID}", f"METHOD = {EIGRL_ID}",
         f"FMETHOD = {FLUTTER_ID}", f"SDAMP = {SDAMP_ID}", "DISP = ALL", "BEGIN BULK"], log=m.log)
     spec, sw = deck.spec, deck.spec.sweep_rad
-    e_s = np.array([np.sin(sw), np.cos(sw), 0.0])
     e_n = np.array([np.cos(sw), -np.sin(sw), 0.0])
     z = np.array([0.0, 0.0, 1.0])
-    origin = _grid_xyz(deck, 0.0)
-    _frame(m, BEAM_FRAME, origin, e_n, z)
+    # the beam frame's origin is the basic origin: a tool that transforms a CBEAM's
+    # orientation vector or a CONM2's offset as a point (pyNastran 1.4.1's mass properties
+    # do) then gets the same as one that transforms them as vectors (Nastran)
+    _frame(m, BEAM_FRAME, np.zeros(3), e_n, z)
     ns = spec.nodes_s
     for i, s in enumerate(ns):
         m.add_grid(i + 1, _grid_xyz(deck, float(s)), cd=BEAM_FRAME)
@@ -442,16 +452,21 @@ def _one(cards: dict[int, Any], what: str) -> Any:
 def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
     """Rebuild the WingDeck from the cards of a deck this module wrote."""
     spline = _one(m.splines, "SPLINE2")
-    frame = m.coords[spline.cid]
-    origin, e_s = np.asarray(frame.origin, float), np.asarray(frame.j, float)
+    e_s = np.asarray(m.coords[spline.cid].j, float)      # the spline's (the beam's) axis
     sweep = float(np.arctan2(e_s[0], e_s[1]))
     beam = [int(n) for n in m.sets[spline.setg].ids]
+    root = [spc for spcs in m.spcs.values() for spc in spcs
+            if spc.type == "SPC1" and spc.components == "123456"]
+    clamped = {int(n) for spc in root for n in spc.node_ids}
+    if len(clamped) != 1 or not clamped <= set(beam):
+        raise ExportError("the deck's root is not one clamped grid of the spline's beam")
+    origin = m.nodes[clamped.pop()].get_position()
     s_of = {n: float((m.nodes[n].get_position() - origin) @ e_s) for n in beam}
     elems = sorted((e for e in m.elements.values() if e.type == "CBEAM"),
                    key=lambda e: s_of[e.nodes[0]] + s_of[e.nodes[1]])
     stations = np.array(sorted(s_of.values()))
-    if abs(stations[0]) > 1e-9 or len(elems) != stations.size - 1:
-        raise ExportError("the beam's grids do not start at the spline frame's origin")
+    if stations[0] < -1e-9 or len(elems) != stations.size - 1:
+        raise ExportError("the beam's grids do not start at its clamped root")
     props: dict[str, list[float]] = {k: [] for k in ("ei", "gj", "m", "xcg", "i")}
     for e in elems:
         p, mat = e.pid_ref, e.pid_ref.mid_ref
@@ -462,11 +477,6 @@ def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
         props["m"].append(mm)
         props["xcg"].append(xc)
         props["i"].append(float(p.nsia) + mm * xc * xc)
-    root = [spc for spcs in m.spcs.values() for spc in spcs
-            if spc.type == "SPC1" and spc.components == "123456"]
-    clamped = {int(n) for spc in root for n in spc.node_ids}
-    if clamped != {min(beam, key=lambda n: s_of[n])}:
-        raise ExportError("the deck's root is not one clamped grid")
     masses = []
     for mass in sorted(m.masses.values(), key=lambda c: c.eid):
         nid = int(mass.nid)
@@ -614,3 +624,34 @@ def strip_flutter(name: str, spec: WingSpec | None = None, damping_ratio: float 
               else np.linspace(0.5 * v_op, 1.6 * v_op, PIPELINE_SPEEDS))
     _, cross = flutter_sweep(model, mach, corr, speeds, rho)
     return pipeline_first_flutter(cross)
+
+
+def wing_file_from_deck(deck: WingDeck, aero: str = "dlm") -> WingFile:
+    """A uniform wing's WING.toml rebuilt from a deck's cards, for `hil flutter`'s own path
+    (wingfile.analyse, strip or dlm); ExportError when the deck's beam is not uniform."""
+    sp, mesh = deck.spec, deck.mesh
+    props = {"EI_Nm2": sp.ei, "GJ_Nm2": sp.gj, "mass_per_length_kg_m": sp.mass_per_length,
+             "inertia_per_length_kg_m": sp.inertia_per_length, "x_cg": sp.x_cg}
+    if sp.point_masses or any(np.ptp(v) > 1e-9 * np.max(np.abs(v)) + 1e-300
+                              for v in props.values()):
+        raise ExportError("the deck's beam is not a uniform wing")
+    if np.ptp(np.diff(sp.nodes_s)) > 1e-9 * sp.length_m:
+        raise ExportError("the deck's beam elements are not of one length")
+    pf = mesh.planform
+    chord = pf.root_chord_m * np.cos(sp.sweep_rad)
+    ea = (deck.axis_origin[0] - pf.x_le_root_m) / pf.root_chord_m
+    x_cg = float(sp.x_cg[0])
+    wing = {"semi_span_m": pf.semi_span_m, "chord_m": chord, "elastic_axis": ea,
+            "cg": ea + x_cg / chord, "mass_per_length_kg_m": float(sp.mass_per_length[0]),
+            "inertia_per_length_kg_m": float(sp.inertia_per_length[0]),
+            "EI_Nm2": float(sp.ei[0]), "GJ_Nm2": float(sp.gj[0]),
+            "n_elements": sp.n_elements, "sweep_deg": float(np.rad2deg(sp.sweep_rad)),
+            "structural_damping": deck.damping_ratio}
+    flow: dict[str, Any] = {"density_kg_m3": deck.density}
+    if deck.mach > 0:
+        flow["mach"] = deck.mach
+    analysis = {"method": "pk", "n_modes": deck.n_modes, "aero": aero,
+                "speed_min_mps": float(deck.speeds[0]), "speed_max_mps": float(deck.speeds[-1]),
+                "n_speeds": int(deck.speeds.size), "dlm_chordwise": mesh.n_chordwise,
+                "dlm_spanwise": mesh.n_spanwise, "dlm_symmetry": "symmetric"}
+    return WingFile.model_validate({"wing": wing, "flow": flow, "analysis": analysis})

@@ -5,6 +5,7 @@ its subparsers): `hil flutter`, `hil screen`, `hil models build`.
     hil screen [--json] [--out DIR | --check DIR]   massive hole screening (32 holes, pseudo hole)
     hil models build [--out DIR] [--only NAME,...] [--check | --restamp]
     hil models build-case --from NAME [inputs ...] [--out FILE | --cache DIR]   a dispersed wing
+    hil models export-bdf CASE --out FILE.bdf [--boxes NX NY] [--fly]   a Nastran SOL 145 deck
 
 Exit codes: 0 done, 1 `--check` found the committed database (or screening) stale, 2 bad
 input. `add_parsers` adds them to a command line's subparsers; `run` runs the one parsed.
@@ -15,10 +16,11 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from plant_server.aeroelastic.cli import build_case, flutter, models, screen
+from plant_server.aeroelastic.cli import build_case, export_bdf, flutter, models, screen
 
 COMMANDS = {"flutter": flutter.main, "screen": screen.main, "models": models.main}
-MODELS_COMMANDS = {"build": models.main, "build-case": build_case.main}
+MODELS_COMMANDS = {"build": models.main, "build-case": build_case.main,
+                   "export-bdf": export_bdf.main}
 
 
 def add_parsers(sub: Any) -> None:
@@ -50,6 +52,7 @@ def add_parsers(sub: Any) -> None:
                       help="rebuild every case; if none moved beyond the check's tolerance, "
                            "write only the new source digest into the committed cases")
     build_case.add_parser(msub)
+    export_bdf.add_parser(msub)
 
 
 def run(ns: argparse.Namespace) -> int:

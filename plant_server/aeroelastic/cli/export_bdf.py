@@ -1,0 +1,99 @@
+"""`hil models export-bdf CASE --out FILE.bdf`: a Nastran SOL 145 deck of a case's wing.
+
+    hil models export-bdf lco_case1 --out lco_case1.bdf [--boxes 8 16] [--fly] [--json]
+    hil models export-bdf examples/goland_dlm.toml --out goland.bdf
+
+CASE is a database case (the flexible ones: lco_rbf's free fuselage is not in a deck) or a
+uniform wing file (WING.toml). What the deck holds and what it approximates:
+plant_server/nastran/export.py and docs/model.md, "Nastran export". With --fly the written
+deck is read back (pyNastran) and its model flown by our doublet-lattice p-k: the flutter
+point a Nastran run of the deck is to be compared with. Exit codes: 0 written, 2 bad input
+(an unknown case, an invalid wing file, a mesh the planform cannot take, an unwritable
+path, pyNastran not installed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from plant_server.nastran import export as ex
+
+DESCRIPTION = """\
+Write a Nastran SOL 145 (flutter, PK) bulk-data deck of a database case's wing, or of a
+uniform WING.toml, with pyNastran. The deck holds: the beam of our structural model (GRID,
+CBEAM/PBEAM: EI, GJ, the section mass as non-structural mass with its centre-of-gravity
+offset and pitch inertia; vertical bending and torsion only, SPC1 126 on every grid, the
+root clamped), the stores as CONM2 (a store on a pitch-flexible pylon on its own GRID with
+RBE2 + CELAS2), one CAERO1 of doublet-lattice boxes (our dlm.py mesh: AEFACT divisions), a
+SPLINE2 beam spline, AESURF/AELIST for the four control surfaces, AERO (SYMXZ = 1, REFC =
+2 b_ref), MKAERO1 at the case's Mach number, FLFACT (density ratio 1 at the case's density,
+Mach, velocities), FLUTTER PK, EIGRL, TABDMP1 and PARAMs. Approximated: the aileron is locked
+(our model's hinge DOF is not in the deck; its mass is in the PBEAMs it spans); damping is
+the modal critical ratio. Not in the deck: the transonic shock-lag correction of the store
+cases (Nastran's DLM has none), strip theory, actuators, sensors, friction. Nobody on this
+project has run the deck in Nastran: it is read back by pyNastran and flown by our own
+doublet-lattice p-k solver in the tests (docs/model.md, "Nastran export")."""
+
+
+def add_parser(msub: Any) -> None:
+    e = msub.add_parser("export-bdf", help="write a Nastran SOL 145 deck of a case's wing "
+                        "(pyNastran; not run in Nastran here)", description=DESCRIPTION,
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    e.add_argument("case", metavar="CASE",
+                   help="a database case name (e.g. lco_case1) or a WING.toml path")
+    e.add_argument("--out", required=True, metavar="FILE.bdf", help="the deck to write")
+    e.add_argument("--boxes", nargs=2, type=int, metavar=("NX", "NY"),
+                   help="chordwise and spanwise doublet-lattice boxes of the half wing "
+                        f"(default {ex.DEFAULT_BOXES[0]} x {ex.DEFAULT_BOXES[1]} for a case, "
+                        "the wing file's dlm_chordwise x dlm_spanwise for a WING.toml)")
+    e.add_argument("--fly", action="store_true",
+                   help="read the written deck back and fly it with our doublet-lattice p-k "
+                        "(the flutter point to compare a Nastran run with)")
+    e.add_argument("--json", action="store_true", help="print a line of JSON")
+
+
+def main(ns: argparse.Namespace) -> int:
+    t0 = time.monotonic()
+    boxes = tuple(ns.boxes) if ns.boxes else None
+    if boxes is not None and not (2 <= boxes[0] <= 40 and 2 <= boxes[1] <= 80):
+        print("hil models export-bdf: --boxes needs 2-40 chordwise and 2-80 spanwise",
+              file=sys.stderr)
+        return 2
+    try:
+        deck = ex.make_deck(ns.case, boxes)  # type: ignore[arg-type]
+        path = ex.write_deck(deck, Path(ns.out))
+        doc: dict[str, Any] = {"path": str(path), "case": ns.case, "boxes": deck.mesh.n,
+                               "grids": len(deck.spec.nodes_s),
+                               "conm2": len(deck.spec.point_masses), "mach": deck.mach,
+                               "density_kg_m3": deck.density, "notes": deck.notes}
+        if ns.fly:
+            back = ex.round_trip(path)
+            ff = ex.first_flutter(ex.dlm_system(back), back.speeds)
+            doc["dlm_flutter"] = ({"speed_mps": ff[0], "frequency_hz": ff[1]} if ff else None)
+    except ValueError as exc:             # ExportError and the mesh builder's refusals
+        print(f"hil models export-bdf: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        print(f"hil models export-bdf: cannot write {ns.out}: {exc.strerror or exc}",
+              file=sys.stderr)
+        return 2
+    doc["seconds"] = round(time.monotonic() - t0, 2)
+    if ns.json:
+        print(json.dumps(doc))
+        return 0
+    print(f"wrote {path}: SOL 145, {doc['grids']} beam grids, {doc['conm2']} CONM2, "
+          f"{doc['boxes']} CAERO1 boxes, M {deck.mach:g}, rho {deck.density:.4g} kg/m^3 "
+          "(not run in Nastran here)")
+    for note in deck.notes:
+        print(f"  {note}")
+    if ns.fly:
+        ff = doc["dlm_flutter"]
+        print("  our DLM p-k of the read-back deck: " + (
+            f"flutter {ff['speed_mps']:.2f} m/s, {ff['frequency_hz']:.3f} Hz" if ff else
+            f"no flutter from {deck.speeds[0]:.0f} to {deck.speeds[-1]:.0f} m/s"))
+    return 0
