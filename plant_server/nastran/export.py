@@ -22,11 +22,17 @@ What the deck holds (SI units, basic frame x aft, y to the right wing tip, z up)
   axis, I11 roll and I22 pitch inertia about their own centre of gravity). A store on a pylon
   that is flexible in pitch (its own DOF in structure.py) sits on its own GRID at the beam
   grid's place, tied to it by an RBE2 on every DOF but R2 and a CELAS2 pitch spring on R2.
-* Approximated: the aileron is locked to its actuator (our model's hinge DOF, about 40 Hz,
-  is left out) and its mass is added to the NSM, NSI and M2 of the elements it spans.
-  Structural damping: the pipeline's viscous ratio per mode as TABDMP1 (CRIT), PARAM KDAMP 1.
-  Nastran's CBEAM mass with PARAM COUPMASS 1 is a consistent mass like ours, but not
-  necessarily the same interpolation of the offset centre of gravity.
+* The aileron's hinge DOF (structure.HingedSurface: its actuator a hinge spring): an SPOINT
+  (the rotation beta, trailing edge down) on a CELAS2 to ground, and at each beam grid of its
+  span a hinge-line GRID tied to the beam by MPCs (T3 = w - x_h phi, R1 = theta, R2 = phi +
+  beta) that carries the surface's mass there (CONM2). Approximated: that mass is lumped at
+  the grids (ours is distributed along the span); the elastic hinge rotation moves no
+  aerodynamic box (the SPLINE2 ties every box to the beam, as our DLM path does; our strips
+  do carry it). Structural damping: the pipeline's viscous ratio per mode as TABDMP1 (CRIT),
+  PARAM KDAMP 1. Nastran's CBEAM mass with PARAM COUPMASS 1 is a consistent mass like ours,
+  but not necessarily the same interpolation of the offset centre of gravity; the deck's
+  beam has a node at every mass (ours has 32 equal elements: tests/test_export_bdf.py
+  measures what that moves).
 * Aerodynamics: the doublet lattice of dlm.py on the exposed wing: one CAERO1 (PAERO1) whose
   AEFACT divisions are dlm.build_mesh's boxes (every hinge line and surface edge a box
   line), AERO with SYMXZ = 1 (the mirror-image left half, our "symmetric" root), REFC = 2
@@ -65,7 +71,7 @@ from plant_server.aeroelastic.pipeline import MAX_FLUTTER_HZ, flutter_sweep
 from plant_server.aeroelastic.pipeline import N_SPEEDS as PIPELINE_SPEEDS
 from plant_server.aeroelastic.pipeline import first_flutter as pipeline_first_flutter
 from plant_server.aeroelastic.strip import StripSet
-from plant_server.aeroelastic.structure import PointMass, WingFE, WingSpec
+from plant_server.aeroelastic.structure import HingedSurface, PointMass, WingFE, WingSpec
 from plant_server.aeroelastic.wingfile import (
     WingFile,
     WingFileError,
@@ -89,6 +95,7 @@ FL_DENS, FL_MACH, FL_VEL = 1, 2, 3
 STORE_GRID0, PBEAM0, CBEAM0, CONM2_0, RBE2_0, CELAS2_0 = 1001, 101, 101, 2001, 3001, 4001
 CAERO_ID, PAERO_ID, SPAN_AEFACT, CHORD_AEFACT, SET_ID, SPLINE_ID = 10001, 1, 11, 12, 1, 20001
 AESURF0 = 30001
+MPC_ID, HINGE_SPOINT0, HINGE_GRID0, HINGE_CONM2_0, HINGE_CELAS0 = 2, 9001, 5001, 6001, 7001
 
 
 class ExportError(ValueError):
@@ -114,7 +121,7 @@ class WingDeck:
     """Everything the deck says: the beam, the boxes and the flutter analysis's inputs."""
 
     title: str
-    spec: WingSpec                   # the beam as written: clamped root, no hinge DOF
+    spec: WingSpec                   # the beam as written: clamped root, nodes at the masses
     axis_origin: tuple[float, float]  # (x, y) of the beam's root in the basic frame
     mesh: dlm.PanelMesh              # boxes in the basic frame
     mach: float
@@ -131,12 +138,10 @@ class WingDeck:
 # The exported beam
 # --------------------------------------------------------------------------------------------
 def on_stations(spec: WingSpec) -> StationSpec:
-    """The beam with a node at every point mass and surface edge, the surfaces locked.
+    """The beam with a node at every point mass and hinged-surface span end.
 
-    Each element of `spec` that holds a station is split there (the pieces keep its section
-    properties); a hinged surface's section mass (mass per length, its centre of gravity
-    and radius of gyration) is added to the elements it spans: the surface moves with the
-    wing, its hinge DOF is gone."""
+    Each element of `spec` that holds such a station is split there (the pieces keep its
+    section properties); the masses and surfaces are kept as they are."""
     if spec.bc != "clamped":
         raise ExportError(f"the deck holds a clamped root; this beam's root is {spec.bc}")
     ns = spec.nodes_s
@@ -150,19 +155,12 @@ def on_stations(spec: WingSpec) -> StationSpec:
     nodes_a = np.array(sorted(nodes))
     mid = 0.5 * (nodes_a[1:] + nodes_a[:-1])
     src = np.clip(np.searchsorted(ns, mid, side="right") - 1, 0, spec.n_elements - 1)
-    m = spec.mass_per_length[src].astype(float)
-    s_unb = m * spec.x_cg[src]
-    i_ea = spec.inertia_per_length[src].astype(float)
-    for hs in spec.surfaces:
-        on = (mid > hs.s0_m) & (mid < hs.s1_m)
-        mu, xc, r = hs.mass_per_length_kg_m, hs.cg_x_m, hs.radius_of_gyration_m
-        m = m + mu * on
-        s_unb = s_unb + mu * xc * on
-        i_ea = i_ea + mu * (xc**2 + r**2) * on
     return StationSpec(length_m=spec.length_m, sweep_rad=spec.sweep_rad, ei=spec.ei[src].copy(),
-                       gj=spec.gj[src].copy(), mass_per_length=m, inertia_per_length=i_ea,
-                       x_cg=s_unb / m, point_masses=spec.point_masses, surfaces=(),
-                       bc="clamped", fuselage=spec.fuselage, stations=nodes_a)
+                       gj=spec.gj[src].copy(), mass_per_length=spec.mass_per_length[src].copy(),
+                       inertia_per_length=spec.inertia_per_length[src].copy(),
+                       x_cg=spec.x_cg[src].copy(), point_masses=spec.point_masses,
+                       surfaces=spec.surfaces, bc="clamped", fuselage=spec.fuselage,
+                       stations=nodes_a)
 
 
 # --------------------------------------------------------------------------------------------
@@ -323,7 +321,8 @@ def build_bdf(deck: WingDeck) -> Any:
     m.sol = 145
     m.executive_control_lines = ["SOL 145", "CEND"]
     m.case_control_deck = CaseControlDeck([
-        f"TITLE = {deck.title}", "ECHO = NONE", f"SPC = {SPC_ID}", f"METHOD = {EIGRL_ID}",
+        f"TITLE = {deck.title}", "ECHO = NONE", f"SPC = {SPC_ID}", f"MPC = {MPC_ID}",
+        f"METHOD = {EIGRL_ID}",
         f"FMETHOD = {FLUTTER_ID}", f"SDAMP = {SDAMP_ID}", "DISP = ALL", "BEGIN BULK"], log=m.log)
     spec, sw = deck.spec, deck.spec.sweep_rad
     e_n = np.array([np.cos(sw), -np.sin(sw), 0.0])
@@ -356,8 +355,9 @@ def build_bdf(deck: WingDeck) -> Any:
         m.add_conm2(CONM2_0 + j, grid, pm.mass_kg, cid=BEAM_FRAME, X=[pm.x_m, 0.0, 0.0],
                     I=[pm.i_roll_kgm2, 0.0, pm.i_pitch_kgm2, 0.0, 0.0, 0.0],
                     comment=f"$ {pm.name}\n")
+    hinge_grids = _hinged_surfaces(m, deck, node_of, e_n)
     m.add_spc1(SPC_ID, "123456", [1])
-    m.add_spc1(SPC_ID, "126", list(range(2, len(ns) + 1)))
+    m.add_spc1(SPC_ID, "126", list(range(2, len(ns) + 1)) + hinge_grids)
     # aerodynamics
     mesh = deck.mesh
     c = mesh.corners
@@ -394,6 +394,42 @@ def build_bdf(deck: WingDeck) -> Any:
     return m
 
 
+def _hinged_surfaces(m: Any, deck: WingDeck, node_of: dict[float, int], e_n: Array
+                     ) -> list[int]:
+    """A hinged surface (the aileron on its actuator's hinge spring): its rotation beta is an
+    SPOINT on a CELAS2 to ground (the hinge stiffness); at every beam grid of its span a
+    hinge-line GRID (frame 1, x_h aft of the axis) moves with the section and rotates by
+    phi + beta (MPC: T3 = w - x_h phi, R1 = theta, R2 = phi + beta) and carries its share
+    of the surface's mass as a CONM2 (offset to the surface's centre of gravity, pitch
+    inertia mass x radius of gyration squared): the lumped form of structure.py's
+    distributed surface mass. Returns the hinge grids (for the in-plane SPC1)."""
+    grids: list[int] = []
+    stations = np.array(sorted(node_of))
+    for j, hs in enumerate(deck.spec.surfaces):
+        beta = HINGE_SPOINT0 + j
+        m.add_spoint([beta], comment=f"$ hinge rotation of {hs.name} (trailing edge down)\n")
+        m.add_celas2(HINGE_CELAS0 + j, hs.hinge_stiffness_nm_rad, [beta, None], 0, 0)
+        tol = 1e-9 * deck.spec.length_m
+        on = stations[(stations >= hs.s0_m - tol) & (stations <= hs.s1_m + tol)]
+        share = np.zeros(on.size)
+        share[:-1] += 0.5 * np.diff(on)
+        share[1:] += 0.5 * np.diff(on)
+        mu, dx = hs.mass_per_length_kg_m, hs.cg_x_m - hs.hinge_x_m
+        for i, (s, w) in enumerate(zip(on, share, strict=True)):
+            beam = node_of[float(s)]
+            h = HINGE_GRID0 + 100 * j + i
+            m.add_grid(h, m.nodes[beam].xyz + hs.hinge_x_m * e_n, cd=BEAM_FRAME)
+            m.add_mpc(MPC_ID, [h, beam, beam], ["3", "3", "5"], [1.0, -1.0, hs.hinge_x_m])
+            m.add_mpc(MPC_ID, [h, beam], ["4", "4"], [1.0, -1.0])
+            m.add_mpc(MPC_ID, [h, beam, beta], ["5", "5", "0"], [1.0, -1.0, -1.0])
+            m.add_conm2(HINGE_CONM2_0 + 100 * j + i, h, mu * w, cid=BEAM_FRAME,
+                        X=[dx, 0.0, 0.0],
+                        I=[0.0, 0.0, mu * w * hs.radius_of_gyration_m**2, 0.0, 0.0, 0.0],
+                        comment=f"$ {hs.name}: its mass at grid {beam}\n" if i == 0 else "")
+            grids.append(h)
+    return grids
+
+
 def _edge_chord(c: Array, strip: int, nx: int) -> float:
     """Streamwise chord of the root (strip 0) or tip (strip -1) edge of the lattice."""
     if strip == 0:
@@ -409,7 +445,8 @@ $ SI units (kg, m, s, N).
 $ Structure: the beam of plant_server/aeroelastic/structure.py (vertical bending and torsion
 $ only: SPC1 126 on every grid), CBEAM/PBEAM with the section mass as NSM, M2 (cg aft of the
 $ axis) and NSI; stores as CONM2 (flexible pylons: own GRID, RBE2 + CELAS2 pitch spring).
-$ Approximated: aileron locked (no hinge DOF), its mass in the PBEAMs it spans; damping as
+$ The aileron's hinge: SPOINT 9001 on a CELAS2, hinge-line grids by MPC, its mass lumped
+$ there (CONM2). Approximated: that lumping; the hinge rotation moves no box; damping as
 $ TABDMP1 CRIT {zeta:g}. Not in the deck: the transonic shock-lag correction of the store
 $ cases, strip theory, actuators, sensors, friction. See docs/model.md, "Nastran export".
 """
@@ -477,9 +514,12 @@ def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
         props["m"].append(mm)
         props["xcg"].append(xc)
         props["i"].append(float(p.nsia) + mm * xc * xc)
+    surfaces, hinge_grids = _surfaces_from_bdf(m, s_of, origin, e_s)
     masses = []
     for mass in sorted(m.masses.values(), key=lambda c: c.eid):
         nid = int(mass.nid)
+        if nid in hinge_grids:
+            continue
         if mass.cid != spline.cid:
             raise ExportError(f"CONM2 {mass.eid}: its frame is not the beam's")
         i11, _, i22 = (float(v) for v in mass.I[:3])
@@ -499,13 +539,44 @@ def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
                        ei=np.array(props["ei"]), gj=np.array(props["gj"]),
                        mass_per_length=np.array(props["m"]),
                        inertia_per_length=np.array(props["i"]), x_cg=np.array(props["xcg"]),
-                       point_masses=tuple(masses), stations=stations)
+                       point_masses=tuple(masses), surfaces=surfaces, stations=stations)
     return WingDeck(title=title, spec=spec, axis_origin=(float(origin[0]), float(origin[1])),
                     mesh=_mesh_from_caero(_one(m.caeros, "CAERO1")), mach=_flutter_mach(m),
                     density=float(m.aero.rho_ref) * float(m.flfacts[FL_DENS].factors[0]),
                     b_ref=0.5 * float(m.aero.cref), k_grid=_k_grid(m),
                     speeds=np.asarray(m.flfacts[FL_VEL].factors, dtype=float),
                     damping_ratio=_damping(m), n_modes=int(_one(m.methods, "EIGRL").nd))
+
+
+def _surfaces_from_bdf(m: Any, s_of: dict[int, float], origin: Array, e_s: Array
+                       ) -> tuple[tuple[HingedSurface, ...], set[int]]:
+    """The hinged surfaces of `_hinged_surfaces` from their SPOINT, CELAS2, MPC and CONM2
+    cards (the deck's one hinged surface is the aileron), and their hinge grids."""
+    e_n = np.array([e_s[1], -e_s[0], 0.0])
+    springs = {int(el.node_ids[0]): float(el.k) for el in m.elements.values()
+               if el.type == "CELAS2" and el.node_ids[1] in (None, 0)
+               and el.node_ids[0] in m.spoints}
+    on_mass = {int(c.nid): c for c in m.masses.values()}
+    eqs = [mpc for mpcs in m.mpcs.values() for mpc in mpcs]
+    out, grids = [], set()
+    for beta, k in sorted(springs.items()):
+        rows = []
+        for mpc in eqs:
+            if beta in mpc.node_ids and str(mpc.components[0]) == "5":
+                h, w = int(mpc.node_ids[0]), int(mpc.node_ids[1])
+                c = on_mass[h]
+                rows.append((s_of[w], float((m.nodes[h].get_position()
+                                             - m.nodes[w].get_position()) @ e_n),
+                             float(c.mass), float(c.X[0]), float(c.I[2])))
+                grids.add(h)
+        if len(rows) < 2:
+            raise ExportError(f"SPOINT {beta}: a hinge spring with fewer than two hinge grids")
+        st, xh, mass, dx, i22 = (np.array(v) for v in zip(*sorted(rows), strict=True))
+        total, span = float(mass.sum()), float(st[-1] - st[0])
+        out.append(HingedSurface("ail", float(st[0]), float(st[-1]), float(xh.mean()),
+                                 total / span, float(xh.mean() + dx.mean()),
+                                 float(np.sqrt(i22.sum() / total)), k))
+    return tuple(out), grids
 
 
 def _flutter_mach(m: Any) -> float:
