@@ -1,17 +1,17 @@
 """The Nastran SOL 145 export (plant_server/nastran/export.py, `hil models export-bdf`).
 
 A deck is written with pyNastran for a store case (lco_case1: the tip launcher and missile
-on their pitch spring, the outboard MK-84 on its pylon) and for the Goland wing, read back by
-pyNastran (cross-referenced: every card's references resolve), and the model is rebuilt from
-the read-back cards alone (grids, CBEAM/PBEAM properties, CONM2 masses and pylon springs,
-the CAERO1 boxes, the spline axis, AERO/FLFACT/MKAERO1/TABDMP1/EIGRL) and flown by our own
-solvers: the flutter speed must be the original's within 0.5 %.
+on their pitch spring, the outboard MK-84 on its pylon, the aileron on its hinge spring) and
+for the Goland wing, read back by pyNastran (cross-referenced: every card's references
+resolve), and the model is rebuilt from the read-back cards alone (grids, CBEAM/PBEAM
+properties, CONM2 masses, the pylon springs, the aileron's hinge SPOINT/CELAS2 and its
+hinge-line grids, the CAERO1 boxes, the spline axis, AERO/FLFACT/MKAERO1/TABDMP1/EIGRL) and
+flown by our own solvers: the flutter speed must be the original's within 0.5 %.
 
-* lco_case1, our doublet-lattice p-k (6 x 12 boxes at M 0.9, sea level; the deck's
-  aerodynamics): the original is the pipeline's own 40-mode model (32 equal elements, the
-  aileron on its hinge spring), the rebuilt one the deck's beam (nodes at the masses, the
-  aileron locked): 675.48 -> 673.51 m/s (-0.29 %), all of it the deck's stated
-  approximations (the beam as written flies 673.51 too).
+* lco_case1 against the pipeline's own 40-mode model: our doublet-lattice p-k (6 x 12 boxes
+  at M 0.9, sea level: the deck's aerodynamics) 675.4835 -> 675.4833 m/s, and the
+  database's strip-theory analysis (its strips, transonic mask and shock lag) 253.3504 m/s
+  both ways (the database's flutter_40_modes).
 * Goland, through `hil flutter`'s own code path (wingfile.analyse): a WING.toml rebuilt from
   the deck, strip theory and DLM (6 x 12), against the original file: equal to 1e-6.
 * pyNastran's own mass properties of the deck (its reading of the PBEAM non-structural mass
@@ -31,6 +31,7 @@ import numpy as np
 import pytest
 
 from plant_server.aeroelastic import wingfile
+from plant_server.aeroelastic.structure import WingFE
 from plant_server.nastran import export as ex
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -52,8 +53,11 @@ def test_the_deck_reads_back_with_every_card(lco1: tuple[ex.WingDeck, Path, ex.W
     assert m.sol == 145
     n_el = deck.spec.n_elements
     types = [e.type for e in m.elements.values()]
-    assert types.count("CBEAM") == n_el and types.count("CELAS2") == 2   # tip body, MK-84
-    assert len(m.properties) == n_el and len(m.masses) == 4 and len(m.rigid_elements) == 2
+    # CELAS2: the tip body's and the MK-84's pitch springs, the aileron's hinge spring
+    assert types.count("CBEAM") == n_el == 32 and types.count("CELAS2") == 3
+    assert len(m.properties) == n_el and len(m.rigid_elements) == 2
+    assert len(m.masses) == 4 + 4          # the stores, the aileron at its 4 Gauss stations
+    assert sorted(m.spoints) == [ex.HINGE_SPOINT0]
     assert {type(c).__name__ for c in m.caeros.values()} == {"CAERO1"}
     assert [s.type for s in m.splines.values()] == ["SPLINE2"]
     assert sorted(a.label for a in m.aesurf.values()) == ["AIL", "ILEF", "OLEF", "TEF"]
@@ -85,13 +89,16 @@ def test_the_cards_rebuild_the_written_model(lco1: tuple[ex.WingDeck, Path, ex.W
         assert (q.pitch_stiffness_nm_rad is None) == (p.pitch_stiffness_nm_rad is None)
         if p.pitch_stiffness_nm_rad is not None:
             assert q.pitch_stiffness_nm_rad == pytest.approx(p.pitch_stiffness_nm_rad)
-    # every point mass on a grid of the beam; the aileron's mass in the elements it spans
-    assert all(np.min(np.abs(a.nodes_s - p.s_m)) < 1e-12 for p in a.point_masses)
-    orig, _, _ = ex.case_spec("lco_case1")
-    mass = float(np.sum(a.mass_per_length * np.diff(a.nodes_s)))
-    surf = sum(h.mass_per_length_kg_m * (h.s1_m - h.s0_m) for h in orig.surfaces)
-    assert mass == pytest.approx(float(np.sum(orig.mass_per_length * np.diff(orig.nodes_s)))
-                                 + surf, rel=1e-12)
+    (hs,), (hb,) = a.surfaces, b.surfaces
+    assert hb.name == hs.name == "ail"
+    for f in ("s0_m", "s1_m", "hinge_x_m", "mass_per_length_kg_m", "cg_x_m",
+              "radius_of_gyration_m", "hinge_stiffness_nm_rad"):
+        assert getattr(hb, f) == pytest.approx(getattr(hs, f), rel=1e-12), f
+    # the assembled structure: the same mass and stiffness matrices
+    fa, fb = WingFE(a), WingFE(b)
+    assert fa.labels_full == fb.labels_full
+    np.testing.assert_allclose(fb.m_full, fa.m_full, rtol=0, atol=1e-9 * np.abs(fa.m_full).max())
+    np.testing.assert_allclose(fb.k_full, fa.k_full, rtol=0, atol=1e-9 * np.abs(fa.k_full).max())
     np.testing.assert_allclose(back.mesh.corners, deck.mesh.corners, rtol=0, atol=2e-6)
     assert back.mesh.n == deck.mesh.n == BOXES[0] * BOXES[1]
     assert (back.mach, back.density, back.b_ref, back.damping_ratio, back.n_modes) == \
@@ -100,6 +107,31 @@ def test_the_cards_rebuild_the_written_model(lco1: tuple[ex.WingDeck, Path, ex.W
     np.testing.assert_allclose(back.speeds, deck.speeds, rtol=1e-9)
     assert back.k_grid[0] == ex.K_MIN
     np.testing.assert_allclose(back.k_grid[1:], deck.k_grid[1:], rtol=1e-12)
+
+
+def test_the_interpolation_mpcs_are_our_shape_functions(
+        lco1: tuple[ex.WingDeck, Path, ex.WingDeck]) -> None:
+    """A mass between two beam grids sits on a grid whose T3, R1, R2 an MPC ties to the
+    element's ends with structure.py's shape functions: read back, they are WingFE's rows."""
+    deck, path, _ = lco1
+    m = ex.read_bdf(path)
+    fe = WingFE(deck.spec)
+    x0, y0 = deck.axis_origin
+    seen = 0
+    for mpc in (e for eqs in m.mpcs.values() for e in eqs):
+        g = int(mpc.node_ids[0])
+        if not ex.INTERP_GRID0 <= g < ex.HINGE_SPOINT0:
+            continue
+        p = m.nodes[g].get_position() - np.array([x0, y0, 0.0])
+        s = float(p @ np.array([np.sin(deck.spec.sweep_rad), np.cos(deck.spec.sweep_rad), 0]))
+        row = fe.interpolation(s)["345".index(str(mpc.components[0]))]
+        mine = np.zeros(fe.n_full)
+        for n, c, a in zip(mpc.node_ids[1:], mpc.components[1:], mpc.coefficients[1:],
+                           strict=True):
+            mine[3 * (int(n) - 1) + "345".index(str(c))] = -float(a)
+        np.testing.assert_allclose(mine, row, rtol=0, atol=1e-12)
+        seen += 1
+    assert seen == 3 * 7           # 3 store stations + the aileron's 4 Gauss stations
 
 
 def test_pynastran_reads_our_masses_where_we_put_them(
@@ -117,6 +149,8 @@ def test_pynastran_reads_our_masses_where_we_put_them(
     parts = [(m * ll, o + s * e_s + x * e_n)
              for m, ll, s, x in zip(sp.mass_per_length, le, mid, sp.x_cg, strict=True)]
     parts += [(p.mass_kg, o + p.s_m * e_s + p.x_m * e_n) for p in sp.point_masses]
+    parts += [(h.mass_per_length_kg_m * (h.s1_m - h.s0_m),
+               o + 0.5 * (h.s0_m + h.s1_m) * e_s + h.cg_x_m * e_n) for h in sp.surfaces]
     total = sum(w for w, _ in parts)
     cg = sum(w * r for w, r in parts) / total
     with pytest.warns(UserWarning, match="inertia method for CID != 0"):
@@ -133,9 +167,22 @@ def test_round_trip_flutter_speed_dlm(lco1: tuple[ex.WingDeck, Path, ex.WingDeck
     assert original is not None and rebuilt is not None
     assert rebuilt[0] == pytest.approx(original[0], rel=ROUND_TRIP), (original, rebuilt)
     assert rebuilt[1] == pytest.approx(original[1], rel=ROUND_TRIP)
-    # the measured values (docs/model.md, "Nastran export"): 675.48 -> 673.51 m/s
-    assert original[0] == pytest.approx(675.48, abs=0.5)
-    assert rebuilt[0] == pytest.approx(673.51, abs=0.5)
+    # measured (docs/model.md, "Nastran export"): 675.4835 -> 675.4833 m/s, 10.430 Hz; the
+    # difference is the CAERO1's 8-character fields
+    assert original[0] == pytest.approx(675.48, abs=0.05)
+    assert rebuilt[0] == pytest.approx(original[0], rel=1e-5)
+
+
+def test_round_trip_flutter_speed_strip(lco1: tuple[ex.WingDeck, Path, ex.WingDeck]) -> None:
+    """The rebuilt beam through the database's own strip-theory analysis (pipeline's
+    flutter_sweep: 40 modes, the case's strips, transonic mask and shock lag): the committed
+    case's flutter_40_modes."""
+    _, _, back = lco1
+    doc = json.loads((ROOT / "plant_server" / "data" / "models" / "lco_case1.json").read_text())
+    committed = doc["provenance"]["flutter_40_modes"]["speed_mps"]
+    rebuilt = ex.strip_flutter("lco_case1", back.spec, back.damping_ratio)
+    assert rebuilt is not None
+    assert rebuilt[0] == pytest.approx(committed, rel=1e-6)
 
 
 @pytest.mark.parametrize("aero", ["strip", "dlm"])

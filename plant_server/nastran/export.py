@@ -15,24 +15,27 @@ What the deck holds (SI units, basic frame x aft, y to the right wing tip, z up)
   the axis and its pitch inertia about that centre NSI). The grids' displacement frame
   (CORD2R 1) has x normal to the axis (aft), y along it (outboard), z up, so our DOFs are
   T3 = w, R1 = dw/ds, R2 = phi (twist, nose up). The beam has no axial or in-plane DOFs: an
-  SPC1 on 1, 2, 6 of every grid removes them (the root grid is clamped, 123456). A node
-  stands at every store station and at the aileron's span ends (the pipeline's beam has 32
-  equal elements; the deck's splits those that hold a mass).
+  SPC1 on 1, 2, 6 of every grid removes them (the root grid is clamped, 123456).
+* A mass between two beam grids (our point masses sit anywhere along the beam) is on an
+  interpolation GRID on the axis whose T3, R1, R2 an MPC ties to the element's end grids with
+  structure.py's own shape functions (cubic Hermite w and theta, linear phi): it moves as in
+  our model, and the beam keeps the pipeline's 32 equal elements.
 * Stores, pylons, the wing-tip launcher and missile: CONM2 in frame 1 (offset X1 aft of the
   axis, I11 roll and I22 pitch inertia about their own centre of gravity). A store on a pylon
-  that is flexible in pitch (its own DOF in structure.py) sits on its own GRID at the beam
-  grid's place, tied to it by an RBE2 on every DOF but R2 and a CELAS2 pitch spring on R2.
+  that is flexible in pitch (its own DOF in structure.py) sits on its own GRID at that place,
+  tied to it by an RBE2 on every DOF but R2 and a CELAS2 pitch spring on R2.
 * The aileron's hinge DOF (structure.HingedSurface: its actuator a hinge spring): an SPOINT
-  (the rotation beta, trailing edge down) on a CELAS2 to ground, and at each beam grid of its
-  span a hinge-line GRID tied to the beam by MPCs (T3 = w - x_h phi, R1 = theta, R2 = phi +
-  beta) that carries the surface's mass there (CONM2). Approximated: that mass is lumped at
-  the grids (ours is distributed along the span); the elastic hinge rotation moves no
-  aerodynamic box (the SPLINE2 ties every box to the beam, as our DLM path does; our strips
-  do carry it). Structural damping: the pipeline's viscous ratio per mode as TABDMP1 (CRIT),
-  PARAM KDAMP 1. Nastran's CBEAM mass with PARAM COUPMASS 1 is a consistent mass like ours,
-  but not necessarily the same interpolation of the offset centre of gravity; the deck's
-  beam has a node at every mass (ours has 32 equal elements: tests/test_export_bdf.py
-  measures what that moves).
+  (the rotation beta, trailing edge down) on a CELAS2 to ground; at the four Gauss stations
+  with which structure.py integrates the surface's mass, a hinge-line GRID that moves with
+  the section there and rotates by phi + beta (MPC: T3 = w - x_h phi, R1 = theta, R2 = phi +
+  beta) carries the station's weight of that mass (CONM2): our surface mass term for term.
+* Approximated: the elastic hinge rotation moves no aerodynamic box (the SPLINE2 ties every
+  box to the beam, as our DLM path does; our strips do carry it). Structural damping: the
+  pipeline's viscous ratio per mode as TABDMP1 (CRIT), PARAM KDAMP 1. Nastran's CBEAM mass
+  with PARAM COUPMASS 1 is a consistent mass like ours, but not necessarily the same
+  interpolation of the offset centre of gravity and of the pitch inertia; Nastran's SPLINE2
+  is a beam spline fitted through the grids, ours interpolates the beam's own shape
+  functions on rigid chordwise arms.
 * Aerodynamics: the doublet lattice of dlm.py on the exposed wing: one CAERO1 (PAERO1) whose
   AEFACT divisions are dlm.build_mesh's boxes (every hinge line and surface edge a box
   line), AERO with SYMXZ = 1 (the mirror-image left half, our "symmetric" root), REFC = 2
@@ -96,6 +99,7 @@ STORE_GRID0, PBEAM0, CBEAM0, CONM2_0, RBE2_0, CELAS2_0 = 1001, 101, 101, 2001, 3
 CAERO_ID, PAERO_ID, SPAN_AEFACT, CHORD_AEFACT, SET_ID, SPLINE_ID = 10001, 1, 11, 12, 1, 20001
 AESURF0 = 30001
 MPC_ID, HINGE_SPOINT0, HINGE_GRID0, HINGE_CONM2_0, HINGE_CELAS0 = 2, 9001, 5001, 6001, 7001
+INTERP_GRID0 = 8001
 
 
 class ExportError(ValueError):
@@ -121,7 +125,7 @@ class WingDeck:
     """Everything the deck says: the beam, the boxes and the flutter analysis's inputs."""
 
     title: str
-    spec: WingSpec                   # the beam as written: clamped root, nodes at the masses
+    spec: WingSpec                   # the beam as written (clamped root)
     axis_origin: tuple[float, float]  # (x, y) of the beam's root in the basic frame
     mesh: dlm.PanelMesh              # boxes in the basic frame
     mach: float
@@ -137,30 +141,11 @@ class WingDeck:
 # --------------------------------------------------------------------------------------------
 # The exported beam
 # --------------------------------------------------------------------------------------------
-def on_stations(spec: WingSpec) -> StationSpec:
-    """The beam with a node at every point mass and hinged-surface span end.
-
-    Each element of `spec` that holds such a station is split there (the pieces keep its
-    section properties); the masses and surfaces are kept as they are."""
+def clamped(spec: WingSpec) -> WingSpec:
+    """The beam as the deck writes it: structure.py's, with its clamped root."""
     if spec.bc != "clamped":
         raise ExportError(f"the deck holds a clamped root; this beam's root is {spec.bc}")
-    ns = spec.nodes_s
-    extra = [pm.s_m for pm in spec.point_masses] + [s for hs in spec.surfaces
-                                                     for s in (hs.s0_m, hs.s1_m)]
-    tol = 1e-6 * spec.length_m
-    nodes = list(ns)
-    for s in extra:
-        if 0.0 < s < spec.length_m and min(abs(s - n) for n in nodes) > tol:
-            nodes.append(float(s))
-    nodes_a = np.array(sorted(nodes))
-    mid = 0.5 * (nodes_a[1:] + nodes_a[:-1])
-    src = np.clip(np.searchsorted(ns, mid, side="right") - 1, 0, spec.n_elements - 1)
-    return StationSpec(length_m=spec.length_m, sweep_rad=spec.sweep_rad, ei=spec.ei[src].copy(),
-                       gj=spec.gj[src].copy(), mass_per_length=spec.mass_per_length[src].copy(),
-                       inertia_per_length=spec.inertia_per_length[src].copy(),
-                       x_cg=spec.x_cg[src].copy(), point_masses=spec.point_masses,
-                       surfaces=spec.surfaces, bc="clamped", fuselage=spec.fuselage,
-                       stations=nodes_a)
+    return spec
 
 
 # --------------------------------------------------------------------------------------------
@@ -237,7 +222,7 @@ def case_deck(name: str, boxes: tuple[int, int] = DEFAULT_BOXES) -> WingDeck:
     if (corr := ac.transonic_correction(acft.stores)) is not None:
         notes.append(f"not in the deck: the transonic shock-lag correction "
                      f"({corr.lag_peak_semichords:g} semichords at M {corr.mach_peak:g})")
-    return WingDeck(title=f"ase-hil {name}", spec=on_stations(spec), axis_origin=origin,
+    return WingDeck(title=f"ase-hil {name}", spec=clamped(spec), axis_origin=origin,
                     mesh=mesh, mach=mach, density=rho, b_ref=b_ref, k_grid=dlm.K_GRID.copy(),
                     speeds=np.linspace(SPEED_RANGE[0] * v_op, SPEED_RANGE[1] * v_op, N_SPEEDS),
                     damping_ratio=damping_of(acft), n_modes=N_MODES, notes=notes)
@@ -253,7 +238,7 @@ def wing_deck(path: Path, boxes: tuple[int, int] | None = None) -> WingDeck:
     if a.dlm_symmetry != "symmetric":
         raise ExportError(f"{path}: the deck's AERO card mirrors the wing (SYMXZ = 1); "
                           f"dlm_symmetry = {a.dlm_symmetry!r} is not exported")
-    return WingDeck(title=f"ase-hil {path.name}", spec=on_stations(model.fe.spec),
+    return WingDeck(title=f"ase-hil {path.name}", spec=clamped(model.fe.spec),
                     axis_origin=(x_axis, 0.0), mesh=dlm.build_mesh(planform, nx, ny),
                     mach=wf.flow.mach or 0.0, density=wf.flow.density, b_ref=model.b_ref,
                     k_grid=dlm.K_GRID.copy(),
@@ -343,9 +328,9 @@ def build_bdf(deck: WingDeck) -> Any:
                     [float(spec.gj[e]) / G_MOD], nsm=[mm], nsia=nsi, nsib=nsi, m1a=0.0,
                     m2a=xc, m1b=0.0, m2b=xc)
         m.add_cbeam(CBEAM0 + e, PBEAM0 + e, [e + 1, e + 2], [0.0, 0.0, 1.0], None)
-    node_of = {float(s): i + 1 for i, s in enumerate(ns)}
+    at = _Stations(m, deck)
     for j, pm in enumerate(spec.point_masses):
-        grid = node_of[min(node_of, key=lambda s, pm=pm: abs(s - pm.s_m))]
+        grid = at.grid(pm.s_m)
         if pm.pitch_stiffness_nm_rad is not None:
             store = STORE_GRID0 + j
             m.add_grid(store, m.nodes[grid].xyz, cd=BEAM_FRAME, comment=f"$ {pm.name}\n")
@@ -355,9 +340,9 @@ def build_bdf(deck: WingDeck) -> Any:
         m.add_conm2(CONM2_0 + j, grid, pm.mass_kg, cid=BEAM_FRAME, X=[pm.x_m, 0.0, 0.0],
                     I=[pm.i_roll_kgm2, 0.0, pm.i_pitch_kgm2, 0.0, 0.0, 0.0],
                     comment=f"$ {pm.name}\n")
-    hinge_grids = _hinged_surfaces(m, deck, node_of, e_n)
+    hinge_grids = _hinged_surfaces(m, deck, at, e_n)
     m.add_spc1(SPC_ID, "123456", [1])
-    m.add_spc1(SPC_ID, "126", list(range(2, len(ns) + 1)) + hinge_grids)
+    m.add_spc1(SPC_ID, "126", list(range(2, len(ns) + 1)) + at.interpolated + hinge_grids)
     # aerodynamics
     mesh = deck.mesh
     c = mesh.corners
@@ -394,38 +379,71 @@ def build_bdf(deck: WingDeck) -> Any:
     return m
 
 
-def _hinged_surfaces(m: Any, deck: WingDeck, node_of: dict[float, int], e_n: Array
-                     ) -> list[int]:
+# structure.py integrates a hinged surface's mass with 4-point Gauss-Legendre over its span;
+# the deck puts it at those four stations with those weights (the same numbers: exact)
+GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(4)
+COMPONENT = {0: "3", 1: "4", 2: "5"}      # structure.py's node DOFs w, theta, phi in frame 1
+
+
+class _Stations:
+    """The deck's grids at beam stations: a beam grid where a node stands there, otherwise an
+    interpolation grid on the axis whose T3, R1, R2 an MPC ties to the element's end grids
+    with structure.py's own shape functions (WingFE.interpolation: cubic Hermite w and
+    theta, linear phi), so that a mass there moves exactly as in our model."""
+
+    def __init__(self, m: Any, deck: WingDeck) -> None:
+        self.m, self.deck = m, deck
+        self.fe = WingFE(deck.spec)
+        self.nodes = deck.spec.nodes_s
+        self.interpolated: list[int] = []
+        self.made: dict[float, int] = {}
+
+    def grid(self, s: float) -> int:
+        near = int(np.argmin(np.abs(self.nodes - s)))
+        if abs(self.nodes[near] - s) <= 1e-9 * self.deck.spec.length_m:
+            return near + 1
+        if float(s) in self.made:
+            return self.made[float(s)]
+        gid = INTERP_GRID0 + len(self.interpolated)
+        self.m.add_grid(gid, _grid_xyz(self.deck, float(s)), cd=BEAM_FRAME,
+                        comment=f"$ the beam at s = {s:.6f} m (MPC: its shape functions)\n")
+        for comp, row in zip("345", self.fe.interpolation(float(s)), strict=True):
+            nz = np.flatnonzero(row[:3 * len(self.nodes)])
+            self.m.add_mpc(MPC_ID, [gid] + [int(k // 3) + 1 for k in nz],
+                           [comp] + [COMPONENT[int(k % 3)] for k in nz],
+                           [1.0] + [-float(row[k]) for k in nz])
+        self.interpolated.append(gid)
+        self.made[float(s)] = gid
+        return gid
+
+
+def _hinged_surfaces(m: Any, deck: WingDeck, at: _Stations, e_n: Array) -> list[int]:
     """A hinged surface (the aileron on its actuator's hinge spring): its rotation beta is an
-    SPOINT on a CELAS2 to ground (the hinge stiffness); at every beam grid of its span a
-    hinge-line GRID (frame 1, x_h aft of the axis) moves with the section and rotates by
-    phi + beta (MPC: T3 = w - x_h phi, R1 = theta, R2 = phi + beta) and carries its share
-    of the surface's mass as a CONM2 (offset to the surface's centre of gravity, pitch
-    inertia mass x radius of gyration squared): the lumped form of structure.py's
-    distributed surface mass. Returns the hinge grids (for the in-plane SPC1)."""
+    SPOINT on a CELAS2 to ground (the hinge stiffness). At each of the four Gauss stations of
+    its span a hinge-line GRID (frame 1, x_h aft of the axis) moves with the beam's section
+    there and rotates by phi + beta (MPC: T3 = w - x_h phi, R1 = theta, R2 = phi + beta) and
+    carries the station's weight of the surface's mass as a CONM2 (offset to the surface's
+    centre of gravity, pitch inertia mass x radius of gyration squared): structure.py's
+    surface mass term for term. Returns the hinge grids (for the in-plane SPC1)."""
     grids: list[int] = []
-    stations = np.array(sorted(node_of))
     for j, hs in enumerate(deck.spec.surfaces):
         beta = HINGE_SPOINT0 + j
         m.add_spoint([beta], comment=f"$ hinge rotation of {hs.name} (trailing edge down)\n")
         m.add_celas2(HINGE_CELAS0 + j, hs.hinge_stiffness_nm_rad, [beta, None], 0, 0)
-        tol = 1e-9 * deck.spec.length_m
-        on = stations[(stations >= hs.s0_m - tol) & (stations <= hs.s1_m + tol)]
-        share = np.zeros(on.size)
-        share[:-1] += 0.5 * np.diff(on)
-        share[1:] += 0.5 * np.diff(on)
+        span = hs.s1_m - hs.s0_m
         mu, dx = hs.mass_per_length_kg_m, hs.cg_x_m - hs.hinge_x_m
-        for i, (s, w) in enumerate(zip(on, share, strict=True)):
-            beam = node_of[float(s)]
+        for i, (gx, gw) in enumerate(zip(GAUSS_X, GAUSS_W, strict=True)):
+            beam = at.grid(hs.s0_m + 0.5 * (gx + 1.0) * span)
+            w = 0.5 * gw * span
             h = HINGE_GRID0 + 100 * j + i
-            m.add_grid(h, m.nodes[beam].xyz + hs.hinge_x_m * e_n, cd=BEAM_FRAME)
+            m.add_grid(h, m.nodes[beam].xyz + hs.hinge_x_m * e_n, cd=BEAM_FRAME,
+                       comment=f"$ {hs.name}: hinge line, Gauss station {i + 1} of 4\n")
             m.add_mpc(MPC_ID, [h, beam, beam], ["3", "3", "5"], [1.0, -1.0, hs.hinge_x_m])
             m.add_mpc(MPC_ID, [h, beam], ["4", "4"], [1.0, -1.0])
             m.add_mpc(MPC_ID, [h, beam, beta], ["5", "5", "0"], [1.0, -1.0, -1.0])
             m.add_conm2(HINGE_CONM2_0 + 100 * j + i, h, mu * w, cid=BEAM_FRAME,
                         X=[dx, 0.0, 0.0],
-                        I=[0.0, 0.0, mu * w * hs.radius_of_gyration_m**2, 0.0, 0.0, 0.0],
-                        comment=f"$ {hs.name}: its mass at grid {beam}\n" if i == 0 else "")
+                        I=[0.0, 0.0, mu * w * hs.radius_of_gyration_m**2, 0.0, 0.0, 0.0])
             grids.append(h)
     return grids
 
@@ -445,10 +463,12 @@ $ SI units (kg, m, s, N).
 $ Structure: the beam of plant_server/aeroelastic/structure.py (vertical bending and torsion
 $ only: SPC1 126 on every grid), CBEAM/PBEAM with the section mass as NSM, M2 (cg aft of the
 $ axis) and NSI; stores as CONM2 (flexible pylons: own GRID, RBE2 + CELAS2 pitch spring).
-$ The aileron's hinge: SPOINT 9001 on a CELAS2, hinge-line grids by MPC, its mass lumped
-$ there (CONM2). Approximated: that lumping; the hinge rotation moves no box; damping as
-$ TABDMP1 CRIT {zeta:g}. Not in the deck: the transonic shock-lag correction of the store
-$ cases, strip theory, actuators, sensors, friction. See docs/model.md, "Nastran export".
+$ Masses between beam grids: on grids tied to the element ends by MPC (our shape functions).
+$ The aileron's hinge: SPOINT 9001 on a CELAS2, hinge-line grids by MPC at the 4 Gauss
+$ stations of its span carrying its mass (CONM2). Approximated: the hinge rotation moves no
+$ box; damping as TABDMP1 CRIT {zeta:g}. Not in the deck: the transonic shock-lag correction
+$ of the store cases, strip theory, actuators, sensors, friction. See docs/model.md,
+$ "Nastran export".
 """
 
 
@@ -514,7 +534,9 @@ def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
         props["m"].append(mm)
         props["xcg"].append(xc)
         props["i"].append(float(p.nsia) + mm * xc * xc)
-    surfaces, hinge_grids = _surfaces_from_bdf(m, s_of, origin, e_s)
+    e_n = np.array([e_s[1], -e_s[0], 0.0])
+    pos = {int(n): node.get_position() - origin for n, node in m.nodes.items()}
+    surfaces, hinge_grids = _surfaces_from_bdf(m, pos, e_s, e_n)
     masses = []
     for mass in sorted(m.masses.values(), key=lambda c: c.eid):
         nid = int(mass.nid)
@@ -524,17 +546,15 @@ def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
             raise ExportError(f"CONM2 {mass.eid}: its frame is not the beam's")
         i11, _, i22 = (float(v) for v in mass.I[:3])
         k = None
-        if nid not in s_of:          # a store on its own grid: RBE2 + CELAS2 to the beam
-            link = [r for r in m.rigid_elements.values() if nid in r.Gmi_node_ids]
-            if len(link) != 1:
-                raise ExportError(f"CONM2 {mass.eid}: grid {nid} is on no beam grid")
+        link = [r for r in m.rigid_elements.values() if nid in r.Gmi_node_ids]
+        if link:                     # a store on its own grid: RBE2 + CELAS2 pitch spring
             gn = int(link[0].gn)
             k = next(float(el.k) for el in m.elements.values() if el.type == "CELAS2"
                      and set(el.node_ids) == {nid, gn})
-            nid = gn
-        masses.append(PointMass(f"CONM2 {mass.eid}", s_of[nid], float(mass.X[0]),
-                                float(mass.mass), i_pitch_kgm2=i22, i_roll_kgm2=i11,
-                                pitch_stiffness_nm_rad=k))
+        name = mass.comment.strip().lstrip("$").strip() or f"CONM2 {mass.eid}"
+        masses.append(PointMass(name, float(pos[nid] @ e_s),
+                                float(mass.X[0] + pos[nid] @ e_n), float(mass.mass),
+                                i_pitch_kgm2=i22, i_roll_kgm2=i11, pitch_stiffness_nm_rad=k))
     spec = StationSpec(length_m=float(stations[-1]), sweep_rad=sweep,
                        ei=np.array(props["ei"]), gj=np.array(props["gj"]),
                        mass_per_length=np.array(props["m"]),
@@ -548,11 +568,10 @@ def deck_from_bdf(m: Any, title: str = "") -> WingDeck:
                     damping_ratio=_damping(m), n_modes=int(_one(m.methods, "EIGRL").nd))
 
 
-def _surfaces_from_bdf(m: Any, s_of: dict[int, float], origin: Array, e_s: Array
+def _surfaces_from_bdf(m: Any, pos: dict[int, Array], e_s: Array, e_n: Array
                        ) -> tuple[tuple[HingedSurface, ...], set[int]]:
     """The hinged surfaces of `_hinged_surfaces` from their SPOINT, CELAS2, MPC and CONM2
     cards (the deck's one hinged surface is the aileron), and their hinge grids."""
-    e_n = np.array([e_s[1], -e_s[0], 0.0])
     springs = {int(el.node_ids[0]): float(el.k) for el in m.elements.values()
                if el.type == "CELAS2" and el.node_ids[1] in (None, 0)
                and el.node_ids[0] in m.spoints}
@@ -565,16 +584,20 @@ def _surfaces_from_bdf(m: Any, s_of: dict[int, float], origin: Array, e_s: Array
             if beta in mpc.node_ids and str(mpc.components[0]) == "5":
                 h, w = int(mpc.node_ids[0]), int(mpc.node_ids[1])
                 c = on_mass[h]
-                rows.append((s_of[w], float((m.nodes[h].get_position()
-                                             - m.nodes[w].get_position()) @ e_n),
+                rows.append((float(pos[h] @ e_s), float((pos[h] - pos[w]) @ e_n),
                              float(c.mass), float(c.X[0]), float(c.I[2])))
                 grids.add(h)
-        if len(rows) < 2:
-            raise ExportError(f"SPOINT {beta}: a hinge spring with fewer than two hinge grids")
+        if len(rows) != GAUSS_X.size:
+            raise ExportError(f"SPOINT {beta}: a hinge spring without its {GAUSS_X.size} "
+                              "hinge-line grids")
         st, xh, mass, dx, i22 = (np.array(v) for v in zip(*sorted(rows), strict=True))
-        total, span = float(mass.sum()), float(st[-1] - st[0])
-        out.append(HingedSurface("ail", float(st[0]), float(st[-1]), float(xh.mean()),
-                                 total / span, float(xh.mean() + dx.mean()),
+        span = float(st[-1] - st[0]) / (0.5 * (GAUSS_X[-1] - GAUSS_X[0]))
+        s0 = float(st[0]) - 0.5 * (GAUSS_X[0] + 1.0) * span
+        if not np.allclose(st, s0 + 0.5 * (GAUSS_X + 1.0) * span, rtol=0, atol=1e-9 * span):
+            raise ExportError(f"SPOINT {beta}: its hinge grids are not at Gauss stations")
+        total = float(mass.sum())
+        out.append(HingedSurface("ail", s0, s0 + span, float(xh.mean()), total / span,
+                                 float(xh.mean() + dx.mean()),
                                  float(np.sqrt(i22.sum() / total)), k))
     return tuple(out), grids
 

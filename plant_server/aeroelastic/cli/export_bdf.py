@@ -30,16 +30,18 @@ CBEAM/PBEAM: EI, GJ, the section mass as non-structural mass with its centre-of-
 offset and pitch inertia; vertical bending and torsion only, SPC1 126 on every grid, the
 root clamped), the stores as CONM2 (a store on a pitch-flexible pylon on its own GRID with
 RBE2 + CELAS2), one CAERO1 of doublet-lattice boxes (our dlm.py mesh: AEFACT divisions), a
-SPLINE2 beam spline, AESURF/AELIST for the four control surfaces, AERO (SYMXZ = 1, REFC =
-2 b_ref), MKAERO1 at the case's Mach number, FLFACT (density ratio 1 at the case's density,
-Mach, velocities), FLUTTER PK, EIGRL, TABDMP1 and PARAMs; the aileron's hinge DOF as an
-SPOINT on a CELAS2 spring with hinge-line grids tied by MPC. Approximated: the aileron's mass
-is lumped at its hinge grids (ours is distributed), its elastic hinge rotation moves no box,
-the beam has a node at every mass (ours 32 equal elements), damping is the modal critical
-ratio. Not in the deck: the transonic shock-lag correction of the store
-cases (Nastran's DLM has none), strip theory, actuators, sensors, friction. Nobody on this
-project has run the deck in Nastran: it is read back by pyNastran and flown by our own
-doublet-lattice p-k solver in the tests (docs/model.md, "Nastran export")."""
+SPLINE2 beam spline, AESURF/AELIST for the four control surfaces, AERO (SYMXZ = 1, REFC = 2
+b_ref), MKAERO1 at the case's Mach number, FLFACT (density ratio 1 at the case's density,
+Mach, velocities), FLUTTER PK, EIGRL, TABDMP1 and PARAMs; masses between beam grids on grids
+tied to the element ends by MPC with our shape functions; the aileron's hinge DOF as an
+SPOINT on a CELAS2 spring with hinge-line grids (MPC) carrying its mass. Approximated: the
+aileron's elastic hinge rotation moves no box (as in our DLM), Nastran's own beam mass
+matrix and SPLINE2, damping as the modal critical ratio. Not in the deck: the transonic
+shock-lag correction of the store cases (Nastran's DLM has none), strip theory, actuators,
+sensors, friction. Nobody on this project has run the deck in Nastran: it is read back by
+pyNastran and flown by our own doublet-lattice p-k solver in the tests (docs/model.md,
+"Nastran export"). A Nastran run of the deck is to be compared with that DLM flutter point
+(--fly), not with the database's strip-theory flutter speed."""
 
 
 def add_parser(msub: Any) -> None:
