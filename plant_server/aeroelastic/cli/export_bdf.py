@@ -72,8 +72,9 @@ def main(ns: argparse.Namespace) -> int:
         deck = ex.make_deck(ns.case, boxes)  # type: ignore[arg-type]
         path = ex.write_deck(deck, Path(ns.out))
         doc: dict[str, Any] = {"path": str(path), "case": ns.case, "boxes": deck.mesh.n,
-                               "grids": len(deck.spec.nodes_s),
-                               "conm2": len(deck.spec.point_masses), "mach": deck.mach,
+                               "beam_grids": len(deck.spec.nodes_s),
+                               "point_masses": len(deck.spec.point_masses),
+                               "hinged_surfaces": len(deck.spec.surfaces), "mach": deck.mach,
                                "density_kg_m3": deck.density, "notes": deck.notes}
         if ns.fly:
             back = ex.round_trip(path)
@@ -90,9 +91,9 @@ def main(ns: argparse.Namespace) -> int:
     if ns.json:
         print(json.dumps(doc))
         return 0
-    print(f"wrote {path}: SOL 145, {doc['grids']} beam grids, {doc['conm2']} CONM2, "
-          f"{doc['boxes']} CAERO1 boxes, M {deck.mach:g}, rho {deck.density:.4g} kg/m^3 "
-          "(not run in Nastran here)")
+    print(f"wrote {path}: SOL 145, {doc['beam_grids']} beam grids, {doc['point_masses']} "
+          f"point masses, {doc['hinged_surfaces']} hinged surface(s), {doc['boxes']} CAERO1 "
+          f"boxes, M {deck.mach:g}, rho {deck.density:.4g} kg/m^3 (not run in Nastran here)")
     for note in deck.notes:
         print(f"  {note}")
     if ns.fly:
