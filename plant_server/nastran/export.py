@@ -108,8 +108,8 @@ class ExportError(ValueError):
 
 @dataclass(frozen=True)
 class StationSpec(WingSpec):
-    """A WingSpec whose nodes stand at given stations (the exported beam) instead of equal
-    elements; structure.WingFE assembles it unchanged (it reads nodes_s)."""
+    """A WingSpec whose nodes stand at given stations (a beam read back from a deck's grids)
+    instead of equal elements; structure.WingFE assembles it unchanged (it reads nodes_s)."""
 
     stations: Array | None = None
 
