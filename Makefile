@@ -62,8 +62,8 @@ mavproxy: $(STAMP)/mavproxy
 
 # pyNastran, for `hil models export-bdf` (the Nastran SOL 145 deck) and tests/test_export_bdf.py.
 # Its newest wheel (1.4.1) declares numpy < 2, which the venv's numpy 2 does not meet, though
-# the BDF reader and writer work on it (plant_server/nastran/export.py puts back the one alias
-# it reads, numpy.in1d): installed without its dependencies, plus the three it imports
+# its BDF reader and writer run on it for the cards the export uses (export.py puts back the alias
+# they read, numpy.in1d): installed without its dependencies, plus the three it imports
 # (numpy, scipy and matplotlib are the venv's already); pinned in constraints.txt.
 NASTRAN_PACKAGES := pyNastran cpylog docopt-ng colorama
 $(STAMP)/nastran: $(STAMP)/venv constraints.txt
