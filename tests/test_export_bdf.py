@@ -50,6 +50,7 @@ def test_the_deck_reads_back_with_every_card(lco1: tuple[ex.WingDeck, Path, ex.W
                                              ) -> None:
     deck, path, _ = lco1
     m = ex.read_bdf(path)                      # xref=True: a dangling id raises
+    m.validate()                               # pyNastran's checks of every card's fields
     assert m.sol == 145
     n_el = deck.spec.n_elements
     types = [e.type for e in m.elements.values()]
