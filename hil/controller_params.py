@@ -111,6 +111,7 @@ TABLE: tuple[Param, ...] = (
     _real("GATE_MAX_ERROR", 0.0, OPEN, 1.0, SHUT, 0.1, when="switch-on"),
     _integer("GATE_MIN_SAMPLES", 4, 32, 16),
     _flag("GATE_REPICK", 0),
+    _flag("GATE_NEED_PICK", 1),
     _flag("GUARD_GROSS", 1),
     _real("GROSS_RATIO", 1.0, OPEN, 100.0, SHUT, 3.0),
     _integer("SOFT_START_N", 0, 80, 4),

@@ -82,6 +82,7 @@ class Params:
     gate_max_error: float = 0.10
     gate_min_samples: int = 16
     gate_repick: bool = False  # measured harmful: the C core's rac_params_default
+    gate_need_pick: bool = True  # with a table, a design block 5 did not pick fails the gate
     guard_gross: bool = True
     gross_ratio: float = 3.0
     soft_start_n: int = 4       # the first commands after a switch-on scaled from ...
@@ -194,7 +195,8 @@ class RacReference:
 
     def fault(self, active: bool) -> None:
         """Input fault: adaptation frozen, the last command faded to neutral (mode FAULT).
-        Cleared: the histories restart from the new data, block 8 re-armed."""
+        Cleared: the histories restart from the new data, block 8 re-armed (a latched log-off
+        stays LOGGED_OFF)."""
         if active and not self.fault_active:
             self.fault_active = True
             if self.mode in (MODE_IDENTIFYING, MODE_ACTIVE):
@@ -203,7 +205,9 @@ class RacReference:
         elif not active and self.fault_active:
             self.fault_active = False
             self._reset_histories()
-            self.mode = MODE_ARMED if self.engaged else MODE_OFF
+            # a latched log-off (divergence, refused design) stays latched: the C core's reasons
+            self.mode = MODE_OFF if not self.engaged else \
+                MODE_LOGGED_OFF if self.diverged else MODE_ARMED
 
     def _reset_histories(self) -> None:
         d = self.d
@@ -346,7 +350,8 @@ class RacReference:
             return
         if self.gate_scan == 0:
             self.gate_error = self._window_error(self.d)
-            if self.gate_error <= self.prm.gate_max_error:
+            unpicked = self.prm.gate_need_pick and bool(self.table) and self.selected < 0
+            if self.gate_error <= self.prm.gate_max_error and not unpicked:
                 self._gate_accept(self.d)
             elif self.prm.gate_repick and self.table:
                 self.gate_scan, self.gate_best, self.gate_best_error = 1, -1, self.gate_error

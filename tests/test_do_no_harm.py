@@ -30,6 +30,7 @@ CACHE = ROOT / "build" / "case-cache"
 NO_HARM_G = 0.05  # the campaign's do-no-harm tolerance (hil/campaign/runner.py)
 IDENTIFYING = CTRL_MODES.index("identifying")
 LOGGED_OFF = CTRL_MODES.index("logged_off")
+FAULT = CTRL_MODES.index("fault")
 
 DEFEAT_WINGS = {
     "lco_case2_reversed_surfaces": ("lco_case2", {"surface_effectiveness": {"ail": -1.0,
@@ -78,4 +79,8 @@ def test_the_closed_loop_never_makes_a_defeat_wing_worse(name: str, hil_run) -> 
     assert len(on) <= 1, f"{name}: switched on {len(on)} times"
     off = np.flatnonzero(mode == LOGGED_OFF)
     if len(off):
-        assert np.all(mode[off[0]:] == LOGGED_OFF), f"{name}: a log-off that did not latch"
+        # latched: logged off to the end, or in FAULT while the open-loop wing is beyond the
+        # sensors' range (the latch outlives the fault: rac_fault), never armed or acting
+        after = mode[off[0]:]
+        assert np.all((after == LOGGED_OFF) | (after == FAULT)), \
+            f"{name}: a log-off that did not latch"

@@ -526,6 +526,44 @@ def test_model_gate_repick_agrees() -> None:
     assert ref.d.name == vec.case and ctl.case_id == CASE_IDS[vec.case]
 
 
+def test_model_gate_needs_block5s_pick_and_both_refuse_alike() -> None:
+    """gate_need_pick (the default): with the design table and block 5's signature match off
+    (select_threshold 0: no match), even the wing's own design in hand, which predicts the
+    window, is refused. C and the reference refuse on the same sample, with the same gate
+    error, and neither commands anything; with gate_need_pick off both fly it alike."""
+    import dataclasses
+    import json
+
+    from rac.design import DESIGN_JSON
+    from rac.reference import ID_REFUSED, MODE_LOGGED_OFF
+
+    vec = load_vector(VECTORS["rac_lco_case1"])
+    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
+                            .read_text())["cases"])
+    for need_pick in (True, False):
+        prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_need_pick=need_pick)
+        start = load_design(vec.case)
+        ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
+        ctl.set_database()
+        ref.set_database([load_design(n) for n in names])
+        commanded = False
+        for k in range(len(vec)):
+            apply_events(ctl, vec.events.get(k, []))
+            apply_events(ref, vec.events.get(k, []))
+            u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+            assert ctl.mode == ref.mode and ctl.id_state == ref.id_state, f"sample {k}"
+            assert float(np.abs(u_c - u_r).max()) <= U_REL * _scale(vec.u) + U_ABS
+            commanded = commanded or bool(np.any(u_r))
+        assert ref.selected == -1
+        assert ctl.report["gate_refusals"] == ref.gate_refusals == int(need_pick)
+        assert abs(ctl.report["gate_error"] - ref.gate_error) <= 1e-9
+        assert ref.gate_error < 0.05  # its own design: it predicts the window
+        if need_pick:
+            assert not commanded and ref.mode == MODE_LOGGED_OFF and ref.id_state == ID_REFUSED
+        else:
+            assert commanded
+
+
 # --- the QR solve of eq 2.33 (prm.mpe_qr) --------------------------------------------------
 
 @pytest.mark.parametrize("name", ["rac_damage_case2", "rac_logoff"])

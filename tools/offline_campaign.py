@@ -3,7 +3,7 @@ run's own wing, to compare controller settings before a rig campaign (issue 19's
 
     .venv/bin/python tools/offline_campaign.py                          # the default settings
     .venv/bin/python tools/offline_campaign.py --set select_threshold=1e9 --set gross_ratio=1.5
-    .venv/bin/python tools/offline_campaign.py --candidate require_pick   # a guard under study
+    .venv/bin/python tools/offline_campaign.py --set gate_need_pick=0   # the default before it
     .venv/bin/python tools/offline_campaign.py --only damage_case3 --json out.json
 
 Each row of a campaign's runs.csv (docs/campaigns/dispersed_wings/ by default) is flown twice
@@ -15,18 +15,18 @@ noise seed. The plant is `plant_server.dynamics.PlantDynamics` without the rig (
 scenario events: lco_rbf's stick and FCS are not flown). The peaks are the rig's envelope
 (`hil.metrics.envelope`).
 
-How far it reproduces the rig: on the 207-run campaign of 2026-12-21 at the default settings
-it finds 3 of the rig's 4 runs worse than open loop with the same ratios to 0.05 (damage_case3
-draws 0 and 11, damage_case1 draw 14); the rig's fourth, lco_case1 draw 7 at 1.02x, is 1.00x
-here. About 2.5 minutes on two cores (two processes). It judges no budget the way `hil
-campaign` does: "suppressed" below is the envelope under 10 % of its peak within the budget
-after switch-on (DESIGN section 6: LCO 1.0 s, damage 2.0 s) and staying there, the bench's
-own measure (bench/bench_guards.py). A setting that looks better here is then flown on the
-rig (`hil campaign`), which is the measurement of record.
+How far it reproduces the rig: on the 207-run campaign of 2026-12-21, at that campaign's
+settings (`--set gate_need_pick=0`), it finds 3 of the rig's 4 runs worse than open loop,
+with the same ratios to 0.05 (damage_case3 draws 0 and 11, damage_case1 draw 14); the rig's
+fourth, lco_case1 draw 7 at 1.02x, is 1.00x here. About 2.5 minutes on two cores (two
+processes). It judges no budget the way `hil campaign` does: "suppressed" below is the
+envelope under 10 % of its peak within the budget after switch-on (DESIGN section 6: LCO
+1.0 s, damage 2.0 s) and staying there, the bench's own measure (bench/bench_guards.py). A
+setting that looks better here is then flown on the rig (`hil campaign`), which is the
+measurement of record.
 
-Candidates (`--candidate`) are guards under study, not in the controller:
-* require_pick: the model gate refuses a design block 5 did not pick for this wing (no match
-  by signature), instead of letting the table's first design act if it predicts the window.
+A guard under study goes into the reference (and the C core) as a parameter, default off,
+and is compared here with `--set`; that is how `gate_need_pick` was measured.
 """
 
 from __future__ import annotations
@@ -57,35 +57,23 @@ from rac.reference import MODE_IDENTIFYING, Params, RacReference  # noqa: E402
 BUDGET_S = {"lco": 1.0, "damage": 2.0}
 
 
-class RequirePick(RacReference):
-    """Candidate guard: no command from a design block 5 did not pick (see the docstring)."""
-
-    def gate_check(self) -> None:
-        if self.select_pending or len(self.win_phi) < self._gate_need():
-            return
-        if self.table and self.selected < 0 and self.gate_scan == 0:
-            self.gate_error = self._window_error(self.d)
-            self._gate_refuse()
-            return
-        super().gate_check()
-
-
-CANDIDATES: dict[str, type[RacReference]] = {"none": RacReference, "require_pick": RequirePick}
-
-
 def design_table() -> list[Any]:
     names = json.loads((ROOT / DESIGN_JSON).read_text())["cases"]
     return [load_design(n) for n in names]
 
 
-def fly(case_file: Path, scenario: str, prm: Params, ctrl_cls: type[RacReference],
-        seconds: float, seed: int, closed: bool) -> tuple[np.ndarray, RacReference, int | None]:
+def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float, seed: int,
+        closed: bool) -> tuple[np.ndarray, RacReference, int | None]:
+    """One flight; `model` is the design the scenario tells the controller, or "auto"."""
     plant = PlantDynamics(load_case_ref(str(case_file)), DT, rng=np.random.default_rng(seed))
     x0 = plant.critical_mode_state(case_start_m(scenario))
     plant.z[:len(x0)] = x0
-    table = design_table()
-    ctrl = ctrl_cls(table[0], dataclasses.replace(prm))
-    ctrl.set_database(table)
+    if model == "auto":
+        table = design_table()
+        ctrl = RacReference(table[0], dataclasses.replace(prm))
+        ctrl.set_database(table)
+    else:
+        ctrl = RacReference(load_design(model), dataclasses.replace(prm))
     ctrl.engage(closed)
     tip, on = [], None
     for k in range(round(seconds / DT)):
@@ -98,18 +86,22 @@ def fly(case_file: Path, scenario: str, prm: Params, ctrl_cls: type[RacReference
     return metrics.envelope(np.array(tip), DT), ctrl, on
 
 
-def fly_row(job: tuple[dict[str, str], dict[str, Any], str, Path]) -> tuple[str, Any]:
-    row, overrides, candidate, cache = job
+def fly_row(job: tuple[dict[str, str], dict[str, Any], Path]) -> tuple[str, Any]:
+    row, overrides, cache = job
     found = sorted(cache.glob(f"{row['case_key']}*.json"))
     if not row["case_key"] or not found:
         return row["run_id"], None
     scenario = row["scenario"]
-    seconds = load_scenario(SCENARIO_DIR / f"{scenario}.toml").scenario.duration_s
-    prm = dataclasses.replace(Params(), **overrides)
+    scn = load_scenario(SCENARIO_DIR / f"{scenario}.toml")
+    seconds = scn.scenario.duration_s
+    # the scenario's own parameters (e.g. lco_case1's impact-only switch-on), then --set's
+    own = {k.lower(): v for k, v in scn.controller.params.items()}
+    prm = dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
+                                           **overrides})
+    model = scn.controller.model or scn.scenario.case
     seed = int(row["seed"])
-    env_open, _, _ = fly(found[0], scenario, prm, RacReference, seconds, seed, closed=False)
-    env, ctrl, on = fly(found[0], scenario, prm, CANDIDATES[candidate], seconds, seed,
-                        closed=True)
+    env_open, _, _ = fly(found[0], scenario, model, prm, seconds, seed, closed=False)
+    env, ctrl, on = fly(found[0], scenario, model, prm, seconds, seed, closed=True)
     peak, sup = float(env.max()), None
     if on is not None:
         above = np.nonzero(env[on:] >= 0.1 * peak)[0]
@@ -154,7 +146,6 @@ def main() -> int:
     ap.add_argument("--cache", type=Path, default=ROOT / "build/case-cache")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a controller parameter (rac.reference.Params field)")
-    ap.add_argument("--candidate", choices=sorted(CANDIDATES), default="none")
     ap.add_argument("--only", default="", help="fly only the rows of this scenario")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--json", type=Path, help="write every run's figures here")
@@ -163,7 +154,7 @@ def main() -> int:
     with args.runs.open() as f:
         rows = [r for r in csv.DictReader(f) if not args.only or r["scenario"] == args.only]
     t0 = time.monotonic()
-    jobs = [(r, overrides, args.candidate, args.cache) for r in rows]
+    jobs = [(r, overrides, args.cache) for r in rows]
     with Pool(max(1, args.jobs)) as pool:
         res = dict(pool.map(fly_row, jobs, chunksize=4))
     flown = {k: v for k, v in res.items() if v}
@@ -171,7 +162,7 @@ def main() -> int:
                     if v["peak_ratio"] > 1.0 + 1e-9), reverse=True)
     print(f"{len(flown)} of {len(rows)} runs flown ({len(rows) - len(flown)} without their "
           f"wing in {args.cache}) in {time.monotonic() - t0:.0f} s; settings "
-          f"{overrides or 'default'}, candidate {args.candidate}")
+          f"{overrides or 'default'}")
     print(f"suppressed within budget: {sum(v['suppressed_in_budget'] for v in flown.values())}; "
           f"refused by the model gate: {sum(v['refused'] for v in flown.values())}; "
           f"logged off diverged: {sum(v['logged_off_diverged'] for v in flown.values())}")

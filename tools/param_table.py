@@ -62,6 +62,7 @@ MEANING = {
     "GATE_MIN_SAMPLES": "... over this many window columns (the whole window if shorter)",
     "GATE_REPICK": "... a design that fails is replaced by the table's best predictor of the "
                    "window, if that passes",
+    "GATE_NEED_PICK": "... with a database, a design block 5 did not pick for the wing fails",
     "GUARD_GROSS": "do no harm: log off (faded, latched) at once on a gross divergence, grace "
                    "included",
     "GROSS_RATIO": "... envelope above this times its level when the loop began acting",

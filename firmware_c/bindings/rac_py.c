@@ -74,6 +74,7 @@ static const pt_entry params[] = {
     SCALAR(gate_max_error),
     SCALAR(gate_min_samples),
     SCALAR(gate_repick),
+    SCALAR(gate_need_pick),
     SCALAR(guard_gross),
     SCALAR(gross_ratio),
     SCALAR(soft_start_n),

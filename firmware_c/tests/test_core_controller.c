@@ -946,6 +946,30 @@ static unsigned run_growing(const rac_design *ctl, const rac_params *prm, plant 
     return sent;
 }
 
+/* The table on (block 5 and the gate): the growing LCO from a small start, the controller
+   starting on `start`; returns the first sample (1-based) with a command, 0 if none within n. */
+static unsigned run_table(const rac_design *start, const rac_params *prm, plant *pl,
+                          unsigned n)
+{
+    CHECK(rac_init(&g_c, start, prm) == RAC_OK);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
+    plant_reset(pl, g_lco);
+    pl->Y[0] = 0.01;
+    pl->Y[1] = -0.005;
+    rac_engage(&g_c, true);
+    for (unsigned k = 0; k < n; ++k) {
+        rac_real yy[RAC_P_MAX];
+        rac_real uu[RAC_M];
+        plant_y(pl, yy);
+        CHECK(rac_step(&g_c, yy, uu) == RAC_OK);
+        if (max_abs(uu, RAC_M) > 0.0) {
+            return k + 1u;
+        }
+        plant_step(pl, uu);
+    }
+    return 0u;
+}
+
 static void test_model_gate(void)
 {
     rac_params prm;
@@ -1022,8 +1046,30 @@ static void test_model_gate(void)
     CHECK(k_on > 0u && k_act == k_on + (unsigned)rac_design_count);
     CHECK(g_c.rep.gate_repicks == 1u && g_c.rep.gate_refusals == 0u && g_c.design == g_lco);
     CHECK(g_c.rep.case_id == g_lco->case_id && g_c.rep.gate_error < (rac_real)1e-3);
-    prm.select_threshold = (rac_real)10;
     prm.gate_repick = false;
+
+    /* gate_need_pick (on by default): with the table and no signature match, even the wing's
+       own design, in hand and predicting the window, is refused, nothing commanded; off, it
+       flies. The wing-tip signature then picks (threshold open): it flies. */
+    CHECK(prm.gate_need_pick);
+    CHECK(run_table(g_lco, &prm, &pl, 3000u) == 0u);
+    CHECK(g_c.rep.selected == RAC_SELECT_NO_MATCH && g_c.rep.gate_refusals == 1u);
+    CHECK(g_c.rep.gate_error < (rac_real)1e-3 && g_c.rep.id_state == RAC_ID_REFUSED);
+    /* an input fault and its recovery keep the latch, and say so (the wing flies open loop
+       into sensor range: tests/test_do_no_harm.py's softer damage_case1); the pilot clears it */
+    rac_fault(&g_c, true);
+    CHECK(g_c.mode == RAC_MODE_FAULT);
+    rac_fault(&g_c, false);
+    CHECK(g_c.mode == RAC_MODE_LOGGED_OFF && g_c.rep.mode == RAC_MODE_LOGGED_OFF && g_c.diverged);
+    rac_engage(&g_c, true);
+    CHECK(g_c.mode == RAC_MODE_ARMED && !g_c.diverged);
+    prm.gate_need_pick = false;
+    CHECK(run_table(g_lco, &prm, &pl, 3000u) > 0u && g_c.rep.gate_refusals == 0u);
+    prm.gate_need_pick = true;
+    prm.select_threshold = (rac_real)1e30;
+    CHECK(run_table(g_lco, &prm, &pl, 3000u) > 0u && g_c.rep.gate_refusals == 0u);
+    CHECK(g_c.rep.selected >= 0 && g_c.rep.case_id == g_c.design->case_id);
+    prm.select_threshold = (rac_real)10;
 
     /* Off: the report's plain behaviour, no check. */
     prm.guard_model_gate = false;

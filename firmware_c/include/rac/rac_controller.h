@@ -89,6 +89,8 @@ typedef struct {
                                   command): gate_max_error, gate_min_samples */
     bool gate_repick;          /* ... and a design that fails it is replaced by the table's
                                   best predictor of the window, if that one passes */
+    bool gate_need_pick;       /* ... and with a table, a design block 5 did not pick for
+                                  this wing (no signature match) fails it */
     bool guard_gross;          /* gross divergence: gross_ratio */
 } rac_params;
 

@@ -86,6 +86,11 @@ void rac_params_default(rac_params *prm)
        137 wings worse than open loop (2 without it), although it suppressed 30 within budget
        (14 without): open-loop data say nothing of the control path (docs/controller_design.md) */
     prm->gate_repick = false;
+    /* Measured on the 207 dispersed wings (tools/offline_campaign.py): the table's first
+       design, flown on a wing block 5 matched to nothing, passed the gate on 33 and made 3
+       of them worse than open loop (up to 5.9x); refusing it makes none worse, at the price
+       of the damage wings it happened to suppress (docs/controller_design.md) */
+    prm->gate_need_pick = true;
     /* Half, then 5/8, 3/4, 7/8 of the law's first four commands: the switch-on kick is the
        law building a 4-7 degree pulse over its first 0.1 s, which the wing answers 0.2-0.3 s
        later with a +2 g swing (nominal lco_case1 1.13x, lco_case5 1.17x its open-loop peak);
@@ -323,10 +328,14 @@ void rac_fault(rac_controller *c, bool active)
                                                                                    : c->fade;
         c->mode = RAC_MODE_FAULT;
     } else if (!active && c->fault) {
-        /* Good data again: histories restart from the new data, switch-on logic rearmed. */
+        /* Good data again: histories restart from the new data, switch-on logic rearmed; a
+           log-off latched before (a divergence, a refused design) stays latched, and says so:
+           only the pilot clears it */
         c->fault = false;
         reset_histories(c);
-        c->mode = c->engaged ? RAC_MODE_ARMED : RAC_MODE_OFF;
+        c->mode = !c->engaged ? RAC_MODE_OFF
+                  : c->diverged ? RAC_MODE_LOGGED_OFF
+                                : RAC_MODE_ARMED;
     }
     c->rep.mode = c->mode;
 }
@@ -461,7 +470,9 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
  * (rac_set_database), a design that fails is not refused at once: the gate goes through the
  * table, one design per step (the wait grows by one step per design: 0.11 s for nine), and
  * flies the one that predicts the window best if it passes (block 5's signature match picks
- * damage_case1 for almost every dispersed wing, docs/campaigns.md). Open-loop data say
+ * damage_case1 for almost every dispersed wing, docs/campaigns.md). With prm.gate_need_pick
+ * and a table, a design block 5 did not pick (no match: the design in hand is the table's
+ * first or an earlier pick) fails the gate whatever its error. Open-loop data say
  * nothing of the control path: the gate catches a design of another wing, not a wrong CB.
  * Not after a hit on a quiet wing (a hole, a store leaving, a gust, with a window of the quiet
  * wing before it): the loop acts at once, as the report's does, and the gross and divergence
@@ -508,7 +519,12 @@ static void gate_check(rac_controller *c)
     }
     if (c->gate_scan == 0u) {
         c->rep.gate_error = rac_mpe_error_of(&c->mpe, &c->prm, c->design->theta0);
-        if (c->rep.gate_error <= c->prm.gate_max_error) {
+        /* prm.gate_need_pick: a design in hand that block 5 did not pick for this wing is no
+           design for it, however well it predicts the open loop (a re-pick may still find
+           one: the scan skips the design in hand) */
+        const bool unpicked = c->prm.gate_need_pick && c->n_sel > 0u &&
+                              c->rep.selected == RAC_SELECT_NO_MATCH;
+        if (c->rep.gate_error <= c->prm.gate_max_error && !unpicked) {
             gate_accept(c, c->design);
         } else if (c->prm.gate_repick && c->n_sel > 0u) {
             c->gate_scan = 1u; /* the table, one design per step from the next */

@@ -77,6 +77,7 @@ static const prm_entry table[] = {
     REAL("GATE_MAX_ERROR", gate_max_error, PRM_WHEN_SWITCH_ON, 0.0, OPEN, 1.0, SHUT),
     U16("GATE_MIN_SAMPLES", NULL, gate_min_samples, PRM_WHEN_SWITCH_ON, 4.0, (double)RAC_S_MAX),
     FLAG("GATE_REPICK", NULL, gate_repick, PRM_WHEN_SWITCH_ON),
+    FLAG("GATE_NEED_PICK", NULL, gate_need_pick, PRM_WHEN_SWITCH_ON),
     FLAG("GUARD_GROSS", NULL, guard_gross, PRM_WHEN_SWITCH_ON),
     REAL("GROSS_RATIO", gross_ratio, PRM_WHEN_NOW, 1.0, OPEN, 100.0, SHUT),
     U16("SOFT_START_N", NULL, soft_start_n, PRM_WHEN_SWITCH_ON, 0.0, 80.0),
