@@ -27,7 +27,7 @@ NPROC := $(shell nproc 2>/dev/null || echo 2)
 T0 := $(shell date +%s)
 step = @printf '== [%4ss] %s\n' "$$(( $$(date +%s) - $(T0) ))" "$(1)"
 
-.PHONY: all setup setup-demo deps deps-test venv venv-demo mavproxy build build-controller \
+.PHONY: all setup setup-demo deps deps-test venv venv-demo mavproxy nastran build build-controller \
         mpl-cache generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov test-fuzz
 
@@ -94,6 +94,18 @@ $(STAMP)/mavproxy: $(VENV_TEST_STAMP) constraints.txt
 	@touch $@
 
 mavproxy: $(STAMP)/mavproxy
+
+# pyNastran, for `hil models export-bdf` (the Nastran SOL 145 deck) and tests/test_export_bdf.py.
+# Its newest wheel (1.4.1) declares numpy < 2, which the venv's numpy 2 does not meet, though
+# its BDF reader and writer run on it for the cards the export uses (export.py puts back the alias
+# they read, numpy.in1d): installed without its dependencies, plus the three it imports
+# (numpy, scipy and matplotlib are the venv's already); pinned in constraints.txt.
+NASTRAN_PACKAGES := pyNastran cpylog docopt-ng colorama
+$(STAMP)/nastran: $(VENV_TEST_STAMP) constraints.txt
+	$(PY) -m pip install -q --no-deps -c constraints.txt $(NASTRAN_PACKAGES)
+	@touch $@
+
+nastran: $(STAMP)/nastran
 
 setup: deps venv
 setup-demo: deps venv-demo
@@ -171,7 +183,7 @@ test-c: build
 # Two workers (pytest-xdist), a test file per worker (module fixtures built once): the lockstep
 # scenario runs judge plant time, never wall time, so they do not care who shares the cores.
 PYTEST_WORKERS ?= 2
-test-py: build deps-test mavproxy
+test-py: build deps-test mavproxy nastran
 	$(VENV)/bin/ruff check ase_wire plant_server rac hil tests tools bench
 	$(VENV)/bin/pytest -q -m "not vm" -n $(PYTEST_WORKERS) --dist loadfile
 

@@ -72,7 +72,7 @@ def test_make_demo_installs_the_demo_set_only() -> None:
     out = dry_run("demo")
     assert "venv_install.sh demo" in out
     assert "venv_install.sh test" not in out and ".[test]" not in out and ".[dev]" not in out
-    assert "MAVProxy" not in out
+    assert "MAVProxy" not in out and "pyNastran" not in out
     # only the controller is built, and no test-only Debian package is asked for
     assert "--target ase_rac" in out
     for pkg in ("clang", "cppcheck", "gcc-multilib", "gcc-arm-none-eabi", "qemu-system-arm",
