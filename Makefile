@@ -60,8 +60,8 @@ deps-test: deps
 # Each stamp is named by a hash of pyproject.toml and constraints.txt, so editing either
 # installs again and nothing else does; the test set holds the demo set, so after `make test`
 # a `make demo` installs nothing. A stamp without its .venv (deleted) installs again.
-# pip talks (tools/venv_install.sh: a line per package collected or downloaded; its full
-# output in build/pip-*.log).
+# pip talks (tools/venv_install.sh: a line per wheel it downloads, a line whenever it has been
+# silent 10 s; its full output in build/pip-*.log).
 DEPS_KEY := $(shell cat pyproject.toml constraints.txt 2>/dev/null | sha256sum | cut -c1-12)
 VENV_DEMO_STAMP := $(STAMP)/venv-demo-$(DEPS_KEY)
 VENV_TEST_STAMP := $(STAMP)/venv-test-$(DEPS_KEY)
@@ -123,8 +123,9 @@ build-controller: deps
 	@cmake --build $(BUILD) --target ase_rac -j$(NPROC) -- --no-print-directory
 
 # The VM lane's matplotlib font cache (hil/vmlane.py: MPLCONFIGDIR=build/vm-mplconfig, the
-# guest sees the host's fonts), built on the host in a second instead of 25 s under TCG; and
-# the rig's own modules byte-compiled on the host, not in the guest. Nothing else changes.
+# guest sees the host's fonts) and the rig's own modules byte-compiled, both on the host (2 s)
+# instead of in the guest under TCG (they took its start-up about 2 minutes: README). Nothing
+# else changes: the guest still imports, flies and writes everything itself.
 mpl-cache: venv-demo
 	$(call step,caches for the VM: matplotlib's font list and the rig's byte code)
 	@mkdir -p build/vm-mplconfig
