@@ -87,9 +87,9 @@ void rac_params_default(rac_params *prm)
        (14 without): open-loop data say nothing of the control path (docs/controller_design.md) */
     prm->gate_repick = false;
     /* Measured on the 207 dispersed wings (tools/offline_campaign.py): the table's first
-       design, flown on a wing block 5 matched to nothing, passed the gate on 33 and made 3
-       of them worse than open loop (up to 5.9x); refusing it makes none worse, at the price
-       of the damage wings it happened to suppress (docs/controller_design.md) */
+       design, flown on a wing block 5 matched to nothing, passed the gate on about 30 and
+       made 3 of them worse than open loop (up to 5.9x); refusing it makes none worse, at the
+       price of the 27 damage wings it happened to suppress (docs/controller_design.md) */
     prm->gate_need_pick = true;
     /* Half, then 5/8, 3/4, 7/8 of the law's first four commands: the switch-on kick is the
        law building a 4-7 degree pulse over its first 0.1 s, which the wing answers 0.2-0.3 s
