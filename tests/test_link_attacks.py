@@ -136,9 +136,13 @@ def test_the_realtime_lane_rides_out_a_stalled_controller(tmp_path: Path,
     for key in ("deadline_misses", "ticks_skipped", "stale", "sensor_timeouts", "counter_errors"):
         assert isinstance(ctrl[key], int) and ctrl[key] >= 0, (key, ctrl)
     assert ctrl["wake_err_us_p50"] <= ctrl["wake_err_us_p99"] <= ctrl["wake_err_us_max"], ctrl
-    # the stalled controller's own clock saw the stall: its longest wake-up is the stall
-    # (it cannot wake while stopped), past the 4.096 ms where the histogram saturated before
-    assert ctrl["wake_err_us_max"] >= 0.5 * stall_s * 1e6, ctrl
+    # the stalled controller's own clock saw the stall. Stopped while asleep, its longest
+    # wake-up is the stall (past the 4.096 ms where the histogram saturated before); stopped
+    # while awake (waiting for a sample, most of a period), that step ends late, a missed
+    # deadline, and its next tick is re-based past the stall's ticks, skipped (rt_loop.c):
+    # CI saw that once, a 2 s stall with a 2.2 ms longest wake-up
+    skipped = ctrl["deadline_misses"] >= 1 and ctrl["ticks_skipped"] >= 0.5 * stall_s / 0.0125
+    assert ctrl["wake_err_us_max"] >= 0.5 * stall_s * 1e6 or skipped, ctrl
     timing = (out / "timing.csv").read_text().splitlines()
     head = timing[0].split(",")
     late = [float(r.split(",")[head.index("link.wake_err_us")]) for r in timing[1:]]
