@@ -34,6 +34,7 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
+import functools
 import json
 import sys
 import time
@@ -57,9 +58,11 @@ from rac.reference import MODE_IDENTIFYING, Params, RacReference  # noqa: E402
 BUDGET_S = {"lco": 1.0, "damage": 2.0}
 
 
-def design_table() -> list[Any]:
+@functools.cache
+def design_table() -> tuple[Any, ...]:
+    """The committed design table, read once per process (every closed-loop flight uses it)."""
     names = json.loads((ROOT / DESIGN_JSON).read_text())["cases"]
-    return [load_design(n) for n in names]
+    return tuple(load_design(n) for n in names)
 
 
 def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float, seed: int,
@@ -71,7 +74,7 @@ def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float,
     if model == "auto":
         table = design_table()
         ctrl = RacReference(table[0], dataclasses.replace(prm))
-        ctrl.set_database(table)
+        ctrl.set_database(list(table))
     else:
         ctrl = RacReference(load_design(model), dataclasses.replace(prm))
     ctrl.engage(closed)

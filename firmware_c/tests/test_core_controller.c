@@ -947,10 +947,12 @@ static unsigned run_growing(const rac_design *ctl, const rac_params *prm, plant 
 }
 
 /* The table on (block 5 and the gate): the growing LCO from a small start, the controller
-   starting on `start`; returns the first sample (1-based) with a command, 0 if none within n. */
+   starting on `start`; returns the first sample (1-based) with a command, 0 if none within n,
+   and (k_on, if not NULL) the switch-on sample (1-based, 0 if none). */
 static unsigned run_table(const rac_design *start, const rac_params *prm, plant *pl,
-                          unsigned n)
+                          unsigned n, unsigned *k_on)
 {
+    unsigned on = 0;
     CHECK(rac_init(&g_c, start, prm) == RAC_OK);
     CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
     plant_reset(pl, g_lco);
@@ -962,6 +964,10 @@ static unsigned run_table(const rac_design *start, const rac_params *prm, plant 
         rac_real uu[RAC_M];
         plant_y(pl, yy);
         CHECK(rac_step(&g_c, yy, uu) == RAC_OK);
+        on = (on == 0u && g_c.rep.switch_on_sample > 0u) ? k + 1u : on;
+        if (k_on != NULL) {
+            *k_on = on;
+        }
         if (max_abs(uu, RAC_M) > 0.0) {
             return k + 1u;
         }
@@ -1026,23 +1032,8 @@ static void test_model_gate(void)
        command while it looks, then lco_case1's commands. */
     prm.select_threshold = (rac_real)0;
     prm.gate_repick = true;
-    CHECK(rac_init(&g_c, other, &prm) == RAC_OK);
-    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
-    plant_reset(&pl, g_lco);
-    pl.Y[0] = 0.01;
-    pl.Y[1] = -0.005;
-    rac_engage(&g_c, true);
     unsigned k_on = 0;
-    unsigned k_act = 0;
-    for (unsigned k = 0; k < 3000u && k_act == 0u; ++k) {
-        rac_real yy[RAC_P_MAX];
-        rac_real uu[RAC_M];
-        plant_y(&pl, yy);
-        CHECK(rac_step(&g_c, yy, uu) == RAC_OK);
-        k_on = (k_on == 0u && g_c.rep.switch_on_sample > 0u) ? k + 1u : k_on;
-        k_act = (max_abs(uu, RAC_M) > 0.0) ? k + 1u : 0u;
-        plant_step(&pl, uu);
-    }
+    const unsigned k_act = run_table(other, &prm, &pl, 3000u, &k_on);
     CHECK(k_on > 0u && k_act == k_on + (unsigned)rac_design_count);
     CHECK(g_c.rep.gate_repicks == 1u && g_c.rep.gate_refusals == 0u && g_c.design == g_lco);
     CHECK(g_c.rep.case_id == g_lco->case_id && g_c.rep.gate_error < (rac_real)1e-3);
@@ -1052,7 +1043,7 @@ static void test_model_gate(void)
        own design, in hand and predicting the window, is refused, nothing commanded; off, it
        flies. The wing-tip signature then picks (threshold open): it flies. */
     CHECK(prm.gate_need_pick);
-    CHECK(run_table(g_lco, &prm, &pl, 3000u) == 0u);
+    CHECK(run_table(g_lco, &prm, &pl, 3000u, NULL) == 0u);
     CHECK(g_c.rep.selected == RAC_SELECT_NO_MATCH && g_c.rep.gate_refusals == 1u);
     CHECK(g_c.rep.gate_error < (rac_real)1e-3 && g_c.rep.id_state == RAC_ID_REFUSED);
     /* an input fault and its recovery keep the latch, and say so (the wing flies open loop
@@ -1064,10 +1055,10 @@ static void test_model_gate(void)
     rac_engage(&g_c, true);
     CHECK(g_c.mode == RAC_MODE_ARMED && !g_c.diverged);
     prm.gate_need_pick = false;
-    CHECK(run_table(g_lco, &prm, &pl, 3000u) > 0u && g_c.rep.gate_refusals == 0u);
+    CHECK(run_table(g_lco, &prm, &pl, 3000u, NULL) > 0u && g_c.rep.gate_refusals == 0u);
     prm.gate_need_pick = true;
     prm.select_threshold = (rac_real)1e30;
-    CHECK(run_table(g_lco, &prm, &pl, 3000u) > 0u && g_c.rep.gate_refusals == 0u);
+    CHECK(run_table(g_lco, &prm, &pl, 3000u, NULL) > 0u && g_c.rep.gate_refusals == 0u);
     CHECK(g_c.rep.selected >= 0 && g_c.rep.case_id == g_c.design->case_id);
     prm.select_threshold = (rac_real)10;
 
