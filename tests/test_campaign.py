@@ -160,6 +160,21 @@ def _ray(*args: str) -> subprocess.CompletedProcess[str]:
                           timeout=180, check=False)
 
 
+def test_the_embedded_ray_is_our_own_when_another_ray_is_advertised() -> None:
+    # A stale /tmp/ray/ray_current_cluster (a run killed before `ray stop`) or RAY_ADDRESS made
+    # ray.init(address=None) join that cluster and refuse num_cpus: CI lost 4 tests to it.
+    # RAY_ADDRESS is the advertisement a test can set without touching the machine's /tmp.
+    code = ("from hil.campaign import driver\n"
+            "r = driver.start(None, 1, None)\n"
+            "print('cpus', r.cluster_resources().get('CPU'))\n"
+            "driver.stop(r)\n")
+    env = {**os.environ, "RAY_ADDRESS": "127.0.0.9:1", "RAY_USAGE_STATS_ENABLED": "0"}
+    r = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-c", code], cwd=ROOT, env=env,
+                       capture_output=True, text=True, timeout=180, check=False)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "cpus 1.0" in r.stdout, r.stdout + r.stderr
+
+
 def test_a_two_node_ray_cluster_on_loopback_flies_the_smoke_campaign(
         smoke: CampaignResult, tmp_path: Path, hil_campaign, cache: Path) -> None:  # type: ignore[no-untyped-def]
     with PortLease(1) as lease:

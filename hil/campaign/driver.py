@@ -1,6 +1,7 @@
 """Run a campaign's runs on Ray: an embedded local Ray, or an existing cluster.
 
-* No address: `ray.init` starts a local Ray on this machine's cores (nothing to start by
+* No address: `ray.init(address="local")` starts our own Ray on this machine's cores (never
+  one RAY_ADDRESS or a running `ray start` advertises; nothing to start by
   hand) and stops it at the end. Its node address is NODE_IP (127.0.0.2, a loopback address:
   Ray replaces 127.0.0.1 and localhost by the host's routable address, see
   ray._private.services.resolve_ip_for_localhost, and the rig keeps its traffic on loopback).
@@ -58,7 +59,10 @@ def start(address: str | None, workers: int | None, node_ip: str | None) -> Any:
                               "configure_logging": False, "ignore_reinit_error": True}
     try:
         if address is None:
-            ray.init(num_cpus=workers or os.cpu_count() or 1,
+            # "local", not None: with None, ray.init joins any Ray it finds running on this
+            # machine (RAY_ADDRESS, /tmp/ray/ray_current_cluster, a live gcs_server) and then
+            # refuses num_cpus; CI saw exactly that. The embedded Ray is always our own.
+            ray.init(address="local", num_cpus=workers or os.cpu_count() or 1,
                      _node_ip_address=node_ip or NODE_IP,
                      object_store_memory=OBJECT_STORE_BYTES, **kwargs)
         else:
