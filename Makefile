@@ -28,7 +28,7 @@ T0 := $(shell date +%s)
 step = @printf '== [%4ss] %s\n' "$$(( $$(date +%s) - $(T0) ))" "$(1)"
 
 .PHONY: all setup setup-demo deps deps-test venv venv-demo mavproxy nastran build build-controller \
-        mpl-cache generate check-generated check-models test test-c test-py test-vm demo clean \
+        mpl-cache plant-kernel generate check-generated check-models test test-c test-py test-vm demo clean \
         test-c-quality lint-c test-c-clang test-c-asan test-c-32 test-c-cov test-fuzz
 
 all: build
@@ -110,14 +110,26 @@ nastran: $(STAMP)/nastran
 setup: deps venv
 setup-demo: deps venv-demo
 
+# The plant's sub-step loop in C (plant_server/plant_kernel.py: used only where it matches
+# numpy's loop bit for bit; without it the plant runs numpy's, slower). The firmware's warnings.
+PLANT_KERNEL := build/plant_kernel/libase_plant_step.so
+PLANT_KERNEL_CFLAGS := -std=c11 -O2 -g -fPIC -shared -ffp-contract=off -Wall -Wextra -Werror \
+    -pedantic -Wconversion -Wdouble-promotion -Wshadow -Wvla -Wmissing-prototypes \
+    -Wstrict-prototypes
+$(PLANT_KERNEL): plant_server/kernel/plant_step.c
+	$(call step,C build: the plant's sub-step loop ($@))
+	@mkdir -p $(@D)
+	@gcc $(PLANT_KERNEL_CFLAGS) -o $@ $< -lm
+plant-kernel: $(PLANT_KERNEL)
+
 # Every C target (the test lanes'), or only the controller the demo flies (ase_rac).
 CMAKE_CONFIGURE := cmake -S firmware_c -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-build: setup
+build: setup $(PLANT_KERNEL)
 	$(call step,C build: every target ($(BUILD)))
 	$(CMAKE_CONFIGURE)
 	cmake --build $(BUILD) -j$(NPROC)
 
-build-controller: deps
+build-controller: deps $(PLANT_KERNEL)
 	$(call step,C build: the controller ase_rac ($(BUILD)))
 	@$(CMAKE_CONFIGURE)
 	@cmake --build $(BUILD) --target ase_rac -j$(NPROC) -- --no-print-directory

@@ -11,7 +11,6 @@ import hashlib
 import hmac
 import json
 import logging
-import queue
 import threading
 import time
 from collections.abc import Callable
@@ -75,18 +74,24 @@ class RecorderStats:
         return asdict(self)
 
 
-_STOP = object()
 _RAW_KEEP = 4096
+# Messages Zenoh holds for the writer before it pushes back on the publisher: 16 s of
+# samples at 1 kHz (a lockstep run's pace), about 16 MB, for a disk that stalls a moment.
+_QUEUE_CAPACITY = 16384
 
 
 class TelemetryRecorder:
     """Records every telemetry message of one run into an MCAP file.
 
-    Thread model: the Zenoh subscriber callback (a Zenoh thread) only stamps the
-    receive wall time and enqueues ``(recv_ns, key, bytes)`` on an unbounded queue, so
-    it never blocks the network.  One writer thread owns the MCAP writer: it validates,
-    writes, updates counters (under ``_lock`` so :meth:`stats` can read them from any
-    thread) and flushes the file whenever the queue runs dry.  The first MCAP write
+    Thread model: Zenoh queues each message in a FIFO channel of its own (Rust, no Python
+    and no GIL on the receiving side: a Python callback there had to take the GIL from the
+    writer thread, which stalled the network for up to the interpreter's switch interval and,
+    through TCP and the publisher's BLOCK congestion control, the plant's loop with it: 0.2 ms
+    of a lockstep sample's 0.6 ms).  The channel holds _QUEUE_CAPACITY messages; beyond that
+    it blocks, and so does the publisher, so nothing is dropped.  One writer thread takes the
+    messages, stamps the receive wall time, owns the MCAP writer: it validates, writes,
+    updates counters (under ``_lock`` so :meth:`stats` can read them from any thread) and
+    flushes the file whenever the channel runs dry.  The first MCAP write
     error stops writing (counting goes on) so what was written stays a valid prefix;
     :meth:`close` always finishes the file.
 
@@ -95,7 +100,8 @@ class TelemetryRecorder:
 
     Channels ``/sample``, ``/event``, ``/end`` (and ``/invalid`` for malformed input),
     JSON message encoding with a jsonschema schema each; ``log_time`` = plant time
-    ``t`` in ns, ``publish_time`` = receive wall time in ns, ``sequence`` = ``k``.
+    ``t`` in ns, ``publish_time`` = receive wall time in ns (when the writer took the
+    message from the channel), ``sequence`` = ``k``.
     """
 
     def __init__(
@@ -117,7 +123,6 @@ class TelemetryRecorder:
         self.path = Path(mcap_path)
         self._first_k = first_k
         self._lock = threading.Lock()
-        self._queue: queue.SimpleQueue[Any] = queue.SimpleQueue()
         self._end_event = threading.Event()
         self._end: dict[str, Any] | None = None
         self._seen: dict[int, bytes] = {}    # k -> digest of its first copy
@@ -147,40 +152,44 @@ class TelemetryRecorder:
                 topic, "json", sid, {"run_id": run_id}
             )
         self._writer.add_metadata("ase_hil.run", {"run_id": run_id, "listen": self.endpoint})
-        self._thread = threading.Thread(
-            target=self._run_writer, name=f"mcap-writer-{run_id}", daemon=True
-        )
-        self._thread.start()
+        self._thread: threading.Thread | None = None
         try:
             self._session = zenoh.open(zenoh_config([self.endpoint], None, mode=mode))
             self._subscriber = self._session.declare_subscriber(
-                run_selector(run_id), self._on_sample
+                run_selector(run_id), zenoh.handlers.FifoChannel(_QUEUE_CAPACITY)
             )
         except Exception as exc:
             self.close()
             raise TelemetryError(
                 f"telemetry recorder cannot listen on {self.endpoint}: {exc}"
             ) from exc
+        # the writer waits on the handler, not on the subscriber: close() undeclares the
+        # subscriber while the writer is blocked in recv() (the same object would be borrowed)
+        self._thread = threading.Thread(
+            target=self._run_writer, args=(self._subscriber.handler,),
+            name=f"mcap-writer-{run_id}", daemon=True
+        )
+        self._thread.start()
 
-    # Zenoh thread: never blocks, never raises.
-    def _on_sample(self, sample: zenoh.Sample) -> None:
-        att = sample.attachment
-        self._queue.put((time.time_ns(), str(sample.key_expr), sample.payload.to_bytes(),
-                         None if att is None else att.to_bytes()))
-
-    def _run_writer(self) -> None:
+    def _run_writer(self, channel: Any) -> None:
+        """Until the channel is closed (close() undeclares the subscriber) and drained."""
         while True:
-            item = self._queue.get()
-            if item is _STOP:
-                return
-            try:
-                self._handle(*item)
-            except Exception as exc:  # a bug here must not stop the recording
-                log.exception("telemetry recorder: message on %s not handled", item[1])
-                with self._lock:
-                    self._write_errors.append(f"handling {item[1]}: {type(exc).__name__}: {exc}")
-            if self._queue.empty():
+            sample = channel.try_recv()
+            if sample is None:
                 self._flush()
+                try:
+                    sample = channel.recv()          # blocks without the GIL
+                except zenoh.ZError:                 # closed, and everything in it taken
+                    return
+            key = str(sample.key_expr)
+            try:
+                att = sample.attachment
+                self._handle(time.time_ns(), key, sample.payload.to_bytes(),
+                             None if att is None else att.to_bytes())
+            except Exception as exc:  # a bug here must not stop the recording
+                log.exception("telemetry recorder: message on %s not handled", key)
+                with self._lock:
+                    self._write_errors.append(f"handling {key}: {type(exc).__name__}: {exc}")
 
     def _flush(self) -> None:
         try:
@@ -314,16 +323,12 @@ class TelemetryRecorder:
                 log.warning(
                     "telemetry recorder %s: %s failed: %s", self.endpoint, step.__name__, exc
                 )
-        self._queue.put(_STOP)
-        self._thread.join(timeout=30.0)
-        hung = self._thread.is_alive()
+        hung = False
+        if self._thread is not None:  # it ends once it has taken what the channel held
+            self._thread.join(timeout=30.0)
+            hung = self._thread.is_alive()
         if hung:  # writer stuck (e.g. a hung disk): leave what it wrote alone
             self._fail("writer thread did not stop within 30 s; MCAP summary not written")
-        else:
-            while not self._queue.empty():  # stragglers queued after the stop marker
-                item = self._queue.get()
-                if item is not _STOP:
-                    self._handle(*item)
         try:
             if not hung:  # also after a write error: finish() flushes the chunk in memory
                 stats = {k: json.dumps(v) for k, v in self.stats().as_dict().items()}

@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import expm, solve_discrete_lyapunov
 
+from plant_server import plant_kernel
 from plant_server.aeroelastic.statespace import least_stable
 from plant_server.case import FRICTION_ZETA_MAX, AseCase
 
@@ -131,6 +132,50 @@ class PlantDynamics:
         self._sensor_noise = np.array([s.noise_std for s in case.sensors])
         self._sensor_bias = np.array([s.bias for s in case.sensors])
         self._sensor_q = np.array([s.quantum for s in case.sensors])
+        self._rate_lo = -self._rate_lim
+        self._pos_slice = slice(self._n, self._n + m)
+        self._rate_slice = slice(self._n + m, self._n + 2 * m)
+        # friction_force's constants per law: (mode, index of its velocity in z, k, the cap on
+        # c, b), each as the law's expression evaluates it left to right, so that k v v is
+        # the very product ((8/3) zeta_ref / (omega a_ref^2)) v v always was (bit for bit)
+        self._friction = [
+            (fr.mode, nm + fr.mode,
+             (8.0 / 3.0) * fr.zeta_ref / (fr.omega_rad_s * fr.a_ref * fr.a_ref),
+             2.0 * FRICTION_ZETA_MAX * fr.omega_rad_s, float(self._gam_f[nm + fr.mode, fr.mode]))
+            for fr in case.friction]
+        self._kernel = self._checked_kernel()
+
+    def _checked_kernel(self) -> plant_kernel.Kernel | None:
+        """The C loop for this case's matrices if it reproduces the numpy loop bit for bit
+        (plant_server/plant_kernel.py); None: the numpy loop."""
+        if plant_kernel.status() != "c":
+            return None
+        kern = plant_kernel.Kernel(self._phi, self._gam_f, self._n, self._m, self._pos_lim,
+                                   self._rate_lim, self._friction)
+        rng = np.random.default_rng(20)
+        nz = self._phi.shape[0]
+        scale = np.concatenate([np.full(self._n, 0.05), 1.5 * self._pos_lim,
+                                1.5 * self._rate_lim])
+        for trial in range(4):      # inside and beyond the limits, one surface held
+            z0 = rng.standard_normal(nz) * scale
+            gu = self._gam_u @ (rng.standard_normal(self._m) * 2.0 * self._pos_lim)
+            stuck = {trial % self._m: 0.01} if trial % 2 else {}
+            for limits in (True, False):
+                zn = z0.copy()
+                saved, self._stuck = self._stuck, stuck
+                try:
+                    zn = self._substeps_numpy(zn, gu, limits)
+                finally:
+                    self._stuck = saved
+                zc = z0.copy()
+                kern.set_stuck(stuck)
+                kern.step(zc, gu, self.n_sub, limits)
+                if zc.tobytes() != zn.tobytes():
+                    plant_kernel.refuse(f"case {self.case.name}: the C loop differs from numpy "
+                                        f"by {float(np.max(np.abs(zc - zn))):.3g}")
+                    return None
+        kern.set_stuck(self._stuck)
+        return kern
 
     def set_case(self, case: AseCase) -> None:
         """Switch the model (e.g. damage) keeping the physical state continuous."""
@@ -178,14 +223,11 @@ class PlantDynamics:
         would overshoot and blow up once b c > 2 (a large transient); the implicit one can
         only slow the mode down, for any amplitude.
         """
-        nm = self.case.n_modes
-        f = np.zeros(nm)
-        for fr in self.case.friction:
-            v = z[nm + fr.mode]
-            c = min((8.0 / 3.0) * fr.zeta_ref / (fr.omega_rad_s * fr.a_ref * fr.a_ref) * v * v,
-                    2.0 * FRICTION_ZETA_MAX * fr.omega_rad_s)
-            b = self._gam_f[nm + fr.mode, fr.mode]
-            f[fr.mode] -= c * v / (1.0 + b * c)
+        f = np.zeros(self.case.n_modes)
+        for mode, vi, k, cap, b in self._friction:
+            v = float(z[vi])
+            c = min(k * v * v, cap)
+            f[mode] -= c * v / (1.0 + b * c)
         return f
 
     def set_stuck(self, surface: int, pos_deg: float | None) -> None:
@@ -198,6 +240,8 @@ class PlantDynamics:
             self._stuck[surface] = float(pos_deg) * DEG
             self.z[self._n + surface] = self._stuck[surface]
             self.z[self._n + self._m + surface] = 0.0
+        if self._kernel is not None:
+            self._kernel.set_stuck(self._stuck)
 
     @property
     def stuck(self) -> dict[int, float]:
@@ -218,30 +262,49 @@ class PlantDynamics:
 
     def step(self, u_cmd_deg: Array, limits: bool = True, gust_mps: float = 0.0) -> None:
         """Advance one sample period with the surface commands (and the gust) held."""
-        u = np.clip(np.asarray(u_cmd_deg, dtype=float) * DEG, -self._pos_lim, self._pos_lim) \
-            if limits else np.asarray(u_cmd_deg, dtype=float) * DEG
+        # The sub-step loop is the plant's cost in a lockstep run (16 sub-steps a sample):
+        # in C where plant_kernel checked it bit for bit against numpy, else numpy's ufuncs
+        # and ndarray methods called directly (no np.clip/np.any wrappers), the same
+        # arithmetic in the same order (clip = min(max(x, lo), hi)) as before either way.
+        u = np.asarray(u_cmd_deg, dtype=float) * DEG
+        if limits:
+            u = np.minimum(np.maximum(u, -self._pos_lim), self._pos_lim)
         gu = self._gam_u @ u
         self._gust_held = float(gust_mps) if self.gust_supported else 0.0
         if self._gust_held:
             gu = gu + self._gam_g * self._gust_held
+        if self._kernel is not None:
+            z = np.array(self.z, dtype=np.float64)      # a new array each step, as numpy's
+            self._kernel.step(z, gu, self.n_sub, limits)
+            self.z = z
+        else:
+            self.z = self._substeps_numpy(self.z, gu, limits)
+
+    def _substeps_numpy(self, z: Array, gu: Array, limits: bool) -> Array:
+        """The sub-step loop in numpy: the reference the C loop is checked against."""
+        phi, gam_f = self._phi, self._gam_f
+        friction = self._friction
+        pos_s, rate_s = self._pos_slice, self._rate_slice
+        pos_lim, rate_lo, rate_hi = self._pos_lim, self._rate_lo, self._rate_lim
+        stuck = self._stuck
         n, m = self._n, self._m
-        z = self.z
         for _ in range(self.n_sub):
-            z = self._phi @ z + gu
-            if self.case.friction:
-                z = z + self._gam_f @ self.friction_force(z)
+            z = phi @ z + gu
+            if friction:
+                z = z + gam_f @ self.friction_force(z)
             if limits:
-                rate = z[n + m:]
-                np.clip(rate, -self._rate_lim, self._rate_lim, out=rate)
-                pos = z[n:n + m]
-                hit = np.abs(pos) > self._pos_lim
-                if np.any(hit):
-                    pos[hit] = np.sign(pos[hit]) * self._pos_lim[hit]
+                rate = z[rate_s]
+                np.maximum(rate, rate_lo, out=rate)
+                np.minimum(rate, rate_hi, out=rate)
+                pos = z[pos_s]
+                hit = np.abs(pos) > pos_lim
+                if hit.any():
+                    pos[hit] = np.sign(pos[hit]) * pos_lim[hit]
                     rate[hit] = 0.0
-            for i, p in self._stuck.items():
+            for i, p in stuck.items():
                 z[n + i] = p
                 z[n + m + i] = 0.0
-        self.z = z
+        return z
 
     def outputs_true(self) -> Array:
         y = self.lin.c @ self.z

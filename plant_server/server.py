@@ -66,6 +66,7 @@ from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
 from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
 from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryError, TelemetryPublisher
+from plant_server import plant_kernel
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
 
@@ -619,6 +620,8 @@ class PlantServer:
                 "status_waits_missed": self.gcs.status_waits_missed,
                 "foreign_datagrams": self.gcs.ep.foreign, **self.gcs.counters},
             "lost_at_k": lost_at,
+            # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
+            "plant_loop": plant_kernel.status(),
         })
         return rc
 

@@ -1,0 +1,145 @@
+"""The plant's sub-step loop in C (plant_server/kernel/plant_step.c), bit for bit numpy's.
+
+PlantDynamics.step is 16 sub-steps of a 15-state system a sample; in numpy that is about 160
+calls of a microsecond each, most of a lockstep sample's plant time (issue 20). The C loop
+does the same arithmetic in the same order and calls, for its two matrix-vector products,
+the very cblas_dgemv numpy's matmul calls (the OpenBLAS numpy ships), so a seeded run's time
+series does not change by a bit. It is an accelerator, never a second model:
+
+* it is used only if its shared library was built (`make build`, `make build-controller`:
+  build/plant_kernel/libase_plant_step.so) and numpy's OpenBLAS is found;
+* `Kernel.check` steps the case's own matrices both ways from a few states (limits, friction
+  and a stuck surface included) and the kernel is refused, for the whole process, if one bit
+  differs (a numpy built on another BLAS, another CPU's kernel choice): PlantDynamics then
+  runs its numpy loop, which stays the reference;
+* ASE_HIL_PLANT_KERNEL=off forces the numpy loop (tests/test_plant_kernel.py flies both).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import logging
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+ROOT = Path(__file__).resolve().parents[1]
+LIBRARY = ROOT / "build" / "plant_kernel" / "libase_plant_step.so"
+ENV = "ASE_HIL_PLANT_KERNEL"
+ABI = 1
+
+_P = ctypes.c_void_p
+_I = ctypes.c_int64
+_DGEMV = ctypes.CFUNCTYPE(None, ctypes.c_int, ctypes.c_int, _I, _I, ctypes.c_double, _P, _I,
+                          _P, _I, ctypes.c_double, _P, _I)
+
+
+class _Law(ctypes.Structure):
+    _fields_ = [("mode", _I), ("vi", _I), ("k", ctypes.c_double), ("cap", ctypes.c_double),
+                ("b", ctypes.c_double)]
+
+
+class _Kernel(ctypes.Structure):
+    _fields_ = [("dgemv", _DGEMV), ("nz", _I), ("n", _I), ("m", _I), ("nm", _I),
+                ("phi", _P), ("gam_f", _P), ("pos_lim", _P), ("rate_lo", _P), ("rate_hi", _P),
+                ("laws", _P), ("n_laws", _I), ("stuck_index", _P), ("stuck_pos", _P),
+                ("n_stuck", _I), ("scratch", _P)]
+
+
+def _numpy_dgemv() -> Any | None:
+    """numpy's own cblas_dgemv (the scipy-openblas64 library its wheels bundle), or None."""
+    libs = Path(np.__file__).resolve().parent.parent / "numpy.libs"
+    for lib in sorted(libs.glob("libscipy_openblas64_*.so")):
+        try:
+            return _DGEMV(("scipy_cblas_dgemv64_", ctypes.CDLL(str(lib))))
+        except (OSError, AttributeError):
+            continue
+    return None
+
+
+_loaded: tuple[Any, Any] | None = None
+_refused: str | None = None
+
+
+def _load() -> tuple[Any, Any] | None:
+    """(the kernel library, numpy's dgemv) once per process, or None (and why, logged)."""
+    global _loaded, _refused
+    if _loaded is not None or _refused is not None:
+        return _loaded
+    if os.environ.get(ENV, "").lower() in ("off", "0", "no", "numpy"):
+        _refused = f"{ENV}={os.environ[ENV]}"
+    elif not LIBRARY.exists():
+        _refused = f"{LIBRARY} not built (make build)"
+    else:
+        dgemv = _numpy_dgemv()
+        if dgemv is None:
+            _refused = "numpy's OpenBLAS (numpy.libs/libscipy_openblas64_*.so) not found"
+        else:
+            lib = ctypes.CDLL(str(LIBRARY))
+            if lib.plant_kernel_abi() != ABI:
+                _refused = f"{LIBRARY}: ABI {lib.plant_kernel_abi()}, expected {ABI} (rebuild)"
+            else:
+                lib.plant_kernel_step.restype = None
+                lib.plant_kernel_step.argtypes = [_P, _P, _P, _I, ctypes.c_int]
+                _loaded = (lib, dgemv)
+    if _refused is not None:
+        log.info("plant kernel: the numpy loop (%s)", _refused)
+    return _loaded
+
+
+def refuse(why: str) -> None:
+    """Use the numpy loop from now on in this process (a bit differed somewhere)."""
+    global _loaded, _refused
+    _loaded, _refused = None, why
+    log.warning("plant kernel refused, the numpy loop from now on: %s", why)
+
+
+def status() -> str:
+    """'c' if the kernel is in use, else 'numpy: <why>'."""
+    return "c" if _load() is not None else f"numpy: {_refused}"
+
+
+class Kernel:
+    """The C loop bound to one case's matrices (PlantDynamics._prepare builds one per case).
+
+    Owns contiguous copies of every array the C side reads, and the scratch it writes."""
+
+    def __init__(self, phi: np.ndarray, gam_f: np.ndarray, n: int, m: int,
+                 pos_lim: np.ndarray, rate_lim: np.ndarray,
+                 laws: list[tuple[int, int, float, float, float]]) -> None:
+        loaded = _load()
+        if loaded is None:
+            raise RuntimeError(f"plant kernel unavailable: {_refused}")
+        self._lib, dgemv = loaded
+        nz = phi.shape[0]
+        nm = gam_f.shape[1]
+        self._keep = [np.ascontiguousarray(a, dtype=np.float64)
+                      for a in (phi, gam_f, pos_lim, -rate_lim, rate_lim)]
+        self._laws = (_Law * max(1, len(laws)))(*[_Law(*law) for law in laws])
+        self._stuck_index = (ctypes.c_int64 * m)()
+        self._stuck_pos = (ctypes.c_double * m)()
+        self._scratch = np.zeros(2 * nz + nm)
+        phi_c, gam_c, pos_c, lo_c, hi_c = self._keep
+        self._k = _Kernel(dgemv, nz, n, m, nm, phi_c.ctypes.data, gam_c.ctypes.data,
+                          pos_c.ctypes.data, lo_c.ctypes.data, hi_c.ctypes.data,
+                          ctypes.addressof(self._laws), len(laws),
+                          ctypes.addressof(self._stuck_index),
+                          ctypes.addressof(self._stuck_pos), 0, self._scratch.ctypes.data)
+        self._kp = ctypes.addressof(self._k)
+        self._step = self._lib.plant_kernel_step
+        self._nz = nz
+
+    def set_stuck(self, stuck: dict[int, float]) -> None:
+        # the numpy loop applies them in the dict's order: independent entries, any order
+        for j, (i, p) in enumerate(stuck.items()):
+            self._stuck_index[j] = i
+            self._stuck_pos[j] = p
+        self._k.n_stuck = len(stuck)
+
+    def step(self, z: np.ndarray, gu: np.ndarray, n_sub: int, limits: bool) -> None:
+        """z (contiguous float64, nz) advanced in place over n_sub sub-steps."""
+        self._step(self._kp, z.ctypes.data, gu.ctypes.data, n_sub, 1 if limits else 0)
