@@ -66,15 +66,17 @@ class MavEndpoint:
 
     def poll(self, timeout_s: float) -> list[Any]:
         out: list[Any] = []
-        ready, _, _ = select.select([self.sock], [], [], max(timeout_s, 0.0))
-        while ready:
+        if timeout_s > 0.0:
+            ready, _, _ = select.select([self.sock], [], [], timeout_s)
+            if not ready:
+                return out
+        while True:     # the socket is non-blocking: read until it is empty
             try:
                 data, addr = self.sock.recvfrom(4096)
             except BlockingIOError:
-                break
+                return out
             if self.only_peer and (addr[0], addr[1]) != self.peer:
                 self.foreign += 1
-                ready, _, _ = select.select([self.sock], [], [], 0.0)
                 continue
             try:
                 msgs = self.mav.parse_buffer(data) or []
@@ -86,8 +88,6 @@ class MavEndpoint:
                     self.bad_messages += 1
                 else:
                     out.append(m)
-            ready, _, _ = select.select([self.sock], [], [], 0.0)
-        return out
 
     def close(self) -> None:
         self.sock.close()

@@ -37,6 +37,7 @@ import time
 from collections.abc import Mapping
 from typing import Any, Literal
 
+import orjson
 import zenoh
 
 log = logging.getLogger(__name__)
@@ -132,8 +133,8 @@ def _jsonable(obj: Any) -> Any:
         return [_jsonable(v) for v in obj]
     if isinstance(obj, bool) or obj is None or isinstance(obj, (int, str)):
         return obj
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
+    if isinstance(obj, float):    # numpy's float64 too: made a float (orjson takes no subclass)
+        return float(obj) if math.isfinite(obj) else None
     if hasattr(obj, "tolist"):  # numpy scalar or array
         return _jsonable(obj.tolist())
     raise TypeError(
@@ -142,12 +143,20 @@ def _jsonable(obj: Any) -> Any:
 
 
 def encode_payload(payload: Mapping[str, Any]) -> bytes:
-    """Strict, compact JSON bytes of a payload (NaN/inf become null)."""
+    """Strict, compact JSON bytes of a payload (NaN/inf become null).
+
+    orjson, not json: a sample's hundred floats took the standard encoder 28 us (its float
+    formatting) and orjson 3 us, in a lockstep loop of a few hundred microseconds a sample
+    (issue 20). The same values come back (both write the shortest round-trip form; only
+    the spelling of some exponents differs), and orjson writes non-finite floats as null
+    itself. A payload it cannot take whole (a numpy scalar, a non-string key) goes through
+    `_jsonable` first."""
     try:
-        text = json.dumps(payload, allow_nan=False, separators=(",", ":"))
-    except (TypeError, ValueError):
-        text = json.dumps(_jsonable(payload), allow_nan=False, separators=(",", ":"))
-    return text.encode()
+        # not OPT_SERIALIZE_NUMPY: it writes a float32 in float32's shortest form (0.1), where
+        # the recorded value has always been the float64 it converts to (0.10000000149011612)
+        return orjson.dumps(payload)
+    except TypeError:
+        return orjson.dumps(_jsonable(payload))
 
 
 def _reject_constant(name: str) -> Any:

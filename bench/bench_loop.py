@@ -8,7 +8,10 @@ Each run is `hil run` of scenarios/lco_case2.toml stretched to --duration second
 only (--no-reference), its figures read from summary.json's timing (the plant measures the
 real-time factor over its loop and the latency from a sensor frame's send to the command that
 echoes it; the controller's step time and wake-up error come from its own stop line). min /
-median / max over the repeats. The breakdown is one more lockstep run with the plant under
+median / max over the repeats. Each lockstep repeat flies twice, with `--pin-loop` (the plant
+and the controller on one CPU, the rig on the others: hil/cpu_pinning.py) and without, one
+after the other; the budget is judged on the pinned loop, a run alone on the machine. The
+breakdown is one more lockstep run (pinned) with the plant under
 cProfile (ASE_HIL_PLANT_PROFILE, plant_server/server.py): its loop's self time by what the
 functions do, as fractions of the loop (a profiled run is slower; its split, not its total,
 is the figure). The can lane is
@@ -57,9 +60,9 @@ def _scenario(tmp: Path, duration_s: float) -> Path:
 
 
 def _run(scn: Path, out: Path, link: str, mode: str,
-         env: dict[str, str] | None = None) -> dict[str, Any]:
+         env: dict[str, str] | None = None, pin: bool = False) -> dict[str, Any]:
     cmd = [*HIL, "run", str(scn), "--link", link, "--mode", mode, "--no-reference",
-           "--out", str(out), "--force"]
+           "--out", str(out), "--force", *(["--pin-loop"] if pin else [])]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False,
                        env={**os.environ, **(env or {})})
     if p.returncode not in (0, 1):
@@ -126,19 +129,32 @@ def main() -> int:
         tmp = Path(td)
         scn = _scenario(tmp, ns.duration)
         for link in links:
-            runs = [_run(scn, tmp / f"{link}-{i}", link, "lockstep") for i in range(ns.repeats)]
-            rtf = _stats([r["real_time_factor"] for r in runs])
-            p50 = _stats([r["latency_us_p50"] for r in runs])
-            p99 = _stats([r["latency_us_p99"] for r in runs])
-            mx = _stats([r["latency_us_max"] for r in runs])
-            step = _stats([r["controller"]["step_us_p50"] for r in runs if r.get("controller")])
-            data[f"lockstep_{link}"] = runs
-            rows.append(f"| lockstep, {link} | {rtf[0]:.1f} / {rtf[1]:.1f} / {rtf[2]:.1f} | "
-                        f"{p50[1]:.0f} | {p99[1]:.0f} | {mx[1]:.0f} | {step[1]:.1f} | "
-                        f">= {LOCKSTEP_RTF_MIN:g}x |")
-            if rtf[1] < LOCKSTEP_RTF_MIN:
-                misses.append(f"lockstep over {link}: {rtf[1]:.1f}x real time (median), "
-                              f"budget >= {LOCKSTEP_RTF_MIN:g}x")
+            # pinned (hil run --pin-loop: the plant and the controller on one CPU, the rig
+            # on the other) and not, interleaved so that both see the same machine; the
+            # budget (a run alone on an idle machine) is judged on the pinned loop
+            flown: dict[bool, list[dict[str, Any]]] = {True: [], False: []}
+            for i in range(ns.repeats):
+                for pin in (True, False):
+                    flown[pin].append(_run(scn, tmp / f"{link}-{pin}-{i}", link, "lockstep",
+                                           pin=pin))
+            for pin in (True, False):
+                runs = flown[pin]
+                rtf = _stats([r["real_time_factor"] for r in runs])
+                p50 = _stats([r["latency_us_p50"] for r in runs])
+                p99 = _stats([r["latency_us_p99"] for r in runs])
+                mx = _stats([r["latency_us_max"] for r in runs])
+                step = _stats([r["controller"]["step_us_p50"] for r in runs
+                               if r.get("controller")])
+                data[f"lockstep_{link}{'_pinned' if pin else ''}"] = runs
+                label = f"lockstep, {link}, " + ("--pin-loop" if pin else "not pinned")
+                rows.append(f"| {label} | {rtf[0]:.1f} / {rtf[1]:.1f} / {rtf[2]:.1f} | "
+                            f"{p50[1]:.0f} | {p99[1]:.0f} | {mx[1]:.0f} | {step[1]:.1f} | "
+                            + (f">= {LOCKSTEP_RTF_MIN:g}x |" if pin else "|"))
+                if pin and rtf[1] < LOCKSTEP_RTF_MIN:
+                    misses.append(f"lockstep over {link} (--pin-loop): {rtf[1]:.1f}x real "
+                                  f"time (median), budget >= {LOCKSTEP_RTF_MIN:g}x")
+            loops = {r.get("plant_loop") for r in flown[True] + flown[False]}
+            data[f"plant_loop_{link}"] = sorted(str(x) for x in loops)
         rt = [_run(scn, tmp / f"rt-{i}", "mavlink", "realtime")
               for i in range(ns.realtime_repeats)]
         data["realtime_mavlink"] = rt
@@ -156,7 +172,8 @@ def main() -> int:
             wake = [(r["wake_err_us_p99"], r["wake_err_us_max"], r["plant_overruns"],
                      (r.get("controller") or {}).get("deadline_misses")) for r in rt]
         prof = tmp / "plant.prof"
-        _run(scn, tmp / "profiled", "mavlink", "lockstep", {"ASE_HIL_PLANT_PROFILE": str(prof)})
+        _run(scn, tmp / "profiled", "mavlink", "lockstep", {"ASE_HIL_PLANT_PROFILE": str(prof)},
+             pin=True)
         split, loop_s = breakdown(prof)
     data["breakdown"] = split
     md = [
@@ -164,7 +181,8 @@ def main() -> int:
         f"{ns.repeats} lockstep repeat(s) per link and {ns.realtime_repeats} realtime; "
         "min / median / max where three figures stand, else the median. Latency: a sensor "
         "frame's send to the command echoing it (us, the plant's clock); step: the "
-        "controller's own step time p50 (us, its stop line)."
+        "controller's own step time p50 (us, its stop line). The plant's sub-step loop: "
+        + ", ".join(data.get("plant_loop_mavlink", [])) + " (plant_server/plant_kernel.py)."
         + ("" if "can" in links else " The can lane is not measured here: this kernel has no "
            "vcan, and in the VM lane (TCG) time is no figure."),
         "",

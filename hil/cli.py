@@ -135,6 +135,7 @@ def cmd_run(ns: argparse.Namespace, argv: list[str]) -> int:
                       reference=not ns.no_reference, iface=ns.iface, case=ns.case,
                       capture_bus=ns.capture_bus,
                       mav_key=Path(ns.mav_key) if ns.mav_key else None,
+                      pin_loop=ns.pin_loop,
                       progress=PlantTimeProgress(scn.scenario.name, scn.scenario.duration_s))
     if ns.case:
         try:
@@ -225,6 +226,9 @@ def main(argv: list[str] | None = None) -> int:
                         "0600; default: a fresh key for each flight)")
     r.add_argument("--no-reference", action="store_true",
                    help="closed loop only: skip the open-loop reference run")
+    r.add_argument("--pin-loop", action="store_true",
+                   help="lockstep: the plant and the controller on one CPU, the rig on the "
+                        "others (faster for a run alone on the machine; hil/cpu_pinning.py)")
     r.add_argument("--live", nargs="?", const=8765, type=int, metavar="PORT",
                    help="serve the run's telemetry live as a Foxglove WebSocket server on "
                         "127.0.0.1:PORT (default 8765; 0: any free port, printed); see "

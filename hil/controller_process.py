@@ -10,6 +10,7 @@ import json
 import signal
 import socket
 import subprocess
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -70,9 +71,11 @@ def tail(path: Path, n: int = 6) -> str:
 class ControllerProcess:
     """The controller process of one run; the plant may ask to kill and restart it."""
 
-    def __init__(self, cmd: list[str], log: Path) -> None:
+    def __init__(self, cmd: list[str], log: Path,
+                 on_start: Callable[[int], None] | None = None) -> None:
         self.cmd = cmd
         self.log = log
+        self.on_start = on_start     # called with the pid of every start (hil/cpu_pinning.py)
         self.proc: subprocess.Popen[bytes] | None = None
         self.planned_down = False
         self.starts = 0
@@ -83,6 +86,8 @@ class ControllerProcess:
                 fh.write(f"--- {note} ---\n".encode())
                 fh.flush()
             self.proc = subprocess.Popen(self.cmd, stdout=fh, stderr=subprocess.STDOUT)
+        if self.on_start is not None:
+            self.on_start(self.proc.pid)
         self.starts += 1
         self.planned_down = False
         return self.proc

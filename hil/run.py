@@ -49,6 +49,7 @@ from hil.controller_process import (
     stop,
     tail,
 )
+from hil.cpu_pinning import LoopPinning
 from hil.judge import compute_metrics, judge, rbf_baseline_series
 from hil.live import LiveView
 from hil.ports import PortLease, PortLeaseError
@@ -132,6 +133,9 @@ class RunOptions:
     mav_key: Path | None = None
     """The ground-station link's signing key file (ase_wire/signing.py); None: a fresh
     key per flight, in a private temporary folder removed after it."""
+    pin_loop: bool = False
+    """Lockstep: the plant and the controller on one CPU, the rig on the others
+    (hil/cpu_pinning.py; for a run alone on the machine, e.g. the benchmark)."""
 
 
 @dataclass
@@ -232,13 +236,15 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         cmd += ["--plant-peer", f"127.0.0.1:{plant_port}"]
     for name, value in sorted(scn.controller.params.items()):
         cmd += ["--param", f"{name}={value:g}"]
+    pinning = LoopPinning() if opts.pin_loop and mode == "lockstep" else None
     try:
         recorder = TelemetryRecorder(
             run_id, tcp_endpoint(zport), mcap_path, key=tel_key,
             sink=None if opts.live is None else opts.live.sink(
                 "open_loop" if open_loop else "closed_loop"))
         ctrl_log = out / "controller.log"
-        ctrl = ControllerProcess(cmd, ctrl_log)
+        ctrl = ControllerProcess(cmd, ctrl_log,
+                                 on_start=None if pinning is None else pinning.pin_loop_process)
         proc = ctrl.start()
         if scn.controller.engage and not open_loop:
             try:
@@ -271,6 +277,8 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             plant = subprocess.Popen([sys.executable, "-m", "plant_server.server",
                                       str(cfg_path)], stdout=fh, stderr=subprocess.STDOUT,
                                      cwd=ROOT, pass_fds=(rig_child.fileno(),))
+        if pinning is not None:
+            pinning.pin_loop_process(plant.pid)
         rig_child.close()
         budget = (scn.scenario.duration_s * (1.5 if mode == "realtime" else 1.0) + 60.0) * slow
         t_start = time.monotonic()
@@ -305,6 +313,8 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
         rig_sock.close()
         rig_child.close()
         stats = recorder.close() if recorder is not None else None
+        if pinning is not None:
+            pinning.restore()
         lease.release()
         shutil.rmtree(key_dir, ignore_errors=True)
     if stats is not None and stats.conflicts and failure is None:
@@ -330,7 +340,7 @@ def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
             "latency_us_max", "wake_err_us_p50", "wake_err_us_p99", "wake_err_us_max",
             "commands_fresh", "commands_stale", "commands_missing",
             "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent",
-            "controller_returns", "lost_samples_max", "plant_loop")
+            "controller_returns", "lost_samples_max", "plant_loop", "plant_cpus")
     out: dict[str, Any] = {k: end.get(k) for k in keys}
     out["recorder"] = raw["recorder"]
     # the controller's side: its deadline misses, wake-up error and step time, its stale,

@@ -622,6 +622,7 @@ class PlantServer:
             "lost_at_k": lost_at,
             # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
             "plant_loop": plant_kernel.status(),
+            "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing
         })
         return rc
 

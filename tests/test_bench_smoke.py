@@ -141,4 +141,8 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     assert split["plant step (dynamics, friction, actuators, sensors)"] > 0.02
     # the budgets it checks are either met or listed as missed, never silently skipped
     assert isinstance(doc["misses"], list)
-    assert "| lockstep, mavlink |" in (tmp_path / "loop.md").read_text()
+    md = (tmp_path / "loop.md").read_text()
+    assert "| lockstep, mavlink, --pin-loop |" in md and "| lockstep, mavlink, not pinned |" in md
+    (pinned,) = doc["lockstep_mavlink_pinned"]
+    assert pinned["real_time_factor"] > 1.0 and len(pinned["plant_cpus"]) == 1
+    assert doc["plant_loop_mavlink"] == ["c"]

@@ -30,7 +30,7 @@ HIL_ANALYSIS = {"hil.metrics", "hil.timeseries", "hil.judge", "hil.query", "hil.
                 "hil.rbf_baseline", "hil.scenario"}
 """The rig's record analysis (schema, metrics, queries, verdict, report)."""
 HIL_ORCHESTRATION = {"hil.run", "hil.suite", "hil.cli", "hil.pytest_plugin", "hil.vmlane",
-                     "hil.controller_process", "hil.ports", "hil.recorder"}
+                     "hil.controller_process", "hil.ports", "hil.recorder", "hil.cpu_pinning"}
 LAZY_OK = {"matplotlib", "can", "zenoh", "ray", "pyNastran"}
 """Heavy optional dependencies a function may import (with a comment saying why)."""
 

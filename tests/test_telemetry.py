@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import zenoh
 from mcap.reader import make_reader
@@ -19,6 +20,8 @@ from mcap.reader import make_reader
 from ase_wire.telemetry import (
     TelemetryError,
     TelemetryPublisher,
+    decode_payload,
+    encode_payload,
     free_tcp_port,
     key_expr,
     message_tag,
@@ -354,3 +357,18 @@ def test_a_duplicate_that_disagrees_is_a_conflict(tmp_path: Path, endpoint: str)
             assert rec.wait_end(5.0) is not None
         stats = rec.close()
     assert stats.duplicates == 2 and stats.conflicts == 1 and stats.samples == 10
+
+
+def test_encode_payload_writes_the_values_numpy_and_python_hold() -> None:
+    # orjson (issue 20) must record what the standard encoder did: numpy scalars as the
+    # float64 / int / bool they convert to (a float32 as its float64 value, not its shortest
+    # float32 spelling), non-finite floats as null, keys as strings
+    payload = {"a": np.float64(0.1), "b": float("nan"), "c": np.int64(3),
+               "d": np.array([1.0, np.inf]), "e": np.bool_(True),
+               "f": [np.float32(0.1), -0.0, 1e-5, 1e300], 7: {"g": None}}
+    got = decode_payload(encode_payload(payload))
+    assert got == {"a": 0.1, "b": None, "c": 3, "d": [1.0, None], "e": True,
+                   "f": [float(np.float32(0.1)), -0.0, 1e-5, 1e300], "7": {"g": None}}
+    assert got["f"][0] == 0.10000000149011612
+    plain = {"k": 3, "t": 0.0375, "y": {"tip": -0.123456789012345}, "ok": False}
+    assert decode_payload(encode_payload(plain)) == plain
