@@ -87,6 +87,10 @@ class PlantConfig(_Strict):
     rig_fd: int | None = None
     """The rig control channel (a Unix socket the runner passes), for controller events."""
     rig_timeout_s: Positive = 30.0
+    helper_cpus: list[Annotated[int, Field(ge=0)]] | None = None
+    """CPUs for the plant's threads other than its loop (Zenoh's), which the plant moves
+    there once its sessions are open (hil run --pin-loop: the loop's thread keeps the CPU
+    the rig pinned the process to; hil/cpu_pinning.py). None: left where they are."""
     events: list[dict[str, Any]] = []
     """The scenario's timeline, each with ``t`` and ``kind`` (ase_wire.events)."""
 

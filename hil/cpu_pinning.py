@@ -11,8 +11,11 @@ factor median 30.0x unpinned, 36.7x pinned; sensor-to-command latency p99 656 us
 (bench/results.md's loop section measures both).
 
 Not the default: two pinned runs at once (pytest's workers, a campaign's) would share the
-first CPU and leave the others idle. The realtime lane is never pinned (it measures the
-host's scheduling as it is).
+first CPU and leave the others idle.
+
+The plant moves its own helper threads (Zenoh's) to the rig's CPUs once its sessions are
+open (PlantConfig.helper_cpus): only its loop stays on the loop's CPU. The realtime lane is
+never pinned (it measures the host's scheduling as it is).
 """
 
 from __future__ import annotations

@@ -266,6 +266,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
                   MavlinkLinkConfig(plant_port=plant_port, controller_port=ctrl_port)),
             gcs=GroundStationConfig(port=gcs_port, controller_port=ctrl_port),
             mav_key_file=str(key_path),
+            helper_cpus=None if pinning is None else sorted(pinning.rig_cpus),
             rig_fd=rig_child.fileno(), rig_timeout_s=30.0 * slow,
             open_loop=open_loop, events=scn.plant_events())
         cfg_path = out / "plant_config.json"
@@ -340,7 +341,8 @@ def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
             "latency_us_max", "wake_err_us_p50", "wake_err_us_p99", "wake_err_us_max",
             "commands_fresh", "commands_stale", "commands_missing",
             "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent",
-            "controller_returns", "lost_samples_max", "plant_loop", "plant_cpus")
+            "controller_returns", "lost_samples_max", "plant_loop", "plant_cpus",
+            "plant_helper_cpus")
     out: dict[str, Any] = {k: end.get(k) for k in keys}
     out["recorder"] = raw["recorder"]
     # the controller's side: its deadline misses, wake-up error and step time, its stale,

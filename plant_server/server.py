@@ -42,6 +42,7 @@ import json
 import os
 import socket
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -206,6 +207,8 @@ class PlantServer:
         if cfg.rig_fd is not None:
             self.rig = RigControl(cfg.rig_fd, cfg.rig_timeout_s)
         self.stats = LoopStats()
+        self.helper_cpus = cfg.helper_cpus
+        self._move_helper_threads()
         self.ctrl: dict[str, Any] = {"mode": 0, "id_state": 0, "case_id": 0, "id_error": None,
                                      "step_time_us": None, "deadline_misses": 0,
                                      **{n: 0 for n in STATUS_COUNTERS}}
@@ -485,7 +488,22 @@ class PlantServer:
 
     # ------------------------------------------------------------------ the loop
 
+    def _move_helper_threads(self) -> None:
+        """Every thread but the loop's to cfg.helper_cpus (hil run --pin-loop): Zenoh's
+        transmit thread, woken by each put, then runs beside the loop instead of taking its
+        CPU (measured on the 2-core VM: 45x -> 54x real time in lockstep)."""
+        if not self.helper_cpus:
+            return
+        me = threading.get_native_id()
+        for task in Path("/proc/self/task").iterdir():
+            if int(task.name) != me:
+                try:
+                    os.sched_setaffinity(int(task.name), set(self.helper_cpus))
+                except OSError:          # a thread that has just ended, or a CPU not ours
+                    pass
+
     def run(self) -> int:
+        self._move_helper_threads()      # threads started since the constructor's sweep
         reason = "completed"
         rc = 0
         u = np.zeros(4)
@@ -623,6 +641,7 @@ class PlantServer:
             # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
             "plant_loop": plant_kernel.status(),
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing
+            "plant_helper_cpus": _helper_thread_cpus(),
         })
         return rc
 
@@ -633,6 +652,19 @@ class PlantServer:
         if self.rig is not None:
             self.rig.close()
         self.tel.close()
+
+
+def _helper_thread_cpus() -> list[int]:
+    """The CPUs this process's threads other than the calling one may run on (their union)."""
+    me = threading.get_native_id()
+    cpus: set[int] = set()
+    for task in Path("/proc/self/task").iterdir():
+        if int(task.name) != me:
+            try:
+                cpus |= os.sched_getaffinity(int(task.name))
+            except OSError:
+                pass
+    return sorted(cpus)
 
 
 ENV_PROFILE = "ASE_HIL_PLANT_PROFILE"

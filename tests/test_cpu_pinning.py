@@ -48,11 +48,13 @@ def test_the_controller_and_the_rig_are_pinned_and_the_rig_restored(tmp_path: Pa
 
 
 @needs_two
-def test_a_pinned_lockstep_run_flies_its_plant_on_one_cpu(tmp_path: Path) -> None:
+def test_a_pinned_run_flies_its_plant_loop_on_one_cpu_and_its_helpers_beside(
+        tmp_path: Path) -> None:
     scn = tmp_path / "short.toml"
     scn.write_text((ROOT / "scenarios" / "lco_case2.toml").read_text()
                    .replace("duration_s = 8.0", "duration_s = 1.5"))
     cpus: dict[bool, list[int]] = {}
+    helpers: dict[bool, list[int]] = {}
     for pin in (True, False):
         out = tmp_path / f"pin-{pin}"
         r = subprocess.run([sys.executable, "-m", "hil.cli", "run", str(scn), "--link",
@@ -60,6 +62,8 @@ def test_a_pinned_lockstep_run_flies_its_plant_on_one_cpu(tmp_path: Path) -> Non
                             str(out), *(["--pin-loop"] if pin else [])],
                            cwd=ROOT, capture_output=True, text=True, timeout=300, check=False)
         assert r.returncode in (0, 1), r.stderr[-2000:]
-        cpus[pin] = json.loads((out / "summary.json").read_text())["timing"]["plant_cpus"]
+        timing = json.loads((out / "summary.json").read_text())["timing"]
+        cpus[pin], helpers[pin] = timing["plant_cpus"], timing["plant_helper_cpus"]
     assert cpus[True] == [min(CPUS)]
-    assert cpus[False] == sorted(CPUS)
+    assert helpers[True] == sorted(CPUS - {min(CPUS)})      # Zenoh's threads, off the loop's
+    assert cpus[False] == sorted(CPUS) and helpers[False] == sorted(CPUS)
