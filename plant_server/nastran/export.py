@@ -696,12 +696,14 @@ def pipeline_model(name: str) -> AeroelasticModel:
     return model
 
 
-def strip_flutter(name: str, spec: WingSpec | None = None, damping_ratio: float | None = None
-                  ) -> tuple[float, float] | None:
-    """The database's own strip-theory flutter analysis of a case (40 modes, the case's
-    strips, transonic mask and correction, pipeline.flutter_sweep's speeds and rule) on the
-    pipeline's beam, or on `spec` (a beam read back from a deck; its hinge-less aileron is
-    then driven by its actuator only). The database's flutter_40_modes, for a clean wing."""
+def strip_case(name: str, spec: WingSpec | None = None, damping_ratio: float | None = None,
+               shock_lag: bool = True
+               ) -> tuple[AeroelasticModel, float, float, object | None, Array]:
+    """The database's strip-theory flutter problem of a case: its 40-mode model on the
+    pipeline's beam (or on `spec`, a beam read back from a deck; its hinge-less aileron is
+    then driven by its actuator only) with the case's strips and transonic mask, the Mach
+    number, the density, the transonic shock-lag correction (None for the damage cases and
+    the clean wing, or when shock_lag is False) and pipeline's speeds."""
     cd = FLEXIBLE_KINDS[name.removesuffix("_intact")]
     own, acft, _ = case_spec(name)
     beam = own if spec is None else spec
@@ -713,9 +715,19 @@ def strip_flutter(name: str, spec: WingSpec | None = None, damping_ratio: float 
     path = case_files.case_path(name)
     flight = json.loads(path.read_text())["flight"]
     v_op, mach, rho = flight["speed_mps"], flight["mach"], flight["density_kg_m3"]
-    corr = ac.transonic_correction(acft.stores) if cd.hole is None else None
+    corr = (ac.transonic_correction(acft.stores) if cd.hole is None and shock_lag else None)
     speeds = (np.linspace(40.0, 600.0, PIPELINE_SPEEDS) if cd.hole is not None
               else np.linspace(0.5 * v_op, 1.6 * v_op, PIPELINE_SPEEDS))
+    return model, float(mach), float(rho), corr, speeds
+
+
+def strip_flutter(name: str, spec: WingSpec | None = None, damping_ratio: float | None = None
+                  ) -> tuple[float, float] | None:
+    """The database's own strip-theory flutter analysis of a case (40 modes, the case's
+    strips, transonic mask and correction, pipeline.flutter_sweep's speeds and rule) on the
+    pipeline's beam, or on `spec` (`strip_case`). The database's flutter_40_modes, for a
+    clean wing."""
+    model, mach, rho, corr, speeds = strip_case(name, spec, damping_ratio)
     _, cross = flutter_sweep(model, mach, corr, speeds, rho)
     return pipeline_first_flutter(cross)
 
