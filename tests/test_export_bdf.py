@@ -229,6 +229,11 @@ def test_command_writes_a_deck_and_refuses_bad_input(tmp_path: Path) -> None:
     doc = json.loads(text)
     assert doc["boxes"] == 72 and doc["mach"] == pytest.approx(0.9)
     ex.read_bdf(out)
+    # without --boxes: the mesh study's 12 x 24 (export.DEFAULT_BOXES; tests/test_dlm_aircraft.py)
+    code, text, _ = _hil("models", "export-bdf", "baseline", "--out", str(out), "--json")
+    assert code == 0 and json.loads(text)["boxes"] == 12 * 24 == np.prod(ex.DEFAULT_BOXES)
+    ca = next(iter(ex.read_bdf(out).caeros.values()))
+    assert (len(ca.lchord_ref.fractions) - 1, len(ca.lspan_ref.fractions) - 1) == (12, 24)
     code, _, err = _hil("models", "export-bdf", "no_such_case", "--out", str(out))
     assert code == 2 and "no case 'no_such_case'" in err and "lco_case1" in err
     code, _, err = _hil("models", "export-bdf", "lco_rbf", "--out", str(out))

@@ -113,6 +113,14 @@ def extrapolate(pts: list[dict[str, Any]]) -> dict[str, float]:
     return {key: (b[key] - r * a[key]) / (1 - r) for key in ("speed_mps", "frequency_hz")}
 
 
+def richardson(pts: list[dict[str, Any]]) -> dict[str, float]:
+    """Three meshes refined by 2 in one direction: the observed order p = log2(d1 / d2) and the
+    limit v3 + d2^2 / (d1 - d2) of the flutter speed (d1, d2 the two changes)."""
+    v1, v2, v3 = (p["speed_mps"] for p in pts)
+    d1, d2 = v2 - v1, v3 - v2
+    return {"order": float(np.log2(d1 / d2)), "limit_speed_mps": v3 + d2 * d2 / (d1 - d2)}
+
+
 def vg_results(name: str, system: flutter.FlutterSystem, v_op: float
                ) -> dict[str, flutter.FlutterResult]:
     """Strip theory (the database's analysis, analysis.analyse_model, with and, for a store
@@ -212,6 +220,18 @@ def main() -> int:
             doc["directions_lco_case1"].append(p)
             print(f"  lco_case1 {boxes[0]} x {boxes[1]}: {p['speed_mps']:.2f} m/s "
                   f"{p['frequency_hz']:.3f} Hz", flush=True)
+        at = {(p["nx"], p["ny"]): p for p in doc["directions_lco_case1"]}
+        at.update({(p["nx"], p["ny"]): p for p in doc["cases"]["lco_case1"]["series"]})
+        chord = richardson([at[(6, 24)], at[(12, 24)], at[(24, 24)]])
+        span = richardson([at[(12, 12)], at[(12, 24)], at[(12, 48)]])
+        doc["directions_richardson_lco_case1"] = {
+            "chordwise_at_24": chord, "spanwise_at_12": span,
+            "both_estimate_speed_mps": chord["limit_speed_mps"] + span["limit_speed_mps"]
+            - at[(12, 24)]["speed_mps"]}
+        print(f"  Richardson: chordwise (at 24 spanwise) order {chord['order']:.2f} -> "
+              f"{chord['limit_speed_mps']:.1f} m/s; spanwise (at 12 chordwise) order "
+              f"{span['order']:.2f} -> {span['limit_speed_mps']:.1f} m/s; both "
+              f"{doc['directions_richardson_lco_case1']['both_estimate_speed_mps']:.1f} m/s")
     doc["k_grids_6x12"] = {}
     for name in CASES:
         doc["k_grids_6x12"][name] = {

@@ -85,7 +85,9 @@ from plant_server.aeroelastic.wingfile import (
 
 Array = NDArray[np.float64]
 
-DEFAULT_BOXES = (8, 16)          # chordwise x spanwise boxes of the exposed wing half
+# Chordwise x spanwise boxes of the exposed wing half: the mesh study of this planform
+# (tools/dlm_convergence_aircraft.py, docs/dlm/aircraft_convergence.json) chose 12 x 24.
+DEFAULT_BOXES = (12, 24)
 N_SPEEDS = 82
 SPEED_RANGE = (0.3, 3.0)         # the FLFACT velocities, in multiples of the case's speed
 K_MIN = 0.001                    # MKAERO1's smallest reduced frequency (k = 0 of dlm.K_GRID)

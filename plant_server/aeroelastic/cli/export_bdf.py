@@ -1,6 +1,6 @@
 """`hil models export-bdf CASE --out FILE.bdf`: a Nastran SOL 145 deck of a case's wing.
 
-    hil models export-bdf lco_case1 --out lco_case1.bdf [--boxes 8 16] [--fly] [--json]
+    hil models export-bdf lco_case1 --out lco_case1.bdf [--boxes NX NY] [--fly] [--json]
     hil models export-bdf examples/goland_dlm.toml --out goland.bdf
 
 CASE is a database case (the flexible ones: lco_rbf's free fuselage is not in a deck) or a
