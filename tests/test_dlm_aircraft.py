@@ -71,13 +71,14 @@ def test_its_points_are_measured_again(tool: ModuleType, study: dict[str, Any],
 
 def test_the_aircraft_mesh_converges(study: dict[str, Any]) -> None:
     """Less than 1 % between the two finest meshes, flutter speed and frequency, both cases;
-    and the flutter is the same mode on every mesh (its frequency within 3 % of the finest's)."""
+    and the flutter is the same mode on every mesh (its frequency within 5 % of the finest's:
+    the other roots are at 3-4 Hz and 14-17 Hz there, docs/dlm/*_vg.png)."""
     for name, pts in series(study).items():
         a, b = pts[-2], pts[-1]
         assert b["speed_mps"] == pytest.approx(a["speed_mps"], rel=0.01), name
         assert b["frequency_hz"] == pytest.approx(a["frequency_hz"], rel=0.01), name
         for p in pts:
-            assert p["frequency_hz"] == pytest.approx(b["frequency_hz"], rel=0.03), (name, p)
+            assert p["frequency_hz"] == pytest.approx(b["frequency_hz"], rel=0.05), (name, p)
 
 
 def test_the_export_default_is_the_chosen_mesh(tool: ModuleType, study: dict[str, Any]) -> None:
