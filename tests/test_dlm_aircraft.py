@@ -2,7 +2,7 @@
 docs/model.md "The aircraft wing on DLM"): converged, and its mesh is the export's default.
 
 The study itself (baseline and lco_case1, n x 2n boxes to 24 x 48, 40 modes, p-k at M 0.9) is
-about 13 min of CPU, too long for the suite: these tests read its committed result,
+about 12 min of CPU, too long for the suite: these tests read its committed result,
 docs/dlm/aircraft_convergence.json, behind a content hash (`inputs_digest`: the pipeline's
 source digest, export.py, the cases' flight conditions, PanelAero's version and the study's
 series; a change to any of them fails the first test until the tool is run again), and
@@ -24,7 +24,7 @@ from plant_server.nastran import export as ex
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULT = ROOT / "docs" / "dlm" / "aircraft_convergence.json"
-RERUN = ("run `nice -n 10 .venv/bin/python tools/dlm_convergence_aircraft.py` (about 13 min "
+RERUN = ("run `nice -n 10 .venv/bin/python tools/dlm_convergence_aircraft.py` (about 12 min "
          "of CPU) and commit docs/dlm")
 
 
