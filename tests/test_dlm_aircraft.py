@@ -7,7 +7,7 @@ docs/dlm/aircraft_convergence.json, behind a content hash (`inputs_digest`: the 
 source digest, export.py, the cases' flight conditions, PanelAero's version and the study's
 series; a change to any of them fails the first test until the tool is run again), and
 measure two of its points again (6 x 12, both cases: the committed numbers are this code's).
-About 3 s.
+About 9 s of CPU (14 s wall at a load of 8; the two 6 x 12 points are 3-4 s of it).
 """
 
 from __future__ import annotations

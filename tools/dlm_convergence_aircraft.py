@@ -22,7 +22,7 @@ launcher and missile) and lco_case1 (report Figure 4.1's first LCO store configu
 Writes docs/dlm/aircraft_convergence.json (with `inputs_digest`: tests/test_dlm_aircraft.py
 checks the committed result against the present sources and recomputes its 6 x 12 points),
 docs/dlm/aircraft_mesh.png, docs/dlm/baseline_vg.png and docs/dlm/lco_case1_vg.png, and
-prints a table. About 12 min of CPU (718 s measured; 20-40 min wall at nice 10 beside the
+prints a table. About 12-14 min of CPU (720-840 s measured; 20-33 min wall at nice 10 beside the
 other jobs on the 2-core machine; the two 24 x 48 GAFs are 5 min of it):
 
     nice -n 10 .venv/bin/python tools/dlm_convergence_aircraft.py [--quick] [--out docs/dlm]
