@@ -83,6 +83,8 @@ class Params:
     gate_min_samples: int = 16
     gate_repick: bool = False  # measured harmful: the C core's rac_params_default
     gate_need_pick: bool = True  # with a table, a design block 5 did not pick fails the gate
+    gate_pick_best: bool = False  # issue 19 study: the table's best predictor of the window flies
+    gate_pick_margin: float = 0.0  # ... only if its error <= this x the runner-up's (0: off)
     guard_gross: bool = True
     gross_ratio: float = 3.0
     soft_start_n: int = 4       # the first commands after a switch-on scaled from ...
@@ -176,6 +178,7 @@ class RacReference:
         self.gate_scan = 0        # the gate's re-pick: 1 + the block 5 row checked next
         self.gate_best = -1       # ... the row with the best error so far
         self.gate_best_error = 0.0
+        self.gate_second_error = 0.0  # gate_pick_best: the runner-up's error
         self.gate_repicks = 0
         self.gate_refusals = 0
         self.gross_trips = 0
@@ -350,6 +353,10 @@ class RacReference:
             return
         if self.gate_scan == 0:
             self.gate_error = self._window_error(self.d)
+            if self.prm.gate_pick_best and self.table:
+                self.gate_scan, self.gate_best, self.gate_best_error = 1, -1, self.gate_error
+                self.gate_second_error = float("inf")
+                return
             unpicked = self.prm.gate_need_pick and bool(self.table) and self.selected < 0
             if self.gate_error <= self.prm.gate_max_error and not unpicked:
                 self._gate_accept(self.d)
@@ -363,11 +370,28 @@ class RacReference:
         if d is not self.d:
             e = self._window_error(d)
             if e < self.gate_best_error:
+                self.gate_second_error = self.gate_best_error
                 self.gate_best, self.gate_best_error = row, e
+            elif e < self.gate_second_error:
+                self.gate_second_error = e
         if self.gate_scan < len(self._sel):
             self.gate_scan += 1
             return
         self.gate_scan = 0
+        if self.prm.gate_pick_best:
+            ok = self.gate_best_error <= self.prm.gate_max_error and (
+                self.prm.gate_pick_margin <= 0
+                or self.gate_best_error <= self.prm.gate_pick_margin * self.gate_second_error)
+            if not ok:
+                self._gate_refuse()
+                return
+            d = self.d if self.gate_best < 0 else self.table[self._sel[self.gate_best]]
+            self.gate_error = self.gate_best_error
+            if self.gate_best >= 0:
+                self.selected = self._sel[self.gate_best]
+                self.gate_repicks += int(d is not self.d)
+            self._gate_accept(d)
+            return
         if self.gate_best >= 0 and self.gate_best_error <= self.prm.gate_max_error:
             idx = self._sel[self.gate_best]
             self.gate_error = self.gate_best_error

@@ -53,30 +53,41 @@ from hil.scenario import SCENARIO_DIR, case_start_m, load_scenario  # noqa: E402
 from plant_server.case import load_case_ref  # noqa: E402
 from plant_server.dynamics import PlantDynamics  # noqa: E402
 from rac.design import DESIGN_JSON, load_design  # noqa: E402
-from rac.reference import MODE_IDENTIFYING, Params, RacReference  # noqa: E402
+from rac.reference import MODE_IDENTIFYING, Design, Params, RacReference  # noqa: E402
 
 BUDGET_S = {"lco": 1.0, "damage": 2.0}
 
 
 @functools.cache
-def design_table() -> tuple[Any, ...]:
-    """The committed design table, read once per process (every closed-loop flight uses it)."""
-    names = json.loads((ROOT / DESIGN_JSON).read_text())["cases"]
-    return tuple(load_design(n) for n in names)
+def design_table(path: Path | None = None) -> tuple[Any, ...]:
+    """The design table (the committed one, or `path`: another ase-hil-design/1 file, e.g. a
+    gain design under study), read once per process (every closed-loop flight uses it)."""
+    if path is None:
+        names = json.loads((ROOT / DESIGN_JSON).read_text())["cases"]
+        return tuple(load_design(n) for n in names)
+    cases = json.loads(path.read_text())["cases"]
+    return tuple(Design(name=n, case_id=d["case_id"], p=d["p"], m=d["m"], q=d["q"],
+                        theta0=np.array(d["theta0"]), L0=np.array(d["L0"]),
+                        K1=np.array(d["K1"]), K2=np.array(d["K2"]),
+                        signature=np.array(d.get("signature", []))) for n, d in cases.items())
+
+
+def design_of(name: str, path: Path | None) -> Any:
+    return next(d for d in design_table(path) if d.name == name)
 
 
 def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float, seed: int,
-        closed: bool) -> tuple[np.ndarray, RacReference, int | None]:
+        closed: bool, design: Path | None = None) -> tuple[np.ndarray, RacReference, int | None]:
     """One flight; `model` is the design the scenario tells the controller, or "auto"."""
     plant = PlantDynamics(load_case_ref(str(case_file)), DT, rng=np.random.default_rng(seed))
     x0 = plant.critical_mode_state(case_start_m(scenario))
     plant.z[:len(x0)] = x0
     if model == "auto":
-        table = design_table()
+        table = design_table(design)
         ctrl = RacReference(table[0], dataclasses.replace(prm))
         ctrl.set_database(list(table))
     else:
-        ctrl = RacReference(load_design(model), dataclasses.replace(prm))
+        ctrl = RacReference(design_of(model, design), dataclasses.replace(prm))
     ctrl.engage(closed)
     tip, on = [], None
     for k in range(round(seconds / DT)):
@@ -89,8 +100,8 @@ def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float,
     return metrics.envelope(np.array(tip), DT), ctrl, on
 
 
-def fly_row(job: tuple[dict[str, str], dict[str, Any], Path]) -> tuple[str, Any]:
-    row, overrides, cache = job
+def fly_row(job: tuple[dict[str, str], dict[str, Any], Path, Path | None]) -> tuple[str, Any]:
+    row, overrides, cache, design = job
     found = sorted(cache.glob(f"{row['case_key']}*.json"))
     if not row["case_key"] or not found:
         return row["run_id"], None
@@ -104,7 +115,8 @@ def fly_row(job: tuple[dict[str, str], dict[str, Any], Path]) -> tuple[str, Any]
     model = scn.controller.model or scn.scenario.case
     seed = int(row["seed"])
     env_open, _, _ = fly(found[0], scenario, model, prm, seconds, seed, closed=False)
-    env, ctrl, on = fly(found[0], scenario, model, prm, seconds, seed, closed=True)
+    env, ctrl, on = fly(found[0], scenario, model, prm, seconds, seed, closed=True,
+                        design=design)
     peak, sup = float(env.max()), None
     if on is not None:
         above = np.nonzero(env[on:] >= 0.1 * peak)[0]
@@ -151,13 +163,15 @@ def main() -> int:
                     help="a controller parameter (rac.reference.Params field)")
     ap.add_argument("--only", default="", help="fly only the rows of this scenario")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--design", type=Path,
+                    help="fly this design table (ase-hil-design/1 JSON) instead of the committed")
     ap.add_argument("--json", type=Path, help="write every run's figures here")
     args = ap.parse_args()
     overrides = parse_set(args.set)
     with args.runs.open() as f:
         rows = [r for r in csv.DictReader(f) if not args.only or r["scenario"] == args.only]
     t0 = time.monotonic()
-    jobs = [(r, overrides, args.cache) for r in rows]
+    jobs = [(r, overrides, args.cache, args.design) for r in rows]
     with Pool(max(1, args.jobs)) as pool:
         res = dict(pool.map(fly_row, jobs, chunksize=4))
     flown = {k: v for k, v in res.items() if v}
