@@ -83,8 +83,10 @@ class Params:
     gate_min_samples: int = 16
     gate_repick: bool = False  # measured harmful: the C core's rac_params_default
     gate_need_pick: bool = True  # with a table, a design block 5 did not pick fails the gate
-    gate_pick_best: bool = False  # issue 19 study: the table's best predictor of the window flies
+    gate_pick_best: int = 0  # the table's best predictor of the window flies (gate_check):
+    # 1 when block 5's pick is missing or fails the gate, 2 always (0: off)
     gate_pick_margin: float = 0.0  # ... only if its error <= this x the runner-up's (0: off)
+    gate_pick_error: float = 0.0  # ... and at most this (0: gate_max_error)
     guard_gross: bool = True
     gross_ratio: float = 3.0
     soft_start_n: int = 4       # the first commands after a switch-on scaled from ...
@@ -348,16 +350,22 @@ class RacReference:
         window (open-loop data: nothing was commanded yet) to gate_max_error. One that does
         not is refused (LOGGED_OFF, ID_REFUSED, latched until the pilot engages), or with
         gate_repick replaced by the table's best predictor if that passes, the table checked
-        one design per step (the C core's gate_check has the reasons)."""
+        one design per step (the C core's gate_check has the reasons). With gate_pick_best
+        (1: when block 5 matched nothing or its pick fails, 2: always) the design is the
+        table's best predictor, the one in hand included, if its error is at most
+        gate_pick_error (0: gate_max_error) and gate_pick_margin times the runner-up's."""
         if self.select_pending or len(self.win_phi) < self._gate_need():
             return
         if self.gate_scan == 0:
             self.gate_error = self._window_error(self.d)
-            if self.prm.gate_pick_best and self.table:
+            unpicked = self.prm.gate_need_pick and bool(self.table) and self.selected < 0
+            # gate_pick_best: the design by its prediction of the window (the C core's reasons)
+            look = self.prm.gate_pick_best >= 2 or (self.prm.gate_pick_best == 1 and (
+                self.selected < 0 or self.gate_error > self.prm.gate_max_error))
+            if self.table and look:
                 self.gate_scan, self.gate_best, self.gate_best_error = 1, -1, self.gate_error
                 self.gate_second_error = float("inf")
                 return
-            unpicked = self.prm.gate_need_pick and bool(self.table) and self.selected < 0
             if self.gate_error <= self.prm.gate_max_error and not unpicked:
                 self._gate_accept(self.d)
             elif self.prm.gate_repick and self.table:
@@ -379,7 +387,9 @@ class RacReference:
             return
         self.gate_scan = 0
         if self.prm.gate_pick_best:
-            ok = self.gate_best_error <= self.prm.gate_max_error and (
+            emax = self.prm.gate_pick_error if self.prm.gate_pick_error > 0 \
+                else self.prm.gate_max_error
+            ok = self.gate_best_error <= emax and (
                 self.prm.gate_pick_margin <= 0
                 or self.gate_best_error <= self.prm.gate_pick_margin * self.gate_second_error)
             if not ok:

@@ -14,9 +14,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
 
+from offline_campaign import BUDGET_S, fly, parse_set  # noqa: E402
+
 from ase_wire.names import DT  # noqa: E402
 from hil.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
-from offline_campaign import BUDGET_S, fly, parse_set  # noqa: E402
 from rac.reference import Params  # noqa: E402
 
 SCN = ["damage_case1", "damage_case2", "damage_case3", "lco_case1", "lco_case2", "lco_case3",

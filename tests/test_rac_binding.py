@@ -526,6 +526,55 @@ def test_model_gate_repick_agrees() -> None:
     assert ref.d.name == vec.case and ctl.case_id == CASE_IDS[vec.case]
 
 
+@pytest.mark.parametrize(("mode", "margin", "threshold", "pick_error"),
+                         [(1, 0.0, 0.0, 0.0), (1, 0.5, 0.0, 0.0), (1, 0.01, 0.0, 0.0),
+                          (1, 0.0, 0.0, 1e-4), (2, 0.0, 1e30, 0.0), (1, 0.0, 1e30, 0.0)])
+def test_gate_pick_best_agrees(mode: int, margin: float, threshold: float,
+                               pick_error: float) -> None:
+    """gate_pick_best (issue 19): the design by its prediction of the open-loop window, on
+    the LCO vector's wing, started on damage_case1's design. With block 5's match off
+    (select_threshold 0) mode 1 looks through the table; with block 5 picking (threshold
+    open) only mode 2 does. C and the reference look on the same samples, pick the same
+    design with the same error, runner-up and verdict (gate_pick_margin), and command alike."""
+    import json
+
+    from rac.design import CASE_IDS, DESIGN_JSON
+
+    vec = load_vector(VECTORS["rac_lco_case1"])
+    prm = dataclasses.replace(vec.params, select_threshold=threshold, gate_pick_best=mode,
+                              gate_pick_margin=margin, gate_pick_error=pick_error)
+    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
+                            .read_text())["cases"])
+    start = load_design("damage_case1")
+    ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
+    ctl.set_database()
+    ref.set_database([load_design(n) for n in names])
+    tol_u = U_REL * _scale(vec.u) + U_ABS
+    first_command = None
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        assert ctl.mode == ref.mode and ctl.id_state == ref.id_state, f"sample {k}"
+        assert ctl.case_id == CASE_IDS[ref.d.name], f"sample {k}"
+        du = float(np.abs(u_c - u_r).max())
+        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
+        if first_command is None and np.any(u_r):
+            first_command = k
+    rep = ctl.report
+    assert rep["gate_refusals"] == ref.gate_refusals and rep["gate_repicks"] == ref.gate_repicks
+    assert abs(rep["gate_error"] - ref.gate_error) <= 1e-9
+    on = int(np.flatnonzero(vec.mode >= MODE_IDENTIFYING)[0])  # the vector's own switch-on
+    if ref.gate_refusals:
+        # refused only by a tight pick error or margin: the best predictor is the wing's own
+        assert first_command is None and (margin > 0 or pick_error > 0)
+    elif threshold == 0.0 or mode == 2:
+        assert first_command == on + len(names)  # the table looked through, one design a step
+        assert ref.d.name == vec.case and ref.gate_repicks == int(threshold == 0.0)
+    else:
+        assert first_command == on and ref.gate_repicks == 0  # block 5's pick, not looked
+
+
 def test_model_gate_needs_block5s_pick_and_both_refuse_alike() -> None:
     """gate_need_pick (the default): with the design table and block 5's signature match off
     (select_threshold 0: no match), even the wing's own design in hand, which predicts the

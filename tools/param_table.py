@@ -63,6 +63,11 @@ MEANING = {
     "GATE_REPICK": "... a design that fails is replaced by the table's best predictor of the "
                    "window, if that passes",
     "GATE_NEED_PICK": "... with a database, a design block 5 did not pick for the wing fails",
+    "GATE_PICK_BEST": "... pick the table's best predictor of the window (1: when block 5 "
+                      "matched nothing or its pick fails, 2: always; 0: off)",
+    "GATE_PICK_MARGIN": "... it flies only if its error is at most this times the runner-up's "
+                        "(0: no such test)",
+    "GATE_PICK_ERROR": "... and at most this (0: GATE_MAX_ERROR)",
     "GUARD_GROSS": "do no harm: log off (faded, latched) at once on a gross divergence, grace "
                    "included",
     "GROSS_RATIO": "... envelope above this times its level when the loop began acting",

@@ -1062,6 +1062,36 @@ static void test_model_gate(void)
     CHECK(g_c.rep.selected >= 0 && g_c.rep.case_id == g_c.design->case_id);
     prm.select_threshold = (rac_real)10;
 
+    /* gate_pick_best 1 (issue 19): block 5 matches nothing (threshold 0) and the design in
+       hand is another wing's: the gate looks through the table, one design per step, and
+       flies the best predictor of the window, the wing's own design (this plant is its
+       model: error 0; the refusals by gate_pick_error and gate_pick_margin are
+       tests/test_rac_binding.py's, on a vector's wing). */
+    prm.select_threshold = (rac_real)0;
+    prm.gate_pick_best = 1u;
+    k_on = 0;
+    CHECK(run_table(other, &prm, &pl, 3000u, &k_on) == k_on + (unsigned)rac_design_count);
+    CHECK(k_on > 0u && g_c.design == g_lco && g_c.rep.gate_repicks == 1u);
+    CHECK(g_c.rep.gate_refusals == 0u && g_c.rep.case_id == g_lco->case_id);
+    CHECK(g_c.rep.selected >= 0 && &rac_design_table[g_c.rep.selected] == g_lco);
+    CHECK(g_c.rep.gate_error < (rac_real)1e-3 && g_c.gate_second_error > g_c.rep.gate_error);
+    prm.gate_pick_margin = (rac_real)1; /* the best is never worse than the runner-up */
+    CHECK(run_table(other, &prm, &pl, 3000u, NULL) == k_on + (unsigned)rac_design_count);
+    CHECK(g_c.design == g_lco);
+    prm.gate_pick_margin = (rac_real)0;
+    /* the wing's own design in hand: with gate_pick_best 1 the gate still looks (no match),
+       and keeps it (no re-pick); block 5 picking (threshold open), 1 does not look and 2
+       does */
+    CHECK(run_table(g_lco, &prm, &pl, 3000u, NULL) == k_on + (unsigned)rac_design_count);
+    CHECK(g_c.design == g_lco && g_c.rep.gate_repicks == 0u && g_c.rep.gate_refusals == 0u);
+    prm.select_threshold = (rac_real)1e30;
+    CHECK(run_table(g_lco, &prm, &pl, 3000u, NULL) == k_on);
+    prm.gate_pick_best = 2u;
+    CHECK(run_table(g_lco, &prm, &pl, 3000u, NULL) == k_on + (unsigned)rac_design_count);
+    CHECK(g_c.design == g_lco && g_c.rep.gate_refusals == 0u);
+    prm.gate_pick_best = 0u;
+    prm.select_threshold = (rac_real)10;
+
     /* Off: the report's plain behaviour, no check. */
     prm.guard_model_gate = false;
     (void)run_growing(other, &prm, &pl, n);
@@ -1071,6 +1101,17 @@ static void test_model_gate(void)
     rac_params bad;
     rac_params_default(&bad);
     bad.gate_max_error = (rac_real)0;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    rac_params_default(&bad);
+    CHECK(bad.gate_pick_best == 0u && bad.gate_pick_margin == (rac_real)0 &&
+          bad.gate_pick_error == (rac_real)0);
+    bad.gate_pick_best = 3u;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    rac_params_default(&bad);
+    bad.gate_pick_margin = (rac_real)1.5;
+    CHECK(rac_params_check(&bad) == RAC_E_RANGE);
+    rac_params_default(&bad);
+    bad.gate_pick_error = (rac_real)-0.1;
     CHECK(rac_params_check(&bad) == RAC_E_RANGE);
     rac_params_default(&bad);
     bad.gate_min_samples = 3u;

@@ -106,7 +106,8 @@ static void test_types_and_when(void)
                                         "GUARD_INPUT_REF", "GUARD_DIVERGENCE",
                                         "SELECT_MIN_SAMP", "MPE_QR", "GUARD_MODEL_GATE",
                                         "GATE_MAX_ERROR", "GATE_MIN_SAMPLES", "GATE_REPICK",
-                                        "GATE_NEED_PICK",
+                                        "GATE_NEED_PICK", "GATE_PICK_BEST", "GATE_PICK_MARGIN",
+                                        "GATE_PICK_ERROR",
                                         "GUARD_GROSS",
                                         "SOFT_START_N", "SOFT_START_FROM"};
     static const char *const disengaged[] = {"WINDOW", "STFA_WINDOW"};

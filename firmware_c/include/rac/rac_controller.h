@@ -69,6 +69,11 @@ typedef struct {
                                   level when the loop began acting (no grace: diverge_ratio's
                                   grace lets a blow-up raise its own reference) */
     rac_real soft_start_from;  /* soft start: its first scale, 0 <= from <= 1 */
+    rac_real gate_pick_margin; /* gate_pick_best: the best predictor flies only if its error
+                                  is at most this times the runner-up's (0: no such test;
+                                  0 <= margin <= 1) */
+    rac_real gate_pick_error; /* gate_pick_best: ... and at most this (0: gate_max_error;
+                                  0 <= e <= 1) */
     uint16_t window;           /* MPE data window s, <= RAC_S_MAX */
     uint16_t stfa_window;      /* block 5: short-time Fourier window N, samples */
     uint16_t select_min_samples; /* block 5: picks once the window holds this many */
@@ -77,6 +82,11 @@ typedef struct {
     uint16_t soft_start_n;     /* soft start: the first commands after a switch-on scaled by
                                   soft_start_from + (1 - soft_start_from) k / soft_start_n,
                                   k = 0 .. soft_start_n - 1 (0: off) */
+    uint16_t gate_pick_best;   /* guard_model_gate: pick the design by its prediction of the
+                                  open-loop window: the table's best predictor flies (if it
+                                  passes gate_pick_error and gate_pick_margin), 1 when
+                                  block 5 matched nothing or its pick fails the gate, 2 at
+                                  every switch-on (0: off; needs a table) */
     bool guard_regularise;     /* use mpe_lambda */
     bool mpe_qr;               /* MPE solve by Givens QR on the window (rac_qr_*), not by
                                   Cholesky on Phi Phi^T: rounding sees cond(Phi), not its
@@ -182,6 +192,7 @@ typedef struct {
     rac_real env_ref;                       /* envelope peak over the grace after switch-on */
     rac_real env_on;                        /* envelope when the loop began acting (guard_gross) */
     rac_real gate_best_error;               /* the gate's re-pick: the best error so far ... */
+    rac_real gate_second_error;             /* ... the runner-up's (gate_pick_best) */
     /* Block 9's work buffers (no stack arrays, no heap). */
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
     /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */

@@ -98,6 +98,10 @@ void rac_params_default(rac_params *prm)
        put lco_case5 over its 1.0 s budget (docs/controller_design.md). */
     prm->soft_start_n = 4u;
     prm->soft_start_from = (rac_real)0.5;
+    /* Off: issue 19's study (docs/controller_design.md, "Settings compared offline") */
+    prm->gate_pick_best = 0u;
+    prm->gate_pick_margin = (rac_real)0;
+    prm->gate_pick_error = (rac_real)0;
 }
 
 rac_status rac_params_check(const rac_params *prm)
@@ -124,7 +128,11 @@ rac_status rac_params_check(const rac_params *prm)
                     prm->gate_max_error > (rac_real)0 && prm->gate_max_error <= (rac_real)1 &&
                     prm->gate_min_samples >= 4u && prm->gate_min_samples <= RAC_S_MAX &&
                     prm->gross_ratio > (rac_real)1 && prm->soft_start_n <= 80u &&
-                    prm->soft_start_from >= (rac_real)0 && prm->soft_start_from <= (rac_real)1;
+                    prm->soft_start_from >= (rac_real)0 && prm->soft_start_from <= (rac_real)1 &&
+                    prm->gate_pick_best <= 2u && prm->gate_pick_margin >= (rac_real)0 &&
+                    prm->gate_pick_margin <= (rac_real)1 &&
+                    prm->gate_pick_error >= (rac_real)0 &&
+                    prm->gate_pick_error <= (rac_real)1;
     if (!ok) {
         return RAC_E_RANGE;
     }
@@ -195,6 +203,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->gate_scan = 0u;
     c->gate_best = -1;
     c->gate_best_error = (rac_real)0;
+    c->gate_second_error = (rac_real)0;
     c->rep.gate_repicks = 0u;
     c->act_n = 0u;
     c->since_on = 0u;
@@ -524,6 +533,19 @@ static void gate_check(rac_controller *c)
            one: the scan skips the design in hand) */
         const bool unpicked = c->prm.gate_need_pick && c->n_sel > 0u &&
                               c->rep.selected == RAC_SELECT_NO_MATCH;
+        /* prm.gate_pick_best: the design by its prediction of the window, the one in hand
+           included (1: when block 5 matched nothing or its pick fails, 2: always) */
+        if (c->n_sel > 0u &&
+            (c->prm.gate_pick_best >= 2u ||
+             (c->prm.gate_pick_best == 1u &&
+              (c->rep.selected == RAC_SELECT_NO_MATCH ||
+               c->rep.gate_error > c->prm.gate_max_error)))) {
+            c->gate_scan = 1u;
+            c->gate_best = -1;
+            c->gate_best_error = c->rep.gate_error;
+            c->gate_second_error = (rac_real)INFINITY;
+            return;
+        }
         if (c->rep.gate_error <= c->prm.gate_max_error && !unpicked) {
             gate_accept(c, c->design);
         } else if (c->prm.gate_repick && c->n_sel > 0u) {
@@ -541,8 +563,11 @@ static void gate_check(rac_controller *c)
     if (d != c->design) {
         const rac_real e = rac_mpe_error_of(&c->mpe, &c->prm, d->theta0);
         if (e < c->gate_best_error) {
+            c->gate_second_error = c->gate_best_error;
             c->gate_best = (int16_t)row;
             c->gate_best_error = e;
+        } else if (e < c->gate_second_error) {
+            c->gate_second_error = e;
         }
     }
     if (c->gate_scan < c->n_sel) {
@@ -550,6 +575,33 @@ static void gate_check(rac_controller *c)
         return;
     }
     c->gate_scan = 0u;
+    if (c->prm.gate_pick_best > 0u) {
+        /* the best predictor, if it predicts well enough and clearly better than the
+           runner-up (lco_case4's and lco_case5's designs predict each other's wings to 2 %
+           and each one's law destabilises the other's) */
+        const rac_real emax = (c->prm.gate_pick_error > (rac_real)0)
+                                  ? c->prm.gate_pick_error
+                                  : c->prm.gate_max_error;
+        const bool ok = c->gate_best_error <= emax &&
+                        (c->prm.gate_pick_margin <= (rac_real)0 ||
+                         c->gate_best_error <= c->prm.gate_pick_margin * c->gate_second_error);
+        if (!ok) {
+            gate_refuse(c);
+            return;
+        }
+        const rac_design *pick = c->design;
+        if (c->gate_best >= 0) {
+            const uint16_t idx = c->sel_index[(uint16_t)c->gate_best];
+            pick = &c->table[idx];
+            c->rep.selected = (int16_t)idx;
+            if (pick != c->design) {
+                c->rep.gate_repicks++;
+            }
+        }
+        c->rep.gate_error = c->gate_best_error;
+        gate_accept(c, pick);
+        return;
+    }
     if (c->gate_best >= 0 && c->gate_best_error <= c->prm.gate_max_error) {
         const uint16_t idx = c->sel_index[(uint16_t)c->gate_best];
         c->rep.gate_error = c->gate_best_error;
