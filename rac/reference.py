@@ -83,10 +83,10 @@ class Params:
     gate_min_samples: int = 16
     gate_repick: bool = False  # measured harmful: the C core's rac_params_default
     gate_need_pick: bool = True  # with a table, a design block 5 did not pick fails the gate
-    gate_pick_best: int = 0  # the table's best predictor of the window flies (gate_check):
+    gate_pick_best: int = 1  # the table's best predictor of the window flies (gate_check):
     # 1 when block 5's pick is missing or fails the gate, 2 always (0: off)
-    gate_pick_margin: float = 0.0  # ... only if its error <= this x the runner-up's (0: off)
-    gate_pick_error: float = 0.0  # ... and at most this (0: gate_max_error)
+    gate_pick_margin: float = 0.3  # ... only if its error <= this x the runner-up's (0: off)
+    gate_pick_error: float = 0.05  # ... and at most this (0: gate_max_error)
     guard_gross: bool = True
     gross_ratio: float = 3.0
     soft_start_n: int = 4       # the first commands after a switch-on scaled from ...

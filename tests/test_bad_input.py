@@ -315,7 +315,7 @@ def test_the_checkers_parameter_table_is_the_firmwares() -> None:
                              30.0, False, "now"))   # ULIMIT: PRM_WHEN_NOW
     mine = [(p.name, p.alias, p.kind, p.lo, p.lo_open, p.hi, p.hi_open, p.when)
             for p in cp.TABLE]
-    assert len(firmware) == 38
+    assert len(firmware) == 41
     assert mine == [(n, a, k, pytest.approx(lo), lo_o, pytest.approx(hi), hi_o, w)
                     for n, a, k, lo, lo_o, hi, hi_o, w in firmware]
     # the port's two read-only entries after the table (port/linux/app.c)

@@ -182,7 +182,7 @@ def test_mavproxy_reads_sets_and_engages_the_controller_signed(tmp_path: Path) -
         n = len(cp.TABLE) + len(cp.PORT_EXTRA)
         con.expect(r"Detected vehicle 1:1", timeout_s=15.0)
         m = con.expect(r"Received (\d+) parameters", timeout_s=15.0)
-        assert int(m.group(1)) == n == 40
+        assert int(m.group(1)) == n == 43
         m = con.expect(r"Saved (\d+) parameters to (\S+)", m.start())   # written, closed
         parm = Path(m.group(2))
         assert int(m.group(1)) == n and parm.parent == state

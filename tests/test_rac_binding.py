@@ -502,7 +502,9 @@ def test_model_gate_repick_agrees() -> None:
     from rac.design import CASE_IDS, DESIGN_JSON
 
     vec = load_vector(VECTORS["rac_lco_case1"])
-    prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_repick=True)
+    # gate_pick_best (on by default) off: the re-pick alone
+    prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_repick=True,
+                              gate_pick_best=0)
     names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
                             .read_text())["cases"])
     start = load_design("damage_case1")
@@ -590,7 +592,8 @@ def test_model_gate_needs_block5s_pick_and_both_refuse_alike() -> None:
     names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
                             .read_text())["cases"])
     for need_pick in (True, False):
-        prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_need_pick=need_pick)
+        prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_need_pick=need_pick,
+                                  gate_pick_best=0)  # gate_need_pick alone
         start = load_design(vec.case)
         ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
         ctl.set_database()

@@ -1031,6 +1031,7 @@ static void test_model_gate(void)
        gate goes through the table one design per step and flies the wing's own design: no
        command while it looks, then lco_case1's commands. */
     prm.select_threshold = (rac_real)0;
+    prm.gate_pick_best = 0u; /* on by default (below): the re-pick and gate_need_pick alone */
     prm.gate_repick = true;
     unsigned k_on = 0;
     const unsigned k_act = run_table(other, &prm, &pl, 3000u, &k_on);
@@ -1069,6 +1070,8 @@ static void test_model_gate(void)
        tests/test_rac_binding.py's, on a vector's wing). */
     prm.select_threshold = (rac_real)0;
     prm.gate_pick_best = 1u;
+    prm.gate_pick_margin = (rac_real)0;
+    prm.gate_pick_error = (rac_real)0;
     k_on = 0;
     CHECK(run_table(other, &prm, &pl, 3000u, &k_on) == k_on + (unsigned)rac_design_count);
     CHECK(k_on > 0u && g_c.design == g_lco && g_c.rep.gate_repicks == 1u);
@@ -1103,8 +1106,8 @@ static void test_model_gate(void)
     bad.gate_max_error = (rac_real)0;
     CHECK(rac_params_check(&bad) == RAC_E_RANGE);
     rac_params_default(&bad);
-    CHECK(bad.gate_pick_best == 0u && bad.gate_pick_margin == (rac_real)0 &&
-          bad.gate_pick_error == (rac_real)0);
+    CHECK(bad.gate_pick_best == 1u && bad.gate_pick_margin == (rac_real)0.3 &&
+          bad.gate_pick_error == (rac_real)0.05);
     bad.gate_pick_best = 3u;
     CHECK(rac_params_check(&bad) == RAC_E_RANGE);
     rac_params_default(&bad);

@@ -98,10 +98,17 @@ void rac_params_default(rac_params *prm)
        put lco_case5 over its 1.0 s budget (docs/controller_design.md). */
     prm->soft_start_n = 4u;
     prm->soft_start_from = (rac_real)0.5;
-    /* Off: issue 19's study (docs/controller_design.md, "Settings compared offline") */
-    prm->gate_pick_best = 0u;
-    prm->gate_pick_margin = (rac_real)0;
-    prm->gate_pick_error = (rac_real)0;
+    /* Measured on the 207 dispersed wings (tools/offline_campaign.py, docs/controller_design.md
+       "Settings compared offline"): where block 5 matches nothing, the table's best predictor
+       of the open-loop window, if it predicts to 5 % and to at most 0.3 times the runner-up's
+       error, suppressed 10 more wings within budget (39 -> 49) and made none worse than open
+       loop; with no margin it made 53 worse (the law of a design that predicts the open loop
+       need not hold the wing), with 0.5 or a 10 % error 1-2 (up to 5.3x). The margin and the
+       5 % are fitted on those wings. Block 5's pick, where it matches, is kept (2 would look
+       at every switch-on). */
+    prm->gate_pick_best = 1u;
+    prm->gate_pick_margin = (rac_real)0.3;
+    prm->gate_pick_error = (rac_real)0.05;
 }
 
 rac_status rac_params_check(const rac_params *prm)
