@@ -528,6 +528,36 @@ def test_model_gate_repick_agrees() -> None:
     assert ref.d.name == vec.case and ctl.case_id == CASE_IDS[vec.case]
 
 
+def test_the_c_defaults_are_the_references_and_the_checkers() -> None:
+    """rac_params_default (C), rac.reference.Params() and hil.controller_params' defaults are
+    the same values, field by field (gate_pick_best's three included: a default changed in
+    one and not the others fails)."""
+    import ctypes
+
+    from hil import controller_params as cp
+    from rac.binding import library
+
+    lib = library()
+    raw = ctypes.create_string_buffer(lib.rac_py_sizeof() + lib.rac_py_alignof())
+    addr = ctypes.addressof(raw)
+    buf = ctypes.c_void_p(addr + (-addr) % lib.rac_py_alignof())
+    lib.rac_py_defaults(buf)
+    ref = Params()
+    checked = 0
+    for f in dataclasses.fields(ref):
+        v = np.asarray(getattr(ref, f.name), dtype=float)
+        if v.ndim:
+            continue
+        out = ctypes.c_double()
+        assert lib.rac_py_get_param(buf, f.name.encode(), ctypes.byref(out)) == 0, f.name
+        assert out.value == pytest.approx(float(v), rel=1e-6), f.name
+        checked += 1
+    table = {(p.alias or p.name).lower(): p for p in cp.TABLE if p.kind != "read-only"}
+    for name in ("gate_pick_best", "gate_pick_margin", "gate_pick_error", "gate_need_pick"):
+        assert table[name].default == pytest.approx(float(getattr(ref, name))), name
+    assert checked >= 37
+
+
 @pytest.mark.parametrize(("mode", "margin", "threshold", "pick_error"),
                          [(1, 0.0, 0.0, 0.0), (1, 0.5, 0.0, 0.0), (1, 0.01, 0.0, 0.0),
                           (1, 0.0, 0.0, 1e-4), (2, 0.0, 1e30, 0.0), (1, 0.0, 1e30, 0.0)])
