@@ -488,7 +488,15 @@ static rac_switch_cause switch_on_cause(const rac_controller *c)
  * flies the one that predicts the window best if it passes (block 5's signature match picks
  * damage_case1 for almost every dispersed wing, docs/campaigns.md). With prm.gate_need_pick
  * and a table, a design block 5 did not pick (no match: the design in hand is the table's
- * first or an earlier pick) fails the gate whatever its error. Open-loop data say
+ * first or an earlier pick) fails the gate whatever its error. With prm.gate_pick_best and a
+ * table (1: when block 5 matched nothing or its pick fails, 2: at every switch-on) the gate
+ * goes through the table the same way, the design in hand included, and flies the best
+ * predictor if its error is at most gate_pick_error (0: gate_max_error) and at most
+ * gate_pick_margin times the runner-up's; otherwise it refuses. The margin is the point:
+ * with none, the best predictor's law made 53 of the 207 dispersed wings worse than open
+ * loop (lco_case4's and lco_case5's designs predict each other's wings to 2 % and each
+ * one's law destabilises the other's); with 0.3 and 5 % none, 10 more suppressed
+ * (docs/controller_design.md). Open-loop data say
  * nothing of the control path: the gate catches a design of another wing, not a wrong CB.
  * Not after a hit on a quiet wing (a hole, a store leaving, a gust, with a window of the quiet
  * wing before it): the loop acts at once, as the report's does, and the gross and divergence
