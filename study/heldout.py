@@ -10,14 +10,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
+import numpy as np  # noqa: E402
 from offline_campaign import BUDGET_S, fly, parse_set  # noqa: E402
 
 from ase_wire.names import DT  # noqa: E402
 from hil.campaign.spec import load_campaign  # noqa: E402
 from hil.scenario import load_scenario  # noqa: E402
 from rac.reference import Params  # noqa: E402
-
-import numpy as np  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--set", action="append", default=[])
