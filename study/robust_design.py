@@ -55,7 +55,7 @@ def robust(name: str, kinds: list[str], zetas, rounds: int, nb_weight: float) ->
 
     def tot(kv, rho):
         j, g = 0.0, np.zeros_like(kv)
-        for wi, lp in zip(w, loops):
+        for wi, lp in zip(w, loops, strict=True):
             jj, gg = design_lq.cost(kv, lp, qy, ins.ru, ins.rdu, rho)
             j, g = j + wi * jj, g + wi * gg
         return j, g

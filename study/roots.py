@@ -24,10 +24,12 @@ case = load_case_ref(a.wing)
 fcs = not int(case.flight.get("n_rigid", 0))
 for z in (0.0, 0.08):
     ad, bd, cd = design_lq.design_model(case, DT, z, fcs)
-    lp = design_lq.loop(ad, bd, cd, np.array(d["theta0"]), np.array(d["L0"]), d["p"], d["m"], d["q"])
+    lp = design_lq.loop(ad, bd, cd, np.array(d["theta0"]), np.array(d["L0"]), d["p"], d["m"],
+                        d["q"])
     m, _ = design_lq.closed(lp, np.hstack([np.array(d["K1"]), np.array(d["K2"])]))
     for lab, ev in (("OL", np.linalg.eigvals(ad)), ("CL", np.linalg.eigvals(m))):
         s = np.log(ev.astype(complex)) / DT
         s = s[s.imag >= -1e-9]
         s = s[np.argsort(-s.real)][:4]
-        print(f"zeta {z} {lab}: " + ", ".join(f"{x.real:+.2f}/s {x.imag / 2 / np.pi:.2f}Hz" for x in s))
+        print(f"zeta {z} {lab}: "
+              + ", ".join(f"{x.real:+.2f}/s {x.imag / 2 / np.pi:.2f}Hz" for x in s))

@@ -24,12 +24,14 @@ def summary(path: Path) -> dict:
 
 
 if __name__ == "__main__":
-    print("| run | wings | worse >0.05 g | worse any | max ratio | suppressed in budget | refused | logged off diverged | median supp (s) |")
+    print("| run | wings | worse >0.05 g | worse any | max ratio | suppressed in budget "
+          "| refused | logged off diverged | median supp (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
     rows = [summary(Path(p)) for p in sys.argv[1:]]
     for s in rows:
         ms = f"{s['median_sup']:.2f}" if s["median_sup"] is not None else "-"
-        print(f"| {s['name']} | {s['n']} | {s['worse']} | {s['worse_any']} | {s['max_ratio']:.2f} | "
+        print(f"| {s['name']} | {s['n']} | {s['worse']} | {s['worse_any']} | "
+              f"{s['max_ratio']:.2f} | "
               f"{s['suppressed']} | {s['refused']} | {s['diverged']} | {ms} |")
     for s in rows:
         if s["worst"]:
