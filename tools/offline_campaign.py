@@ -5,6 +5,7 @@ run's own wing, to compare controller settings before a rig campaign (issue 19's
     .venv/bin/python tools/offline_campaign.py --set select_threshold=1e9 --set gross_ratio=1.5
     .venv/bin/python tools/offline_campaign.py --set gate_need_pick=0   # the default before it
     .venv/bin/python tools/offline_campaign.py --only damage_case3 --json out.json
+    .venv/bin/python tools/offline_campaign.py --design my_table.json   # gains under study
 
 Each row of a campaign's runs.csv (docs/campaigns/dispersed_wings/ by default) is flown twice
 on its own wing (the case file `hil campaign` built, build/case-cache/<case_key...>.json; a
