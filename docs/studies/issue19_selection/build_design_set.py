@@ -1,6 +1,6 @@
 """Build the design set: the dispersed-wings campaign's dispersions drawn with another seed
-(study/design_set.toml, seed 7, 4 draws per case), so that the robust gains are designed on
-wings independent of the 207 they are measured on. Writes study/nb/<case>-d<draw>.json."""
+(docs/studies/issue19_selection/design_set.toml, seed 7, 4 draws per case), so that the robust gains are designed on
+wings independent of the 207 they are measured on. Writes docs/studies/issue19_selection/nb/<case>-d<draw>.json."""
 import json
 import subprocess
 import sys
@@ -14,10 +14,10 @@ from hil.campaign.spec import load_campaign  # noqa: E402
 
 ORDER = sys.argv[1:] or ["lco_case4:0", "damage_case3:0", "lco_case5:0", "damage_case2:0",
                          "lco_case3:0", "lco_case4:1", "damage_case3:1", "lco_case5:1"]
-camp = load_campaign(ROOT / "study/design_set.toml")
+camp = load_campaign(ROOT / "docs/studies/issue19_selection/design_set.toml")
 by = {f"{r.base_case}:{r.draw}": r for r in camp.runs}
 for r in (by[o] for o in ORDER):
-    out = ROOT / f"study/nb/{r.base_case}-d{r.draw}.json"
+    out = ROOT / f"docs/studies/issue19_selection/nb/{r.base_case}-d{r.draw}.json"
     if out.exists():
         continue
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:

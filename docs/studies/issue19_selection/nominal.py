@@ -1,7 +1,7 @@
 """The eight report scenarios on their own (database) wings, offline, as tools/offline_campaign.py
 flies a campaign row: ratio to open loop, suppression time after switch-on, budget.
 
-    .venv/bin/python study/nominal.py [--design FILE] [--set NAME=VALUE ...]
+    .venv/bin/python docs/studies/issue19_selection/nominal.py [--design FILE] [--set NAME=VALUE ...]
 """
 import argparse
 import dataclasses

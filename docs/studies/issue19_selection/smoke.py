@@ -1,6 +1,6 @@
 """The CI smoke campaign (scenarios/campaigns/smoke.toml) offline: its 4 wings, open and
 closed loop, with given settings (tests/test_campaign.py asserts none made worse).
-    .venv/bin/python study/smoke.py [--set NAME=VALUE ...]"""
+    .venv/bin/python docs/studies/issue19_selection/smoke.py [--set NAME=VALUE ...]"""
 import argparse
 import dataclasses
 import sys

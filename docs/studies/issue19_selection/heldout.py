@@ -1,7 +1,7 @@
-"""The design-set wings (study/design_set.toml, seed 7: not the campaign's 207) that were
-built (study/nb/<case>-d<draw>.json), flown offline open and closed loop with given settings:
+"""The design-set wings (docs/studies/issue19_selection/design_set.toml, seed 7: not the campaign's 207) that were
+built (docs/studies/issue19_selection/nb/<case>-d<draw>.json), flown offline open and closed loop with given settings:
 a small held-out check of the selection's thresholds.
-    .venv/bin/python study/heldout.py [--set NAME=VALUE ...] [--design FILE]"""
+    .venv/bin/python docs/studies/issue19_selection/heldout.py [--set NAME=VALUE ...] [--design FILE]"""
 import argparse
 import dataclasses
 import sys
@@ -23,8 +23,8 @@ ap.add_argument("--set", action="append", default=[])
 ap.add_argument("--design", type=Path)
 a = ap.parse_args()
 over = parse_set(a.set)
-for r in load_campaign(ROOT / "study/design_set.toml").runs:
-    wing = ROOT / f"study/nb/{r.base_case}-d{r.draw}.json"
+for r in load_campaign(ROOT / "docs/studies/issue19_selection/design_set.toml").runs:
+    wing = ROOT / f"docs/studies/issue19_selection/nb/{r.base_case}-d{r.draw}.json"
     if not wing.exists():
         continue
     scn = load_scenario(Path(r.scenario))

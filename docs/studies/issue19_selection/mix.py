@@ -1,5 +1,5 @@
 """A design table: the committed one with some cases' gains from another table.
-    .venv/bin/python study/mix.py OUT.json FROM.json CASE [CASE ...]"""
+    .venv/bin/python docs/studies/issue19_selection/mix.py OUT.json FROM.json CASE [CASE ...]"""
 import json
 import sys
 from pathlib import Path

@@ -1,6 +1,6 @@
 """For each run of an offline_campaign --json: is the flown design's law (theta0 frozen)
 linearly stable on the run's wing? Cross-tabulated with made worse / suppressed.
-    .venv/bin/python study/picked_stability.py RESULT.json [--design FILE]"""
+    .venv/bin/python docs/studies/issue19_selection/picked_stability.py RESULT.json [--design FILE]"""
 import argparse
 import csv
 import json

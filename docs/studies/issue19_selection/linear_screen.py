@@ -2,7 +2,7 @@
 at theta0) closed on each wing's linear design model (friction as extra damping 0 and 0.08);
 counts the wings where it is stable (every root inside the unit circle), per base case.
 
-    .venv/bin/python study/linear_screen.py [--design FILE] [--only CASE]
+    .venv/bin/python docs/studies/issue19_selection/linear_screen.py [--design FILE] [--only CASE]
 """
 import argparse
 import csv

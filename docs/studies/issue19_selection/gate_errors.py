@@ -1,5 +1,5 @@
 """The window errors of every table design at the model gate, for given campaign runs.
-    .venv/bin/python study/gate_errors.py RUN_ID [...] [--set NAME=VALUE]"""
+    .venv/bin/python docs/studies/issue19_selection/gate_errors.py RUN_ID [...] [--set NAME=VALUE]"""
 import argparse
 import csv
 import sys

@@ -1,5 +1,5 @@
 """Slowest closed-loop roots of a design's law on a wing (theta frozen at theta0).
-    .venv/bin/python study/roots.py WING.json DESIGN [--design FILE]"""
+    .venv/bin/python docs/studies/issue19_selection/roots.py WING.json DESIGN [--design FILE]"""
 import argparse
 import json
 import sys

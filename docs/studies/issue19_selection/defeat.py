@@ -1,6 +1,6 @@
 """tests/test_do_no_harm.py's defeat wings flown offline (offline_campaign's loop), open and
 closed loop, with given settings: closed / open peak.
-    .venv/bin/python study/defeat.py [--set NAME=VALUE ...]"""
+    .venv/bin/python docs/studies/issue19_selection/defeat.py [--set NAME=VALUE ...]"""
 import argparse
 import dataclasses
 import sys

@@ -3,7 +3,7 @@ neighbours: stiffness x0.9 / x1.1, aileron and TEF effectiveness 0.7), theta0 an
 The summed discounted LQ cost of rac/design_lq.py over every loop, warm-started from the
 committed gains, the discount continued from their worst loop's root towards the target.
 
-    .venv/bin/python study/robust_design.py CASE [CASE ...] --out study/designs/NAME.json
+    .venv/bin/python docs/studies/issue19_selection/robust_design.py CASE [CASE ...] --out docs/studies/issue19_selection/designs/NAME.json
 """
 import argparse
 import json
@@ -22,7 +22,7 @@ from plant_server.case import load_case_ref  # noqa: E402
 from rac import design as dsg  # noqa: E402
 from rac import design_lq  # noqa: E402
 
-NB = ROOT / "study/nb"
+NB = ROOT / "docs/studies/issue19_selection/nb"
 
 
 def neighbour_loops(name: str, ins, kinds: list[str], zetas) -> list:
