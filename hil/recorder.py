@@ -83,13 +83,13 @@ _QUEUE_CAPACITY = 16384
 class TelemetryRecorder:
     """Records every telemetry message of one run into an MCAP file.
 
-    Thread model: Zenoh queues each message in a FIFO channel of its own (Rust, no Python
-    and no GIL on the receiving side: a Python callback there had to take the GIL from the
-    writer thread, which stalled the network for up to the interpreter's switch interval and,
-    through TCP and the publisher's BLOCK congestion control, the plant's loop with it: 0.2 ms
-    of a lockstep sample's 0.6 ms).  The channel holds _QUEUE_CAPACITY messages; beyond that
-    it blocks, and so does the publisher, so nothing is dropped.  One writer thread takes the
-    messages, stamps the receive wall time, owns the MCAP writer: it validates, writes,
+    Thread model: Zenoh queues each message in a FIFO channel of its own (Rust: no Python
+    and no GIL on the receiving side; a Python callback there had to take the GIL from the
+    writer thread before Zenoh could deliver the next message, and a stalled receiver holds
+    up the publisher, whose congestion control is BLOCK).  The channel holds _QUEUE_CAPACITY
+    messages; beyond that it blocks, and so does the publisher, so nothing is dropped.  One
+    writer thread takes the messages, stamps the receive wall time, owns the MCAP writer: it
+    validates, writes,
     updates counters (under ``_lock`` so :meth:`stats` can read them from any thread) and
     flushes the file whenever the channel runs dry.  The first MCAP write
     error stops writing (counting goes on) so what was written stays a valid prefix;
@@ -174,13 +174,13 @@ class TelemetryRecorder:
     def _run_writer(self, channel: Any) -> None:
         """Until the channel is closed (close() undeclares the subscriber) and drained."""
         while True:
-            sample = channel.try_recv()
-            if sample is None:
-                self._flush()
-                try:
+            try:        # either raises ZError once the channel is closed and empty
+                sample = channel.try_recv()
+                if sample is None:
+                    self._flush()
                     sample = channel.recv()          # blocks without the GIL
-                except zenoh.ZError:                 # closed, and everything in it taken
-                    return
+            except zenoh.ZError:                     # closed, and everything in it taken
+                return
             key = str(sample.key_expr)
             try:
                 att = sample.attachment
