@@ -21,7 +21,8 @@ never pinned (it measures the host's scheduling as it is).
 from __future__ import annotations
 
 import os
-from pathlib import Path
+
+from plant_server.affinity import pin_task, pin_threads
 
 
 def split(cpus: set[int]) -> tuple[set[int], set[int]] | None:
@@ -30,22 +31,6 @@ def split(cpus: set[int]) -> tuple[set[int], set[int]] | None:
         return None
     first = min(cpus)
     return {first}, cpus - {first}
-
-
-def pin_task(pid: int, cpus: set[int]) -> bool:
-    """Pin one process (or thread); False if the kernel refused (it may have exited)."""
-    try:
-        os.sched_setaffinity(pid, cpus)
-        return True
-    except OSError:
-        return False
-
-
-def pin_this_process(cpus: set[int]) -> None:
-    """Every thread of this process (Zenoh's and the recorder's too: os.sched_setaffinity
-    of pid 0 moves the calling thread only)."""
-    for task in Path("/proc/self/task").iterdir():
-        pin_task(int(task.name), cpus)
 
 
 class LoopPinning:
@@ -57,7 +42,7 @@ class LoopPinning:
         self.active = parts is not None
         self.loop_cpus, self.rig_cpus = parts if parts is not None else (set(), set())
         if self.active:
-            pin_this_process(self.rig_cpus)
+            pin_threads(self.rig_cpus)
 
     def pin_loop_process(self, pid: int) -> None:
         if self.active:
@@ -65,5 +50,5 @@ class LoopPinning:
 
     def restore(self) -> None:
         if self.active:
-            pin_this_process(self._saved)
+            pin_threads(self._saved)
             self.active = False

@@ -42,7 +42,6 @@ import json
 import os
 import socket
 import sys
-import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -67,7 +66,7 @@ from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
 from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
 from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryError, TelemetryPublisher
-from plant_server import plant_kernel
+from plant_server import affinity, plant_kernel
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
 
@@ -492,15 +491,8 @@ class PlantServer:
         """Every thread but the loop's to cfg.helper_cpus (hil run --pin-loop): Zenoh's
         transmit thread, woken by each put, then runs beside the loop instead of taking its
         CPU (measured on the 2-core VM: 45x -> 54x real time in lockstep)."""
-        if not self.helper_cpus:
-            return
-        me = threading.get_native_id()
-        for task in Path("/proc/self/task").iterdir():
-            if int(task.name) != me:
-                try:
-                    os.sched_setaffinity(int(task.name), set(self.helper_cpus))
-                except OSError:          # a thread that has just ended, or a CPU not ours
-                    pass
+        if self.helper_cpus:
+            affinity.pin_threads(set(self.helper_cpus), but_this_one=True)
 
     def run(self) -> int:
         self._move_helper_threads()      # threads started since the constructor's sweep
@@ -641,7 +633,7 @@ class PlantServer:
             # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
             "plant_loop": plant_kernel.status(),
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing
-            "plant_helper_cpus": _helper_thread_cpus(),
+            "plant_helper_cpus": affinity.other_threads_cpus(),
         })
         return rc
 
@@ -652,19 +644,6 @@ class PlantServer:
         if self.rig is not None:
             self.rig.close()
         self.tel.close()
-
-
-def _helper_thread_cpus() -> list[int]:
-    """The CPUs this process's threads other than the calling one may run on (their union)."""
-    me = threading.get_native_id()
-    cpus: set[int] = set()
-    for task in Path("/proc/self/task").iterdir():
-        if int(task.name) != me:
-            try:
-                cpus |= os.sched_getaffinity(int(task.name))
-            except OSError:
-                pass
-    return sorted(cpus)
 
 
 ENV_PROFILE = "ASE_HIL_PLANT_PROFILE"

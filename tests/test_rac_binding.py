@@ -32,9 +32,11 @@ Known C/Python mismatches are marked xfail(strict=True) with the reason (KNOWN_M
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -42,7 +44,7 @@ import pytest
 
 from rac import binding as rac
 from rac.binding import RacC, Vector, apply_events, load_vector, vector_paths
-from rac.design import load_design
+from rac.design import CASE_IDS, DESIGN_JSON, load_design
 from rac.reference import (
     ID_DIVERGED,
     ID_REFUSED,
@@ -456,6 +458,38 @@ def test_library_is_rebuilt_when_a_source_is_newer(tmp_path: Path,
     assert out.stat().st_mtime_ns != before
 
 
+def _on_the_design_table(start: str, prm: Params, vec: Vector
+                         ) -> tuple[RacC, RacReference, list[str]]:
+    """C and the reference started on `start`'s design, with the whole design table (C
+    rac_set_database, reference set_database); and the table's case names in its order."""
+    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
+                            .read_text())["cases"])
+    design = load_design(start)
+    ctl, ref = RacC(design, prm, vec.c_params), RacReference(design, prm)
+    ctl.set_database()
+    ref.set_database([load_design(n) for n in names])
+    return ctl, ref, names
+
+
+def _fly_alike(ctl: RacC, ref: RacReference, vec: Vector,
+               check: Callable[[int], None]) -> int | None:
+    """Both through the vector (its events applied to both): `check(k)` after each step, the
+    commands alike to the replay tolerance; returns the first sample the reference commands
+    anything (None: never)."""
+    tol_u = U_REL * _scale(vec.u) + U_ABS
+    first_command = None
+    for k in range(len(vec)):
+        apply_events(ctl, vec.events.get(k, []))
+        apply_events(ref, vec.events.get(k, []))
+        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        check(k)
+        du = float(np.abs(u_c - u_r).max())
+        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
+        if first_command is None and np.any(u_r):
+            first_command = k
+    return first_command
+
+
 @pytest.mark.parametrize("name", ["rac_lco_case1"])
 def test_block5_selection_agrees(name: str) -> None:
     """Block 5 over the whole design table (C rac_set_database, reference set_database),
@@ -463,31 +497,18 @@ def test_block5_selection_agrees(name: str) -> None:
     then command the same, to the replay tolerance. (The LCO vector only: the others carry a
     NaN the reference does not take, a knife-edge of the plain MPE, or with mpe_lambda 1
     rounding differences that grow along the run; see the replay tests above.)"""
-    import json
-
-    from rac.design import CASE_IDS, DESIGN_JSON
-
     vec = load_vector(VECTORS[name])
-    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
-                            .read_text())["cases"])
-    designs = [load_design(n) for n in names]
-    start = load_design("damage_case1")
-    ctl, ref = RacC(start, vec.params, vec.c_params), RacReference(start, vec.params)
-    ctl.set_database()
-    ref.set_database(designs)
-    tol_u = U_REL * _scale(vec.u) + U_ABS
-    picked = None
-    for k in range(len(vec)):
-        apply_events(ctl, vec.events.get(k, []))
-        apply_events(ref, vec.events.get(k, []))
-        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+    ctl, ref, names = _on_the_design_table("damage_case1", vec.params, vec)
+    picked: list[int] = []
+
+    def same_pick(k: int) -> None:
         assert ctl.selected == ref.selected, f"sample {k}: C picks {ctl.selected}, " \
             f"reference {ref.selected}"
-        if picked is None and ref.selected >= 0:
-            picked = k
-        du = float(np.abs(u_c - u_r).max())
-        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
-    assert picked is not None and names[ref.selected] == vec.case
+        if not picked and ref.selected >= 0:
+            picked.append(k)
+
+    _fly_alike(ctl, ref, vec, same_pick)
+    assert picked and names[ref.selected] == vec.case
     assert ctl.case_id == CASE_IDS[vec.case]
 
 
@@ -496,32 +517,16 @@ def test_model_gate_repick_agrees() -> None:
     with block 5's signature match off (select_threshold 0: no match keeps it), on the LCO
     vector's wing. Both refuse the design in hand, go through the table one design per step
     with the commands held, re-pick lco_case1 on the same sample, and command the same."""
-    import dataclasses
-    import json
-
-    from rac.design import CASE_IDS, DESIGN_JSON
-
     vec = load_vector(VECTORS["rac_lco_case1"])
     # gate_pick_best (on by default) off: the re-pick alone
     prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_repick=True,
                               gate_pick_best=0)
-    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
-                            .read_text())["cases"])
-    start = load_design("damage_case1")
-    ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
-    ctl.set_database()
-    ref.set_database([load_design(n) for n in names])
-    tol_u = U_REL * _scale(vec.u) + U_ABS
-    first_command = None
-    for k in range(len(vec)):
-        apply_events(ctl, vec.events.get(k, []))
-        apply_events(ref, vec.events.get(k, []))
-        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+    ctl, ref, names = _on_the_design_table("damage_case1", prm, vec)
+
+    def same_mode_and_case(k: int) -> None:
         assert ctl.mode == ref.mode and ctl.case_id == CASE_IDS[ref.d.name], f"sample {k}"
-        du = float(np.abs(u_c - u_r).max())
-        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
-        if first_command is None and np.any(u_r):
-            first_command = k
+
+    first_command = _fly_alike(ctl, ref, vec, same_mode_and_case)
     on = int(np.flatnonzero(vec.mode >= MODE_IDENTIFYING)[0])  # the vector's own switch-on
     assert first_command == on + len(names)  # the table looked through, one design a step
     assert ref.gate_repicks == 1 and ctl.report["gate_repicks"] == 1
@@ -568,31 +573,16 @@ def test_gate_pick_best_agrees(mode: int, margin: float, threshold: float,
     (select_threshold 0) mode 1 looks through the table; with block 5 picking (threshold
     open) only mode 2 does. C and the reference look on the same samples, pick the same
     design with the same error, runner-up and verdict (gate_pick_margin), and command alike."""
-    import json
-
-    from rac.design import CASE_IDS, DESIGN_JSON
-
     vec = load_vector(VECTORS["rac_lco_case1"])
     prm = dataclasses.replace(vec.params, select_threshold=threshold, gate_pick_best=mode,
                               gate_pick_margin=margin, gate_pick_error=pick_error)
-    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
-                            .read_text())["cases"])
-    start = load_design("damage_case1")
-    ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
-    ctl.set_database()
-    ref.set_database([load_design(n) for n in names])
-    tol_u = U_REL * _scale(vec.u) + U_ABS
-    first_command = None
-    for k in range(len(vec)):
-        apply_events(ctl, vec.events.get(k, []))
-        apply_events(ref, vec.events.get(k, []))
-        u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+    ctl, ref, names = _on_the_design_table("damage_case1", prm, vec)
+
+    def same_state(k: int) -> None:
         assert ctl.mode == ref.mode and ctl.id_state == ref.id_state, f"sample {k}"
         assert ctl.case_id == CASE_IDS[ref.d.name], f"sample {k}"
-        du = float(np.abs(u_c - u_r).max())
-        assert du <= tol_u, f"sample {k}: |u_C - u_ref| = {du:.3g} > {tol_u:.3g}"
-        if first_command is None and np.any(u_r):
-            first_command = k
+
+    first_command = _fly_alike(ctl, ref, vec, same_state)
     rep = ctl.report
     assert rep["gate_refusals"] == ref.gate_refusals and rep["gate_repicks"] == ref.gate_repicks
     assert abs(rep["gate_error"] - ref.gate_error) <= 1e-9
@@ -612,30 +602,16 @@ def test_model_gate_needs_block5s_pick_and_both_refuse_alike() -> None:
     (select_threshold 0: no match), even the wing's own design in hand, which predicts the
     window, is refused. C and the reference refuse on the same sample, with the same gate
     error, and neither commands anything; with gate_need_pick off both fly it alike."""
-    import dataclasses
-    import json
-
-    from rac.design import DESIGN_JSON
-    from rac.reference import ID_REFUSED, MODE_LOGGED_OFF
-
     vec = load_vector(VECTORS["rac_lco_case1"])
-    names = list(json.loads((Path(__file__).resolve().parents[1] / DESIGN_JSON)
-                            .read_text())["cases"])
     for need_pick in (True, False):
         prm = dataclasses.replace(vec.params, select_threshold=0.0, gate_need_pick=need_pick,
                                   gate_pick_best=0)  # gate_need_pick alone
-        start = load_design(vec.case)
-        ctl, ref = RacC(start, prm, vec.c_params), RacReference(start, prm)
-        ctl.set_database()
-        ref.set_database([load_design(n) for n in names])
-        commanded = False
-        for k in range(len(vec)):
-            apply_events(ctl, vec.events.get(k, []))
-            apply_events(ref, vec.events.get(k, []))
-            u_c, u_r = ctl.step(vec.y[k]), ref.step(vec.y[k])
+        ctl, ref, _ = _on_the_design_table(vec.case, prm, vec)
+
+        def same_state(k: int, ctl: RacC = ctl, ref: RacReference = ref) -> None:
             assert ctl.mode == ref.mode and ctl.id_state == ref.id_state, f"sample {k}"
-            assert float(np.abs(u_c - u_r).max()) <= U_REL * _scale(vec.u) + U_ABS
-            commanded = commanded or bool(np.any(u_r))
+
+        commanded = _fly_alike(ctl, ref, vec, same_state) is not None
         assert ref.selected == -1
         assert ctl.report["gate_refusals"] == ref.gate_refusals == int(need_pick)
         assert abs(ctl.report["gate_error"] - ref.gate_error) <= 1e-9

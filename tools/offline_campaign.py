@@ -101,6 +101,33 @@ def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float,
     return metrics.envelope(np.array(tip), DT), ctrl, on
 
 
+def _shown(path: Path) -> Path:
+    """A path as printed: relative to the repository when inside it (no machine's paths in
+    what a study commits)."""
+    try:
+        return path.resolve().relative_to(ROOT)
+    except ValueError:
+        return path
+
+
+def scenario_params(scn: Any, overrides: dict[str, Any]) -> Params:
+    """The scenario's own controller parameters (e.g. lco_case1's impact-only switch-on) over
+    the defaults, then `overrides` (--set's) over them."""
+    own = {k.lower(): v for k, v in scn.controller.params.items()}
+    return dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
+                                            **overrides})
+
+
+def suppressed_after(env: np.ndarray, on: int | None) -> float | None:
+    """Seconds after switch-on (sample `on`) from which the envelope stays below 10 % of its
+    peak; None: never (or never switched on)."""
+    if on is None:
+        return None
+    above = np.nonzero(env[on:] >= 0.1 * float(env.max()))[0]
+    last = on + (int(above[-1]) if above.size else -1)
+    return (last + 1 - on) * DT if last < env.size - 1 else None
+
+
 def fly_row(job: tuple[dict[str, str], dict[str, Any], Path, Path | None]) -> tuple[str, Any]:
     row, overrides, cache, design = job
     found = sorted(cache.glob(f"{row['case_key']}*.json"))
@@ -109,21 +136,13 @@ def fly_row(job: tuple[dict[str, str], dict[str, Any], Path, Path | None]) -> tu
     scenario = row["scenario"]
     scn = load_scenario(SCENARIO_DIR / f"{scenario}.toml")
     seconds = scn.scenario.duration_s
-    # the scenario's own parameters (e.g. lco_case1's impact-only switch-on), then --set's
-    own = {k.lower(): v for k, v in scn.controller.params.items()}
-    prm = dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
-                                           **overrides})
+    prm = scenario_params(scn, overrides)
     model = scn.controller.model or scn.scenario.case
     seed = int(row["seed"])
     env_open, _, _ = fly(found[0], scenario, model, prm, seconds, seed, closed=False)
     env, ctrl, on = fly(found[0], scenario, model, prm, seconds, seed, closed=True,
                         design=design)
-    peak, sup = float(env.max()), None
-    if on is not None:
-        above = np.nonzero(env[on:] >= 0.1 * peak)[0]
-        last = on + (int(above[-1]) if above.size else -1)
-        if last < env.size - 1:
-            sup = (last + 1 - on) * DT
+    peak, sup = float(env.max()), suppressed_after(env, on)
     kind = "damage" if scenario.startswith("damage") else "lco"
     return row["run_id"], {
         "scenario": scenario, "open_peak_g": float(env_open.max()), "closed_peak_g": peak,
@@ -179,7 +198,7 @@ def main() -> int:
     worse = sorted(((v["peak_ratio"], k) for k, v in flown.items()
                     if v["peak_ratio"] > 1.0 + 1e-9), reverse=True)
     print(f"{len(flown)} of {len(rows)} runs flown ({len(rows) - len(flown)} without their "
-          f"wing in {args.cache}) in {time.monotonic() - t0:.0f} s; settings "
+          f"wing in {_shown(args.cache)}) in {time.monotonic() - t0:.0f} s; settings "
           f"{overrides or 'default'}")
     print(f"suppressed within budget: {sum(v['suppressed_in_budget'] for v in flown.values())}; "
           f"refused by the model gate: {sum(v['refused'] for v in flown.values())}; "

@@ -1,6 +1,6 @@
 #!/bin/sh
 # neighbour wings of each design case for the robust gain design (study B)
-cd /work/h19
+cd "$(git rev-parse --show-toplevel)"
 for c in lco_case1 lco_case2 lco_case3 lco_case4 lco_case5 damage_case1 damage_case2 damage_case3 lco_rbf; do
   for s in 0.9 1.1; do
     f=docs/studies/issue19_selection/nb/$c-k$s.json

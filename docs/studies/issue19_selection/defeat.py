@@ -2,19 +2,17 @@
 closed loop, with given settings: closed / open peak.
     .venv/bin/python docs/studies/issue19_selection/defeat.py [--set NAME=VALUE ...]"""
 import argparse
-import dataclasses
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
 sys.path.insert(0, str(ROOT / "tests"))
-from offline_campaign import fly, parse_set  # noqa: E402
+from offline_campaign import fly, parse_set, scenario_params  # noqa: E402
 from test_do_no_harm import DEFEAT_WINGS, _wing  # noqa: E402
 
 from hil.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
-from rac.reference import Params  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--set", action="append", default=[])
@@ -24,9 +22,7 @@ over = parse_set(a.set)
 for name, (base, changes) in sorted(DEFEAT_WINGS.items()):
     wing = _wing(base, changes)
     scn = load_scenario(SCENARIO_DIR / f"{base}.toml")
-    own = {k.lower(): v for k, v in scn.controller.params.items()}
-    prm = dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
-                                           **over})
+    prm = scenario_params(scn, over)
     model = scn.controller.model or scn.scenario.case
     eo, _, _ = fly(wing, base, model, prm, scn.scenario.duration_s, scn.scenario.seed, False)
     ec, ctrl, on = fly(wing, base, model, prm, scn.scenario.duration_s, scn.scenario.seed, True,

@@ -3,20 +3,16 @@ built (docs/studies/issue19_selection/nb/<case>-d<draw>.json), flown offline ope
 a small held-out check of the selection's thresholds.
     .venv/bin/python docs/studies/issue19_selection/heldout.py [--set NAME=VALUE ...] [--design FILE]"""
 import argparse
-import dataclasses
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
-import numpy as np  # noqa: E402
-from offline_campaign import BUDGET_S, fly, parse_set  # noqa: E402
+from offline_campaign import BUDGET_S, fly, parse_set, scenario_params, suppressed_after  # noqa: E402
 
-from ase_wire.names import DT  # noqa: E402
 from hil.campaign.spec import load_campaign  # noqa: E402
 from hil.scenario import load_scenario  # noqa: E402
-from rac.reference import Params  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--set", action="append", default=[])
@@ -28,19 +24,12 @@ for r in load_campaign(ROOT / "docs/studies/issue19_selection/design_set.toml").
     if not wing.exists():
         continue
     scn = load_scenario(Path(r.scenario))
-    own = {k.lower(): v for k, v in scn.controller.params.items()}
-    prm = dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
-                                           **over})
+    prm = scenario_params(scn, over)
     model = scn.controller.model or scn.scenario.case
     sec = scn.scenario.duration_s
     eo, _, _ = fly(wing, r.scenario_name, model, prm, sec, r.seed, False)
     ec, c, on = fly(wing, r.scenario_name, model, prm, sec, r.seed, True, a.design)
-    peak, sup = float(ec.max()), None
-    if on is not None:
-        above = np.nonzero(ec[on:] >= 0.1 * peak)[0]
-        last = on + (int(above[-1]) if above.size else -1)
-        if last < ec.size - 1:
-            sup = (last + 1 - on) * DT
+    peak, sup = float(ec.max()), suppressed_after(ec, on)
     kind = "damage" if r.base_case.startswith("damage") else "lco"
     ok = sup is not None and sup <= BUDGET_S[kind]
     print(f"{r.base_case} d{r.draw}: open {eo.max():.2f} g closed {peak:.2f} g "

@@ -4,7 +4,7 @@ import json
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 base = json.loads((ROOT / "firmware_c/generated/design/rac_design_table.json").read_text())
 src = json.loads(Path(sys.argv[2]).read_text())
 for c in sys.argv[3:]:

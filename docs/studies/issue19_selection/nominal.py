@@ -4,21 +4,17 @@ flies a campaign row: ratio to open loop, suppression time after switch-on, budg
     .venv/bin/python docs/studies/issue19_selection/nominal.py [--design FILE] [--set NAME=VALUE ...]
 """
 import argparse
-import dataclasses
 import sys
 from pathlib import Path
 
-import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
 
-from offline_campaign import BUDGET_S, fly, parse_set  # noqa: E402
+from offline_campaign import BUDGET_S, fly, parse_set, scenario_params, suppressed_after  # noqa: E402
 
-from ase_wire.names import DT  # noqa: E402
 from hil.scenario import SCENARIO_DIR, load_scenario  # noqa: E402
-from rac.reference import Params  # noqa: E402
 
 SCN = ["damage_case1", "damage_case2", "damage_case3", "lco_case1", "lco_case2", "lco_case3",
        "lco_case4", "lco_case5"]
@@ -33,20 +29,13 @@ def main() -> int:
     bad = 0
     for name in SCN:
         scn = load_scenario(SCENARIO_DIR / f"{name}.toml")
-        own = {k.lower(): v for k, v in scn.controller.params.items()}
-        prm = dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
-                                               **over})
+        prm = scenario_params(scn, over)
         model = scn.controller.model or scn.scenario.case
         seed, sec = scn.scenario.seed, scn.scenario.duration_s
         eo, _, _ = fly(Path(scn.scenario.case), name, model, prm, sec, seed, False, args.design)
         ec, ctrl, on = fly(Path(scn.scenario.case), name, model, prm, sec, seed, True,
                            args.design)
-        peak, sup = float(ec.max()), None
-        if on is not None:
-            above = np.nonzero(ec[on:] >= 0.1 * peak)[0]
-            last = on + (int(above[-1]) if above.size else -1)
-            if last < ec.size - 1:
-                sup = (last + 1 - on) * DT
+        peak, sup = float(ec.max()), suppressed_after(ec, on)
         budget = BUDGET_S["damage" if name.startswith("damage") else "lco"]
         ok = sup is not None and sup <= budget and peak <= float(eo.max()) + 0.05
         bad += not ok

@@ -2,20 +2,18 @@
 closed loop, with given settings (tests/test_campaign.py asserts none made worse).
     .venv/bin/python docs/studies/issue19_selection/smoke.py [--set NAME=VALUE ...]"""
 import argparse
-import dataclasses
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
-from offline_campaign import fly, parse_set  # noqa: E402
+from offline_campaign import fly, parse_set, scenario_params  # noqa: E402
 
 from hil.campaign.spec import load_campaign  # noqa: E402
 from hil.scenario import load_scenario  # noqa: E402
 from plant_server.aeroelastic import case_builder as cb  # noqa: E402
 from plant_server.aeroelastic import dispersion as dsp  # noqa: E402
-from rac.reference import Params  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--set", action="append", default=[])
@@ -24,9 +22,7 @@ over = parse_set(a.set)
 for r in load_campaign(ROOT / "scenarios/campaigns/smoke.toml").runs:
     wing, _ = cb.cached_build(dsp.parse_inputs(r.inputs), ROOT / "build/case-cache")
     scn = load_scenario(Path(r.scenario))
-    own = {k.lower(): v for k, v in scn.controller.params.items()}
-    prm = dataclasses.replace(Params(), **{**parse_set([f"{k}={v}" for k, v in own.items()]),
-                                           **over})
+    prm = scenario_params(scn, over)
     model = scn.controller.model or scn.scenario.case
     eo, _, _ = fly(wing, r.scenario_name, model, prm, scn.scenario.duration_s, r.seed, False)
     ec, c, on = fly(wing, r.scenario_name, model, prm, scn.scenario.duration_s, r.seed, True)
