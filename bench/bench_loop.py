@@ -17,6 +17,12 @@ functions do, as fractions of the loop (a profiled run is slower; its split, not
 is the figure). The can lane is
 measured only where vcan is native: inside the VM lane (TCG) timing is no figure.
 
+Beside each realtime run, the machine's floor for the same exchange: a UDP round trip between
+two processes at 80 Hz (a 40-byte datagram sent on an absolute-time tick, echoed by a second
+process, the first waiting in select), nothing else in it (`udp_echo_floor`). What the loop's
+latency adds to it is the rig's; what the floor itself shows is the host's (a shared VM's
+wake-ups are 0.2 ms and their p99 0.3-9 ms run to run).
+
 Budgets (DESIGN section 6 and issue 20): lockstep at least 100x real time; realtime p99
 latency at most 1 ms. Writes bench/results/loop.md and .json (bench/write_results.py).
 """
@@ -50,6 +56,50 @@ PUBLISH_PARTS = (("server.py", "_publish"),)
 SEND_PARTS = (("server.py", "_wire"),)
 RECEIVE_PARTS = (("plant_link.py", "poll"), ("ground_station.py", "wait_status"),
                  ("ground_station.py", "drain"))
+
+
+def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, float]:
+    """Round-trip times (us: p50, p99, max) of a datagram echoed by another process, sent
+    every period_s on an absolute-time tick for duration_s: the host's floor under the
+    realtime loop's latency (no codec, no controller, no plant)."""
+    import select
+    import socket
+    import time
+
+    a = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    b = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    a.bind(("127.0.0.1", 0))
+    b.bind(("127.0.0.1", 0))
+    pid = os.fork()
+    if pid == 0:                            # the echo: its own process, as the controller
+        try:
+            while True:
+                data, addr = b.recvfrom(64)
+                if data == b"stop":
+                    break
+                b.sendto(data, addr)
+        finally:
+            os._exit(0)
+    rtt: list[float] = []
+    try:
+        t0 = time.monotonic()
+        for k in range(max(1, round(duration_s / period_s))):
+            delay = t0 + k * period_s - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+            sent = time.monotonic_ns()
+            a.sendto(bytes(40), b.getsockname())
+            if select.select([a], [], [], 1.0)[0]:
+                a.recvfrom(64)
+                rtt.append((time.monotonic_ns() - sent) / 1e3)
+    finally:
+        a.sendto(b"stop", b.getsockname())
+        os.waitpid(pid, 0)
+        a.close()
+        b.close()
+    rtt.sort()
+    return {"p50": statistics.median(rtt), "p99": rtt[min(len(rtt) - 1, int(0.99 * len(rtt)))],
+            "max": rtt[-1], "n": float(len(rtt))}
 
 
 def _scenario(tmp: Path, duration_s: float) -> Path:
@@ -113,7 +163,7 @@ def breakdown(prof: Path) -> tuple[dict[str, float], float]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--realtime-repeats", type=int, default=2)
+    ap.add_argument("--realtime-repeats", type=int, default=3)
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--results-dir", type=Path, default=ROOT / "bench" / "results")
     ns = ap.parse_args()
@@ -155,9 +205,13 @@ def main() -> int:
                                   f"time (median), budget >= {LOCKSTEP_RTF_MIN:g}x")
             loops = {r.get("plant_loop") for r in flown[True] + flown[False]}
             data[f"plant_loop_{link}"] = sorted(str(x) for x in loops)
-        rt = [_run(scn, tmp / f"rt-{i}", "mavlink", "realtime")
-              for i in range(ns.realtime_repeats)]
+        rt: list[dict[str, Any]] = []
+        floor: list[dict[str, float]] = []
+        for i in range(ns.realtime_repeats):    # interleaved: both see the same machine
+            rt.append(_run(scn, tmp / f"rt-{i}", "mavlink", "realtime"))
+            floor.append(udp_echo_floor(ns.duration))
         data["realtime_mavlink"] = rt
+        data["udp_echo_floor"] = floor
         if rt:
             p50 = _stats([r["latency_us_p50"] for r in rt])
             p99 = _stats([r["latency_us_p99"] for r in rt])
@@ -166,9 +220,15 @@ def main() -> int:
                         f" / {p99[2]:.0f} | {mx[1]:.0f} | "
                         f"{statistics.median(r['controller']['step_us_p50'] for r in rt):.1f} |"
                         f" p99 <= {REALTIME_P99_US_MAX:g} us |")
+            f50 = _stats([f["p50"] for f in floor])
+            f99 = _stats([f["p99"] for f in floor])
+            fmx = _stats([f["max"] for f in floor])
+            rows.append(f"| floor: UDP echo between two processes at 80 Hz | | {f50[1]:.0f} | "
+                        f"{f99[0]:.0f} / {f99[1]:.0f} / {f99[2]:.0f} | {fmx[1]:.0f} | | |")
             if p99[1] > REALTIME_P99_US_MAX:
                 misses.append(f"realtime over mavlink: latency p99 {p99[1]:.0f} us (median), "
-                              f"budget <= {REALTIME_P99_US_MAX:g} us")
+                              f"budget <= {REALTIME_P99_US_MAX:g} us (the host's UDP echo "
+                              f"floor beside it: p99 {f99[1]:.0f} us)")
             wake = [(r["wake_err_us_p99"], r["wake_err_us_max"], r["plant_overruns"],
                      (r.get("controller") or {}).get("deadline_misses")) for r in rt]
         prof = tmp / "plant.prof"

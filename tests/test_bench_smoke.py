@@ -135,6 +135,8 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     assert run["controller"]["steps"] >= 150          # 160 samples, less the engage's
     (rt,) = doc["realtime_mavlink"]
     assert rt["wake_err_us_p99"] is not None and abs(rt["real_time_factor"] - 1.0) < 0.1
+    (floor,) = doc["udp_echo_floor"]               # the host's round trip beside it: 160 ticks
+    assert floor["n"] == 160 and 0 < floor["p50"] <= floor["p99"] <= floor["max"]
     split = doc["breakdown"]
     assert all(-0.01 <= v <= 1.0 for v in split.values()), split
     assert abs(sum(split.values()) - 1.0) < 1e-9
@@ -142,6 +144,7 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     # the budgets it checks are either met or listed as missed, never silently skipped
     assert isinstance(doc["misses"], list)
     md = (tmp_path / "loop.md").read_text()
+    assert "| floor: UDP echo between two processes at 80 Hz |" in md
     assert "| lockstep, mavlink, --pin-loop |" in md and "| lockstep, mavlink, not pinned |" in md
     (pinned,) = doc["lockstep_mavlink_pinned"]
     assert pinned["real_time_factor"] > 1.0 and len(pinned["plant_cpus"]) == 1

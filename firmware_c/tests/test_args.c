@@ -52,7 +52,7 @@ static void test_good(void)
     CHECK(cfg.link == ARGS_LINK_CAN && cfg.mode == RT_LOCKSTEP && !cfg.has_plant_peer);
     CHECK(strcmp(cfg.iface, "can0") == 0 && cfg.mav_bind.port == 0u);
     CHECK(cfg.idle_timeout_s == 30.0 && cfg.timeout_fault_periods == 2u && !cfg.engage);
-    CHECK(cfg.duration_s == 0.0 && cfg.rx_window_ms == 10.0);
+    CHECK(cfg.duration_s == 0.0 && cfg.rx_window_ms == 10.0 && cfg.rx_lead_ms == 2.0);
     CHECK(cfg.rt && cfg.rt_priority == ARGS_DEFAULT_RT_PRIORITY && cfg.rt_priority == 49);
 
     char *h[] = {"ase_rac", "--help"};
@@ -173,6 +173,16 @@ static void test_bad_values(void)
     CHECK(parse(ARGC(a14), a14) == ARGS_ERROR);
     char *a15[] = {BASE, "--rx-window-ms", "13"};
     CHECK(parse(ARGC(a15), a15) == ARGS_ERROR);
+    char *a15b[] = {BASE, "--rx-lead-ms", "10"}; /* not less than the window (10) */
+    CHECK(parse(ARGC(a15b), a15b) == ARGS_ERROR && err_has("--rx-lead-ms"));
+    char *a15c[] = {BASE, "--rx-window-ms", "3", "--rx-lead-ms", "0"}; /* 0: free-running */
+    CHECK(parse(ARGC(a15c), a15c) == ARGS_OK && cfg.rx_lead_ms == 0.0);
+    char *a15d[] = {BASE, "--rx-window-ms", "3"}; /* the default lead (2) within it */
+    CHECK(parse(ARGC(a15d), a15d) == ARGS_OK && cfg.rx_lead_ms == 2.0);
+    char *a15f[] = {BASE, "--rx-window-ms", "1.5"}; /* a window alone: the lead within it */
+    CHECK(parse(ARGC(a15f), a15f) == ARGS_OK && cfg.rx_lead_ms == 0.75);
+    char *a15e[] = {BASE, "--rx-lead-ms", "-1"};
+    CHECK(parse(ARGC(a15e), a15e) == ARGS_ERROR);
     char *a16[] = {BASE, "--timeout-fault-periods", "0"};
     CHECK(parse(ARGC(a16), a16) == ARGS_ERROR);
     char *a17[] = {BASE, "--timeout-fault-periods", "1.5"};

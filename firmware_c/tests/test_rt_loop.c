@@ -185,17 +185,19 @@ static void test_realtime_overrun(void)
     CHECK(st.wake.count == st.ticks);
 }
 
-/* Writes one byte every period, 3 ms after the loop's ticks would be at best. */
+/* Writes one byte every period from `first` after it starts (20 ms when 0: 7.5 ms after the
+   loop's first tick would be at best). */
 typedef struct {
     int fd;
     int count;
     int64_t sent_at[64];
+    int64_t first;
 } feeder;
 
 static void *feed(void *arg)
 {
     feeder *fd = arg;
-    int64_t t = rt_now_ns() + 20 * MS;
+    int64_t t = rt_now_ns() + (fd->first > 0 ? fd->first : 20 * MS);
     for (int i = 0; i < fd->count; ++i) {
         (void)rt_sleep_until(t);
         fd->sent_at[i] = rt_now_ns();
@@ -215,7 +217,7 @@ static void test_realtime_steps_on_arrival(void)
     fake f;
     memset(&f, 0, sizeof f);
     f.fd = p[0];
-    feeder fd = {p[1], 20, {0}};
+    feeder fd = {p[1], 20, {0}, 0};
     pthread_t th;
     const rt_config c = cfg_for(RT_REALTIME, 400 * MS);
     const rt_hooks h = hooks_for(&f);
@@ -235,6 +237,78 @@ static void test_realtime_steps_on_arrival(void)
     CHECK(fast * 2u >= f.steps); /* at least half stepped within 5 ms of arrival */
     (void)close(p[0]);
     (void)close(p[1]);
+}
+
+static void test_phase_due(void)
+{
+    const int64_t P = 100, L = 24, S = 25;
+    /* free-running (lead 0) or no sample: the nominal period */
+    CHECK(rt_phase_due(1000, P, 0, S, RT_ARRIVAL_WAITED, 1090) == 1100);
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_NONE, 0) == 1100);
+    /* a sample that came while waiting: the next tick `lead` before the next one's due */
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_WAITED, 1024) == 1100); /* locked: nominal */
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_WAITED, 1005) == 1081);
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_WAITED, 1026) == 1102);
+    /* later by lead / 8 a tick at most (one late sample is jitter), earlier by max_slew */
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_WAITED, 1090) == 1103);
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_WAITED, 990) == 1075);
+    /* already there at the wake-up (it came during the sleep): move up by max_slew */
+    CHECK(rt_phase_due(1000, P, L, S, RT_ARRIVAL_EARLY, 0) == 1075);
+}
+
+/* The phase lock against a free-running clock, on a feeder whose samples come 6 ms after the
+   loop's ticks with a 4 ms window: a free-running clock finds each one at the next tick,
+   6.5 ms late; locked, the loop is waiting when it comes. */
+static int64_t median_latency_late_half(int64_t lead_ns)
+{
+    int p[2];
+    CHECK(pipe(p) == 0);
+    (void)fcntl(p[0], F_SETFL, O_NONBLOCK);
+    fake f;
+    memset(&f, 0, sizeof f);
+    f.fd = p[0];
+    feeder fd = {p[1], 40, {0}, RT_PERIOD_80HZ_NS + 6 * MS};
+    pthread_t th;
+    rt_config c = cfg_for(RT_REALTIME, 560 * MS);
+    c.rx_window_ns = 4 * MS;
+    c.rx_lead_ns = lead_ns;
+    const rt_hooks h = hooks_for(&f);
+    rt_stats_init(&st);
+    CHECK(pthread_create(&th, NULL, feed, &fd) == 0);
+    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
+    (void)pthread_join(th, NULL);
+    (void)close(p[0]);
+    (void)close(p[1]);
+    /* step i is on sample i (one byte a step); the first 20 are the lock's pull-in */
+    int64_t lat[20];
+    unsigned n = 0;
+    for (unsigned i = 20; i < f.steps && i < 40u; ++i) {
+        lat[n++] = f.step_at[i] - fd.sent_at[i];
+    }
+    CHECK(n >= 15u);
+    if (n == 0u) {
+        return -1;
+    }
+    for (unsigned i = 1; i < n; ++i) { /* insertion sort: 20 values */
+        const int64_t v = lat[i];
+        unsigned j = i;
+        for (; j > 0 && lat[j - 1] > v; --j) {
+            lat[j] = lat[j - 1];
+        }
+        lat[j] = v;
+    }
+    return lat[n / 2u];
+}
+
+static void test_realtime_phase_lock(void)
+{
+    const int64_t free_running = median_latency_late_half(0);
+    const int64_t locked = median_latency_late_half(2 * MS);
+    (void)printf("phase lock: median sample-to-step %.3f ms free-running, %.3f ms locked\n",
+                 (double)free_running / 1e6, (double)locked / 1e6);
+    CHECK(free_running > 4 * MS); /* 6.5 ms by construction, earlier only if a tick slips */
+    /* loose for a shared host: a wake-up from ppoll, not a period */
+    CHECK(locked >= 0 && locked < 2 * MS);
 }
 
 static void test_lockstep(void)
@@ -459,6 +533,8 @@ int main(void)
     test_realtime_no_input();
     test_realtime_overrun();
     test_realtime_steps_on_arrival();
+    test_phase_due();
+    test_realtime_phase_lock();
     test_lockstep();
     test_signal_wakes_wait();
     test_rt_setup_decision();

@@ -12,6 +12,10 @@
 #define DEFAULT_IFACE "vcan0"
 #define DEFAULT_IDLE_TIMEOUT_S 30.0
 #define DEFAULT_RX_WINDOW_MS 10.0 /* 80 % of the 12.5 ms period: leaves time to step */
+/* Ticks are put this long before the next sample is expected: more than the plant's send
+   jitter on a loaded non-RT host (its wake-up error is 0.1-1 ms), so the loop is waiting when
+   the sample comes; it only costs idle time in ppoll. */
+#define DEFAULT_RX_LEAD_MS 2.0
 #define DEFAULT_TIMEOUT_FAULT_PERIODS 2u
 
 void args_usage(FILE *f)
@@ -22,7 +26,8 @@ void args_usage(FILE *f)
         "               --gcs-peer 127.0.0.1:PORT [--plant-peer 127.0.0.1:PORT]\n"
         "               --mav-key FILE | --mav-unsigned\n"
         "               [--engage] [--param NAME=VALUE ...] [--duration-s N]\n"
-        "               [--idle-timeout-s N] [--rx-window-ms N] [--timeout-fault-periods N]\n"
+        "               [--idle-timeout-s N] [--rx-window-ms N] [--rx-lead-ms N]\n"
+        "               [--timeout-fault-periods N]\n"
         "               [--rt-priority N | --no-rt]\n"
         "  --case NAME        design case of the generated table, or auto (block 5 picks\n"
         "                     it at switch-on from the wing-tip signature)\n"
@@ -44,6 +49,8 @@ void args_usage(FILE *f)
         "  --duration-s N     exit 0 after N s of wall time (default: until SIGINT/SIGTERM)\n"
         "  --idle-timeout-s N lockstep: exit 3 after N s without a sample (default 30, 0=never)\n"
         "  --rx-window-ms N   realtime: wait up to N ms after a tick for the sample (default 10)\n"
+        "  --rx-lead-ms N     realtime: lock the tick to the samples, N ms before the next is\n"
+        "                     expected (default 2; 0: a free-running clock)\n"
         "  --timeout-fault-periods N  realtime: fault after N periods without a sample "
         "(default 2)\n"
         "  --rt-priority N    realtime: SCHED_FIFO priority 1..99 (default 49), with mlockall;\n"
@@ -135,6 +142,7 @@ static void defaults(args_config *cfg)
     cfg->mode = RT_LOCKSTEP;
     cfg->idle_timeout_s = DEFAULT_IDLE_TIMEOUT_S;
     cfg->rx_window_ms = DEFAULT_RX_WINDOW_MS;
+    cfg->rx_lead_ms = DEFAULT_RX_LEAD_MS;
     cfg->timeout_fault_periods = DEFAULT_TIMEOUT_FAULT_PERIODS;
     cfg->rt = true;
     cfg->rt_priority = ARGS_DEFAULT_RT_PRIORITY;
@@ -142,7 +150,7 @@ static void defaults(args_config *cfg)
 
 /* Options seen, to check the required ones at the end. */
 typedef struct {
-    bool link, mode, bind, gcs, rt_priority;
+    bool link, mode, bind, gcs, rt_priority, rx_lead;
 } seen_set;
 
 static args_status one_option(const char *opt, const char *val, args_config *cfg,
@@ -208,7 +216,7 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
     } else if (strcmp(opt, "--param") == 0) {
         return apply_param(val, prm, err, errlen);
     } else if (strcmp(opt, "--duration-s") == 0 || strcmp(opt, "--idle-timeout-s") == 0 ||
-               strcmp(opt, "--rx-window-ms") == 0) {
+               strcmp(opt, "--rx-window-ms") == 0 || strcmp(opt, "--rx-lead-ms") == 0) {
         if (parse_double(val, &d) != 0 || d < 0.0) {
             return bad(err, errlen, "%s: '%s' is not a number >= 0", opt, val);
         }
@@ -216,6 +224,9 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
             cfg->duration_s = d;
         } else if (strcmp(opt, "--idle-timeout-s") == 0) {
             cfg->idle_timeout_s = d;
+        } else if (strcmp(opt, "--rx-lead-ms") == 0) {
+            cfg->rx_lead_ms = d; /* against the window once all options are in */
+            seen->rx_lead = true;
         } else {
             if (d <= 0.0 || d >= 12.5) {
                 return bad(err, errlen, "%s: '%s' must be > 0 and < 12.5 (the period)", opt, val);
@@ -249,7 +260,7 @@ static bool takes_value(const char *opt)
 args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_params *prm,
                        char *err, size_t errlen)
 {
-    seen_set seen = {false, false, false, false, false};
+    seen_set seen = {false, false, false, false, false, false};
     defaults(cfg);
     err[0] = '\0';
 
@@ -315,6 +326,15 @@ args_status args_parse(int argc, char *const argv[], args_config *cfg, rac_param
     }
     if (cfg->link == ARGS_LINK_MAVLINK && !cfg->has_plant_peer) {
         return bad(err, errlen, "--plant-peer is required with --link mavlink");
+    }
+    if (!seen.rx_lead && cfg->rx_lead_ms >= cfg->rx_window_ms) {
+        cfg->rx_lead_ms = cfg->rx_window_ms / 2.0; /* a short window given alone keeps a lock */
+    }
+    if (cfg->rx_lead_ms >= cfg->rx_window_ms) {
+        /* the loop waits for the sample within the window: a lead past it would never see
+           one come */
+        return bad(err, errlen, "--rx-lead-ms %g must be less than --rx-window-ms %g",
+                   cfg->rx_lead_ms, cfg->rx_window_ms);
     }
     if (!cfg->rt && seen.rt_priority) {
         return bad(err, errlen, "--no-rt and --rt-priority exclude each other");

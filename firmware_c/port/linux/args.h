@@ -34,6 +34,7 @@ typedef struct {
     double duration_s;          /* 0 = run until SIGINT/SIGTERM */
     double idle_timeout_s;      /* lockstep: exit 3 after this long without a sample; 0 = never */
     double rx_window_ms;        /* realtime: wait after a tick for the sample */
+    double rx_lead_ms;          /* realtime: tick this long before the expected sample (0 off) */
     unsigned timeout_fault_periods; /* realtime: consecutive timeouts before rac_fault */
     bool rt;                    /* realtime: ask for SCHED_FIFO + mlockall (--no-rt: false) */
     int rt_priority;            /* SCHED_FIFO priority, 1..99 */

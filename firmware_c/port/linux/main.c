@@ -179,6 +179,7 @@ int main(int argc, char **argv)
     rc.mode = cfg.mode;
     rc.period_ns = RT_PERIOD_80HZ_NS;
     rc.rx_window_ns = (int64_t)(cfg.rx_window_ms * 1e6);
+    rc.rx_lead_ns = (int64_t)(cfg.rx_lead_ms * 1e6);
     rc.idle_timeout_ns = (int64_t)(cfg.idle_timeout_s * 1e9);
     rc.duration_ns = (int64_t)(cfg.duration_s * 1e9);
     rc.service_ns = 100000000LL;

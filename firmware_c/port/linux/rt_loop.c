@@ -85,6 +85,30 @@ int64_t rt_next_tick(int64_t due_ns, int64_t period_ns, int64_t now_ns, uint32_t
     return next;
 }
 
+int64_t rt_phase_due(int64_t due_ns, int64_t period_ns, int64_t lead_ns, int64_t max_slew_ns,
+                     rt_arrival how, int64_t arrived_ns)
+{
+    const int64_t nominal = due_ns + period_ns;
+    if (lead_ns <= 0 || how == RT_ARRIVAL_NONE) {
+        return nominal;
+    }
+    int64_t want = nominal - max_slew_ns; /* EARLY: the sample is before the tick; move up */
+    if (how == RT_ARRIVAL_WAITED) {
+        want = arrived_ns + period_ns - lead_ns;
+    }
+    /* Later only by an eighth of the lead a tick: one sample sent late (the plant woke late)
+       must not move the next tick past the next sample, which comes on time; earlier at
+       once, up to max_slew: the tick then settles `lead` before the earliest arrivals. */
+    const int64_t later = lead_ns / 8;
+    if (want > nominal + later) {
+        want = nominal + later;
+    }
+    if (want < nominal - max_slew_ns) {
+        want = nominal - max_slew_ns;
+    }
+    return want;
+}
+
 static bool stop_requested(const volatile sig_atomic_t *stop)
 {
     return stop != NULL && *stop != 0;
@@ -116,6 +140,8 @@ static rt_exit run_realtime(const rt_config *cfg, const rt_hooks *h, rt_stats *s
 
         const int64_t window_end = due + cfg->rx_window_ns;
         bool ready = h->drain(h->ctx);
+        rt_arrival how = ready ? RT_ARRIVAL_EARLY : RT_ARRIVAL_NONE;
+        int64_t arrived = 0;
         while (!ready && rt_now_ns() < window_end) {
             const int w = rt_wait_readable(h->fds, h->nfds, window_end, cfg->wait_mask);
             if (w == -1 && stop_requested(stop)) {
@@ -125,7 +151,9 @@ static rt_exit run_realtime(const rt_config *cfg, const rt_hooks *h, rt_stats *s
                 return RT_EXIT_ERROR;
             }
             if (w == 1) {
+                arrived = rt_now_ns();
                 ready = h->drain(h->ctx);
+                how = ready ? RT_ARRIVAL_WAITED : RT_ARRIVAL_NONE;
             }
         }
         if (ready) {
@@ -145,7 +173,10 @@ static rt_exit run_realtime(const rt_config *cfg, const rt_hooks *h, rt_stats *s
         if (done > due + cfg->period_ns) {
             st->deadline_misses++;
         }
-        due = rt_next_tick(due, cfg->period_ns, done, &st->ticks_skipped);
+        /* a quarter period a tick at most: the lock follows the plant, not its jitter */
+        const int64_t next = rt_phase_due(due, cfg->period_ns, cfg->rx_lead_ns,
+                                          cfg->period_ns / 4, how, arrived);
+        due = rt_next_tick(next - cfg->period_ns, cfg->period_ns, done, &st->ticks_skipped);
     }
 }
 

@@ -3,6 +3,9 @@
  *
  * realtime: own 80 Hz clock, clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) to each tick;
  *   then wait (ppoll) up to a window for a fresh sample and step as soon as it is there.
+ *   With a lead (rx_lead_ns > 0) the clock locks its phase to the samples' arrival: each
+ *   tick is put `lead` before the next sample is expected (rt_phase_due), so the loop is
+ *   waiting when it comes instead of finding it at the next tick, up to a period late.
  *   Wake-up error, deadline misses and timeouts are counted; after an overrun the loop
  *   resynchronises to the next future tick instead of catching up in a burst.
  * lockstep: block (ppoll with timeout) until a sample is ready and step at once; the plant
@@ -40,6 +43,8 @@ typedef struct {
     rt_mode mode;
     int64_t period_ns;       /* realtime tick period */
     int64_t rx_window_ns;    /* realtime: wait this long after a tick for a fresh sample */
+    int64_t rx_lead_ns;      /* realtime: tick this long before the next sample is expected
+                                (phase lock, rt_phase_due); 0 = a free-running clock */
     int64_t idle_timeout_ns; /* lockstep: exit after this long without a sample; 0 = never */
     int64_t duration_ns;     /* stop after this long; 0 = until *stop */
     int64_t service_ns;      /* lockstep: longest wait between service() calls */
@@ -84,6 +89,26 @@ int rt_wait_readable(const int *fds, unsigned nfds, int64_t deadline_ns, const s
 int rt_sleep_until(int64_t t_ns);
 /* Next tick strictly after now, given the tick that was due (no burst catch-up). */
 int64_t rt_next_tick(int64_t due_ns, int64_t period_ns, int64_t now_ns, uint32_t *skipped);
+
+/* How the sample a realtime tick stepped on came (rt_phase_due's input). */
+typedef enum {
+    RT_ARRIVAL_NONE = 0,    /* no sample within the window */
+    RT_ARRIVAL_WAITED = 1,  /* it came while the loop waited, at a known time */
+    RT_ARRIVAL_EARLY = 2    /* it was already there when the loop woke: came while it slept */
+} rt_arrival;
+
+/*
+ * The realtime loop's next tick (before overrun resynchronisation): the tick that was due
+ * plus a period, moved towards `lead` before the next sample is expected (a sample that came
+ * at arrived_ns while the loop waited is expected a period later), or `max_slew` earlier when
+ * the sample was already waiting at the wake-up (it came at an unknown time during the
+ * sleep). Earlier by at most max_slew a tick, later by at most lead / 8 (a late sample is
+ * the plant's jitter more often than its phase), and not at all without a sample (a silent
+ * plant leaves the nominal 80 Hz). lead 0: the free-running clock, due + period.
+ * Pure arithmetic: the phase lock's policy, tested without a clock.
+ */
+int64_t rt_phase_due(int64_t due_ns, int64_t period_ns, int64_t lead_ns, int64_t max_slew_ns,
+                     rt_arrival how, int64_t arrived_ns);
 
 rt_exit rt_run(const rt_config *cfg, const rt_hooks *h, rt_stats *st,
                volatile sig_atomic_t *stop);
