@@ -14,8 +14,10 @@ after the other; the budget is judged on the pinned loop, a run alone on the mac
 breakdown is one more lockstep run (pinned) with the plant under
 cProfile (ASE_HIL_PLANT_PROFILE, plant_server/server.py): its loop's self time by what the
 functions do, as fractions of the loop (a profiled run is slower; its split, not its total,
-is the figure). The can lane is
-measured only where vcan is native: inside the VM lane (TCG) timing is no figure.
+is the figure). The can lane is budgeted only where vcan is native; on a host without it
+(this one) one can lockstep run goes through the VM lane (`hil run --link can` re-executes in
+a virtme-ng guest under TCG, where Python runs about 30x slower): reported, not budgeted
+(`--no-vm` skips it).
 
 Beside each realtime run, the machine's floor for the same exchange: a UDP round trip between
 two processes at 80 Hz (a 40-byte datagram sent on an absolute-time tick, echoed by a second
@@ -166,6 +168,8 @@ def main() -> int:
     ap.add_argument("--realtime-repeats", type=int, default=3)
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--results-dir", type=Path, default=ROOT / "bench" / "results")
+    ap.add_argument("--no-vm", action="store_true",
+                    help="no can run through the VM lane where the host has no vcan")
     ns = ap.parse_args()
     from hil.vmlane import host_has_vcan
 
@@ -205,6 +209,19 @@ def main() -> int:
                                   f"time (median), budget >= {LOCKSTEP_RTF_MIN:g}x")
             loops = {r.get("plant_loop") for r in flown[True] + flown[False]}
             data[f"plant_loop_{link}"] = sorted(str(x) for x in loops)
+        vm_note = ""
+        if "can" not in links and not ns.no_vm:
+            try:
+                vm = _run(scn, tmp / "can-vm", "can", "lockstep")
+            except RuntimeError as exc:       # no VM tools, no kernel: say so, go on
+                vm_note = f" The can lane through the VM did not run: {str(exc)[-300:]}"
+            else:
+                data["lockstep_can_vm"] = vm
+                rows.append(f"| lockstep, can, in the VM lane (TCG: not budgeted) | "
+                            f"{vm['real_time_factor']:.2f} | {vm['latency_us_p50']:.0f} | "
+                            f"{vm['latency_us_p99']:.0f} | {vm['latency_us_max']:.0f} | "
+                            f"{(vm.get('controller') or {}).get('step_us_p50', float('nan')):.1f}"
+                            " | |")
         rt: list[dict[str, Any]] = []
         floor: list[dict[str, float]] = []
         for i in range(ns.realtime_repeats):    # interleaved: both see the same machine
@@ -243,8 +260,9 @@ def main() -> int:
         "frame's send to the command echoing it (us, the plant's clock); step: the "
         "controller's own step time p50 (us, its stop line). The plant's sub-step loop: "
         + ", ".join(data.get("plant_loop_mavlink", [])) + " (plant_server/plant_kernel.py)."
-        + ("" if "can" in links else " The can lane is not measured here: this kernel has no "
-           "vcan, and in the VM lane (TCG) time is no figure."),
+        + ("" if "can" in links else " This kernel has no vcan: the can lane's row, where "
+           "there is one, is a run inside the VM lane (virtme-ng, TCG, Python about 30x "
+           "slower), a figure of that emulator and not of the rig; not budgeted.") + vm_note,
         "",
         "| run | real-time factor | latency p50 | p99 | max | step p50 | budget |",
         "|---|---|---|---|---|---|---|",

@@ -126,7 +126,7 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     MAVLink, one profiled): every figure is there and the breakdown covers the loop."""
     res = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "bench/bench_loop.py",
                           "--repeats", "1", "--realtime-repeats", "1", "--duration", "2",
-                          "--results-dir", str(tmp_path)], cwd=ROOT, capture_output=True,
+                          "--no-vm", "--results-dir", str(tmp_path)], cwd=ROOT, capture_output=True,
                          text=True, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
     doc = json.loads((tmp_path / "loop.json").read_text())
