@@ -50,6 +50,7 @@ sys.path.insert(0, str(ROOT))
 
 from ase_wire.names import DT  # noqa: E402
 from hil import metrics  # noqa: E402
+from hil.paths import shown  # noqa: E402
 from hil.scenario import SCENARIO_DIR, case_start_m, load_scenario  # noqa: E402
 from plant_server.case import load_case_ref  # noqa: E402
 from plant_server.dynamics import PlantDynamics  # noqa: E402
@@ -99,15 +100,6 @@ def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float,
         plant.step(u)
         tip.append(float(np.max(np.abs(y[:2]))))
     return metrics.envelope(np.array(tip), DT), ctrl, on
-
-
-def _shown(path: Path) -> Path:
-    """A path as printed: relative to the repository when inside it (no machine's paths in
-    what a study commits)."""
-    try:
-        return path.resolve().relative_to(ROOT)
-    except ValueError:
-        return path
 
 
 def scenario_params(scn: Any, overrides: dict[str, Any]) -> Params:
@@ -198,7 +190,7 @@ def main() -> int:
     worse = sorted(((v["peak_ratio"], k) for k, v in flown.items()
                     if v["peak_ratio"] > 1.0 + 1e-9), reverse=True)
     print(f"{len(flown)} of {len(rows)} runs flown ({len(rows) - len(flown)} without their "
-          f"wing in {_shown(args.cache)}) in {time.monotonic() - t0:.0f} s; settings "
+          f"wing in {shown(args.cache)}) in {time.monotonic() - t0:.0f} s; settings "
           f"{overrides or 'default'}")
     print(f"suppressed within budget: {sum(v['suppressed_in_budget'] for v in flown.values())}; "
           f"refused by the model gate: {sum(v['refused'] for v in flown.values())}; "

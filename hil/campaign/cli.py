@@ -27,6 +27,7 @@ from hil.campaign import driver, report
 from hil.campaign.runner import ROOT, spec_doc
 from hil.campaign.spec import CampaignError, load_campaign
 from hil.campaign.table import TableWriter, columns, read_table
+from hil.paths import shown
 
 DEFAULT_CACHE = ROOT / "build" / "case-cache"
 
@@ -89,7 +90,7 @@ def main(ns: argparse.Namespace) -> int:
     done = {r["run_id"] for r in read_table(table_path).rows} if ns.resume else set()
     todo = [r for r in camp.runs if r.run_id not in done]
     (out / "plan.json").write_text(json.dumps(
-        {"campaign": str(camp.path), "header": camp.header.model_dump(),
+        {"campaign": shown(camp.path), "header": camp.header.model_dump(),
          "runs": [spec_doc(r) for r in camp.runs]}, indent=1) + "\n")
     settings = {"out": str(out), "cache": str(Path(ns.cache).resolve() if ns.cache
                                                else DEFAULT_CACHE),

@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt
 
 from hil.campaign.spec import Campaign
 from hil.campaign.table import Table
+from hil.paths import shown
 
 BUDGET_S = {"lco": 1.0, "damage": 2.0}
 COLORS = {"passed": "#2a7a2a", "failed": "#c0392b", "rig_failure": "#7f7f7f"}
@@ -234,7 +235,7 @@ def write_report(out: Path, table: Table, camp: Campaign) -> Path:
         f"<p>{n} runs: <b>{n_pass} passed ({(n_pass / n if n else 0):.1%})</b>, "
         f"{n - n_pass} not; {len(table.rig_failures())} rig failures; <b>{len(worse)} runs "
         "with a closed-loop peak above the open loop's</b>. Campaign file "
-        f"<code>{html.escape(str(camp.path))}</code>; table <a href='runs.csv'>runs.csv</a>, "
+        f"<code>{html.escape(shown(camp.path))}</code>; table <a href='runs.csv'>runs.csv</a>, "
         "plan <a href='plan.json'>plan.json</a>.</p>",
         "<h2>Per base case</h2><table><tr><th>case</th><th>runs</th><th>passed</th>"
         "<th>rate</th><th>rig failures</th><th>median suppression (s)</th>"

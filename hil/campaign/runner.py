@@ -34,6 +34,7 @@ import numpy as np
 
 from ase_wire.names import MODE_ACTIVE, MODE_IDENTIFYING, SURFACES
 from hil.campaign.spec import RunSpec
+from hil.paths import portable
 from hil.scenario import load_scenario
 from hil.timeseries import read_series
 from rac.design import CASE_IDS
@@ -46,9 +47,11 @@ NOISE_G = 0.05              # the sensors' noise and quantisation on a peak (3 x
 CASE_NAMES = {v: k for k, v in CASE_IDS.items()}
 
 
-def _child(cmd: list[str], log: Path, timeout_s: float) -> tuple[int | None, str]:
+def _child(cmd: list[str], log: Path, timeout_s: float,
+           out: Path | None = None) -> tuple[int | None, str]:
     """Run a child process (its own process group) with a timeout; (exit code or None on
-    timeout, the last lines of its output). A negative code is the signal that ended it."""
+    timeout, the last lines of its output, paths in `out` and in the repository written
+    relative to them). A negative code is the signal that ended it."""
     log.parent.mkdir(parents=True, exist_ok=True)
     with log.open("ab") as fh:
         fh.write(f"$ {' '.join(cmd)}\n".encode())
@@ -66,8 +69,8 @@ def _child(cmd: list[str], log: Path, timeout_s: float) -> tuple[int | None, str
         if rc is None:
             p.wait()
     tail = log.read_text(errors="replace").strip().splitlines()[-3:]
-    # the table travels (committed, shared): paths inside the repository, relative to it
-    return rc, " | ".join(tail).replace(f"{ROOT}/", "")
+    # the table travels (committed, shared): no machine's folders in it
+    return rc, portable(" | ".join(tail), *([out] if out is not None else []))
 
 
 def _failure_text(rc: int | None, timeout_s: float, what: str, tail: str) -> str:
@@ -183,7 +186,7 @@ def fly_run(spec_doc: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any
         inputs_path.write_text(json.dumps(spec.inputs, indent=1, sort_keys=True) + "\n")
         rc, tail = _child([py, "-m", "hil.cli", "models", "build-case", "--inputs",
                            str(inputs_path), "--cache", str(cache), "--json"],
-                          run_dir / "build.log", deadline - time.monotonic())
+                          run_dir / "build.log", deadline - time.monotonic(), out)
         retry = False
         info = _build_info(run_dir / "build.log") if rc == 0 else None
         if rc == 0 and info is None:
@@ -203,7 +206,7 @@ def fly_run(spec_doc: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any
             if not settings.get("reference", True):
                 cmd.append("--no-reference")
             left = deadline - time.monotonic()
-            rc, tail = _child(cmd, run_dir / "hil.log", left)
+            rc, tail = _child(cmd, run_dir / "hil.log", left, out)
             summary_path = run_dir / "summary.json"
             if rc in (0, 1) and summary_path.is_file():
                 summary = json.loads(summary_path.read_text())
