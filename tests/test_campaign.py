@@ -131,7 +131,8 @@ runs = 1
         th.join()
     assert res.returncode == 1, res.output
     rows = {r["run_id"]: r for r in res.table.rows}
-    assert set(rows) == {"g0-lco_case2-0000", "g0-lco_case3-0000"}
+    # (once seen empty under heavy load, rc 1: the campaign's output says why, next time)
+    assert set(rows) == {"g0-lco_case2-0000", "g0-lco_case3-0000"}, res.output[-4000:]
     dead = rows["g0-lco_case2-0000"]
     assert dead["status"] == "rig_failure" and dead["attempts"] == 2, dead
     assert "plant_server" in dead["reason"]
