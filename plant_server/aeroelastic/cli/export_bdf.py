@@ -1,13 +1,16 @@
 """`hil models export-bdf CASE --out FILE.bdf`: a Nastran SOL 145 deck of a case's wing.
 
-    hil models export-bdf lco_case1 --out lco_case1.bdf [--boxes NX NY] [--fly] [--json]
+    hil models export-bdf lco_case1 --out lco_case1.bdf [--boxes NX NY] [--fly [--no-shock-lag]]
+        [--json]
     hil models export-bdf examples/goland_dlm.toml --out goland.bdf
 
 CASE is a database case (the flexible ones: lco_rbf's free fuselage is not in a deck) or a
 uniform wing file (WING.toml). What the deck holds and what it approximates:
 plant_server/nastran/export.py and docs/model.md, "Nastran export". With --fly the written
 deck is read back (pyNastran) and its model flown by our doublet-lattice p-k: the flutter
-point a Nastran run of the deck is to be compared with. Exit codes: 0 written, 2 bad input
+point a Nastran run of the deck is to be compared with; on a store case with an outboard store
+--fly also flies it with the DLM's transonic shock lag (dlm_transonic.py, not in the deck:
+the hump mode), unless --no-shock-lag. Exit codes: 0 written, 2 bad input
 (an unknown case, an invalid wing file, a mesh the planform cannot take, an unwritable
 path, pyNastran not installed).
 """
@@ -18,9 +21,14 @@ import argparse
 import json
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from plant_server.aeroelastic import aircraft as ac
+from plant_server.aeroelastic import dlm, dlm_transonic, flutter
 from plant_server.nastran import export as ex
 
 DESCRIPTION = """\
@@ -58,7 +66,35 @@ def add_parser(msub: Any) -> None:
     e.add_argument("--fly", action="store_true",
                    help="read the written deck back and fly it with our doublet-lattice p-k "
                         "(the flutter point to compare a Nastran run with)")
+    e.add_argument("--no-shock-lag", action="store_true",
+                   help="with --fly: no transonic shock lag on the DLM (linear potential flow "
+                        "only, what the deck itself holds)")
     e.add_argument("--json", action="store_true", help="print a line of JSON")
+
+
+def shock_lag_of(case: str) -> dlm_transonic.DlmShockLag | None:
+    """The DLM shock lag of a database case (its store configuration's, dlm_transonic), None
+    for a wing file, a damage case (the database's strips give those none either) or a wing
+    without an outboard store."""
+    if case.endswith(".toml"):
+        return None
+    cd = ex.FLEXIBLE_KINDS.get(case.removesuffix("_intact"))
+    if cd is None or cd.hole is not None:
+        return None
+    return dlm_transonic.for_stores(ac.STORE_CONFIGS[cd.stores])
+
+
+def lagged_system(deck: ex.WingDeck, shock: dlm_transonic.DlmShockLag) -> flutter.FlutterSystem:
+    """export.dlm_system of a (read-back) deck with the shock lag on the boxes' pressures."""
+    plain = ex.modal_model(deck.spec, deck.n_modes, deck.damping_ratio, deck.b_ref)
+    x0, y0 = deck.axis_origin
+    local = replace(deck.mesh, corners=deck.mesh.corners - np.array([x0, y0, 0.0]))
+    motion = dlm.model_motion(local, plain.fe, plain.basis, 0.0)
+    q = dlm_transonic.generalised_forces(deck.mesh, motion, deck.k_grid, deck.b_ref,
+                                         deck.mach, shock)
+    return flutter.FlutterSystem(M=plain.mass(), K=plain.stiffness(), C=plain.damping(),
+                                 k_grid=deck.k_grid, Q=q, b_ref=deck.b_ref, rho=deck.density,
+                                 mach=deck.mach)
 
 
 def main(ns: argparse.Namespace) -> int:
@@ -80,6 +116,13 @@ def main(ns: argparse.Namespace) -> int:
             back = ex.round_trip(path)
             ff = ex.first_flutter(ex.dlm_system(back), back.speeds)
             doc["dlm_flutter"] = ({"speed_mps": ff[0], "frequency_hz": ff[1]} if ff else None)
+            shock = None if ns.no_shock_lag else shock_lag_of(ns.case)
+            if shock is not None:
+                fs = ex.first_flutter(lagged_system(back, shock), back.speeds)
+                doc["dlm_shock_lag"] = {"lag_semichords": shock.lag_semichords,
+                                        "y_from_m": shock.y_from_m}
+                doc["dlm_flutter_shock_lag"] = ({"speed_mps": fs[0], "frequency_hz": fs[1]}
+                                                if fs else None)
     except ValueError as exc:             # ExportError and the mesh builder's refusals
         print(f"hil models export-bdf: {exc}", file=sys.stderr)
         return 2
@@ -101,4 +144,10 @@ def main(ns: argparse.Namespace) -> int:
         print("  our DLM p-k of the read-back deck: " + (
             f"flutter {ff['speed_mps']:.2f} m/s, {ff['frequency_hz']:.3f} Hz" if ff else
             f"no flutter from {deck.speeds[0]:.0f} to {deck.speeds[-1]:.0f} m/s"))
+        if "dlm_flutter_shock_lag" in doc:
+            fs, sh = doc["dlm_flutter_shock_lag"], doc["dlm_shock_lag"]
+            print(f"  with the DLM shock lag ({sh['lag_semichords']:g} semichords from y = "
+                  f"{sh['y_from_m']:g} m at M {deck.mach:g}; --no-shock-lag: without): " + (
+                      f"flutter {fs['speed_mps']:.2f} m/s, {fs['frequency_hz']:.3f} Hz" if fs
+                      else f"no flutter from {deck.speeds[0]:.0f} to {deck.speeds[-1]:.0f} m/s"))
     return 0
