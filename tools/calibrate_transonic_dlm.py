@@ -18,14 +18,18 @@ cached (build/dlm_aic/, not committed); the pressures Q_jj w of each case are in
 between the grid's Mach numbers with a cubic spline (checked against a direct AIC at the
 onsets: --check).
 
-    nice -n 10 .venv/bin/python tools/calibrate_transonic_dlm.py [--boxes 12 24] [--check]
-        [--per-case] [--tau T] [--out docs/dlm/transonic_calibration.json]
+    nice -n 10 .venv/bin/python tools/calibrate_transonic_dlm.py --per-case --check \
+        --out docs/dlm/transonic_calibration.json          (the committed calibration)
+    ... --boxes 8 16 --own-from docs/dlm/transonic_calibration.json   (a coarser mesh's
+        onsets at the calibrated lags)
+    ... --scan 4,6,8 [--cases lco_case1,...]    (onsets over a list of lags)
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
+import inspect
 import json
 import time
 from dataclasses import dataclass, replace
@@ -57,6 +61,21 @@ FLIGHT_MACH = pipeline.MACH
 SHARED_RANGE = (4.0, 12.0)
 OWN_RANGE = {"lco_case1": (4.0, 10.0), "lco_case2": (4.0, 10.0), "lco_case3": (4.0, 10.0),
              "lco_case4": (14.0, 32.0), "lco_case5": (14.0, 32.0)}
+
+
+def inputs_digest() -> str:
+    """What the calibration depends on: the pipeline's source digest (structure, dlm, flutter,
+    aircraft, ...), export.py (mesh, deck, model), the correction's form (dlm_transonic's
+    DlmShockLag and strip_chords: not its calibrated values, which are this tool's output),
+    this tool and PanelAero's version."""
+    h = hashlib.sha256()
+    h.update(pipeline.source_digest().encode())
+    h.update((ROOT / "plant_server" / "nastran" / "export.py").read_bytes())
+    for obj in (dlm_transonic.DlmShockLag, dlm_transonic.strip_chords):
+        h.update(inspect.getsource(obj).encode())
+    h.update(Path(__file__).read_bytes())
+    h.update(version("panelaero").encode())
+    return h.hexdigest()[:16]
 
 
 def aic(mesh: dlm.PanelMesh, mach: float, b_ref: float) -> np.ndarray:
@@ -141,7 +160,7 @@ def growth(case: Case, mach: float, tau: float) -> float:
 
 def onset(case: Case, tau: float) -> float | None:
     """The lowest Mach on the grid's span where the critical root turns unstable."""
-    grid = np.linspace(MACHS[0], MACHS[-1], 12)
+    grid = np.linspace(MACHS[0], MACHS[-1], 9)
     vals = [growth(case, float(m), tau) for m in grid]
     for i in range(grid.size - 1):
         if vals[i] < 0 <= vals[i + 1]:
@@ -212,6 +231,9 @@ def main() -> int:
     ap.add_argument("--per-case", action="store_true")
     ap.add_argument("--check", action="store_true",
                     help="recompute each onset's growth with a direct AIC at that Mach")
+    ap.add_argument("--own-from", default=None, metavar="JSON",
+                    help="evaluate each case at its own lag of a written calibration (no fit): "
+                         "the mesh check, e.g. with --boxes 8 16")
     ap.add_argument("--cases", default=",".join(TARGETS))
     ap.add_argument("--out", default=None)
     ns = ap.parse_args()
@@ -228,8 +250,23 @@ def main() -> int:
                 row.append(f"{c.name} {m:.4f}" if m else f"{c.name} none")
             print(f"tau {tau:5.2f}: " + ", ".join(row), flush=True)
         return 0
+    if ns.own_from:
+        ref = json.loads(Path(ns.own_from).read_text())
+        rows = {}
+        for c in cases:
+            r = ref["cases"][c.name]["own"]
+            rows[c.name] = {"lag_semichords": r["lag_semichords"],
+                            f"onset_mach_{ref['boxes'][0]}x{ref['boxes'][1]}": r["onset_mach"],
+                            **evaluate(c, r["lag_semichords"], False)}
+            print(json.dumps({c.name: rows[c.name]}), flush=True)
+        if ns.out:
+            Path(ns.out).write_text(json.dumps(pipeline.round_doc(
+                {"boxes": list(boxes), "reference": ns.own_from, "cases": rows}), indent=1)
+                + "\n")
+        return 0
     tau = ns.tau if ns.tau is not None else fit_one_tau(cases, SHARED_RANGE)
-    doc: dict[str, Any] = {"boxes": list(boxes), "shared_lag_semichords": tau,
+    doc: dict[str, Any] = {"inputs_digest": inputs_digest(), "panelaero": version("panelaero"),
+                           "boxes": list(boxes), "shared_lag_semichords": tau,
                            "shared_range": list(SHARED_RANGE), "cases": {}}
     for c in cases:
         row: dict[str, Any] = {"target_onset_mach": TARGETS[c.name],

@@ -49,7 +49,10 @@ shock-lag correction of the store cases (Nastran's DLM has none), strip theory, 
 sensors, friction. Nobody on this project has run the deck in Nastran: it is read back by
 pyNastran and flown by our own doublet-lattice p-k solver in the tests (docs/model.md,
 "Nastran export"). A Nastran run of the deck is to be compared with that DLM flutter point
-(--fly), not with the database's strip-theory flutter speed."""
+(--fly), not with the database's strip-theory flutter speed. On a store case with an outboard
+store --fly also prints the DLM's flutter with its transonic shock lag (dlm_transonic: a
+first-order lag on the pressures of the outer wing's boxes, calibrated on the report's hump
+onsets; not in the deck); --no-shock-lag leaves it out."""
 
 
 def add_parser(msub: Any) -> None:

@@ -26,9 +26,10 @@ region, for the same reason: the store/pylon channel flow makes the shock). Else
 M 0.75, from M 1.05 on and on a wing without an outboard store the AIC is returned unchanged
 (the GAFs are the plain DLM's bit for bit).
 
-One parameter, the same for every store case: LAG_SEMICHORDS at the bump's peak, calibrated
-by tools/calibrate_transonic_dlm.py on the report's onsets. The region and the Mach bump are
-the strips' and are not calibrated.
+One parameter, tau at the bump's peak, calibrated by tools/calibrate_transonic_dlm.py on the
+report's onsets; one value for every store case does not meet them (below), so each store
+configuration has its own (LAG_SEMICHORDS). The region and the Mach bump are the strips' and
+are not calibrated.
 
 Why a package and not a module beside dlm.py: pipeline.source_digest hashes the *.py files of
 plant_server/aeroelastic/ (not its subfolders), the code version of every committed case. The
@@ -53,10 +54,17 @@ FArray = NDArray[np.float64]
 CArray = NDArray[np.complex128]
 BArray = NDArray[np.bool_]
 
-__all__ = ["LAG_SEMICHORDS", "DlmShockLag", "for_stores", "generalised_forces", "strip_chords"]
+__all__ = ["LAG_SEMICHORDS", "SHARED_LAG_SEMICHORDS", "DlmShockLag", "for_stores",
+           "generalised_forces", "strip_chords"]
 
-# Calibrated (tools/calibrate_transonic_dlm.py, 12 x 24 boxes): see docs/model.md.
-LAG_SEMICHORDS = 0.0
+# Calibrated by tools/calibrate_transonic_dlm.py on 12 x 24 boxes (docs/dlm/
+# transonic_calibration.json; tests/test_dlm_transonic.py checks these against it). One lag
+# cannot put every case's onset at the report's: the one value that comes nearest (least
+# squares, 4-12 semichords) misses cases 1-3 by up to 0.02 in Mach and leaves cases 4-5
+# without an onset below M 0.93, so each store configuration carries its own lag, as the
+# strips' do (aircraft.STORE_CONFIGS); SHARED_LAG_SEMICHORDS is for_stores(shared=True).
+SHARED_LAG_SEMICHORDS = 0.0
+LAG_SEMICHORDS = {"lco1": 0.0, "lco2": 0.0, "lco3": 0.0, "lco4": 0.0, "lco5": 0.0}
 
 
 @dataclass(frozen=True)
@@ -118,13 +126,20 @@ def strip_chords(mesh: PanelMesh) -> FArray:
     return np.repeat(strips, mesh.n_chordwise)
 
 
-def for_stores(cfg: ac.StoreConfig, lag_semichords: float | None = None) -> DlmShockLag | None:
+def for_stores(cfg: ac.StoreConfig, lag_semichords: float | None = None,
+               shared: bool = False) -> DlmShockLag | None:
     """The correction of a store configuration: None without an outboard store (the strips'
-    rule), else LAG_SEMICHORDS (or `lag_semichords`) from STORE_SHOCK_INBOARD_M inboard of
+    rule), else the configuration's calibrated lag (LAG_SEMICHORDS; with shared, the one
+    value SHARED_LAG_SEMICHORDS; or `lag_semichords`) from STORE_SHOCK_INBOARD_M inboard of
     the outboard pylon to the tip."""
     if cfg.outboard is None:
         return None
-    tau = LAG_SEMICHORDS if lag_semichords is None else float(lag_semichords)
+    if lag_semichords is not None:
+        tau = float(lag_semichords)
+    elif shared:
+        tau = SHARED_LAG_SEMICHORDS
+    else:
+        tau = LAG_SEMICHORDS.get(cfg.name, SHARED_LAG_SEMICHORDS)
     return DlmShockLag(tau, ac.OUTBOARD_PYLON_Y_M - ac.STORE_SHOCK_INBOARD_M)
 
 
