@@ -1,4 +1,4 @@
-"""Calibrate the doublet-lattice shock lag (plant_server/aeroelastic/dlm_transonic.py).
+"""Calibrate the doublet-lattice shock lag (plant_server/aeroelastic/dlm_transonic/).
 
 The lco cases' wing (the pipeline's own 40-mode structure, export.pipeline_model) on the DLM
 boxes of export.aircraft_mesh, symmetric root, sea level, with dlm_transonic's shock lag of
@@ -7,11 +7,14 @@ case is the strip calibration's (tools/calibrate_transonic.py, database.hump_ons
 matched-point Mach number (speed M a0, sea level) at which the least-stable oscillatory root
 (1-40 Hz, g-method, tracked from half the speed; the roots of the in-vacuo modes to 80 Hz)
 turns unstable. One tau for every case is fitted (least squares on the onsets' misses against
-M 0.88 for cases 1-3 and M 0.89 for cases 4-5), and per case are reported: the onset, the
+M 0.88 for cases 1-3 and M 0.89 for cases 4-5, tau in SHARED_RANGE; a case without an onset
+counts as one at the grid's top Mach number), and per case are reported: the onset, the
 critical root's frequency at the flight point (M 0.9, 306 m/s: the LCO's frequency, issue 3's
 5.6 / 8.8 Hz targets, not fitted), and the p-k flutter point at M 0.9 sea level with the speed
 swept (the database's `flutter_40_modes` definition). --per-case also fits a tau per case
-(how far one tau is from each case's own).
+(OWN_RANGE: how far one tau is from each case's own; the values dlm_transonic carries).
+About 200-260 s of CPU on 12 x 24 boxes (7-10 min wall at nice 10 beside other jobs), 90 s of it the
+AICs on the first run.
 
 The AIC depends on the Mach number only (not on the case): it is computed on a Mach grid and
 cached (build/dlm_aic/, not committed); the pressures Q_jj w of each case are interpolated
@@ -29,8 +32,8 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import inspect
 import json
+import re
 import time
 from dataclasses import dataclass, replace
 from importlib.metadata import version
@@ -65,14 +68,14 @@ OWN_RANGE = {"lco_case1": (4.0, 10.0), "lco_case2": (4.0, 10.0), "lco_case3": (4
 
 def inputs_digest() -> str:
     """What the calibration depends on: the pipeline's source digest (structure, dlm, flutter,
-    aircraft, ...), export.py (mesh, deck, model), the correction's form (dlm_transonic's
-    DlmShockLag and strip_chords: not its calibrated values, which are this tool's output),
-    this tool and PanelAero's version."""
+    aircraft, ...), export.py (mesh, deck, model), the correction's source (dlm_transonic,
+    without the lines of its calibrated values, which are this tool's output), this tool and
+    PanelAero's version."""
     h = hashlib.sha256()
     h.update(pipeline.source_digest().encode())
     h.update((ROOT / "plant_server" / "nastran" / "export.py").read_bytes())
-    for obj in (dlm_transonic.DlmShockLag, dlm_transonic.strip_chords):
-        h.update(inspect.getsource(obj).encode())
+    src = Path(dlm_transonic.__file__).read_text()
+    h.update(re.sub(r"(?m)^(SHARED_)?LAG_SEMICHORDS = .*$", "", src).encode())
     h.update(Path(__file__).read_bytes())
     h.update(version("panelaero").encode())
     return h.hexdigest()[:16]
@@ -185,7 +188,7 @@ def fit_one_tau(cases: list[Case], bracket: tuple[float, float]) -> float:
     return float(r.x)
 
 
-def flight_point(case: Case, tau: float) -> dict[str, float]:
+def flight_point(case: Case, tau: float) -> dict[str, float | None]:
     """The LCO frequency (critical root at M 0.9, matched speed) and the p-k flutter point at
     M 0.9 with the speed swept (0.5-1.6 times the flight speed, the database's sweep)."""
     v_op = FLIGHT_MACH * A0
@@ -194,8 +197,8 @@ def flight_point(case: Case, tau: float) -> dict[str, float]:
     speeds = np.linspace(0.5 * v_op, 1.6 * v_op, pipeline.N_SPEEDS)
     ff = ex.first_flutter(sysm, speeds)
     return {"growth_at_flight_1_s": gr, "frequency_at_flight_hz": fr,
-            "flutter_speed_mps": ff[0] if ff else float("nan"),
-            "flutter_frequency_hz": ff[1] if ff else float("nan")}
+            "flutter_speed_mps": ff[0] if ff else None,      # None: no flutter in the sweep
+            "flutter_frequency_hz": ff[1] if ff else None}
 
 
 def evaluate(case: Case, tau: float, check: bool) -> dict[str, Any]:
@@ -239,6 +242,7 @@ def main() -> int:
     ns = ap.parse_args()
     boxes = (int(ns.boxes[0]), int(ns.boxes[1]))
     cpu0, wall0 = time.process_time(), time.monotonic()
+    digest = inputs_digest()           # of the sources as they are when the run starts
     cases = [load_case(n, boxes) for n in ns.cases.split(",")]
     print(f"{boxes[0]} x {boxes[1]} boxes: tables ready ({time.process_time() - cpu0:.0f} s "
           "CPU)", flush=True)
@@ -265,7 +269,7 @@ def main() -> int:
                 + "\n")
         return 0
     tau = ns.tau if ns.tau is not None else fit_one_tau(cases, SHARED_RANGE)
-    doc: dict[str, Any] = {"inputs_digest": inputs_digest(), "panelaero": version("panelaero"),
+    doc: dict[str, Any] = {"inputs_digest": digest, "panelaero": version("panelaero"),
                            "boxes": list(boxes), "shared_lag_semichords": tau,
                            "shared_range": list(SHARED_RANGE), "cases": {}}
     for c in cases:

@@ -63,8 +63,8 @@ __all__ = ["LAG_SEMICHORDS", "SHARED_LAG_SEMICHORDS", "DlmShockLag", "for_stores
 # squares, 4-12 semichords) misses cases 1-3 by up to 0.02 in Mach and leaves cases 4-5
 # without an onset below M 0.93, so each store configuration carries its own lag, as the
 # strips' do (aircraft.STORE_CONFIGS); SHARED_LAG_SEMICHORDS is for_stores(shared=True).
-SHARED_LAG_SEMICHORDS = 0.0
-LAG_SEMICHORDS = {"lco1": 0.0, "lco2": 0.0, "lco3": 0.0, "lco4": 0.0, "lco5": 0.0}
+SHARED_LAG_SEMICHORDS = 6.68
+LAG_SEMICHORDS = {"lco1": 5.78, "lco2": 5.83, "lco3": 7.15, "lco4": 20.44, "lco5": 23.42}
 
 
 @dataclass(frozen=True)
