@@ -12,7 +12,7 @@ tools/calibrate_transonic_dlm.py, docs/model.md "The transonic correction on DLM
   values the module carries equal to the calibrated ones.
 * `hil models export-bdf --fly` flies the correction on a store case (on 4 x 8 boxes) and
   not with --no-shock-lag.
-About 6 s of CPU.
+About 13 s of CPU (20-30 s wall at a load of 5), most of it the two 4 x 8 --fly runs.
 """
 
 from __future__ import annotations
