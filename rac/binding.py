@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from rac.reference import Design, Params, RacReference
+from rac.reference import PICK_KEYS, Design, Params, RacReference
 
 Array = NDArray[np.float64]
 
@@ -294,6 +294,12 @@ class RacC:
     @property
     def selected(self) -> int:
         return int(self._rep("selected"))
+
+    @property
+    def pick(self) -> dict[str, float]:
+        """Block 5's result at the last switch-on (rac_report; RacReference.pick)."""
+        r = self.report
+        return {k: r[k] for k in PICK_KEYS}
 
     def engage(self, on: bool) -> None:
         self._lib.rac_py_engage(self._buf, int(bool(on)))

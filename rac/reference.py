@@ -27,6 +27,13 @@ ENV_HIST = 80  # samples of |wing-tip accel| block 8 keeps
 IMPACT_SETTLE_S = 0.1  # guard_gross after an impact: its reference is the peak over this time
 MODE_OFF, MODE_ARMED, MODE_IDENTIFYING, MODE_ACTIVE, MODE_LOGGED_OFF, MODE_FAULT = range(6)
 ID_NONE, ID_INITIAL, ID_CONVERGING, ID_CONVERGED, ID_DIVERGED, ID_REFUSED = range(6)
+# How the design in use was chosen at the last switch-on (the C rac_pick_source)
+PICK_NONE, PICK_SIGNATURE, PICK_UNMATCHED, PICK_PREDICTION = range(4)
+PICK_KEYS = ("pick_source", "pick_residual", "select_residual", "nearest_case_id",
+             "runner_up_case_id", "runner_up_residual")
+"""Block 5's result at the last switch-on, as the C rac_report has it (RacReference.pick,
+rac.binding.RacC.pick): residuals are weighted signature distances (-1: none), case ids 0
+for none; select_residual is the nearest design's."""
 
 
 @dataclass
@@ -161,8 +168,8 @@ class RacReference:
         self.table: list[Design] = []       # block 5 (set_database)
         self.stfa: object | None = None
         self.select_pending = False
-        self.selected = -1
-        self.select_residual = 0.0
+        self._pick_sig: Array | None = None  # block 5's signature at the last pick
+        self._clear_pick()  # selected, select_residual and the rest of block 5's result
         self.fade = 0.0           # 1 -> 0: the last command faded out (fault, disengage, log-off)
         self.u_last = np.zeros(design.m)
         self.stable_samples = 0   # block 9
@@ -270,20 +277,54 @@ class RacReference:
         self.stfa = Stfa(p=2, n_window=self.prm.stfa_window, dt=self.prm.dt,
                          noise_var=[TIP_NOISE_VAR, TIP_NOISE_VAR])
 
+    def _clear_pick(self) -> None:
+        """Block 5's result forgotten (at a switch-on; the C core's clear_pick)."""
+        self.selected = -1
+        self.select_residual = 0.0
+        self.pick_source = PICK_NONE
+        self.pick_residual = -1.0
+        self.runner_up_residual = -1.0
+        self.nearest_case_id = 0
+        self.runner_up_case_id = 0
+        self._pick_sig = None
+
+    @property
+    def pick(self) -> dict[str, float]:
+        """Block 5's result at the last switch-on (PICK_KEYS)."""
+        return {k: getattr(self, k) for k in PICK_KEYS}
+
+    def _pick_distance(self, d: Design) -> float:
+        """d's weighted signature distance from this switch-on's signature (-1: none), as
+        block 5 computed it for d's row (the C core's pick_distance)."""
+        if self._pick_sig is None:
+            return -1.0
+        sig = self._pick_sig
+        return select(sig, np.asarray(d.signature[:len(sig)])[None, :], default_weights(2),
+                      0.0).residual
+
     def select_initial_model(self) -> None:
         st = self.stfa
         assert st is not None
         if not st.valid or len(st.win) < self.prm.select_min_samples:  # type: ignore[attr-defined]
             return
         self.select_pending = False
-        r = select(st.signature(), self._sel_sig, default_weights(2),  # type: ignore[attr-defined]
-                   self.prm.select_threshold)
+        self.pick_source = PICK_UNMATCHED  # until a match below
+        sig = st.signature()  # type: ignore[attr-defined]
+        r = select(sig, self._sel_sig, default_weights(2), self.prm.select_threshold)
+        self._pick_sig = sig
         self.select_residual = r.residual
+        self.nearest_case_id = self.table[self._sel[r.nearest]].case_id
+        if r.second != NO_MATCH:
+            self.runner_up_case_id = self.table[self._sel[r.second]].case_id
+            self.runner_up_residual = r.runner_up
         if r.index == NO_MATCH:
             self.selected = -1
+            self.pick_residual = self._pick_distance(self.d)
             return
         idx = self._sel[r.index]
         self.selected = idx
+        self.pick_source = PICK_SIGNATURE
+        self.pick_residual = r.residual
         d = self.table[idx]
         if d is not self.d:
             self.d = d
@@ -331,6 +372,11 @@ class RacReference:
         self.id_state = ID_REFUSED
         self.diverged = True
         self.gate_refusals += 1
+
+    def _picked_by_prediction(self, d: Design) -> None:
+        """The gate's scan chose d: a pick by prediction, at d's own signature distance."""
+        self.pick_source = PICK_PREDICTION
+        self.pick_residual = self._pick_distance(d)
 
     def _gate_accept(self, d: Design) -> None:
         self.gate_pending = False
@@ -400,6 +446,7 @@ class RacReference:
             if self.gate_best >= 0:
                 self.selected = self._sel[self.gate_best]
                 self.gate_repicks += int(d is not self.d)
+            self._picked_by_prediction(d)
             self._gate_accept(d)
             return
         if self.gate_best >= 0 and self.gate_best_error <= self.prm.gate_max_error:
@@ -407,6 +454,7 @@ class RacReference:
             self.gate_error = self.gate_best_error
             self.selected = idx
             self.gate_repicks += 1
+            self._picked_by_prediction(self.table[idx])
             self._gate_accept(self.table[idx])
         else:
             self._gate_refuse()
@@ -573,6 +621,7 @@ class RacReference:
             self.id_state = ID_INITIAL
             self.Yhat = self.Y.copy()
             self.select_pending = self.stfa is not None
+            self._clear_pick()
             self.since_on, self.env_ref = 0, 0.0
             self.stable_samples = 0
             self.logoff_sq = 0

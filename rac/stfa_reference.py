@@ -201,6 +201,7 @@ class Selection(NamedTuple):
     nearest: int        # the least-residual row, whatever the threshold
     residual: float     # its residual
     runner_up: float    # the second least residual (inf with one row): the margin of the pick
+    second: int = NO_MATCH  # the runner-up's row (NO_MATCH with one row)
 
 
 def select(sig: Array, table: Array, weights: Array, threshold: float) -> Selection:
@@ -218,7 +219,7 @@ def select(sig: Array, table: Array, weights: Array, threshold: float) -> Select
         raise ValueError("non-finite signature, weights, table or threshold")
     if np.any(w < 0) or threshold < 0:
         raise ValueError("weights and threshold must be >= 0")
-    best, best_r, second_r = 0, math.inf, math.inf
+    best, best_r, second, second_r = 0, math.inf, 0, math.inf
     for i in range(table.shape[0]):
         acc = 0.0
         for e in range(sig.shape[0]):
@@ -226,10 +227,11 @@ def select(sig: Array, table: Array, weights: Array, threshold: float) -> Select
             acc += d * d
         r = math.sqrt(acc)
         if r < best_r:
-            best, best_r, second_r = i, r, best_r
+            best, best_r, second, second_r = i, r, best, best_r
         elif r < second_r:
-            second_r = r
-    return Selection(best if best_r <= threshold else NO_MATCH, best, best_r, second_r)
+            second, second_r = i, r
+    return Selection(best if best_r <= threshold else NO_MATCH, best, best_r, second_r,
+                     second if second_r < math.inf else NO_MATCH)
 
 
 @dataclass

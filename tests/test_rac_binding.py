@@ -53,6 +53,8 @@ from rac.reference import (
     MODE_FAULT,
     MODE_IDENTIFYING,
     MODE_LOGGED_OFF,
+    PICK_PREDICTION,
+    PICK_SIGNATURE,
     Params,
     RacReference,
 )
@@ -490,6 +492,18 @@ def _fly_alike(ctl: RacC, ref: RacReference, vec: Vector,
     return first_command
 
 
+def _same_pick(ctl: RacC, ref: RacReference, k: int) -> None:
+    """Block 5's result (rac_report's pick fields) alike: cases and source exactly, the
+    signature distances to the short-time Fourier estimate's agreement (tests/test_stfa.py:
+    C and the reference estimate the signature alike to 1e-9, not bit for bit)."""
+    c, r = ctl.pick, ref.pick
+    for key in ("pick_source", "nearest_case_id", "runner_up_case_id"):
+        assert c[key] == r[key], f"sample {k}: {key} C {c[key]}, reference {r[key]}"
+    for key in ("pick_residual", "select_residual", "runner_up_residual"):
+        assert abs(c[key] - r[key]) <= 1e-9 * max(1.0, abs(r[key])), \
+            f"sample {k}: {key} C {c[key]}, reference {r[key]}"
+
+
 @pytest.mark.parametrize("name", ["rac_lco_case1"])
 def test_block5_selection_agrees(name: str) -> None:
     """Block 5 over the whole design table (C rac_set_database, reference set_database),
@@ -504,12 +518,21 @@ def test_block5_selection_agrees(name: str) -> None:
     def same_pick(k: int) -> None:
         assert ctl.selected == ref.selected, f"sample {k}: C picks {ctl.selected}, " \
             f"reference {ref.selected}"
+        _same_pick(ctl, ref, k)
         if not picked and ref.selected >= 0:
             picked.append(k)
 
     _fly_alike(ctl, ref, vec, same_pick)
     assert picked and names[ref.selected] == vec.case
     assert ctl.case_id == CASE_IDS[vec.case]
+    # the nominal wing is its own nearest design, by signature, a few estimation errors off
+    # (select_threshold 10); the runner-up is another case, farther
+    pick = ctl.pick
+    assert pick["pick_source"] == PICK_SIGNATURE
+    assert pick["nearest_case_id"] == CASE_IDS[vec.case]
+    assert 0.0 <= pick["select_residual"] == pick["pick_residual"] < vec.params.select_threshold
+    assert pick["runner_up_case_id"] not in (0, CASE_IDS[vec.case])
+    assert pick["runner_up_residual"] > pick["select_residual"]
 
 
 def test_model_gate_repick_agrees() -> None:
@@ -581,8 +604,13 @@ def test_gate_pick_best_agrees(mode: int, margin: float, threshold: float,
     def same_state(k: int) -> None:
         assert ctl.mode == ref.mode and ctl.id_state == ref.id_state, f"sample {k}"
         assert ctl.case_id == CASE_IDS[ref.d.name], f"sample {k}"
+        _same_pick(ctl, ref, k)
 
     first_command = _fly_alike(ctl, ref, vec, same_state)
+    # a design the scan flies was picked by prediction, at its own signature distance
+    if ref.gate_refusals == 0 and (threshold == 0.0 or mode == 2):
+        assert ctl.pick["pick_source"] == PICK_PREDICTION
+        assert ctl.pick["pick_residual"] >= ctl.pick["select_residual"] >= 0.0
     rep = ctl.report
     assert rep["gate_refusals"] == ref.gate_refusals and rep["gate_repicks"] == ref.gate_repicks
     assert abs(rep["gate_error"] - ref.gate_error) <= 1e-9

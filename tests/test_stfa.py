@@ -186,10 +186,11 @@ def test_signature_and_selection_basics() -> None:
     w = sr.default_weights()
     sel = sr.select(s, table, w, 1.0)
     assert (sel.index, sel.nearest, sel.residual, sel.runner_up) == (0, 0, 0.0, 0.0)
+    assert sel.second == 1  # the tie goes to the lower index, the twin is the runner-up
     far = sr.select(np.array([6.5, 0.6, 0.8]), table[:1], w, sr.THRESHOLD)
     assert far.index == sr.NO_MATCH and far.nearest == 0
     assert far.residual == pytest.approx(0.5 * sr.WEIGHT_FREQ_PER_HZ)
-    assert far.runner_up == math.inf
+    assert far.runner_up == math.inf and far.second == sr.NO_MATCH
     with pytest.raises(ValueError):
         sr.make_signature(6.0, [0.0, 0.0])
     with pytest.raises(ValueError):
@@ -328,6 +329,7 @@ def test_more_noise_never_picks_a_wrong_damage_case() -> None:
 # --- the C core against the reference -----------------------------------------------------
 class SelectResult(ctypes.Structure):
     _fields_ = [("index", ctypes.c_int16), ("nearest", ctypes.c_uint16),
+                ("second", ctypes.c_int16),
                 ("residual", ctypes.c_double), ("runner_up", ctypes.c_double)]
 
 
@@ -420,6 +422,6 @@ def test_c_stream_and_selection_match_the_reference(clib: ctypes.CDLL, name: str
         assert clib.rac_select(sig, 3, arr(t), t.shape[0], 3, arr(w), sr.THRESHOLD,
                                ctypes.byref(out)) == RAC_OK
         want = sr.select(ref.signature(), t, w, sr.THRESHOLD)
-        assert (out.index, out.nearest) == (want.index, want.nearest)
+        assert (out.index, out.nearest, out.second) == (want.index, want.nearest, want.second)
         assert rel(out.residual, want.residual) < 1e-9
         assert rel(out.runner_up, want.runner_up) < 1e-9

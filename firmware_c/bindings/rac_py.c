@@ -418,6 +418,8 @@ static const char *const report_names[] = {
     "n_singular",  "n_other_error",    "report_mode", "switch_cause",
     "selected",    "select_residual", "divergences",
     "gate_error",  "gate_refusals",   "gross_trips",      "gate_repicks",
+    "pick_source", "pick_residual",   "nearest_case_id",  "runner_up_case_id",
+    "runner_up_residual",
 };
 
 #define N_REPORT (sizeof report_names / sizeof report_names[0])
@@ -442,6 +444,8 @@ int rac_py_report(const void *buf, double *out, unsigned n)
         (double)r->selected, (double)r->select_residual, (double)r->divergences,
         (double)r->gate_error, (double)r->gate_refusals, (double)r->gross_trips,
         (double)r->gate_repicks,
+        (double)r->pick_source, (double)r->pick_residual, (double)r->nearest_case_id,
+        (double)r->runner_up_case_id, (double)r->runner_up_residual,
     };
     for (unsigned i = 0u; out != NULL && i < n && i < N_REPORT; ++i) {
         out[i] = v[i];

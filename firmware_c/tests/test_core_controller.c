@@ -783,11 +783,23 @@ static void test_block5_selection(void)
     feed_sine(&g_c, d3, d3->signature[0], prm.select_min_samples - 1u);
     CHECK(g_c.mode == RAC_MODE_IDENTIFYING && g_c.select_pending);
     CHECK(g_c.design == start);
+    /* no pick yet: the report says none, not the design in hand */
+    CHECK(g_c.rep.pick_source == RAC_PICK_NONE && g_c.rep.nearest_case_id == 0u);
+    CHECK(g_c.rep.pick_residual == (rac_real)-1 && g_c.rep.runner_up_residual == (rac_real)-1);
     feed_sine(&g_c, d3, d3->signature[0], 2u);
     CHECK(!g_c.select_pending && g_c.design == d3 && g_c.rep.case_id == d3->case_id);
     CHECK(rac_get_design(&g_c) == d3);
     CHECK(g_c.rep.selected >= 0 && &rac_design_table[g_c.rep.selected] == d3);
     CHECK(g_c.rep.select_residual < prm.select_threshold);
+    /* the wing is the design point: it picks itself by signature at a distance of a few
+       estimation errors (the threshold is 10), the runner-up another case, farther */
+    CHECK(g_c.rep.pick_source == RAC_PICK_SIGNATURE && g_c.rep.nearest_case_id == d3->case_id);
+    CHECK(g_c.rep.pick_residual == g_c.rep.select_residual);
+    CHECK(g_c.rep.select_residual >= (rac_real)0 && g_c.rep.select_residual < (rac_real)1);
+    CHECK(g_c.rep.runner_up_case_id != 0u && g_c.rep.runner_up_case_id != d3->case_id);
+    CHECK(g_c.rep.runner_up_residual > (rac_real)10 * g_c.rep.select_residual);
+    CHECK(g_c.rep.runner_up_residual > prm.select_threshold);
+    const rac_real own_distance = g_c.rep.select_residual;
     /* theta restarted from its theta0 (MPE has refined it by one anchored step since) */
     double dev = 0.0, norm = 0.0;
     for (unsigned r = 0; r < RAC_P_MAX; ++r) {
@@ -797,7 +809,20 @@ static void test_block5_selection(void)
         }
     }
     CHECK(dev < 0.01 * norm);
-    /* a 3 Hz oscillation is no case of the database: no match, the design is kept */
+    /* a wing off the design point (its mode 0.01 Hz higher, about 0.1 % in frequency): the
+       same nearest case, picked at a distance > 0 (about 500 per Hz: 5) */
+    CHECK(rac_init(&g_c, start, &prm) == RAC_OK);
+    CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
+    rac_engage(&g_c, true);
+    g_sine_k = 0u;
+    feed_sine(&g_c, d3, d3->signature[0] + (rac_real)0.01, prm.select_min_samples + 1u);
+    CHECK(!g_c.select_pending && g_c.design == d3);
+    CHECK(g_c.rep.pick_source == RAC_PICK_SIGNATURE && g_c.rep.nearest_case_id == d3->case_id);
+    CHECK(g_c.rep.select_residual > own_distance + (rac_real)2);
+    CHECK(g_c.rep.select_residual < prm.select_threshold);
+    CHECK(g_c.rep.pick_residual == g_c.rep.select_residual);
+    /* a 3 Hz oscillation is no case of the database: no match, the design is kept; the
+       report still says which design is nearest and how far, and how far the one kept is */
     CHECK(rac_init(&g_c, start, &prm) == RAC_OK);
     CHECK(rac_set_database(&g_c, rac_design_table, (uint16_t)rac_design_count) == RAC_OK);
     rac_engage(&g_c, true);
@@ -805,6 +830,11 @@ static void test_block5_selection(void)
     feed_sine(&g_c, d3, (rac_real)3.0, 40u);
     CHECK(!g_c.select_pending && g_c.rep.selected == RAC_SELECT_NO_MATCH);
     CHECK(g_c.design == start && g_c.rep.select_residual > prm.select_threshold);
+    CHECK(g_c.rep.pick_source == RAC_PICK_UNMATCHED && g_c.rep.nearest_case_id != 0u);
+    CHECK(g_c.rep.runner_up_residual >= g_c.rep.select_residual);
+    CHECK(g_c.rep.pick_residual >= g_c.rep.select_residual);
+    CHECK(g_c.rep.nearest_case_id != start->case_id ||
+          g_c.rep.pick_residual == g_c.rep.select_residual);
     /* a database without a design of this p is refused (the table's designs are all
        p = 2 now, so a p = 4 copy stands for one) */
     static rac_design p4;
@@ -1077,6 +1107,11 @@ static void test_model_gate(void)
     CHECK(k_on > 0u && g_c.design == g_lco && g_c.rep.gate_repicks == 1u);
     CHECK(g_c.rep.gate_refusals == 0u && g_c.rep.case_id == g_lco->case_id);
     CHECK(g_c.rep.selected >= 0 && &rac_design_table[g_c.rep.selected] == g_lco);
+    /* picked by prediction, at the flown design's own signature distance */
+    CHECK(g_c.rep.pick_source == RAC_PICK_PREDICTION);
+    CHECK(g_c.rep.pick_residual >= g_c.rep.select_residual && g_c.rep.nearest_case_id != 0u);
+    CHECK(g_c.rep.nearest_case_id != g_lco->case_id ||
+          g_c.rep.pick_residual == g_c.rep.select_residual);
     CHECK(g_c.rep.gate_error < (rac_real)1e-3 && g_c.gate_second_error > g_c.rep.gate_error);
     prm.gate_pick_margin = (rac_real)1; /* the best is never worse than the runner-up */
     CHECK(run_table(other, &prm, &pl, 3000u, NULL) == k_on + (unsigned)rac_design_count);

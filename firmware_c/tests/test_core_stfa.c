@@ -176,7 +176,7 @@ static void test_selection(void)
     rac_select_result r;
     CHECK(rac_select(sig, 3u, &k_table[0][0], 4u, (uint16_t)RAC_SIG_MAX, k_w, (rac_real)10,
                      &r) == RAC_OK);
-    CHECK(r.index == 1 && r.nearest == 1u);
+    CHECK(r.index == 1 && r.nearest == 1u && r.second >= 0 && r.second != 1);
     CHECK(r.residual < (rac_real)5);          /* a few estimation errors */
     CHECK(r.runner_up > (rac_real)100);       /* damage_case1 is 0.33 Hz away: 160 */
 
@@ -194,9 +194,9 @@ static void test_selection(void)
     const rac_real twin[2][3] = {{(rac_real)1, (rac_real)0, (rac_real)1},
                                  {(rac_real)1, (rac_real)0, (rac_real)1}};
     CHECK(rac_select(twin[0], 3u, &twin[0][0], 2u, 3u, k_w, (rac_real)1, &r) == RAC_OK);
-    CHECK(r.index == 0 && r.runner_up == (rac_real)0);
+    CHECK(r.index == 0 && r.runner_up == (rac_real)0 && r.second == 1);
     CHECK(rac_select(twin[0], 3u, &twin[0][0], 1u, 3u, k_w, (rac_real)1, &r) == RAC_OK);
-    CHECK(r.index == 0 && isinf(r.runner_up));
+    CHECK(r.index == 0 && isinf(r.runner_up) && r.second == RAC_SELECT_NO_MATCH);
 }
 
 static void test_errors(void)

@@ -113,8 +113,9 @@ typedef struct {
     uint32_t switch_on_sample; /* samples count at switch-on (0 if never) */
     rac_switch_cause switch_cause; /* why block 8 switched on last */
     int16_t selected;          /* block 5: database index picked at the last switch-on,
-                                  RAC_SELECT_NO_MATCH for none (or no database) */
-    rac_real select_residual;  /* its weighted residual (0 if none) */
+                                  RAC_SELECT_NO_MATCH for none (or no database, or not yet) */
+    rac_real select_residual;  /* the weighted signature residual of the design nearest the
+                                  signature (nearest_case_id), picked or not (0 if none) */
     uint32_t divergences;      /* closed-loop divergences detected (guard_divergence,
                                   guard_gross) */
     rac_real gate_error;       /* the model gate's one-step error of the design's theta0 over
@@ -122,6 +123,15 @@ typedef struct {
     uint32_t gate_refusals;    /* switch-ons the model gate refused (guard_model_gate) */
     uint32_t gross_trips;      /* of the divergences, those of guard_gross */
     uint32_t gate_repicks;     /* switch-ons the gate gave another design (gate_repick) */
+    /* Block 5's result at the last switch-on, reset there (how far the wing is from the
+       database, and what was flown on it): residuals are rac_select's weighted signature
+       distances, -1 where there is none (no database, no signature yet) */
+    rac_real pick_residual;    /* of the design in use (case_id) */
+    rac_real runner_up_residual; /* of the second nearest design */
+    rac_pick_source pick_source; /* how the design in use was chosen */
+    uint8_t nearest_case_id;   /* the design nearest the signature, whatever select_threshold
+                                  (its residual: select_residual); 0: none */
+    uint8_t runner_up_case_id; /* the second nearest; 0: none (a table of one design) */
 } rac_report;
 
 /*
@@ -193,6 +203,8 @@ typedef struct {
     rac_real env_on;                        /* envelope when the loop began acting (guard_gross) */
     rac_real gate_best_error;               /* the gate's re-pick: the best error so far ... */
     rac_real gate_second_error;             /* ... the runner-up's (gate_pick_best) */
+    rac_real pick_sig[RAC_SIG_MAX];         /* block 5's signature at the last pick: the
+                                               distance of a design the gate picks later */
     /* Block 9's work buffers (no stack arrays, no heap). */
     rac_real work_m[2][RAC_P_MAX * RAC_Q_MAX][RAC_P_MAX * RAC_Q_MAX];
     /* Block 5: the signatures of the designs it may pick, its short-time Fourier state. */
@@ -220,6 +232,7 @@ typedef struct {
     bool have_phi_prev;                     /* phi_prev holds q samples of history */
     bool fault;
     bool select_pending;                    /* switched on, case not picked yet */
+    bool pick_sig_ok;                       /* pick_sig holds this switch-on's signature */
     bool gate_pending;                      /* switched on, the model gate not passed yet:
                                                commands held, no MPE update */
     bool diverged;                          /* guard_divergence fired: no switch-on until

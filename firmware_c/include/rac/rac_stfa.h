@@ -55,6 +55,8 @@ typedef struct {
 typedef struct {
     int16_t index;       /* selected row, or RAC_SELECT_NO_MATCH if residual > threshold */
     uint16_t nearest;    /* least-residual row, whatever the threshold */
+    int16_t second;      /* the runner-up's row, RAC_SELECT_NO_MATCH when runner_up is
+                          * infinite (a table of one row) */
     rac_real residual;   /* its residual r */
     rac_real runner_up;  /* second least residual (the margin of the pick); +infinity
                           * when the table has one row */

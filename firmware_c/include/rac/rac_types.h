@@ -60,4 +60,17 @@ typedef enum {
     RAC_SWITCH_SUSTAINED = 3   /* envelope above osc_g for osc_hold_s (an established LCO) */
 } rac_switch_cause;
 
+/* How the design in use was chosen at the last switch-on (rac_report.pick_source): what a
+   campaign needs to tell a wing block 5 placed from one it could not. */
+typedef enum {
+    RAC_PICK_NONE = 0,       /* no pick (yet): no database, or block 5 still filling its
+                                window after the switch-on */
+    RAC_PICK_SIGNATURE = 1,  /* block 5: the design nearest the wing-tip signature, within
+                                select_threshold */
+    RAC_PICK_UNMATCHED = 2,  /* block 5 matched nothing within select_threshold (or had no
+                                signature): the design in hand kept */
+    RAC_PICK_PREDICTION = 3  /* the model gate's scan of the table (gate_pick_best,
+                                gate_repick): the best predictor of the open-loop window */
+} rac_pick_source;
+
 #endif

@@ -172,6 +172,20 @@ static void reset_histories(rac_controller *c)
     c->osc_samples = 0u;
 }
 
+/* Block 5's result forgotten (at rac_init and at each switch-on: a report never shows the
+   last switch-on's pick as this one's). */
+static void clear_pick(rac_controller *c)
+{
+    c->rep.selected = RAC_SELECT_NO_MATCH;
+    c->rep.select_residual = (rac_real)0;
+    c->rep.pick_source = RAC_PICK_NONE;
+    c->rep.pick_residual = (rac_real)-1;
+    c->rep.runner_up_residual = (rac_real)-1;
+    c->rep.nearest_case_id = 0u;
+    c->rep.runner_up_case_id = 0u;
+    c->pick_sig_ok = false;
+}
+
 rac_status rac_init(rac_controller *c, const rac_design *design, const rac_params *prm)
 {
     if (c == NULL || design == NULL || prm == NULL) {
@@ -198,8 +212,7 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->stable_samples = 0u;
     c->logoff_sq = 0u;
     c->rep.switch_cause = RAC_SWITCH_NONE;
-    c->rep.selected = RAC_SELECT_NO_MATCH;
-    c->rep.select_residual = (rac_real)0;
+    clear_pick(c);
     c->rep.divergences = 0u;
     c->rep.gate_error = (rac_real)0;
     c->rep.gate_refusals = 0u;
@@ -287,29 +300,53 @@ rac_status rac_set_params(rac_controller *c, const rac_params *prm)
  * restarts theta from its theta0 and the estimator from the measured history (the MPE
  * window's data stay: they are measurements, whichever model explains them).
  */
+static const rac_real k_select_w[RAC_SIG_LEN(RAC_TIP_P)] = {RAC_SELECT_W_FREQ, RAC_SELECT_W_MAG,
+                                                          RAC_SELECT_W_MAG};
+
+/* The weighted signature distance of design d from this switch-on's signature: rac_select
+   on a one-row table, so that it is bit for bit the residual block 5 computed for d's row;
+   -1 without a signature. Cost: 3 (1 + p) flops, one sqrt. */
+static rac_real pick_distance(const rac_controller *c, const rac_design *d)
+{
+    rac_select_result r;
+    if (!c->pick_sig_ok ||
+        rac_select(c->pick_sig, (uint16_t)RAC_SIG_LEN(RAC_TIP_P), d->signature, 1u,
+                   (uint16_t)RAC_SIG_MAX, k_select_w, (rac_real)0, &r) != RAC_OK) {
+        return (rac_real)-1;
+    }
+    return r.residual;
+}
+
 static void select_initial_model(rac_controller *c)
 {
     if (!c->stfa.valid || c->stfa.count < c->prm.select_min_samples) {
         return; /* not yet: an impact, the window fills over the next samples */
     }
     c->select_pending = false;
-    rac_real sig[RAC_SIG_MAX];
-    const rac_real w[RAC_SIG_LEN(RAC_TIP_P)] = {RAC_SELECT_W_FREQ, RAC_SELECT_W_MAG,
-                                                RAC_SELECT_W_MAG};
+    c->rep.pick_source = RAC_PICK_UNMATCHED; /* until a match below */
     rac_select_result r;
-    if (rac_stfa_signature(&c->stfa, sig) != RAC_OK ||
-        rac_select(sig, (uint16_t)RAC_SIG_LEN(RAC_TIP_P), &c->sel_sig[0][0], c->n_sel,
-                   (uint16_t)RAC_SIG_MAX, w, c->prm.select_threshold, &r) != RAC_OK) {
+    if (rac_stfa_signature(&c->stfa, c->pick_sig) != RAC_OK ||
+        rac_select(c->pick_sig, (uint16_t)RAC_SIG_LEN(RAC_TIP_P), &c->sel_sig[0][0], c->n_sel,
+                   (uint16_t)RAC_SIG_MAX, k_select_w, c->prm.select_threshold, &r) != RAC_OK) {
         c->rep.selected = RAC_SELECT_NO_MATCH;
         return;
     }
+    c->pick_sig_ok = true;
     c->rep.select_residual = r.residual;
+    c->rep.nearest_case_id = c->table[c->sel_index[r.nearest]].case_id;
+    if (r.second != RAC_SELECT_NO_MATCH) {
+        c->rep.runner_up_case_id = c->table[c->sel_index[(uint16_t)r.second]].case_id;
+        c->rep.runner_up_residual = r.runner_up;
+    }
     if (r.index == RAC_SELECT_NO_MATCH) {
         c->rep.selected = RAC_SELECT_NO_MATCH; /* keep the design in use */
+        c->rep.pick_residual = pick_distance(c, c->design);
         return;
     }
     const uint16_t idx = c->sel_index[(uint16_t)r.index];
     c->rep.selected = (int16_t)idx;
+    c->rep.pick_source = RAC_PICK_SIGNATURE;
+    c->rep.pick_residual = r.residual;
     const rac_design *d = &c->table[idx];
     if (d != c->design) {
         c->design = d;
@@ -530,6 +567,14 @@ static void gate_accept(rac_controller *c, const rac_design *d)
     rac_mmfr_restart(&c->mmfr, c->design, c->Y);
 }
 
+/* The gate's scan chose d (the design in hand, or another): the pick is by prediction, at
+   d's own signature distance (not the nearest's: the scan may fly a farther design). */
+static void picked_by_prediction(rac_controller *c, const rac_design *d)
+{
+    c->rep.pick_source = RAC_PICK_PREDICTION;
+    c->rep.pick_residual = pick_distance(c, d);
+}
+
 /* The window columns the model gate checks: gate_min_samples, or the whole window. */
 static uint16_t gate_need(const rac_controller *c)
 {
@@ -614,6 +659,7 @@ static void gate_check(rac_controller *c)
             }
         }
         c->rep.gate_error = c->gate_best_error;
+        picked_by_prediction(c, pick);
         gate_accept(c, pick);
         return;
     }
@@ -622,6 +668,7 @@ static void gate_check(rac_controller *c)
         c->rep.gate_error = c->gate_best_error;
         c->rep.selected = (int16_t)idx;
         c->rep.gate_repicks++;
+        picked_by_prediction(c, &c->table[idx]);
         gate_accept(c, &c->table[idx]);
     } else {
         gate_refuse(c);
@@ -734,6 +781,7 @@ rac_status rac_step(rac_controller *c, const rac_real *y_in, rac_real *u_deg)
         rac_mpe_cancel(&c->mpe); /* left over from an earlier switched-on period */
         rac_mmfr_restart(&c->mmfr, c->design, c->Y);
         c->select_pending = c->n_table > 0u;
+        clear_pick(c);
         c->since_on = 0u;
         c->env_ref = (rac_real)0;
         c->env_on = c->env_now;

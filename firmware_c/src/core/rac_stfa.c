@@ -151,6 +151,7 @@ rac_status rac_select(const rac_real *sig, uint16_t sig_len, const rac_real *tab
         }
     }
     uint16_t best = 0u;
+    uint16_t second = 0u;
     rac_real best_r = (rac_real)INFINITY;
     rac_real second_r = (rac_real)INFINITY;
     for (uint16_t i = 0u; i < n_cases; ++i) {
@@ -166,10 +167,12 @@ rac_status rac_select(const rac_real *sig, uint16_t sig_len, const rac_real *tab
         const rac_real r = STFA_SQRT(acc);
         if (r < best_r) {
             second_r = best_r;
+            second = best;
             best_r = r;
             best = i;
         } else if (r < second_r) {
             second_r = r;
+            second = i;
         }
     }
     out->nearest = best;
@@ -177,6 +180,8 @@ rac_status rac_select(const rac_real *sig, uint16_t sig_len, const rac_real *tab
     if (best_r <= threshold) {
         out->index = (int16_t)best; /* best < n_cases <= INT16_MAX */
     }
+    /* no runner-up while second_r is still the start value (one row) */
+    out->second = (second_r < (rac_real)INFINITY) ? (int16_t)second : (int16_t)RAC_SELECT_NO_MATCH;
     out->residual = best_r;
     out->runner_up = second_r;
     return RAC_OK;
