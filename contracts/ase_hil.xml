@@ -29,6 +29,13 @@
       <entry value="4" name="ASE_ID_STATE_DIVERGED"><description>The loop made the wing worse: logged off, command faded, latched until the pilot engages.</description></entry>
       <entry value="5" name="ASE_ID_STATE_REFUSED"><description>The model gate: the design does not predict the open-loop window; nothing commanded, latched until the pilot engages.</description></entry>
     </enum>
+    <enum name="ASE_PICK_SOURCE">
+      <description>How the controller chose the design it flies (ASE_CTRL_STATUS.case_id) at its last switch-on.</description>
+      <entry value="0" name="ASE_PICK_SOURCE_NONE"><description>No pick (yet): no model database, or block 5 still filling its window after the switch-on. The other pick fields mean nothing.</description></entry>
+      <entry value="1" name="ASE_PICK_SOURCE_SIGNATURE"><description>Block 5: the design nearest the wing-tip signature, within the match threshold.</description></entry>
+      <entry value="2" name="ASE_PICK_SOURCE_UNMATCHED"><description>Block 5 matched no design within the threshold (or had no signature): the design in hand kept.</description></entry>
+      <entry value="3" name="ASE_PICK_SOURCE_PREDICTION"><description>The model gate's scan of the database: the best predictor of the open-loop window.</description></entry>
+    </enum>
     <enum name="MAV_CMD">
       <entry value="44100" name="MAV_CMD_ASE_ENGAGE" hasLocation="false" isDestination="false">
         <description>Engage (arm) or pilot-disengage the ASE controller.</description>
@@ -76,6 +83,13 @@
       <field type="uint32_t" name="counter_errors">Samples dropped as stale, repeated or skipped.</field>
       <field type="uint32_t" name="rx_errors">Frames dropped as malformed, wrong length, unknown or error frames.</field>
       <field type="uint32_t" name="sensor_timeouts">Periods without a fresh sensor sample.</field>
+      <extensions/>
+      <field type="uint8_t" name="pick_source" enum="ASE_PICK_SOURCE">How the design in use (case_id) was chosen at the last switch-on.</field>
+      <field type="float" name="pick_distance">Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.</field>
+      <field type="uint8_t" name="nearest_case_id">Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.</field>
+      <field type="float" name="nearest_distance">Its weighted signature distance: how far the wing is from the database; -1: none.</field>
+      <field type="uint8_t" name="runner_up_case_id">The second nearest case; 0: none.</field>
+      <field type="float" name="runner_up_distance">Its weighted signature distance; -1: none.</field>
     </message>
   </messages>
 </mavlink>

@@ -394,6 +394,20 @@ enums["ASE_ID_STATE"][5] = EnumEntry("ASE_ID_STATE_REFUSED", """The model gate: 
 ASE_ID_STATE_ENUM_END = 6
 enums["ASE_ID_STATE"][6] = EnumEntry("ASE_ID_STATE_ENUM_END", """""")
 
+# ASE_PICK_SOURCE
+enums["ASE_PICK_SOURCE"] = Enum()
+enums["ASE_PICK_SOURCE"].bitmask = False
+ASE_PICK_SOURCE_NONE = 0
+enums["ASE_PICK_SOURCE"][0] = EnumEntry("ASE_PICK_SOURCE_NONE", """No pick (yet): no model database, or block 5 still filling its window after the switch-on. The other pick fields mean nothing.""")
+ASE_PICK_SOURCE_SIGNATURE = 1
+enums["ASE_PICK_SOURCE"][1] = EnumEntry("ASE_PICK_SOURCE_SIGNATURE", """Block 5: the design nearest the wing-tip signature, within the match threshold.""")
+ASE_PICK_SOURCE_UNMATCHED = 2
+enums["ASE_PICK_SOURCE"][2] = EnumEntry("ASE_PICK_SOURCE_UNMATCHED", """Block 5 matched no design within the threshold (or had no signature): the design in hand kept.""")
+ASE_PICK_SOURCE_PREDICTION = 3
+enums["ASE_PICK_SOURCE"][3] = EnumEntry("ASE_PICK_SOURCE_PREDICTION", """The model gate's scan of the database: the best predictor of the open-loop window.""")
+ASE_PICK_SOURCE_ENUM_END = 4
+enums["ASE_PICK_SOURCE"][4] = EnumEntry("ASE_PICK_SOURCE_ENUM_END", """""")
+
 # MAV_CMD
 enums["MAV_CMD"] = Enum()
 enums["MAV_CMD"].bitmask = False
@@ -6672,22 +6686,22 @@ class MAVLink_ase_ctrl_status_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_ASE_CTRL_STATUS
     msgname = "ASE_CTRL_STATUS"
-    fieldnames = ["sample", "mode", "id_state", "case_id", "id_error", "step_time_us", "step_time_max_us", "wakeup_error_us", "deadline_misses", "crc_errors", "counter_errors", "rx_errors", "sensor_timeouts"]
-    ordered_fieldnames = ["sample", "id_error", "step_time_us", "step_time_max_us", "wakeup_error_us", "deadline_misses", "crc_errors", "counter_errors", "rx_errors", "sensor_timeouts", "mode", "id_state", "case_id"]
-    fieldtypes = ["uint32_t", "uint8_t", "uint8_t", "uint8_t", "float", "float", "float", "float", "uint32_t", "uint32_t", "uint32_t", "uint32_t", "uint32_t"]
+    fieldnames = ["sample", "mode", "id_state", "case_id", "id_error", "step_time_us", "step_time_max_us", "wakeup_error_us", "deadline_misses", "crc_errors", "counter_errors", "rx_errors", "sensor_timeouts", "pick_source", "pick_distance", "nearest_case_id", "nearest_distance", "runner_up_case_id", "runner_up_distance"]
+    ordered_fieldnames = ["sample", "id_error", "step_time_us", "step_time_max_us", "wakeup_error_us", "deadline_misses", "crc_errors", "counter_errors", "rx_errors", "sensor_timeouts", "mode", "id_state", "case_id", "pick_source", "pick_distance", "nearest_case_id", "nearest_distance", "runner_up_case_id", "runner_up_distance"]
+    fieldtypes = ["uint32_t", "uint8_t", "uint8_t", "uint8_t", "float", "float", "float", "float", "uint32_t", "uint32_t", "uint32_t", "uint32_t", "uint32_t", "uint8_t", "float", "uint8_t", "float", "uint8_t", "float"]
     fielddisplays_by_name: Dict[str, str] = {}
-    fieldenums_by_name: Dict[str, str] = {"mode": "ASE_CTRL_MODE", "id_state": "ASE_ID_STATE"}
+    fieldenums_by_name: Dict[str, str] = {"mode": "ASE_CTRL_MODE", "id_state": "ASE_ID_STATE", "pick_source": "ASE_PICK_SOURCE"}
     fieldunits_by_name: Dict[str, str] = {"step_time_us": "us", "step_time_max_us": "us", "wakeup_error_us": "us"}
-    native_format = bytearray(b"<IffffIIIIIBBB")
-    orders = [0, 10, 11, 12, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    native_format = bytearray(b"<IffffIIIIIBBBBfBfBf")
+    orders = [0, 10, 11, 12, 1, 2, 3, 4, 5, 6, 7, 8, 9, 13, 14, 15, 16, 17, 18]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
     crc_extra = 157
-    unpacker = struct.Struct("<IffffIIIIIBBB")
+    unpacker = struct.Struct("<IffffIIIIIBBBBfBfBf")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, sample: int, mode: int, id_state: int, case_id: int, id_error: float, step_time_us: float, step_time_max_us: float, wakeup_error_us: float, deadline_misses: int, crc_errors: int, counter_errors: int, rx_errors: int, sensor_timeouts: int):
+    def __init__(self, sample: int, mode: int, id_state: int, case_id: int, id_error: float, step_time_us: float, step_time_max_us: float, wakeup_error_us: float, deadline_misses: int, crc_errors: int, counter_errors: int, rx_errors: int, sensor_timeouts: int, pick_source: int = 0, pick_distance: float = 0, nearest_case_id: int = 0, nearest_distance: float = 0, runner_up_case_id: int = 0, runner_up_distance: float = 0):
         MAVLink_message.__init__(self, MAVLink_ase_ctrl_status_message.id, MAVLink_ase_ctrl_status_message.msgname)
         self._fieldnames = MAVLink_ase_ctrl_status_message.fieldnames
         self._instance_field = MAVLink_ase_ctrl_status_message.instance_field
@@ -6705,9 +6719,15 @@ class MAVLink_ase_ctrl_status_message(MAVLink_message):
         self.counter_errors = counter_errors
         self.rx_errors = rx_errors
         self.sensor_timeouts = sensor_timeouts
+        self.pick_source = pick_source
+        self.pick_distance = pick_distance
+        self.nearest_case_id = nearest_case_id
+        self.nearest_distance = nearest_distance
+        self.runner_up_case_id = runner_up_case_id
+        self.runner_up_distance = runner_up_distance
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.sample, self.id_error, self.step_time_us, self.step_time_max_us, self.wakeup_error_us, self.deadline_misses, self.crc_errors, self.counter_errors, self.rx_errors, self.sensor_timeouts, self.mode, self.id_state, self.case_id), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.sample, self.id_error, self.step_time_us, self.step_time_max_us, self.wakeup_error_us, self.deadline_misses, self.crc_errors, self.counter_errors, self.rx_errors, self.sensor_timeouts, self.mode, self.id_state, self.case_id, self.pick_source, self.pick_distance, self.nearest_case_id, self.nearest_distance, self.runner_up_case_id, self.runner_up_distance), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -17457,7 +17477,7 @@ class MAVLink(object):
         """
         self.send(self.ase_hil_command_encode(sample_echo, ail, tef, ilef, olef), force_mavlink1=force_mavlink1)
 
-    def ase_ctrl_status_encode(self, sample: int, mode: int, id_state: int, case_id: int, id_error: float, step_time_us: float, step_time_max_us: float, wakeup_error_us: float, deadline_misses: int, crc_errors: int, counter_errors: int, rx_errors: int, sensor_timeouts: int) -> MAVLink_ase_ctrl_status_message:
+    def ase_ctrl_status_encode(self, sample: int, mode: int, id_state: int, case_id: int, id_error: float, step_time_us: float, step_time_max_us: float, wakeup_error_us: float, deadline_misses: int, crc_errors: int, counter_errors: int, rx_errors: int, sensor_timeouts: int, pick_source: int = 0, pick_distance: float = 0, nearest_case_id: int = 0, nearest_distance: float = 0, runner_up_case_id: int = 0, runner_up_distance: float = 0) -> MAVLink_ase_ctrl_status_message:
         """
         Controller status, once per control step.
 
@@ -17474,11 +17494,17 @@ class MAVLink(object):
         counter_errors            : Samples dropped as stale, repeated or skipped. (type:uint32_t)
         rx_errors                 : Frames dropped as malformed, wrong length, unknown or error frames. (type:uint32_t)
         sensor_timeouts           : Periods without a fresh sensor sample. (type:uint32_t)
+        pick_source               : How the design in use (case_id) was chosen at the last switch-on. (type:uint8_t, values:ASE_PICK_SOURCE)
+        pick_distance             : Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none. (type:float)
+        nearest_case_id           : Database case nearest the wing's signature at the last switch-on, picked or not; 0: none. (type:uint8_t)
+        nearest_distance          : Its weighted signature distance: how far the wing is from the database; -1: none. (type:float)
+        runner_up_case_id         : The second nearest case; 0: none. (type:uint8_t)
+        runner_up_distance        : Its weighted signature distance; -1: none. (type:float)
 
         """
-        return MAVLink_ase_ctrl_status_message(sample, mode, id_state, case_id, id_error, step_time_us, step_time_max_us, wakeup_error_us, deadline_misses, crc_errors, counter_errors, rx_errors, sensor_timeouts)
+        return MAVLink_ase_ctrl_status_message(sample, mode, id_state, case_id, id_error, step_time_us, step_time_max_us, wakeup_error_us, deadline_misses, crc_errors, counter_errors, rx_errors, sensor_timeouts, pick_source, pick_distance, nearest_case_id, nearest_distance, runner_up_case_id, runner_up_distance)
 
-    def ase_ctrl_status_send(self, sample: int, mode: int, id_state: int, case_id: int, id_error: float, step_time_us: float, step_time_max_us: float, wakeup_error_us: float, deadline_misses: int, crc_errors: int, counter_errors: int, rx_errors: int, sensor_timeouts: int, force_mavlink1: bool = False) -> None:
+    def ase_ctrl_status_send(self, sample: int, mode: int, id_state: int, case_id: int, id_error: float, step_time_us: float, step_time_max_us: float, wakeup_error_us: float, deadline_misses: int, crc_errors: int, counter_errors: int, rx_errors: int, sensor_timeouts: int, pick_source: int = 0, pick_distance: float = 0, nearest_case_id: int = 0, nearest_distance: float = 0, runner_up_case_id: int = 0, runner_up_distance: float = 0, force_mavlink1: bool = False) -> None:
         """
         Controller status, once per control step.
 
@@ -17495,9 +17521,15 @@ class MAVLink(object):
         counter_errors            : Samples dropped as stale, repeated or skipped. (type:uint32_t)
         rx_errors                 : Frames dropped as malformed, wrong length, unknown or error frames. (type:uint32_t)
         sensor_timeouts           : Periods without a fresh sensor sample. (type:uint32_t)
+        pick_source               : How the design in use (case_id) was chosen at the last switch-on. (type:uint8_t, values:ASE_PICK_SOURCE)
+        pick_distance             : Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none. (type:float)
+        nearest_case_id           : Database case nearest the wing's signature at the last switch-on, picked or not; 0: none. (type:uint8_t)
+        nearest_distance          : Its weighted signature distance: how far the wing is from the database; -1: none. (type:float)
+        runner_up_case_id         : The second nearest case; 0: none. (type:uint8_t)
+        runner_up_distance        : Its weighted signature distance; -1: none. (type:float)
 
         """
-        self.send(self.ase_ctrl_status_encode(sample, mode, id_state, case_id, id_error, step_time_us, step_time_max_us, wakeup_error_us, deadline_misses, crc_errors, counter_errors, rx_errors, sensor_timeouts), force_mavlink1=force_mavlink1)
+        self.send(self.ase_ctrl_status_encode(sample, mode, id_state, case_id, id_error, step_time_us, step_time_max_us, wakeup_error_us, deadline_misses, crc_errors, counter_errors, rx_errors, sensor_timeouts, pick_source, pick_distance, nearest_case_id, nearest_distance, runner_up_case_id, runner_up_distance), force_mavlink1=force_mavlink1)
 
     def sys_status_encode(self, onboard_control_sensors_present: int, onboard_control_sensors_enabled: int, onboard_control_sensors_health: int, load: int, voltage_battery: int, current_battery: int, battery_remaining: int, drop_rate_comm: int, errors_comm: int, errors_count1: int, errors_count2: int, errors_count3: int, errors_count4: int, onboard_control_sensors_present_extended: int = 0, onboard_control_sensors_enabled_extended: int = 0, onboard_control_sensors_health_extended: int = 0) -> MAVLink_sys_status_message:
         """

@@ -75,6 +75,7 @@ typedef struct {
     uint8_t id_state[RP_MAX_N];
     bool update[RP_MAX_N]; /* an MPE update ran in this step */
     int16_t selected;
+    rp_pick pick;          /* block 5's result at the end */
     bool ok;               /* rac_init (and rac_set_database) accepted the run */
 } run_out;
 
@@ -354,7 +355,14 @@ static void run(const rv_vector *v, bool auto_case, bool perturb, bool count, co
         }
 #endif
     }
-    o->selected = rac_get_report(&g_c)->selected;
+    const rac_report *r = rac_get_report(&g_c);
+    o->selected = r->selected;
+    o->pick.source = (uint8_t)r->pick_source;
+    o->pick.nearest_case_id = r->nearest_case_id;
+    o->pick.runner_up_case_id = r->runner_up_case_id;
+    o->pick.pick_residual = r->pick_residual;
+    o->pick.select_residual = r->select_residual;
+    o->pick.runner_up_residual = r->runner_up_residual;
 }
 
 /* "auto_" + name for the block 5 run, else name (truncated to fit). */
@@ -377,6 +385,26 @@ static bool same_real(rac_real a, rac_real b)
     return (isnan(a) && isnan(b)) || memcmp(&a, &b, sizeof a) == 0;
 }
 
+#endif
+
+#ifndef RAC_REPLAY_HOST
+/* Block 5's result the same: cases and source, and (exact: the double builds) the
+   distances bit for bit. */
+static bool same_pick(const rp_pick *a, const rp_pick *b, bool exact)
+{
+    bool same = a->source == b->source && a->nearest_case_id == b->nearest_case_id &&
+                a->runner_up_case_id == b->runner_up_case_id;
+#ifndef RAC_USE_FLOAT
+    if (exact) {
+        same = same && same_real(a->pick_residual, b->pick_residual) &&
+               same_real(a->select_residual, b->select_residual) &&
+               same_real(a->runner_up_residual, b->runner_up_residual);
+    }
+#else
+    (void)exact; /* single precision: its own signature estimate, other distances */
+#endif
+    return same;
+}
 #endif
 
 /* ---- the predictability horizon (double builds) ------------------------------------ */
@@ -512,6 +540,9 @@ static void check_host(const char *name, const run_out *o)
     if (t->selected != o->selected) {
         fail("block 5 picked a different design than on the host");
     }
+    if (!same_pick(&t->pick, &o->pick, true)) {
+        fail("block 5's pick (source, cases, distances) differs from the host's");
+    }
     out_s("\n");
 }
 
@@ -627,6 +658,10 @@ static void check_snr(const char *name, const run_out *o)
     if (t->selected != o->selected) {
         fail("block 5 picked a different design than the double build");
     }
+    if (!same_pick(&t->pick, &o->pick, false)) {
+        fail("block 5's pick (source, nearest and runner-up cases) differs from the double "
+             "build's");
+    }
 }
 #endif
 
@@ -702,6 +737,7 @@ int main(int argc, char **argv)
     unsigned nt = 0u;
     char names[RP_RUNS_MAX][64];
     int16_t sel[RP_RUNS_MAX];
+    rp_pick picks[RP_RUNS_MAX];
     uint16_t ns[RP_RUNS_MAX];
     uint16_t hz[RP_RUNS_MAX];
 #else
@@ -742,6 +778,13 @@ int main(int argc, char **argv)
         if (auto_run) {
             out_s(", block 5 picked design ");
             out_i(g_nom.selected);
+            out_s(" (source ");
+            out_u(g_nom.pick.source);
+            out_s(", nearest case ");
+            out_u(g_nom.pick.nearest_case_id);
+            out_s(", runner-up case ");
+            out_u(g_nom.pick.runner_up_case_id);
+            out_s(")");
         }
         out_s("\n");
         if (!g_nom.ok) {
@@ -753,12 +796,21 @@ int main(int argc, char **argv)
             if (own == NULL || g_nom.selected != (int16_t)(own - rac_design_table)) {
                 fail("block 5 did not pick the vector's own case");
             }
+            /* the nominal wing: its own design, by signature, nearest, within the threshold */
+            if (own == NULL || g_nom.pick.source != (uint8_t)RAC_PICK_SIGNATURE ||
+                g_nom.pick.nearest_case_id != own->case_id ||
+                !(g_nom.pick.pick_residual >= (rac_real)0) ||
+                g_nom.pick.pick_residual != g_nom.pick.select_residual) {
+                fail("block 5's report does not say it picked the vector's own case by "
+                     "signature");
+            }
         }
 #ifdef RAC_REPLAY_HOST
         if (nt < RP_RUNS_MAX) {
             trace_run(f, nt, &g_nom);
             label_of(names[nt], sizeof names[nt], false, label);
             sel[nt] = g_nom.selected;
+            picks[nt] = g_nom.pick;
             ns[nt] = g_nom.n;
             hz[nt] = predictability_horizon(v, auto_run, &g_nom);
             (void)printf("  predictability horizon %u of %u samples\n", hz[nt], g_nom.n);
@@ -780,8 +832,15 @@ int main(int argc, char **argv)
 #ifdef RAC_REPLAY_HOST
     (void)fputs("const rp_trace rp_host_trace[] = {\n", f);
     for (unsigned i = 0u; i < nt; ++i) {
-        (void)fprintf(f, "    {\"%s\", %uu, t%u_u, t%u_id_error, t%u_mode, t%u_id_state, %d, %uu},\n",
-                      names[i], ns[i], i, i, i, i, sel[i], hz[i]);
+        (void)fprintf(f, "    {\"%s\", %uu, t%u_u, t%u_id_error, t%u_mode, t%u_id_state, %d, {%uu, %uu, %uu, ",
+                      names[i], ns[i], i, i, i, i, sel[i], picks[i].source,
+                      picks[i].nearest_case_id, picks[i].runner_up_case_id);
+        trace_real(f, picks[i].pick_residual);
+        (void)fputs(", ", f);
+        trace_real(f, picks[i].select_residual);
+        (void)fputs(", ", f);
+        trace_real(f, picks[i].runner_up_residual);
+        (void)fprintf(f, "}, %uu},\n", hz[i]);
     }
     (void)fprintf(f, "};\nconst unsigned rp_host_trace_count = %uu;\n", nt);
     if (fclose(f) != 0) {

@@ -15,6 +15,16 @@
 /* Longest vector (tests/test_rac_binding.py allows up to 1000 samples). */
 #define RP_MAX_N 1000u
 
+/* Block 5's result at the end of a replay (rac_report's pick fields). */
+typedef struct {
+    uint8_t source;                 /* rac_pick_source */
+    uint8_t nearest_case_id;
+    uint8_t runner_up_case_id;
+    rac_real pick_residual;
+    rac_real select_residual;
+    rac_real runner_up_residual;
+} rp_pick;
+
 /* One replay as the host's double build ran it. */
 typedef struct {
     const char *name;               /* vector name, "auto_" + name for the block 5 run */
@@ -24,6 +34,7 @@ typedef struct {
     const uint8_t *mode;
     const uint8_t *id_state;
     int16_t selected;               /* block 5's pick at the end (RAC_SELECT_NO_MATCH) */
+    rp_pick pick;                   /* ... how, and at what signature distances */
     uint16_t horizon;               /* predictability horizon of the double build (replay.c) */
 } rp_trace;
 

@@ -4,8 +4,9 @@
  *   - ASE_CTRL_STATUS: every field from the report (mode, id_state, case id, id_error),
  *     the step (the sample stepped on), the frame guard's counters plus the port's own
  *     (parse errors with the CRC errors, receive errors with the guard's) and the port's
- *     measurements passed through unchanged (NaN wake-up error included); nothing left
- *     from before (the struct is filled whole);
+ *     measurements passed through unchanged (NaN wake-up error included); block 5's
+ *     pick in the extension fields (none: -1 distances); nothing left from before (the
+ *     struct is filled whole);
  *   - CTRL_STATUS's inputs agree with it;
  *   - the heartbeats: STANDBY and not armed when OFF, ACTIVE and armed otherwise, CRITICAL on
  *     the core's fault and on the control step's; the health bits of the step's state.
@@ -64,6 +65,10 @@ static void test_ctrl_status(void)
     CHECK(s.id_state == (uint8_t)RAC_ID_NONE && s.id_error == 0.0f);
     CHECK(s.crc_errors == 10u && s.counter_errors == 0u && s.rx_errors == 20u &&
           s.sensor_timeouts == 0u);
+    /* no pick yet: none, and no distances (-1) */
+    CHECK(s.pick_source == (uint8_t)ASE_PICK_SOURCE_NONE && s.pick_distance == -1.0f);
+    CHECK(s.nearest_case_id == 0u && s.nearest_distance == -1.0f);
+    CHECK(s.runner_up_case_id == 0u && s.runner_up_distance == -1.0f);
 
     rac_engage(&g_c, true);
     step_on(42u);
@@ -81,6 +86,23 @@ static void test_ctrl_status(void)
     CHECK(s.wakeup_error_us == 3.0f && s.deadline_misses == 7u);
     CHECK(s.crc_errors == 13u && s.counter_errors == 4u && s.rx_errors == 25u);
     CHECK(s.sensor_timeouts == 6u);
+
+    /* block 5's result as the report has it: a wing picked by prediction (case 12) at 7.5
+       from its signature, whose nearest design (case 11) is 2.25 away, the runner-up 12 */
+    g_c.rep.pick_source = RAC_PICK_PREDICTION;
+    g_c.rep.pick_residual = (rac_real)7.5;
+    g_c.rep.nearest_case_id = 11u;
+    g_c.rep.select_residual = (rac_real)2.25;
+    g_c.rep.runner_up_case_id = 12u;
+    g_c.rep.runner_up_residual = (rac_real)7.5;
+    sf_ctrl_status(&g_loop, &p, &s);
+    CHECK(s.pick_source == (uint8_t)ASE_PICK_SOURCE_PREDICTION && s.pick_distance == 7.5f);
+    CHECK(s.nearest_case_id == 11u && s.nearest_distance == 2.25f);
+    CHECK(s.runner_up_case_id == 12u && s.runner_up_distance == 7.5f);
+    /* the enum values on the wire are the core's */
+    CHECK((int)ASE_PICK_SOURCE_SIGNATURE == (int)RAC_PICK_SIGNATURE &&
+          (int)ASE_PICK_SOURCE_UNMATCHED == (int)RAC_PICK_UNMATCHED &&
+          (int)ASE_PICK_SOURCE_PREDICTION == (int)RAC_PICK_PREDICTION);
 
     sf_port q = p;
     q.wakeup_error_us = NAN; /* lockstep: no tick */

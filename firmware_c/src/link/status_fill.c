@@ -21,6 +21,13 @@ void sf_ctrl_status(const cs_state *loop, const sf_port *port, mavlink_ase_ctrl_
     s->counter_errors = g->counter_errors;
     s->rx_errors = g->rx_errors + port->rx_errors;
     s->sensor_timeouts = g->sensor_timeouts;
+    /* block 5's result (MAVLink 2 extension fields: the CAN CTRL_STATUS frame is full) */
+    s->pick_source = (uint8_t)r->pick_source;
+    s->pick_distance = (float)r->pick_residual;
+    s->nearest_case_id = r->nearest_case_id;
+    s->nearest_distance = r->nearest_case_id != 0u ? (float)r->select_residual : -1.0f;
+    s->runner_up_case_id = r->runner_up_case_id;
+    s->runner_up_distance = (float)r->runner_up_residual;
 }
 
 void sf_can_status(const cs_state *loop, const sf_port *port, cmd_status_in *in)

@@ -42,7 +42,9 @@ typedef struct {
     uint8_t health;         /* CTRL_HEARTBEAT's CMD_HEALTH_* bits (cmd_health) */
 } sf_heartbeat;
 
-/* ASE_CTRL_STATUS of the last step: every field written (the struct zeroed first). */
+/* ASE_CTRL_STATUS of the last step: every field written (the struct zeroed first), block
+   5's pick (source, the distance of the design in use, the nearest and runner-up cases and
+   distances) in its extension fields. */
 void sf_ctrl_status(const cs_state *loop, const sf_port *port, mavlink_ase_ctrl_status_t *s);
 /* CTRL_STATUS's inputs (cmd_status) of the last step: the same mode, id_state, case id,
    deadline misses and step time as sf_ctrl_status. */

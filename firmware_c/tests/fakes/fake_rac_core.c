@@ -96,6 +96,9 @@ rac_status rac_init(rac_controller *c, const rac_design *design, const rac_param
     c->q = design->q;
     c->mode = RAC_MODE_OFF;
     c->rep.case_id = design->case_id;
+    c->rep.selected = RAC_SELECT_NO_MATCH; /* no pick yet, as the real core says it */
+    c->rep.pick_residual = (rac_real)-1;
+    c->rep.runner_up_residual = (rac_real)-1;
     refresh_report(c);
     return RAC_OK;
 }

@@ -5,7 +5,7 @@
 
 #define MAVLINK_MSG_ID_ASE_CTRL_STATUS 44102
 
-
+MAVPACKED(
 typedef struct __mavlink_ase_ctrl_status_t {
  uint32_t sample; /*<  Sample counter of the last processed sensor sample.*/
  float id_error; /*<  Relative one-step MPE prediction error over the window (0..1).*/
@@ -20,11 +20,17 @@ typedef struct __mavlink_ase_ctrl_status_t {
  uint8_t mode; /*<  Controller mode.*/
  uint8_t id_state; /*<  Identification state.*/
  uint8_t case_id; /*<  Database case of the initial model.*/
-} mavlink_ase_ctrl_status_t;
+ uint8_t pick_source; /*<  How the design in use (case_id) was chosen at the last switch-on.*/
+ float pick_distance; /*<  Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.*/
+ uint8_t nearest_case_id; /*<  Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.*/
+ float nearest_distance; /*<  Its weighted signature distance: how far the wing is from the database; -1: none.*/
+ uint8_t runner_up_case_id; /*<  The second nearest case; 0: none.*/
+ float runner_up_distance; /*<  Its weighted signature distance; -1: none.*/
+}) mavlink_ase_ctrl_status_t;
 
-#define MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN 43
+#define MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN 58
 #define MAVLINK_MSG_ID_ASE_CTRL_STATUS_MIN_LEN 43
-#define MAVLINK_MSG_ID_44102_LEN 43
+#define MAVLINK_MSG_ID_44102_LEN 58
 #define MAVLINK_MSG_ID_44102_MIN_LEN 43
 
 #define MAVLINK_MSG_ID_ASE_CTRL_STATUS_CRC 157
@@ -36,7 +42,7 @@ typedef struct __mavlink_ase_ctrl_status_t {
 #define MAVLINK_MESSAGE_INFO_ASE_CTRL_STATUS { \
     44102, \
     "ASE_CTRL_STATUS", \
-    13, \
+    19, \
     {  { "sample", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_ase_ctrl_status_t, sample) }, \
          { "mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 40, offsetof(mavlink_ase_ctrl_status_t, mode) }, \
          { "id_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 41, offsetof(mavlink_ase_ctrl_status_t, id_state) }, \
@@ -50,12 +56,18 @@ typedef struct __mavlink_ase_ctrl_status_t {
          { "counter_errors", NULL, MAVLINK_TYPE_UINT32_T, 0, 28, offsetof(mavlink_ase_ctrl_status_t, counter_errors) }, \
          { "rx_errors", NULL, MAVLINK_TYPE_UINT32_T, 0, 32, offsetof(mavlink_ase_ctrl_status_t, rx_errors) }, \
          { "sensor_timeouts", NULL, MAVLINK_TYPE_UINT32_T, 0, 36, offsetof(mavlink_ase_ctrl_status_t, sensor_timeouts) }, \
+         { "pick_source", NULL, MAVLINK_TYPE_UINT8_T, 0, 43, offsetof(mavlink_ase_ctrl_status_t, pick_source) }, \
+         { "pick_distance", NULL, MAVLINK_TYPE_FLOAT, 0, 44, offsetof(mavlink_ase_ctrl_status_t, pick_distance) }, \
+         { "nearest_case_id", NULL, MAVLINK_TYPE_UINT8_T, 0, 48, offsetof(mavlink_ase_ctrl_status_t, nearest_case_id) }, \
+         { "nearest_distance", NULL, MAVLINK_TYPE_FLOAT, 0, 49, offsetof(mavlink_ase_ctrl_status_t, nearest_distance) }, \
+         { "runner_up_case_id", NULL, MAVLINK_TYPE_UINT8_T, 0, 53, offsetof(mavlink_ase_ctrl_status_t, runner_up_case_id) }, \
+         { "runner_up_distance", NULL, MAVLINK_TYPE_FLOAT, 0, 54, offsetof(mavlink_ase_ctrl_status_t, runner_up_distance) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_ASE_CTRL_STATUS { \
     "ASE_CTRL_STATUS", \
-    13, \
+    19, \
     {  { "sample", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_ase_ctrl_status_t, sample) }, \
          { "mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 40, offsetof(mavlink_ase_ctrl_status_t, mode) }, \
          { "id_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 41, offsetof(mavlink_ase_ctrl_status_t, id_state) }, \
@@ -69,6 +81,12 @@ typedef struct __mavlink_ase_ctrl_status_t {
          { "counter_errors", NULL, MAVLINK_TYPE_UINT32_T, 0, 28, offsetof(mavlink_ase_ctrl_status_t, counter_errors) }, \
          { "rx_errors", NULL, MAVLINK_TYPE_UINT32_T, 0, 32, offsetof(mavlink_ase_ctrl_status_t, rx_errors) }, \
          { "sensor_timeouts", NULL, MAVLINK_TYPE_UINT32_T, 0, 36, offsetof(mavlink_ase_ctrl_status_t, sensor_timeouts) }, \
+         { "pick_source", NULL, MAVLINK_TYPE_UINT8_T, 0, 43, offsetof(mavlink_ase_ctrl_status_t, pick_source) }, \
+         { "pick_distance", NULL, MAVLINK_TYPE_FLOAT, 0, 44, offsetof(mavlink_ase_ctrl_status_t, pick_distance) }, \
+         { "nearest_case_id", NULL, MAVLINK_TYPE_UINT8_T, 0, 48, offsetof(mavlink_ase_ctrl_status_t, nearest_case_id) }, \
+         { "nearest_distance", NULL, MAVLINK_TYPE_FLOAT, 0, 49, offsetof(mavlink_ase_ctrl_status_t, nearest_distance) }, \
+         { "runner_up_case_id", NULL, MAVLINK_TYPE_UINT8_T, 0, 53, offsetof(mavlink_ase_ctrl_status_t, runner_up_case_id) }, \
+         { "runner_up_distance", NULL, MAVLINK_TYPE_FLOAT, 0, 54, offsetof(mavlink_ase_ctrl_status_t, runner_up_distance) }, \
          } \
 }
 #endif
@@ -92,10 +110,16 @@ typedef struct __mavlink_ase_ctrl_status_t {
  * @param counter_errors  Samples dropped as stale, repeated or skipped.
  * @param rx_errors  Frames dropped as malformed, wrong length, unknown or error frames.
  * @param sensor_timeouts  Periods without a fresh sensor sample.
+ * @param pick_source  How the design in use (case_id) was chosen at the last switch-on.
+ * @param pick_distance  Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.
+ * @param nearest_case_id  Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.
+ * @param nearest_distance  Its weighted signature distance: how far the wing is from the database; -1: none.
+ * @param runner_up_case_id  The second nearest case; 0: none.
+ * @param runner_up_distance  Its weighted signature distance; -1: none.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_ase_ctrl_status_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts)
+                               uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts, uint8_t pick_source, float pick_distance, uint8_t nearest_case_id, float nearest_distance, uint8_t runner_up_case_id, float runner_up_distance)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN];
@@ -112,6 +136,12 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack(uint8_t system_id, uint8
     _mav_put_uint8_t(buf, 40, mode);
     _mav_put_uint8_t(buf, 41, id_state);
     _mav_put_uint8_t(buf, 42, case_id);
+    _mav_put_uint8_t(buf, 43, pick_source);
+    _mav_put_float(buf, 44, pick_distance);
+    _mav_put_uint8_t(buf, 48, nearest_case_id);
+    _mav_put_float(buf, 49, nearest_distance);
+    _mav_put_uint8_t(buf, 53, runner_up_case_id);
+    _mav_put_float(buf, 54, runner_up_distance);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);
 #else
@@ -129,6 +159,12 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack(uint8_t system_id, uint8
     packet.mode = mode;
     packet.id_state = id_state;
     packet.case_id = case_id;
+    packet.pick_source = pick_source;
+    packet.pick_distance = pick_distance;
+    packet.nearest_case_id = nearest_case_id;
+    packet.nearest_distance = nearest_distance;
+    packet.runner_up_case_id = runner_up_case_id;
+    packet.runner_up_distance = runner_up_distance;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);
 #endif
@@ -157,10 +193,16 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack(uint8_t system_id, uint8
  * @param counter_errors  Samples dropped as stale, repeated or skipped.
  * @param rx_errors  Frames dropped as malformed, wrong length, unknown or error frames.
  * @param sensor_timeouts  Periods without a fresh sensor sample.
+ * @param pick_source  How the design in use (case_id) was chosen at the last switch-on.
+ * @param pick_distance  Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.
+ * @param nearest_case_id  Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.
+ * @param nearest_distance  Its weighted signature distance: how far the wing is from the database; -1: none.
+ * @param runner_up_case_id  The second nearest case; 0: none.
+ * @param runner_up_distance  Its weighted signature distance; -1: none.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_ase_ctrl_status_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts)
+                               uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts, uint8_t pick_source, float pick_distance, uint8_t nearest_case_id, float nearest_distance, uint8_t runner_up_case_id, float runner_up_distance)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN];
@@ -177,6 +219,12 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack_status(uint8_t system_id
     _mav_put_uint8_t(buf, 40, mode);
     _mav_put_uint8_t(buf, 41, id_state);
     _mav_put_uint8_t(buf, 42, case_id);
+    _mav_put_uint8_t(buf, 43, pick_source);
+    _mav_put_float(buf, 44, pick_distance);
+    _mav_put_uint8_t(buf, 48, nearest_case_id);
+    _mav_put_float(buf, 49, nearest_distance);
+    _mav_put_uint8_t(buf, 53, runner_up_case_id);
+    _mav_put_float(buf, 54, runner_up_distance);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);
 #else
@@ -194,6 +242,12 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack_status(uint8_t system_id
     packet.mode = mode;
     packet.id_state = id_state;
     packet.case_id = case_id;
+    packet.pick_source = pick_source;
+    packet.pick_distance = pick_distance;
+    packet.nearest_case_id = nearest_case_id;
+    packet.nearest_distance = nearest_distance;
+    packet.runner_up_case_id = runner_up_case_id;
+    packet.runner_up_distance = runner_up_distance;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);
 #endif
@@ -225,11 +279,17 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack_status(uint8_t system_id
  * @param counter_errors  Samples dropped as stale, repeated or skipped.
  * @param rx_errors  Frames dropped as malformed, wrong length, unknown or error frames.
  * @param sensor_timeouts  Periods without a fresh sensor sample.
+ * @param pick_source  How the design in use (case_id) was chosen at the last switch-on.
+ * @param pick_distance  Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.
+ * @param nearest_case_id  Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.
+ * @param nearest_distance  Its weighted signature distance: how far the wing is from the database; -1: none.
+ * @param runner_up_case_id  The second nearest case; 0: none.
+ * @param runner_up_distance  Its weighted signature distance; -1: none.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_ase_ctrl_status_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t sample,uint8_t mode,uint8_t id_state,uint8_t case_id,float id_error,float step_time_us,float step_time_max_us,float wakeup_error_us,uint32_t deadline_misses,uint32_t crc_errors,uint32_t counter_errors,uint32_t rx_errors,uint32_t sensor_timeouts)
+                                   uint32_t sample,uint8_t mode,uint8_t id_state,uint8_t case_id,float id_error,float step_time_us,float step_time_max_us,float wakeup_error_us,uint32_t deadline_misses,uint32_t crc_errors,uint32_t counter_errors,uint32_t rx_errors,uint32_t sensor_timeouts,uint8_t pick_source,float pick_distance,uint8_t nearest_case_id,float nearest_distance,uint8_t runner_up_case_id,float runner_up_distance)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN];
@@ -246,6 +306,12 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack_chan(uint8_t system_id, 
     _mav_put_uint8_t(buf, 40, mode);
     _mav_put_uint8_t(buf, 41, id_state);
     _mav_put_uint8_t(buf, 42, case_id);
+    _mav_put_uint8_t(buf, 43, pick_source);
+    _mav_put_float(buf, 44, pick_distance);
+    _mav_put_uint8_t(buf, 48, nearest_case_id);
+    _mav_put_float(buf, 49, nearest_distance);
+    _mav_put_uint8_t(buf, 53, runner_up_case_id);
+    _mav_put_float(buf, 54, runner_up_distance);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);
 #else
@@ -263,6 +329,12 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack_chan(uint8_t system_id, 
     packet.mode = mode;
     packet.id_state = id_state;
     packet.case_id = case_id;
+    packet.pick_source = pick_source;
+    packet.pick_distance = pick_distance;
+    packet.nearest_case_id = nearest_case_id;
+    packet.nearest_distance = nearest_distance;
+    packet.runner_up_case_id = runner_up_case_id;
+    packet.runner_up_distance = runner_up_distance;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);
 #endif
@@ -281,7 +353,7 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_pack_chan(uint8_t system_id, 
  */
 static inline uint16_t mavlink_msg_ase_ctrl_status_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_ase_ctrl_status_t* ase_ctrl_status)
 {
-    return mavlink_msg_ase_ctrl_status_pack(system_id, component_id, msg, ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts);
+    return mavlink_msg_ase_ctrl_status_pack(system_id, component_id, msg, ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts, ase_ctrl_status->pick_source, ase_ctrl_status->pick_distance, ase_ctrl_status->nearest_case_id, ase_ctrl_status->nearest_distance, ase_ctrl_status->runner_up_case_id, ase_ctrl_status->runner_up_distance);
 }
 
 /**
@@ -295,7 +367,7 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_encode(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_ase_ctrl_status_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_ase_ctrl_status_t* ase_ctrl_status)
 {
-    return mavlink_msg_ase_ctrl_status_pack_chan(system_id, component_id, chan, msg, ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts);
+    return mavlink_msg_ase_ctrl_status_pack_chan(system_id, component_id, chan, msg, ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts, ase_ctrl_status->pick_source, ase_ctrl_status->pick_distance, ase_ctrl_status->nearest_case_id, ase_ctrl_status->nearest_distance, ase_ctrl_status->runner_up_case_id, ase_ctrl_status->runner_up_distance);
 }
 
 /**
@@ -309,7 +381,7 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_encode_chan(uint8_t system_id
  */
 static inline uint16_t mavlink_msg_ase_ctrl_status_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_ase_ctrl_status_t* ase_ctrl_status)
 {
-    return mavlink_msg_ase_ctrl_status_pack_status(system_id, component_id, _status, msg,  ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts);
+    return mavlink_msg_ase_ctrl_status_pack_status(system_id, component_id, _status, msg,  ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts, ase_ctrl_status->pick_source, ase_ctrl_status->pick_distance, ase_ctrl_status->nearest_case_id, ase_ctrl_status->nearest_distance, ase_ctrl_status->runner_up_case_id, ase_ctrl_status->runner_up_distance);
 }
 
 /**
@@ -329,10 +401,16 @@ static inline uint16_t mavlink_msg_ase_ctrl_status_encode_status(uint8_t system_
  * @param counter_errors  Samples dropped as stale, repeated or skipped.
  * @param rx_errors  Frames dropped as malformed, wrong length, unknown or error frames.
  * @param sensor_timeouts  Periods without a fresh sensor sample.
+ * @param pick_source  How the design in use (case_id) was chosen at the last switch-on.
+ * @param pick_distance  Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.
+ * @param nearest_case_id  Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.
+ * @param nearest_distance  Its weighted signature distance: how far the wing is from the database; -1: none.
+ * @param runner_up_case_id  The second nearest case; 0: none.
+ * @param runner_up_distance  Its weighted signature distance; -1: none.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_ase_ctrl_status_send(mavlink_channel_t chan, uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts)
+static inline void mavlink_msg_ase_ctrl_status_send(mavlink_channel_t chan, uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts, uint8_t pick_source, float pick_distance, uint8_t nearest_case_id, float nearest_distance, uint8_t runner_up_case_id, float runner_up_distance)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN];
@@ -349,6 +427,12 @@ static inline void mavlink_msg_ase_ctrl_status_send(mavlink_channel_t chan, uint
     _mav_put_uint8_t(buf, 40, mode);
     _mav_put_uint8_t(buf, 41, id_state);
     _mav_put_uint8_t(buf, 42, case_id);
+    _mav_put_uint8_t(buf, 43, pick_source);
+    _mav_put_float(buf, 44, pick_distance);
+    _mav_put_uint8_t(buf, 48, nearest_case_id);
+    _mav_put_float(buf, 49, nearest_distance);
+    _mav_put_uint8_t(buf, 53, runner_up_case_id);
+    _mav_put_float(buf, 54, runner_up_distance);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_ASE_CTRL_STATUS, buf, MAVLINK_MSG_ID_ASE_CTRL_STATUS_MIN_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_CRC);
 #else
@@ -366,6 +450,12 @@ static inline void mavlink_msg_ase_ctrl_status_send(mavlink_channel_t chan, uint
     packet.mode = mode;
     packet.id_state = id_state;
     packet.case_id = case_id;
+    packet.pick_source = pick_source;
+    packet.pick_distance = pick_distance;
+    packet.nearest_case_id = nearest_case_id;
+    packet.nearest_distance = nearest_distance;
+    packet.runner_up_case_id = runner_up_case_id;
+    packet.runner_up_distance = runner_up_distance;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_ASE_CTRL_STATUS, (const char *)&packet, MAVLINK_MSG_ID_ASE_CTRL_STATUS_MIN_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_CRC);
 #endif
@@ -379,7 +469,7 @@ static inline void mavlink_msg_ase_ctrl_status_send(mavlink_channel_t chan, uint
 static inline void mavlink_msg_ase_ctrl_status_send_struct(mavlink_channel_t chan, const mavlink_ase_ctrl_status_t* ase_ctrl_status)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_ase_ctrl_status_send(chan, ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts);
+    mavlink_msg_ase_ctrl_status_send(chan, ase_ctrl_status->sample, ase_ctrl_status->mode, ase_ctrl_status->id_state, ase_ctrl_status->case_id, ase_ctrl_status->id_error, ase_ctrl_status->step_time_us, ase_ctrl_status->step_time_max_us, ase_ctrl_status->wakeup_error_us, ase_ctrl_status->deadline_misses, ase_ctrl_status->crc_errors, ase_ctrl_status->counter_errors, ase_ctrl_status->rx_errors, ase_ctrl_status->sensor_timeouts, ase_ctrl_status->pick_source, ase_ctrl_status->pick_distance, ase_ctrl_status->nearest_case_id, ase_ctrl_status->nearest_distance, ase_ctrl_status->runner_up_case_id, ase_ctrl_status->runner_up_distance);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_ASE_CTRL_STATUS, (const char *)ase_ctrl_status, MAVLINK_MSG_ID_ASE_CTRL_STATUS_MIN_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_CRC);
 #endif
@@ -393,7 +483,7 @@ static inline void mavlink_msg_ase_ctrl_status_send_struct(mavlink_channel_t cha
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_ase_ctrl_status_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts)
+static inline void mavlink_msg_ase_ctrl_status_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t sample, uint8_t mode, uint8_t id_state, uint8_t case_id, float id_error, float step_time_us, float step_time_max_us, float wakeup_error_us, uint32_t deadline_misses, uint32_t crc_errors, uint32_t counter_errors, uint32_t rx_errors, uint32_t sensor_timeouts, uint8_t pick_source, float pick_distance, uint8_t nearest_case_id, float nearest_distance, uint8_t runner_up_case_id, float runner_up_distance)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -410,6 +500,12 @@ static inline void mavlink_msg_ase_ctrl_status_send_buf(mavlink_message_t *msgbu
     _mav_put_uint8_t(buf, 40, mode);
     _mav_put_uint8_t(buf, 41, id_state);
     _mav_put_uint8_t(buf, 42, case_id);
+    _mav_put_uint8_t(buf, 43, pick_source);
+    _mav_put_float(buf, 44, pick_distance);
+    _mav_put_uint8_t(buf, 48, nearest_case_id);
+    _mav_put_float(buf, 49, nearest_distance);
+    _mav_put_uint8_t(buf, 53, runner_up_case_id);
+    _mav_put_float(buf, 54, runner_up_distance);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_ASE_CTRL_STATUS, buf, MAVLINK_MSG_ID_ASE_CTRL_STATUS_MIN_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_CRC);
 #else
@@ -427,6 +523,12 @@ static inline void mavlink_msg_ase_ctrl_status_send_buf(mavlink_message_t *msgbu
     packet->mode = mode;
     packet->id_state = id_state;
     packet->case_id = case_id;
+    packet->pick_source = pick_source;
+    packet->pick_distance = pick_distance;
+    packet->nearest_case_id = nearest_case_id;
+    packet->nearest_distance = nearest_distance;
+    packet->runner_up_case_id = runner_up_case_id;
+    packet->runner_up_distance = runner_up_distance;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_ASE_CTRL_STATUS, (const char *)packet, MAVLINK_MSG_ID_ASE_CTRL_STATUS_MIN_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN, MAVLINK_MSG_ID_ASE_CTRL_STATUS_CRC);
 #endif
@@ -569,6 +671,66 @@ static inline uint32_t mavlink_msg_ase_ctrl_status_get_sensor_timeouts(const mav
 }
 
 /**
+ * @brief Get field pick_source from ase_ctrl_status message
+ *
+ * @return  How the design in use (case_id) was chosen at the last switch-on.
+ */
+static inline uint8_t mavlink_msg_ase_ctrl_status_get_pick_source(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  43);
+}
+
+/**
+ * @brief Get field pick_distance from ase_ctrl_status message
+ *
+ * @return  Weighted wing-tip signature distance of the design in use from the wing's signature at the last switch-on (block 5's residual); -1: none.
+ */
+static inline float mavlink_msg_ase_ctrl_status_get_pick_distance(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_float(msg,  44);
+}
+
+/**
+ * @brief Get field nearest_case_id from ase_ctrl_status message
+ *
+ * @return  Database case nearest the wing's signature at the last switch-on, picked or not; 0: none.
+ */
+static inline uint8_t mavlink_msg_ase_ctrl_status_get_nearest_case_id(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  48);
+}
+
+/**
+ * @brief Get field nearest_distance from ase_ctrl_status message
+ *
+ * @return  Its weighted signature distance: how far the wing is from the database; -1: none.
+ */
+static inline float mavlink_msg_ase_ctrl_status_get_nearest_distance(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_float(msg,  49);
+}
+
+/**
+ * @brief Get field runner_up_case_id from ase_ctrl_status message
+ *
+ * @return  The second nearest case; 0: none.
+ */
+static inline uint8_t mavlink_msg_ase_ctrl_status_get_runner_up_case_id(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  53);
+}
+
+/**
+ * @brief Get field runner_up_distance from ase_ctrl_status message
+ *
+ * @return  Its weighted signature distance; -1: none.
+ */
+static inline float mavlink_msg_ase_ctrl_status_get_runner_up_distance(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_float(msg,  54);
+}
+
+/**
  * @brief Decode a ase_ctrl_status message into a struct
  *
  * @param msg The message to decode
@@ -590,6 +752,12 @@ static inline void mavlink_msg_ase_ctrl_status_decode(const mavlink_message_t* m
     ase_ctrl_status->mode = mavlink_msg_ase_ctrl_status_get_mode(msg);
     ase_ctrl_status->id_state = mavlink_msg_ase_ctrl_status_get_id_state(msg);
     ase_ctrl_status->case_id = mavlink_msg_ase_ctrl_status_get_case_id(msg);
+    ase_ctrl_status->pick_source = mavlink_msg_ase_ctrl_status_get_pick_source(msg);
+    ase_ctrl_status->pick_distance = mavlink_msg_ase_ctrl_status_get_pick_distance(msg);
+    ase_ctrl_status->nearest_case_id = mavlink_msg_ase_ctrl_status_get_nearest_case_id(msg);
+    ase_ctrl_status->nearest_distance = mavlink_msg_ase_ctrl_status_get_nearest_distance(msg);
+    ase_ctrl_status->runner_up_case_id = mavlink_msg_ase_ctrl_status_get_runner_up_case_id(msg);
+    ase_ctrl_status->runner_up_distance = mavlink_msg_ase_ctrl_status_get_runner_up_distance(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN? msg->len : MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN;
         memset(ase_ctrl_status, 0, MAVLINK_MSG_ID_ASE_CTRL_STATUS_LEN);

@@ -165,7 +165,7 @@ static void mavlink_test_ase_ctrl_status(uint8_t system_id, uint8_t component_id
         uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
         uint16_t i;
     mavlink_ase_ctrl_status_t packet_in = {
-        963497464,45.0,73.0,101.0,129.0,963498504,963498712,963498920,963499128,963499336,125,192,3
+        963497464,45.0,73.0,101.0,129.0,963498504,963498712,963498920,963499128,963499336,125,192,3,70,325.0,149,360.0,228,395.0
     };
     mavlink_ase_ctrl_status_t packet1, packet2;
         memset(&packet1, 0, sizeof(packet1));
@@ -182,6 +182,12 @@ static void mavlink_test_ase_ctrl_status(uint8_t system_id, uint8_t component_id
         packet1.mode = packet_in.mode;
         packet1.id_state = packet_in.id_state;
         packet1.case_id = packet_in.case_id;
+        packet1.pick_source = packet_in.pick_source;
+        packet1.pick_distance = packet_in.pick_distance;
+        packet1.nearest_case_id = packet_in.nearest_case_id;
+        packet1.nearest_distance = packet_in.nearest_distance;
+        packet1.runner_up_case_id = packet_in.runner_up_case_id;
+        packet1.runner_up_distance = packet_in.runner_up_distance;
         
         
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -196,12 +202,12 @@ static void mavlink_test_ase_ctrl_status(uint8_t system_id, uint8_t component_id
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_ase_ctrl_status_pack(system_id, component_id, &msg , packet1.sample , packet1.mode , packet1.id_state , packet1.case_id , packet1.id_error , packet1.step_time_us , packet1.step_time_max_us , packet1.wakeup_error_us , packet1.deadline_misses , packet1.crc_errors , packet1.counter_errors , packet1.rx_errors , packet1.sensor_timeouts );
+    mavlink_msg_ase_ctrl_status_pack(system_id, component_id, &msg , packet1.sample , packet1.mode , packet1.id_state , packet1.case_id , packet1.id_error , packet1.step_time_us , packet1.step_time_max_us , packet1.wakeup_error_us , packet1.deadline_misses , packet1.crc_errors , packet1.counter_errors , packet1.rx_errors , packet1.sensor_timeouts , packet1.pick_source , packet1.pick_distance , packet1.nearest_case_id , packet1.nearest_distance , packet1.runner_up_case_id , packet1.runner_up_distance );
     mavlink_msg_ase_ctrl_status_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_ase_ctrl_status_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.sample , packet1.mode , packet1.id_state , packet1.case_id , packet1.id_error , packet1.step_time_us , packet1.step_time_max_us , packet1.wakeup_error_us , packet1.deadline_misses , packet1.crc_errors , packet1.counter_errors , packet1.rx_errors , packet1.sensor_timeouts );
+    mavlink_msg_ase_ctrl_status_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.sample , packet1.mode , packet1.id_state , packet1.case_id , packet1.id_error , packet1.step_time_us , packet1.step_time_max_us , packet1.wakeup_error_us , packet1.deadline_misses , packet1.crc_errors , packet1.counter_errors , packet1.rx_errors , packet1.sensor_timeouts , packet1.pick_source , packet1.pick_distance , packet1.nearest_case_id , packet1.nearest_distance , packet1.runner_up_case_id , packet1.runner_up_distance );
     mavlink_msg_ase_ctrl_status_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -214,7 +220,7 @@ static void mavlink_test_ase_ctrl_status(uint8_t system_id, uint8_t component_id
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
         
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_ase_ctrl_status_send(MAVLINK_COMM_1 , packet1.sample , packet1.mode , packet1.id_state , packet1.case_id , packet1.id_error , packet1.step_time_us , packet1.step_time_max_us , packet1.wakeup_error_us , packet1.deadline_misses , packet1.crc_errors , packet1.counter_errors , packet1.rx_errors , packet1.sensor_timeouts );
+    mavlink_msg_ase_ctrl_status_send(MAVLINK_COMM_1 , packet1.sample , packet1.mode , packet1.id_state , packet1.case_id , packet1.id_error , packet1.step_time_us , packet1.step_time_max_us , packet1.wakeup_error_us , packet1.deadline_misses , packet1.crc_errors , packet1.counter_errors , packet1.rx_errors , packet1.sensor_timeouts , packet1.pick_source , packet1.pick_distance , packet1.nearest_case_id , packet1.nearest_distance , packet1.runner_up_case_id , packet1.runner_up_distance );
     mavlink_msg_ase_ctrl_status_decode(last_msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
