@@ -16,7 +16,7 @@ from typing import Any
 
 from ase_wire.generated import ase_hil_mavlink as mav
 from ase_wire.mavlink_codec import COMPID_GCS, SYSID_CONTROLLER, SYSID_GCS, MavEndpoint
-from ase_wire.names import STATUS_COUNTERS
+from ase_wire.names import PICK_FIELDS, STATUS_COUNTERS
 
 
 class GroundStation:
@@ -33,6 +33,7 @@ class GroundStation:
         self.counters = {n: 0 for n in STATUS_COUNTERS}
         self.step_time_max_us: float | None = None
         self.id_error: float | None = None
+        self.pick: dict[str, float] | None = None  # PICK_FIELDS of the last status
         self.last_sample: int | None = None
         self.heartbeats = 0
         self.statuses = 0
@@ -51,6 +52,7 @@ class GroundStation:
                     self.counters[n] = int(getattr(m, n))
                 self.step_time_max_us = float(m.step_time_max_us)
                 self.id_error = float(m.id_error)
+                self.pick = {n: getattr(m, n) for n in PICK_FIELDS}
             elif kind == "HEARTBEAT":
                 self.heartbeats += 1
             elif kind == "COMMAND_ACK":

@@ -38,6 +38,16 @@ STATUS_COUNTERS: tuple[str, ...] = ("crc_errors", "counter_errors", "rx_errors",
                                     "sensor_timeouts")
 """The controller's receive counters in ASE_CTRL_STATUS (the ground-station link)."""
 
+PICK_SOURCES: tuple[str, ...] = ("none", "signature", "unmatched", "prediction")
+"""How the controller chose its design at the last switch-on, by wire value
+(ASE_CTRL_STATUS.pick_source): none yet, block 5's signature match, no match (the design in
+hand kept), the model gate's scan by prediction of the open-loop window."""
+PICK_FIELDS: tuple[str, ...] = ("pick_source", "pick_distance", "nearest_case_id",
+                                "nearest_distance", "runner_up_case_id", "runner_up_distance")
+"""Block 5's result in ASE_CTRL_STATUS (MAVLink 2 extension fields; not on CAN, whose status
+frame is full): the distances are weighted wing-tip signature distances, -1 for none; case
+ids 0 for none. The same names in the plant's `ctrl` telemetry."""
+
 
 def mode_name(mode: int) -> str:
     """The name of a controller mode's wire value (the number itself if unknown)."""

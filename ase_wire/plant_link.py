@@ -21,7 +21,7 @@ import numpy as np
 
 from ase_wire import can_codec
 from ase_wire.mavlink_codec import COMPID_PLANT, SYSID_PLANT, MavEndpoint
-from ase_wire.names import DT, SENSORS, SENSORS_VALID_ALL
+from ase_wire.names import DT, PICK_FIELDS, SENSORS, SENSORS_VALID_ALL
 
 CAN_ERR_INJECTED = 0x088
 """The error class of an injected error frame: CAN_ERR_PROT | CAN_ERR_BUSERROR."""
@@ -46,6 +46,7 @@ class RxStatus:
     deadline_misses: int
     step_time_us: float
     id_error: float | None = None
+    pick: dict[str, float] | None = None  # PICK_FIELDS (MAVLink only: not in the CAN frame)
 
 
 class PlantLink(ABC):
@@ -201,7 +202,8 @@ class MavPlantLink(PlantLink):
             elif kind == "ASE_CTRL_STATUS":
                 out.append(RxStatus(int(m.mode), int(m.id_state), int(m.case_id),
                                     int(m.deadline_misses), float(m.step_time_us),
-                                    float(m.id_error)))
+                                    float(m.id_error),
+                                    {n: getattr(m, n) for n in PICK_FIELDS}))
         return out
 
     def counters(self) -> dict[str, int]:

@@ -309,6 +309,7 @@ class TelemetryPublisher:
 
 _NUM = {"type": ["number", "null"]}
 _INT = {"type": "integer"}
+_INT_OR_NULL = {"type": ["integer", "null"]}
 
 SCHEMAS: dict[str, dict[str, Any]] = {
     "/sample": {
@@ -346,6 +347,13 @@ SCHEMAS: dict[str, dict[str, Any]] = {
                     "id_error": _NUM,
                     "step_time_us": _NUM,
                     "deadline_misses": _INT,
+                    # block 5's pick (ase_wire.names.PICK_FIELDS): null before the first status
+                    "pick_source": _INT_OR_NULL,
+                    "pick_distance": _NUM,
+                    "nearest_case_id": _INT_OR_NULL,
+                    "nearest_distance": _NUM,
+                    "runner_up_case_id": _INT_OR_NULL,
+                    "runner_up_distance": _NUM,
                 },
             },
             "link": {

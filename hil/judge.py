@@ -14,11 +14,19 @@ from typing import Any
 
 import numpy as np
 
-from ase_wire.names import DT, ID_STATE_REFUSED, SURFACES
+from ase_wire.names import (
+    DT,
+    ID_STATE_REFUSED,
+    MODE_ACTIVE,
+    MODE_IDENTIFYING,
+    PICK_SOURCES,
+    SURFACES,
+)
 from hil import metrics, rbf_baseline
 from hil.scenario import Scenario
 from hil.timeseries import column
 from plant_server.case import load_case_ref
+from rac.design import CASE_IDS
 
 
 def _surface_rate(ts: Mapping[str, np.ndarray], s: str) -> np.ndarray:
@@ -63,6 +71,66 @@ def compute_metrics(ts: dict[str, np.ndarray], closed: bool) -> dict[str, float]
     if t_id is not None:
         out["identification_time_s"] = float(t_id - t_on)
     return out
+
+
+CASE_NAMES = {v: k for k, v in CASE_IDS.items()}
+
+
+def _case_name(cid: float) -> str | None:
+    if not np.isfinite(cid) or cid <= 0:
+        return None
+    return CASE_NAMES.get(int(cid), str(int(cid)))
+
+
+def _distance(d: float) -> float | None:
+    # -1 on the wire: no distance (no signature, no runner-up); an empty cell: no status
+    return float(d) if np.isfinite(d) and d >= 0 else None
+
+
+def pick_at_switch_on(ts: Mapping[str, np.ndarray]) -> dict[str, Any] | None:
+    """Block 5's result for the run's first switch-on (summary.json "pick"): how the design
+    was chosen (`source`: PICK_SOURCES), the design flown (`case`) and its signature distance,
+    the design nearest the signature and its distance (how far the wing is from the
+    database), the runner-up and its, and `t_s`, when the pick took that value. The
+    controller resets its pick at a switch-on only, so the values are those of the last
+    sample before the next switch-on (the pick settles some samples after the switch-on:
+    block 5's window, the model gate's scan). None: never switched on, or no pick recorded
+    (a controller without the extension fields sends source 0, none)."""
+    if "ctrl.pick_source" not in ts or "ctrl.mode" not in ts:
+        return None
+    mode = np.asarray(ts["ctrl.mode"])
+    on = (mode == MODE_IDENTIFYING) | (mode == MODE_ACTIVE)
+    idx = np.flatnonzero(on)
+    if not idx.size:
+        return None
+    k0 = int(idx[0])
+    starts = np.flatnonzero(on[1:] & ~on[:-1]) + 1
+    later = starts[starts > k0]
+    end = int(later[0]) if later.size else len(mode)
+    src = np.asarray(ts["ctrl.pick_source"])[k0:end]
+    known = np.flatnonzero(np.isfinite(src))
+    if not known.size:
+        return None
+    k = k0 + int(known[-1])
+    cols = ("ctrl.pick_source", "ctrl.case_id", "ctrl.pick_distance", "ctrl.nearest_case_id",
+            "ctrl.nearest_distance", "ctrl.runner_up_case_id", "ctrl.runner_up_distance")
+    vals = [np.asarray(ts[c])[k] if c in ts else np.nan for c in cols]
+    # when it took this value: the first sample of the period from which every field holds it
+    same = np.ones(end - k0, dtype=bool)
+    for c, v in zip(cols, vals, strict=True):
+        if c in ts:
+            col = np.asarray(ts[c])[k0:end]
+            same &= (col == v) | (np.isnan(col) & np.isnan(v))
+    differ = np.flatnonzero(~same[: k - k0 + 1])
+    k_set = k0 + (int(differ[-1]) + 1 if differ.size else 0)
+    source = int(vals[0])
+    return {
+        "source": PICK_SOURCES[source] if 0 <= source < len(PICK_SOURCES) else str(source),
+        "t_s": float(np.asarray(ts["t"])[k_set]),
+        "case": _case_name(vals[1]), "distance": _distance(vals[2]),
+        "nearest_case": _case_name(vals[3]), "nearest_distance": _distance(vals[4]),
+        "runner_up_case": _case_name(vals[5]), "runner_up_distance": _distance(vals[6]),
+    }
 
 
 def _event_time(events: Sequence[Mapping[str, Any]], kind: str) -> float | None:

@@ -50,7 +50,7 @@ from hil.controller_process import (
     tail,
 )
 from hil.cpu_pinning import LoopPinning
-from hil.judge import compute_metrics, judge, rbf_baseline_series
+from hil.judge import compute_metrics, judge, pick_at_switch_on, rbf_baseline_series
 from hil.live import LiveView
 from hil.ports import PortLease, PortLeaseError
 from hil.recorder import TelemetryRecorder, read_mcap
@@ -457,6 +457,7 @@ def run_scenario(opts: RunOptions) -> RunResult:
     summary.update({
         "passed": all(r["passed"] for r in rows),
         "metrics": m, "expectations": rows, "timing": _timing(raw, series),
+        "pick": pick_at_switch_on(series) if closed else None,
         "settings": settings,
         "controller_link": raw["controller_link"],
         "events": raw["events"],

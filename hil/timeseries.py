@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from ase_wire.names import DT, SENSORS, STATUS_COUNTERS, SURFACES, TIP_SENSORS
+from ase_wire.names import DT, PICK_FIELDS, SENSORS, STATUS_COUNTERS, SURFACES, TIP_SENSORS
 from hil import metrics
 
 # (column, path into the sample payload)
@@ -119,6 +119,7 @@ EXTRA_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
     *((f"u.{s}.in", ("u_in", s)) for s in SURFACES),
     *((f"ctrl.{c}", ("ctrl", c)) for c in STATUS_COUNTERS),
     ("ctrl.case_id", ("ctrl", "case_id")),
+    *((f"ctrl.{c}", ("ctrl", c)) for c in PICK_FIELDS),
     ("link.sensor_sent", ("link", "sensor_sent")),
     ("link.sensor_valid", ("link", "sensor_valid")),
     ("link.rx_errors", ("link", "rx_errors")),
@@ -130,7 +131,10 @@ EXTRA_LAYOUT: tuple[tuple[str, tuple[str, ...]], ...] = (
 )
 """Columns appended to timeseries.csv after COLUMNS (all deterministic in lockstep): surface
 rates (deg/s) and actuator inputs (controller command after the
-effectiveness loss plus excitations), the controller's status counters, whether the sensor
+effectiveness loss plus excitations), the controller's status counters, its case id and block
+5's pick at the last switch-on (`ctrl.pick_source`, `ctrl.pick_distance`, `ctrl.nearest_case_id`,
+`ctrl.nearest_distance`, `ctrl.runner_up_case_id`, `ctrl.runner_up_distance`: ase_wire.names
+PICK_FIELDS; empty before the controller's first status), whether the sensor
 frame went out and its validity mask, the plant side's receive errors, the number of faults
 in force, the gust velocity, the roll stick, and the number of timeline events at the sample
 (the events themselves: summary.json "events", events.csv)."""

@@ -55,6 +55,7 @@ from ase_wire.names import (
     DT,
     MODE_ACTIVE,
     MODE_IDENTIFYING,
+    PICK_FIELDS,
     SENSORS,
     SENSORS_VALID_ALL,
     STATUS_COUNTERS,
@@ -210,7 +211,8 @@ class PlantServer:
         self._move_helper_threads()
         self.ctrl: dict[str, Any] = {"mode": 0, "id_state": 0, "case_id": 0, "id_error": None,
                                      "step_time_us": None, "deadline_misses": 0,
-                                     **{n: 0 for n in STATUS_COUNTERS}}
+                                     **{n: 0 for n in STATUS_COUNTERS},
+                                     **{n: None for n in PICK_FIELDS}}
         self.last_mode = 0
         self.controller_down = False
         self.gust: DrydenGust | None = None
@@ -262,6 +264,8 @@ class PlantServer:
                               "step_time_us": s.step_time_us})
             if s.id_error is not None:
                 self.ctrl["id_error"] = s.id_error
+            if s.pick is not None:
+                self.ctrl.update(s.pick)
         if self.ctrl["mode"] is None:
             return
         mode = int(self.ctrl["mode"])
@@ -293,8 +297,11 @@ class PlantServer:
             self.ctrl.update(self.gcs.counters)
             self.ctrl["step_time_max_us"] = self.gcs.step_time_max_us
             if self.link_kind == "can" and not self.controller_down:
-                # the CAN status frame has no MPE error; the ground-station status has
+                # the CAN status frame has no MPE error and no block 5 pick (it is full);
+                # the ground-station status has them
                 self.ctrl["id_error"] = self.gcs.id_error
+                if self.gcs.pick is not None:
+                    self.ctrl.update(self.gcs.pick)
 
     def _publish(self, k: int, y_wire: dict[str, float], u_cmd: np.ndarray, u_in: np.ndarray,
                  fresh: bool, latency_us: float | None, sent: bool, valid: int,
@@ -379,7 +386,7 @@ class PlantServer:
                 self.gcs.drain(0.0)
             # no controller, no status: record none rather than the dead one's last words
             self.ctrl.update({"mode": None, "id_state": None, "id_error": None,
-                              "step_time_us": None})
+                              "step_time_us": None, **{n: None for n in PICK_FIELDS}})
             self.last_mode = -1
             return str(rep.get("detail", "killed"))
         if kind == "controller_restart":
