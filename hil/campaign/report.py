@@ -4,6 +4,9 @@ What a control engineer looks at first:
 * the verdicts per base case (runs, passed, success rate, median suppression time, the worst
   closed/open peak ratio);
 * success rate against each dispersion (binned), and the hole position map of the damage runs;
+* success and suppression against the wing's distance from the database (block 5's signature
+  distance to its nearest design at the first switch-on), with how each bin's designs were
+  picked (by signature, by prediction, or unmatched);
 * the suppression times against their budget (LCO 1.0 s, damage 2.0 s after switch-on);
 * closed-loop against open-loop peak, run by run (above the diagonal: the loop made it worse);
 * the worst runs, each linked to its own run report.
@@ -23,9 +26,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from hil.campaign.spec import Campaign
-from hil.campaign.table import Table
+from hil.campaign.table import BUDGET_S, Table
 
-BUDGET_S = {"lco": 1.0, "damage": 2.0}
 COLORS = {"passed": "#2a7a2a", "failed": "#c0392b", "rig_failure": "#7f7f7f"}
 N_WORST = 15
 
@@ -192,6 +194,34 @@ def _per_case(table: Table) -> list[dict[str, Any]]:
     return out
 
 
+def _distance_section(table: Table) -> list[str]:
+    """The runs by their distance from the database (Table.by_pick_distance) as HTML."""
+    rows = table.by_pick_distance()
+    parts = [
+        "<h2>Against the distance from the database</h2>",
+        "<p>Block 5's weighted signature distance from the wing to its nearest design at the "
+        "first switch-on (<code>nearest_distance</code>; 500 per Hz, 1000 per unit of "
+        "normalised mode shape; block 5 picks below <code>select_threshold</code>, 10 by "
+        "default). <i>picked</i>: how the design flown was chosen (signature / prediction "
+        "/ unmatched: the design in hand kept, refused unless the model gate's scan found "
+        "one). <i>none</i>: no pick recorded (never switched on, a rig failure, or a table "
+        "flown before the pick was recorded).</p>",
+        "<table><tr><th>distance</th><th>runs</th><th class='l'>picked</th><th>passed</th>"
+        "<th>oscillating wings suppressed within budget</th><th>made worse</th>"
+        "<th>median suppression (s)</th></tr>",
+    ]
+    for r in rows:
+        picked = ", ".join(f"{k} {v}" for k, v in sorted(r["by_source"].items()))
+        rate = f"{r['passed']} ({r['passed'] / r['judged']:.0%})" if r["judged"] else "-"
+        sup = f"{r['suppressed']} / {r['asked']}" if r["asked"] else "-"
+        parts.append(f"<tr><td class='l'>{html.escape(r['bin'])}</td><td>{r['runs']}</td>"
+                     f"<td class='l'>{html.escape(picked) or '-'}</td><td>{rate}</td>"
+                     f"<td>{sup}</td><td>{r['worse']}</td>"
+                     f"<td>{_fmt(r['median_suppression_s'])}</td></tr>")
+    parts.append("</table>")
+    return parts
+
+
 def worst_runs(table: Table, n: int = N_WORST) -> list[dict[str, Any]]:
     """Failed runs first (rig failures, then the largest closed/open peak ratio), then the
     passed runs with the largest ratios."""
@@ -246,11 +276,13 @@ def write_report(out: Path, table: Table, camp: Campaign) -> Path:
                      f"<td>{c['rig']}</td><td>{_fmt(c['median_sup'])}</td>"
                      f"<td>{_fmt(c['worst_ratio'])}</td></tr>")
     parts.append("</table>")
+    parts += _distance_section(table)
     for fn, title in figs:
         parts.append(f"<h2>{title}</h2><img src='plots/{fn}' alt='{title}'>")
     parts.append("<h2>Worst runs</h2><table><tr><th>run</th><th>status</th><th>open peak (g)"
                  "</th><th>closed peak (g)</th><th>ratio</th><th>suppression (s)</th>"
-                 "<th>pick</th><th>dispersion</th><th class='l'>reason</th></tr>")
+                 "<th>pick</th><th>distance</th><th>dispersion</th><th class='l'>reason</th>"
+                 "</tr>")
     for r in worst_runs(table):
         disp = ", ".join(f"{k[2:]}={_fmt(v)}" for k, v in r.items()
                          if k.startswith("d.") and v is not None)
@@ -264,7 +296,8 @@ def write_report(out: Path, table: Table, camp: Campaign) -> Path:
                      f"<td>{_fmt(r.get('closed_loop_peak_g'))}</td>"
                      f"<td>{_fmt(r.get('peak_ratio'))}</td>"
                      f"<td>{_fmt(r.get('suppression_time_s'))}</td>"
-                     f"<td class='l'>{_fmt(r.get('ctrl_case'))}</td>"
+                     f"<td class='l'>{_fmt(r.get('pick_case') or r.get('ctrl_case'))}</td>"
+                     f"<td>{_fmt(r.get('nearest_distance'))}</td>"
                      f"<td class='l'>{html.escape(disp)}</td>"
                      f"<td class='l'>{html.escape((r.get('reason') or '')[:240])}</td></tr>")
     parts.append("</table></body></html>")

@@ -86,9 +86,10 @@ def _open_low(scenario: str) -> float:
 
 
 def _pick(ts: dict[str, np.ndarray]) -> str | None:
-    """Block 5's pick: the design case the controller flew with at its first switch-on (the
-    case id in the first sample identifying or active; before switch-on and after a log-off
-    the id is the configured default, not a pick)."""
+    """The design case the controller flew with at its first switch-on (the case id in the
+    first sample identifying or active; before switch-on and after a log-off the id is the
+    configured default, not a pick). Block 5's settled pick, some samples later, is the
+    summary's "pick" (the pick_* columns)."""
     ids, mode = ts.get("ctrl.case_id"), ts.get("ctrl.mode")
     if ids is None or mode is None:
         return None
@@ -124,6 +125,12 @@ def row_from_summary(spec: RunSpec, summary: dict[str, Any], run_dir: Path) -> d
         row[f"peak_{s}_deg"] = float(np.max(np.abs(col))) if col is not None and len(col) \
             else None
     row["ctrl_case"] = _pick(ts)
+    pick = summary.get("pick") or {}
+    row.update({"pick_source": pick.get("source"), "pick_case": pick.get("case"),
+                "pick_distance": pick.get("distance"), "nearest_case": pick.get("nearest_case"),
+                "nearest_distance": pick.get("nearest_distance"),
+                "runner_up_case": pick.get("runner_up_case"),
+                "runner_up_distance": pick.get("runner_up_distance")})
     lco = row["open_loop_lco_g"]
     osc = lco is not None and lco >= _open_low(spec.scenario)
     row["open_loop_oscillates"] = osc if lco is not None else None

@@ -11,7 +11,14 @@ Columns (COLUMNS, then one `d.<name>` per dispersion in the campaign's order):
   expectation's low bound, or 0.3 g without one), open_loop_peak_g, open_loop_lco_g;
 * the closed loop: closed_loop_peak_g, peak_ratio (closed / open peak: above 1 the loop made
   the wing worse), switch_on_t_s, identification_time_s, suppression_time_s,
-  final_envelope_g, max_surface_deg, peak_<surface>_deg, ctrl_case (block 5's pick);
+  final_envelope_g, max_surface_deg, peak_<surface>_deg, ctrl_case (the design case the
+  controller flew at its first switch-on's first sample);
+* block 5's result at the first switch-on (summary.json "pick"): pick_source (signature,
+  unmatched, prediction; none without a database), pick_case and pick_distance (the design
+  flown once the pick settled, and its weighted signature distance), nearest_case and
+  nearest_distance (the design nearest the wing's signature, picked or not: how far the wing
+  is from the database), runner_up_case and runner_up_distance; empty in a table flown before
+  them (read_table gives None);
 * run_dir: the run's own folder (report.html), relative to the campaign's --out.
 
 Numbers are written with repr (round-trip exact); an empty cell is None. `read_table` types
@@ -21,6 +28,7 @@ them back (int, float, bool, str), so a test can query a campaign like a scenari
 from __future__ import annotations
 
 import csv
+import itertools
 import math
 import os
 from collections.abc import Iterable, Mapping
@@ -30,6 +38,9 @@ from typing import Any
 
 from ase_wire.names import SURFACES
 
+PICK_COLUMNS = ("pick_source", "pick_case", "pick_distance", "nearest_case",
+                "nearest_distance", "runner_up_case", "runner_up_distance")
+"""Block 5's result at the first switch-on (summary.json "pick", hil.judge.pick_at_switch_on)."""
 COLUMNS = (
     "run_id", "group", "scenario", "base_case", "draw", "seed",
     "status", "reason", "attempts", "wall_s",
@@ -37,12 +48,13 @@ COLUMNS = (
     "open_loop_oscillates", "open_loop_peak_g", "open_loop_lco_g",
     "closed_loop_peak_g", "peak_ratio", "switch_on_t_s", "identification_time_s",
     "suppression_time_s", "final_envelope_g", "max_surface_deg",
-    *(f"peak_{s}_deg" for s in SURFACES), "ctrl_case", "run_dir",
+    *(f"peak_{s}_deg" for s in SURFACES), "ctrl_case", *PICK_COLUMNS, "run_dir",
 )
 INT_COLUMNS = {"group", "draw", "seed", "attempts"}
 BOOL_COLUMNS = {"case_cached", "open_loop_oscillates"}
 STR_COLUMNS = {"run_id", "scenario", "base_case", "status", "reason", "case_key",
-               "not_applied", "ctrl_case", "run_dir"}
+               "not_applied", "ctrl_case", "pick_source", "pick_case", "nearest_case",
+               "runner_up_case", "run_dir"}
 STATUSES = ("passed", "failed", "rig_failure")
 
 
@@ -132,6 +144,87 @@ class Table:
 
     def column(self, name: str) -> list[Any]:
         return [r.get(name) for r in self.rows]
+
+    def by_pick_distance(self) -> list[dict[str, Any]]:
+        """`by_distance` of the runs by nearest_distance (how far each wing is from the
+        database, as block 5 measured it at the first switch-on): the verdict, and for the
+        wings whose open loop oscillates, suppression within budget (LCO 1.0 s, damage
+        2.0 s after switch-on)."""
+        recs = []
+        for r in self.rows:
+            osc = r.get("open_loop_oscillates")
+            sup = r.get("suppression_time_s")
+            recs.append({
+                "distance": r.get("nearest_distance"), "source": r.get("pick_source"),
+                "passed": r["status"] == "passed",
+                "suppressed": (sup is not None and sup <= budget_s(r["base_case"]))
+                if osc else None,
+                "worse": r.get("peak_ratio") is not None and r["peak_ratio"] > 1.0,
+                "suppression_s": sup})
+        return by_distance(recs)
+
+
+BUDGET_S = {"lco": 1.0, "damage": 2.0}
+"""Suppression budgets after switch-on (DESIGN section 6)."""
+DISTANCE_EDGES = (0.0, 1.0, 3.0, 10.0, 30.0, 100.0)
+"""Bins of the weighted signature distance from the wing to its nearest design (rac_select's
+residual: 500 per Hz, 1000 per unit of normalised mode shape): 10 is the default
+select_threshold, below which block 5 picks; below 3 a wing sits about as close as the
+nominal scenarios (0.8 for lco_case2) and nearer than lco_case1 and lco_case2 are to each
+other (3.4); the last bin is open."""
+
+
+def budget_s(base_case: str) -> float:
+    return BUDGET_S["damage" if base_case.startswith("damage") else "lco"]
+
+
+def _median(xs: list[float]) -> float | None:
+    xs = sorted(xs)
+    if not xs:
+        return None
+    n = len(xs)
+    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
+
+
+def by_distance(records: Iterable[Mapping[str, Any]],
+                edges: tuple[float, ...] = DISTANCE_EDGES) -> list[dict[str, Any]]:
+    """How the runs fare against their distance from the database: one row per bin of
+    `distance` (DISTANCE_EDGES, the last open), then one for the runs without one (never
+    switched on, no signature, no database, a rig failure) if any. A record is one run:
+    `distance` (float or None), `source` (block 5's pick_source), `passed` (its verdict, or
+    None where there is none), `suppressed` (suppressed within budget; None: not asked, e.g.
+    a wing whose open loop does not oscillate), `worse` (closed-loop peak above the open
+    loop's), `suppression_s`. Each row: `bin` (its label), `lo`, `hi`, `runs`, `by_source`
+    (pick_source -> runs), `passed` and `judged` (runs with a verdict), `suppressed` and
+    `asked`, `worse`, `median_suppression_s`."""
+    recs = list(records)
+    bins: list[tuple[str, float | None, float | None]] = [
+        (f"{lo:g}-{hi:g}", lo, hi) for lo, hi in itertools.pairwise(edges)]
+    bins.append((f">= {edges[-1]:g}", edges[-1], None))
+    out = []
+    for label, lo, hi in [*bins, ("none", None, None)]:
+        if lo is None:
+            sel = [r for r in recs if r.get("distance") is None]
+            if not sel:
+                continue
+        else:
+            sel = [r for r in recs if r.get("distance") is not None and r["distance"] >= lo
+                   and (hi is None or r["distance"] < hi)]
+        sources: dict[str, int] = {}
+        for r in sel:
+            key = str(r.get("source") or "none")
+            sources[key] = sources.get(key, 0) + 1
+        judged = [r for r in sel if r.get("passed") is not None]
+        asked = [r for r in sel if r.get("suppressed") is not None]
+        out.append({
+            "bin": label, "lo": lo, "hi": hi, "runs": len(sel), "by_source": sources,
+            "judged": len(judged), "passed": sum(bool(r["passed"]) for r in judged),
+            "asked": len(asked), "suppressed": sum(bool(r["suppressed"]) for r in asked),
+            "worse": sum(bool(r.get("worse")) for r in sel),
+            "median_suppression_s": _median([float(r["suppression_s"]) for r in sel
+                                             if r.get("suppression_s") is not None]),
+        })
+    return out
 
 
 def read_table(path: Path) -> Table:
