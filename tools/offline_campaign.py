@@ -14,7 +14,10 @@ row whose wing is not in the cache is skipped and counted): open loop, and close
 rig's `model = "auto"`), from the scenario's own start, for its duration, with the run's
 noise seed. The plant is `plant_server.dynamics.PlantDynamics` without the rig (no link, no
 scenario events: lco_rbf's stick and FCS are not flown). The peaks are the rig's envelope
-(`hil.metrics.envelope`).
+(`hil.metrics.envelope`). Each run's figures carry block 5's result at its first switch-on in
+the campaign table's pick columns (pick_source, pick_case, pick_distance, nearest_case,
+nearest_distance, runner_up_case, runner_up_distance), and the summary ends with the runs by
+their distance from the database, in the campaign report's bins.
 
 How far it reproduces the rig: on the 207-run campaign of 2026-12-21, at that campaign's
 settings (`--set gate_need_pick=0`), it finds 3 of the rig's 4 runs worse than open loop,
@@ -48,13 +51,16 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from ase_wire.names import DT  # noqa: E402
+from ase_wire.names import DT, PICK_SOURCES  # noqa: E402
 from hil import metrics  # noqa: E402
+from hil.campaign.table import PICK_COLUMNS, by_distance  # noqa: E402
 from hil.scenario import SCENARIO_DIR, case_start_m, load_scenario  # noqa: E402
 from plant_server.case import load_case_ref  # noqa: E402
 from plant_server.dynamics import PlantDynamics  # noqa: E402
-from rac.design import DESIGN_JSON, load_design  # noqa: E402
-from rac.reference import MODE_IDENTIFYING, Design, Params, RacReference  # noqa: E402
+from rac.design import CASE_IDS, DESIGN_JSON, load_design  # noqa: E402
+from rac.reference import MODE_ACTIVE, MODE_IDENTIFYING, Design, Params, RacReference  # noqa: E402
+
+CASE_NAMES = {v: k for k, v in CASE_IDS.items()}
 
 BUDGET_S = {"lco": 1.0, "damage": 2.0}
 
@@ -80,6 +86,17 @@ def design_of(name: str, path: Path | None) -> Any:
 def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float, seed: int,
         closed: bool, design: Path | None = None) -> tuple[np.ndarray, RacReference, int | None]:
     """One flight; `model` is the design the scenario tells the controller, or "auto"."""
+    env, ctrl, on, _ = fly_with_pick(case_file, scenario, model, prm, seconds, seed, closed,
+                                     design)
+    return env, ctrl, on
+
+
+def fly_with_pick(case_file: Path, scenario: str, model: str, prm: Params, seconds: float,
+                  seed: int, closed: bool, design: Path | None = None
+                  ) -> tuple[np.ndarray, RacReference, int | None, dict[str, Any] | None]:
+    """`fly`, and block 5's result for the first switch-on (RacReference.pick as it stands
+    until the next switch-on, which resets it, and the design then in use, "design": the
+    rig's summary "pick"); None: never on."""
     plant = PlantDynamics(load_case_ref(str(case_file)), DT, rng=np.random.default_rng(seed))
     x0 = plant.critical_mode_state(case_start_m(scenario))
     plant.z[:len(x0)] = x0
@@ -91,14 +108,40 @@ def fly(case_file: Path, scenario: str, model: str, prm: Params, seconds: float,
         ctrl = RacReference(design_of(model, design), dataclasses.replace(prm))
     ctrl.engage(closed)
     tip, on = [], None
+    pick: dict[str, Any] | None = None
+    was_on, switch_ons = False, 0
     for k in range(round(seconds / DT)):
         y = plant.sense()
         u = ctrl.step(y) if closed else np.zeros(4)
+        now_on = closed and ctrl.mode in (MODE_IDENTIFYING, MODE_ACTIVE)
+        switch_ons += int(now_on and not was_on)
+        was_on = now_on
         if on is None and closed and ctrl.mode >= MODE_IDENTIFYING:
             on = k
+        if switch_ons == 1:
+            pick = {**ctrl.pick, "design": ctrl.d.name}
         plant.step(u)
         tip.append(float(np.max(np.abs(y[:2]))))
-    return metrics.envelope(np.array(tip), DT), ctrl, on
+    return metrics.envelope(np.array(tip), DT), ctrl, on, pick
+
+
+def pick_columns(pick: dict[str, Any] | None) -> dict[str, Any]:
+    """The campaign table's pick columns (hil.campaign.table.PICK_COLUMNS) of a reference's
+    pick (the rig's summary "pick", from the same report fields)."""
+    if pick is None:
+        return dict.fromkeys(PICK_COLUMNS)
+    def case(cid: float) -> str | None:
+        return CASE_NAMES.get(int(cid), str(int(cid))) if cid > 0 else None
+    def dist(d: float) -> float | None:
+        return float(d) if d >= 0 else None
+    near = case(pick["nearest_case_id"])
+    source = PICK_SOURCES[int(pick["pick_source"])]
+    return {"pick_source": source,
+            "pick_case": pick["design"] if source != "none" else None,
+            "pick_distance": dist(pick["pick_residual"]), "nearest_case": near,
+            "nearest_distance": dist(pick["select_residual"]) if near else None,
+            "runner_up_case": case(pick["runner_up_case_id"]),
+            "runner_up_distance": dist(pick["runner_up_residual"])}
 
 
 def _shown(path: Path) -> Path:
@@ -140,11 +183,12 @@ def fly_row(job: tuple[dict[str, str], dict[str, Any], Path, Path | None]) -> tu
     model = scn.controller.model or scn.scenario.case
     seed = int(row["seed"])
     env_open, _, _ = fly(found[0], scenario, model, prm, seconds, seed, closed=False)
-    env, ctrl, on = fly(found[0], scenario, model, prm, seconds, seed, closed=True,
-                        design=design)
+    env, ctrl, on, pick = fly_with_pick(found[0], scenario, model, prm, seconds, seed,
+                                        closed=True, design=design)
     peak, sup = float(env.max()), suppressed_after(env, on)
     kind = "damage" if scenario.startswith("damage") else "lco"
     return row["run_id"], {
+        **pick_columns(pick),
         "scenario": scenario, "open_peak_g": float(env_open.max()), "closed_peak_g": peak,
         "peak_ratio": peak / max(float(env_open.max()), 1e-12),
         "switch_on_t_s": None if on is None else on * DT, "suppression_time_s": sup,
@@ -152,6 +196,27 @@ def fly_row(job: tuple[dict[str, str], dict[str, Any], Path, Path | None]) -> tu
         "design": ctrl.d.name, "block5_pick": ctrl.selected, "gate_error": ctrl.gate_error,
         "refused": ctrl.gate_refusals > 0, "logged_off_diverged": ctrl.divergences > 0,
         "rig_peak_ratio": float(row["peak_ratio"]) if row["peak_ratio"] else None}
+
+
+def distance_text(runs: Any) -> str:
+    """The flown runs by their distance from the database (hil.campaign.table.by_distance:
+    the bins of the campaign report), as text. "suppressed" is this tool's measure, asked of
+    every run that switched on."""
+    recs = [{"distance": v["nearest_distance"], "source": v["pick_source"], "passed": None,
+             "suppressed": v["suppressed_in_budget"] if v["switch_on_t_s"] is not None
+             else None,
+             "worse": v["peak_ratio"] > 1.0 + 1e-9, "suppression_s": v["suppression_time_s"]}
+            for v in runs]
+    lines = ["by distance from the database (block 5's nearest design, weighted signature "
+             "distance):",
+             f"  {'distance':>9} {'runs':>5} {'suppressed':>11} {'worse':>6} {'median s':>9}"
+             "  picked"]
+    for b in by_distance(recs):
+        med = b["median_suppression_s"]
+        lines.append(f"  {b['bin']:>9} {b['runs']:>5} {b['suppressed']:>5} / {b['asked']:<3} "
+                     f"{b['worse']:>6} {'-' if med is None else f'{med:.2f}':>9}  "
+                     + ", ".join(f"{k} {n}" for k, n in sorted(b["by_source"].items())))
+    return "\n".join(lines)
 
 
 def parse_set(items: list[str]) -> dict[str, Any]:
@@ -205,6 +270,7 @@ def main() -> int:
           f"logged off diverged: {sum(v['logged_off_diverged'] for v in flown.values())}")
     print(f"worse than open loop: {len(worse)}"
           + "".join(f"\n  {k}: {r:.2f}x ({flown[k]['design']})" for r, k in worse))
+    print(distance_text(flown.values()))
     if args.json:
         args.json.write_text(json.dumps(res, indent=1))
     return 0
