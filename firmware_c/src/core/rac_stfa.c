@@ -181,7 +181,10 @@ rac_status rac_select(const rac_real *sig, uint16_t sig_len, const rac_real *tab
         out->index = (int16_t)best; /* best < n_cases <= INT16_MAX */
     }
     /* no runner-up while second_r is still the start value (one row) */
-    out->second = (second_r < (rac_real)INFINITY) ? (int16_t)second : (int16_t)RAC_SELECT_NO_MATCH;
+    out->second = (int16_t)RAC_SELECT_NO_MATCH;
+    if (second_r < (rac_real)INFINITY) {
+        out->second = (int16_t)second; /* second < n_cases <= INT16_MAX */
+    }
     out->residual = best_r;
     out->runner_up = second_r;
     return RAC_OK;
