@@ -9,8 +9,10 @@ from __future__ import annotations
 import base64
 import itertools
 import json
+import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import threading
@@ -70,8 +72,10 @@ class DevTools:
 
 
 def _browser(tmp: Path) -> Iterator[DevTools]:
+    # its own process group: chromium's zygote and renderers outlive a terminated parent
     proc = subprocess.Popen([str(CHROMIUM), *FLAGS, f"--user-data-dir={tmp}", "about:blank"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
     assert proc.stderr is not None
     url = None
     for line in proc.stderr:
@@ -90,6 +94,11 @@ def _browser(tmp: Path) -> Iterator[DevTools]:
             proc.wait(10)
         except subprocess.TimeoutExpired:
             proc.kill()
+            proc.wait()
+        try:                # whatever of the browser's group is left (it was left running)
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
 
 
 @pytest.fixture(scope="module")
