@@ -53,7 +53,7 @@ sys.path.insert(0, str(ROOT))
 
 from ase_wire.names import DT, PICK_SOURCES  # noqa: E402
 from hil import metrics  # noqa: E402
-from hil.campaign.table import PICK_COLUMNS, by_distance  # noqa: E402
+from hil.campaign.table import BUDGET_S, PICK_COLUMNS, by_distance  # noqa: E402
 from hil.paths import shown  # noqa: E402
 from hil.scenario import SCENARIO_DIR, case_start_m, load_scenario  # noqa: E402
 from plant_server.case import load_case_ref  # noqa: E402
@@ -63,7 +63,6 @@ from rac.reference import MODE_ACTIVE, MODE_IDENTIFYING, Design, Params, RacRefe
 
 CASE_NAMES = {v: k for k, v in CASE_IDS.items()}
 
-BUDGET_S = {"lco": 1.0, "damage": 2.0}
 
 
 @functools.cache

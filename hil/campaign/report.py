@@ -26,7 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from hil.campaign.spec import Campaign
-from hil.campaign.table import BUDGET_S, Table
+from hil.campaign.table import BUDGET_S, Table, median
 from hil.paths import shown
 
 COLORS = {"passed": "#2a7a2a", "failed": "#c0392b", "rig_failure": "#7f7f7f"}
@@ -39,14 +39,6 @@ def _kind(base_case: str) -> str:
 
 def _num(v: Any) -> float | None:
     return float(v) if isinstance(v, int | float) and math.isfinite(float(v)) else None
-
-
-def _median(xs: list[float]) -> float | None:
-    xs = sorted(xs)
-    if not xs:
-        return None
-    n = len(xs)
-    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
 
 
 def _fmt(v: Any, digits: int = 3) -> str:
@@ -191,7 +183,7 @@ def _per_case(table: Table) -> list[dict[str, Any]]:
         out.append({"case": base, "runs": len(rows),
                     "passed": sum(r["status"] == "passed" for r in rows),
                     "rig": sum(r["status"] == "rig_failure" for r in rows),
-                    "median_sup": _median(sup), "worst_ratio": max(ratios) if ratios else None})
+                    "median_sup": median(sup), "worst_ratio": max(ratios) if ratios else None})
     return out
 
 

@@ -178,7 +178,8 @@ def budget_s(base_case: str) -> float:
     return BUDGET_S["damage" if base_case.startswith("damage") else "lco"]
 
 
-def _median(xs: list[float]) -> float | None:
+def median(xs: list[float]) -> float | None:
+    """The median, None of nothing (a table column with no value)."""
     xs = sorted(xs)
     if not xs:
         return None
@@ -221,7 +222,7 @@ def by_distance(records: Iterable[Mapping[str, Any]],
             "judged": len(judged), "passed": sum(bool(r["passed"]) for r in judged),
             "asked": len(asked), "suppressed": sum(bool(r["suppressed"]) for r in asked),
             "worse": sum(bool(r.get("worse")) for r in sel),
-            "median_suppression_s": _median([float(r["suppression_s"]) for r in sel
+            "median_suppression_s": median([float(r["suppression_s"]) for r in sel
                                              if r.get("suppression_s") is not None]),
         })
     return out
