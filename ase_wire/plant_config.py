@@ -71,6 +71,10 @@ class PlantConfig(_Strict):
     controller_lost_grace_s: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.5
     """Lockstep: plant time flown on after the controller is declared lost, before the run
     ends."""
+    rt_priority: int = Field(48, ge=0, le=99)
+    """Realtime: the plant's loop thread at SCHED_FIFO this priority, with memory locked,
+    where the kernel permits (plant_server/realtime.py; one below the controller's 49). 0:
+    the default scheduler. Lockstep never asks."""
     realtime_lost_end_s: Positive = 5.0
     """Realtime: a silence of the controller this long (plant time) ends the run; shorter
     ones (a stalled process, a late wake-up on a loaded host) are ridden out."""

@@ -63,18 +63,24 @@ RECEIVE_PARTS = (("plant_link.py", "poll"), ("ground_station.py", "wait_status")
 def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, float]:
     """Round-trip times (us: p50, p99, max) of a datagram echoed by another process, sent
     every period_s on an absolute-time tick for duration_s: the host's floor under the
-    realtime loop's latency (no codec, no controller, no plant)."""
+    realtime loop's latency (no codec, no controller, no plant). Scheduled as the loop is:
+    the sender as the plant (SCHED_FIFO 48), the echo as the controller (49), each with
+    memory locked, where permitted (plant_server/realtime.py; ASE_HIL_PLANT_RT=off: both
+    under the default scheduler, as the plant then is)."""
     import select
     import socket
     import time
+
+    from plant_server.realtime import enter_realtime
 
     a = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     b = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     a.bind(("127.0.0.1", 0))
     b.bind(("127.0.0.1", 0))
-    pid = os.fork()
-    if pid == 0:                            # the echo: its own process, as the controller
+    echo = os.fork()
+    if echo == 0:                           # the echo: its own process, as the controller
         try:
+            enter_realtime(49)
             while True:
                 data, addr = b.recvfrom(64)
                 if data == b"stop":
@@ -82,23 +88,39 @@ def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, flo
                 b.sendto(data, addr)
         finally:
             os._exit(0)
-    rtt: list[float] = []
+    rfd, wfd = os.pipe()
+    sender = os.fork()
+    if sender == 0:                         # the sender: its own process, as the plant
+        try:
+            enter_realtime(48)
+            rtt: list[float] = []
+            t0 = time.monotonic()
+            for k in range(max(1, round(duration_s / period_s))):
+                delay = t0 + k * period_s - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+                sent = time.monotonic_ns()
+                a.sendto(bytes(40), b.getsockname())
+                if select.select([a], [], [], 1.0)[0]:
+                    a.recvfrom(64)
+                    rtt.append((time.monotonic_ns() - sent) / 1e3)
+            with os.fdopen(wfd, "w") as fh:
+                json.dump(rtt, fh)
+        finally:
+            os._exit(0)
+    os.close(wfd)
     try:
-        t0 = time.monotonic()
-        for k in range(max(1, round(duration_s / period_s))):
-            delay = t0 + k * period_s - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
-            sent = time.monotonic_ns()
-            a.sendto(bytes(40), b.getsockname())
-            if select.select([a], [], [], 1.0)[0]:
-                a.recvfrom(64)
-                rtt.append((time.monotonic_ns() - sent) / 1e3)
+        with os.fdopen(rfd) as fh:
+            text = fh.read()
     finally:
+        os.waitpid(sender, 0)
         a.sendto(b"stop", b.getsockname())
-        os.waitpid(pid, 0)
+        os.waitpid(echo, 0)
         a.close()
         b.close()
+    rtt = json.loads(text) if text else []
+    if not rtt:
+        raise RuntimeError("udp_echo_floor: the sender measured nothing")
     rtt.sort()
     return {"p50": statistics.median(rtt), "p99": rtt[min(len(rtt) - 1, int(0.99 * len(rtt)))],
             "max": rtt[-1], "n": float(len(rtt))}
@@ -271,7 +293,10 @@ def main() -> int:
     if rt:
         md += ["", "Realtime wake-ups (plant tick lateness p99 / max us, plant overruns, "
                "controller deadline misses), per run: " + "; ".join(
-                   f"{a:.0f} / {b:.0f}, {c}, {d}" for a, b, c, d in wake) + "."]
+                   f"{a:.0f} / {b:.0f}, {c}, {d}" for a, b, c, d in wake) + ". The plant's "
+               "loop thread in realtime (plant_server/realtime.py; the controller asks for "
+               "SCHED_FIFO 49 and mlockall itself): "
+               + "; ".join(sorted({str(r.get("plant_rt")) for r in rt})) + "."]
     md += ["", f"Where a lockstep sample's time goes on the plant side (one profiled run, its "
            f"loop {loop_s:.2f} s under cProfile; fractions of the loop's self time, "
            "start-up and imports not in it):", "", "| what | share |", "|---|---|",

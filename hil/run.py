@@ -229,6 +229,8 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
            "--link", link,
            "--mode", mode, "--mav-bind", f"127.0.0.1:{ctrl_port}",
            "--gcs-peer", f"127.0.0.1:{gcs_port}", "--idle-timeout-s", "0",
+           # a SIGKILLed runner (a campaign's timeout, a user's kill -9) leaves no controller
+           "--exit-with-parent", str(os.getpid()),
            "--mav-key", str(key_path)]
     if link == "can":
         cmd += ["--iface", opts.iface]
@@ -341,7 +343,7 @@ def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
             "latency_us_max", "wake_err_us_p50", "wake_err_us_p99", "wake_err_us_max",
             "commands_fresh", "commands_stale", "commands_missing",
             "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent",
-            "controller_returns", "lost_samples_max", "plant_loop", "plant_cpus",
+            "controller_returns", "lost_samples_max", "plant_loop", "plant_rt", "plant_cpus",
             "plant_helper_cpus")
     out: dict[str, Any] = {k: end.get(k) for k in keys}
     out["recorder"] = raw["recorder"]

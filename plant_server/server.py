@@ -67,7 +67,7 @@ from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
 from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
 from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryError, TelemetryPublisher
-from plant_server import affinity, plant_kernel
+from plant_server import affinity, plant_kernel, realtime
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
 
@@ -207,6 +207,7 @@ class PlantServer:
         if cfg.rig_fd is not None:
             self.rig = RigControl(cfg.rig_fd, cfg.rig_timeout_s)
         self.stats = LoopStats()
+        self.plant_rt = "off: not started"   # run(): what realtime.enter_realtime did
         self.helper_cpus = cfg.helper_cpus
         self._move_helper_threads()
         self.ctrl: dict[str, Any] = {"mode": 0, "id_state": 0, "case_id": 0, "id_error": None,
@@ -503,6 +504,12 @@ class PlantServer:
 
     def run(self) -> int:
         self._move_helper_threads()      # threads started since the constructor's sweep
+        # the loop's thread only, after every other thread has started (realtime.py)
+        self.plant_rt, refused = (realtime.enter_realtime(self.cfg.rt_priority)
+                                  if self.mode == "realtime" else ("off: lockstep", None))
+        if refused is not None:
+            print(f"plant_server: warning: realtime loop without {refused}; it goes on "
+                  f"with more jitter", flush=True)
         reason = "completed"
         rc = 0
         u = np.zeros(4)
@@ -639,6 +646,7 @@ class PlantServer:
             "lost_at_k": lost_at,
             # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
             "plant_loop": plant_kernel.status(),
+            "plant_rt": self.plant_rt,   # realtime: SCHED_FIFO and mlockall, or why not
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing
             "plant_helper_cpus": affinity.other_threads_cpus(),
         })

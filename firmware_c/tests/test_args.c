@@ -76,6 +76,16 @@ static void test_rt_options(void)
         char *e[] = {BASE0, "--rt-priority", (char *)bad_prio[i]};
         CHECK(parse(ARGC(e), e) == ARGS_ERROR && err_has("--rt-priority") && err_has("1..99"));
     }
+    char *p[] = {BASE0, "--exit-with-parent", "4242"};
+    CHECK(parse(ARGC(p), p) == ARGS_OK && cfg.exit_with_parent == 4242);
+    char *p0[] = {BASE0};
+    CHECK(parse(ARGC(p0), p0) == ARGS_OK && cfg.exit_with_parent == 0);
+    static const char *const bad_pid[] = {"0", "-1", "1.5", "x", "", "2147483648"};
+    for (unsigned i = 0; i < sizeof bad_pid / sizeof bad_pid[0]; ++i) {
+        char *q[] = {BASE0, "--exit-with-parent", (char *)bad_pid[i]};
+        CHECK(parse(ARGC(q), q) == ARGS_ERROR && err_has("--exit-with-parent") &&
+              err_has("process id"));
+    }
     char *f[] = {BASE0, "--no-rt=1"};
     CHECK(parse(ARGC(f), f) == ARGS_ERROR && err_has("no value"));
     char *g[] = {BASE0, "--no-rt", "--rt-priority", "20"};

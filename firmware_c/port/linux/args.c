@@ -28,7 +28,7 @@ void args_usage(FILE *f)
         "               [--engage] [--param NAME=VALUE ...] [--duration-s N]\n"
         "               [--idle-timeout-s N] [--rx-window-ms N] [--rx-lead-ms N]\n"
         "               [--timeout-fault-periods N]\n"
-        "               [--rt-priority N | --no-rt]\n"
+        "               [--rt-priority N | --no-rt] [--exit-with-parent PID]\n"
         "  --case NAME        design case of the generated table, or auto (block 5 picks\n"
         "                     it at switch-on from the wing-tip signature)\n"
         "  --link             sensor/command lane: SocketCAN or MAVLink/UDP\n"
@@ -57,6 +57,8 @@ void args_usage(FILE *f)
         "                     what the system refuses is named in one warning line and the\n"
         "                     loop runs on without it\n"
         "  --no-rt            realtime: stay SCHED_OTHER, no mlockall (lockstep never asks)\n"
+        "  --exit-with-parent PID  stop (as on SIGTERM) when PID, the parent that started us,\n"
+        "                     ends: a killed runner leaves no controller behind\n"
         "exit: 0 clean stop, 1 runtime/system failure, 2 bad arguments, 3 lockstep idle timeout\n",
         f);
 }
@@ -238,6 +240,12 @@ static args_status one_option(const char *opt, const char *val, args_config *cfg
             return bad(err, errlen, "%s: '%s' is not an integer 1..10000", opt, val);
         }
         cfg->timeout_fault_periods = (unsigned)d;
+    } else if (strcmp(opt, "--exit-with-parent") == 0) {
+        /* pid_t is at most 2^22 on Linux (pid_max); 2^31 - 1 bounds any configuration */
+        if (parse_double(val, &d) != 0 || d < 1.0 || d > 2147483647.0 || floor(d) != d) {
+            return bad(err, errlen, "%s: '%s' is not a process id", opt, val);
+        }
+        cfg->exit_with_parent = (long)d;
     } else if (strcmp(opt, "--rt-priority") == 0) {
         if (parse_double(val, &d) != 0 || d < 1.0 || d > 99.0 || floor(d) != d) {
             return bad(err, errlen, "%s: '%s' is not an integer 1..99", opt, val);

@@ -38,6 +38,8 @@ typedef struct {
     unsigned timeout_fault_periods; /* realtime: consecutive timeouts before rac_fault */
     bool rt;                    /* realtime: ask for SCHED_FIFO + mlockall (--no-rt: false) */
     int rt_priority;            /* SCHED_FIFO priority, 1..99 */
+    long exit_with_parent;      /* --exit-with-parent PID: stop when PID, our parent, ends
+                                   (0: never; the rig's runner passes its own pid) */
     bool help;
 } args_config;
 

@@ -7,6 +7,8 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 #include "app.h"
 #include "args.h"
@@ -49,6 +51,24 @@ static int setup_signals(sigset_t *wait_mask)
     }
     (void)sigdelset(wait_mask, SIGINT);
     (void)sigdelset(wait_mask, SIGTERM);
+    return 0;
+}
+
+/* --exit-with-parent: the kernel sends SIGTERM (a clean stop: the stop line is printed) when
+   the parent thread ends, SIGKILL included. The parent may have ended before the request was
+   made; then we are already someone else's child and stop at once. The signal is blocked
+   outside ppoll (setup_signals), so it is taken at the loop's next wait, like any stop. */
+static int exit_with_parent(long parent)
+{
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) {
+        perror("ase_rac: prctl(PR_SET_PDEATHSIG)");
+        return -1;
+    }
+    if ((long)getppid() != parent) {
+        (void)fprintf(stderr, "ase_rac: --exit-with-parent %ld: that process has already "
+                              "ended; stopping\n", parent);
+        g_stop = 1;
+    }
     return 0;
 }
 
@@ -158,6 +178,9 @@ int main(int argc, char **argv)
     }
     if (setup_signals(&wait_mask) != 0) {
         perror("ase_rac: signals");
+        return EXIT_RUNTIME;
+    }
+    if (cfg.exit_with_parent != 0 && exit_with_parent(cfg.exit_with_parent) != 0) {
         return EXIT_RUNTIME;
     }
     if (app_open(&g_app, &cfg, &g_ctrl, err, sizeof err) != 0) {
