@@ -74,7 +74,11 @@ class PlantConfig(_Strict):
     rt_priority: int = Field(48, ge=0, le=99)
     """Realtime: the plant's loop thread at SCHED_FIFO this priority, with memory locked,
     where the kernel permits (plant_server/realtime.py; one below the controller's 49). 0:
-    the default scheduler. Lockstep never asks."""
+    the default scheduler. Lockstep never asks: the two processes take turns there."""
+    cpu_latency_zero: bool = True
+    """Both modes: hold the kernel's PM QoS CPU latency at 0 while the plant runs, where
+    permitted (plant_server/realtime.py: idle CPUs poll, so no wake-up of the loop first
+    leaves an idle state)."""
     realtime_lost_end_s: Positive = 5.0
     """Realtime: a silence of the controller this long (plant time) ends the run; shorter
     ones (a stalled process, a late wake-up on a loaded host) are ridden out."""

@@ -64,14 +64,14 @@ def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, flo
     """Round-trip times (us: p50, p99, max) of a datagram echoed by another process, sent
     every period_s on an absolute-time tick for duration_s: the host's floor under the
     realtime loop's latency (no codec, no controller, no plant). Scheduled as the loop is:
-    the sender as the plant (SCHED_FIFO 48), the echo as the controller (49), each with
-    memory locked, where permitted (plant_server/realtime.py; ASE_HIL_PLANT_RT=off: both
-    under the default scheduler, as the plant then is)."""
+    the sender as the plant (SCHED_FIFO 48, holding the CPU latency at 0), the echo as the
+    controller (49), each with memory locked, where permitted (plant_server/realtime.py;
+    ASE_HIL_PLANT_RT=off and ASE_HIL_CPU_LATENCY=off take each away, as from the plant)."""
     import select
     import socket
     import time
 
-    from plant_server.realtime import enter_realtime
+    from plant_server.realtime import enter_realtime, hold_cpu_latency
 
     a = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     b = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -93,6 +93,7 @@ def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, flo
     if sender == 0:                         # the sender: its own process, as the plant
         try:
             enter_realtime(48)
+            hold_cpu_latency()
             rtt: list[float] = []
             t0 = time.monotonic()
             for k in range(max(1, round(duration_s / period_s))):
@@ -296,7 +297,10 @@ def main() -> int:
                    f"{a:.0f} / {b:.0f}, {c}, {d}" for a, b, c, d in wake) + ". The plant's "
                "loop thread in realtime (plant_server/realtime.py; the controller asks for "
                "SCHED_FIFO 49 and mlockall itself): "
-               + "; ".join(sorted({str(r.get("plant_rt")) for r in rt})) + "."]
+               + "; ".join(sorted({str(r.get("plant_rt")) for r in rt}))
+               + "; the CPU latency (PM QoS) while the plant runs, in both modes: "
+               + "; ".join(sorted({str(r.get("plant_cpu_latency"))
+                                   for r in rt + data.get("lockstep_mavlink", [])})) + "."]
     md += ["", f"Where a lockstep sample's time goes on the plant side (one profiled run, its "
            f"loop {loop_s:.2f} s under cProfile; fractions of the loop's self time, "
            "start-up and imports not in it):", "", "| what | share |", "|---|---|",

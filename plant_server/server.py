@@ -207,7 +207,8 @@ class PlantServer:
         if cfg.rig_fd is not None:
             self.rig = RigControl(cfg.rig_fd, cfg.rig_timeout_s)
         self.stats = LoopStats()
-        self.plant_rt = "off: not started"   # run(): what realtime.enter_realtime did
+        self.plant_rt = "off: lockstep"      # run(): what realtime.enter_realtime did
+        self.plant_cpu_latency = "not held: not started"   # run(): realtime.hold_cpu_latency
         self.helper_cpus = cfg.helper_cpus
         self._move_helper_threads()
         self.ctrl: dict[str, Any] = {"mode": 0, "id_state": 0, "case_id": 0, "id_error": None,
@@ -505,10 +506,15 @@ class PlantServer:
     def run(self) -> int:
         self._move_helper_threads()      # threads started since the constructor's sweep
         # the loop's thread only, after every other thread has started (realtime.py)
-        self.plant_rt, refused = (realtime.enter_realtime(self.cfg.rt_priority)
-                                  if self.mode == "realtime" else ("off: lockstep", None))
+        refused = None
+        if self.mode == "realtime":
+            self.plant_rt, refused = realtime.enter_realtime(self.cfg.rt_priority)
+        held = realtime.hold_cpu_latency() if self.cfg.cpu_latency_zero else "not asked"
+        self.plant_cpu_latency = "0 us" if held is None else f"not held: {held}"
+        if held is not None and self.cfg.cpu_latency_zero and not held.endswith("=off"):
+            refused = f"{refused}; {held}" if refused else held
         if refused is not None:
-            print(f"plant_server: warning: realtime loop without {refused}; it goes on "
+            print(f"plant_server: warning: {self.mode} loop without {refused}; it goes on "
                   f"with more jitter", flush=True)
         reason = "completed"
         rc = 0
@@ -647,6 +653,7 @@ class PlantServer:
             # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
             "plant_loop": plant_kernel.status(),
             "plant_rt": self.plant_rt,   # realtime: SCHED_FIFO and mlockall, or why not
+            "plant_cpu_latency": self.plant_cpu_latency,   # the PM QoS hold, or why not
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing
             "plant_helper_cpus": affinity.other_threads_cpus(),
         })

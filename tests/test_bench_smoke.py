@@ -136,8 +136,12 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     (rt,) = doc["realtime_mavlink"]
     assert rt["wake_err_us_p99"] is not None and abs(rt["real_time_factor"] - 1.0) < 0.1
     # the plant's loop thread asked for real-time scheduling: granted, or refused with why
-    assert (rt["plant_rt"] == "SCHED_FIFO 48, mlockall, cpu_dma_latency 0"
+    assert (rt["plant_rt"] == "SCHED_FIFO 48, mlockall"
             or rt["plant_rt"].startswith("off: SCHED_FIFO priority 48: ")), rt["plant_rt"]
+    for r in (rt, run):                          # the CPU latency hold, in both modes
+        assert (r["plant_cpu_latency"] == "0 us"
+                or r["plant_cpu_latency"].startswith("not held: ")), r["plant_cpu_latency"]
+    assert run["plant_rt"] == "off: lockstep"
     (floor,) = doc["udp_echo_floor"]               # the host's round trip beside it: 160 ticks
     assert floor["n"] == 160 and 0 < floor["p50"] <= floor["p99"] <= floor["max"]
     split = doc["breakdown"]
