@@ -123,6 +123,9 @@ def test_campaign_table_has_the_pick_and_reports_by_distance(tmp_path: Path) -> 
            "metrics": {**summary["metrics"], "suppression_time_s": None},
            "pick": {**summary["pick"], "source": "unmatched", "nearest_distance": 40.0}}
     row2 = row_from_summary(_spec(), far, tmp_path / "no_run")
+    assert row["refused_t_s"] is None
+    refused = {**far, "metrics": {**far["metrics"], "model_refused_t_s": 1.25}}
+    assert row_from_summary(_spec(), refused, tmp_path / "no_run")["refused_t_s"] == 1.25
     w = TableWriter(tmp_path / "runs.csv", list(COLUMNS))
     base = {"group": 0, "scenario": "lco_case2", "base_case": "lco_case2", "draw": 0,
             "seed": 1, "attempts": 1}

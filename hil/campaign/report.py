@@ -183,6 +183,7 @@ def _per_case(table: Table) -> list[dict[str, Any]]:
         out.append({"case": base, "runs": len(rows),
                     "passed": sum(r["status"] == "passed" for r in rows),
                     "rig": sum(r["status"] == "rig_failure" for r in rows),
+                    "refused": sum(_num(r.get("refused_t_s")) is not None for r in rows),
                     "median_sup": median(sup), "worst_ratio": max(ratios) if ratios else None})
     return out
 
@@ -260,13 +261,13 @@ def write_report(out: Path, table: Table, camp: Campaign) -> Path:
         f"<code>{html.escape(shown(camp.path))}</code>; table <a href='runs.csv'>runs.csv</a>, "
         "plan <a href='plan.json'>plan.json</a>.</p>",
         "<h2>Per base case</h2><table><tr><th>case</th><th>runs</th><th>passed</th>"
-        "<th>rate</th><th>rig failures</th><th>median suppression (s)</th>"
-        "<th>worst closed/open peak</th></tr>",
+        "<th>rate</th><th>rig failures</th><th>refused by the model gate</th>"
+        "<th>median suppression (s)</th><th>worst closed/open peak</th></tr>",
     ]
     for c in _per_case(table):
         parts.append(f"<tr><td class='l'>{c['case']}</td><td>{c['runs']}</td>"
                      f"<td>{c['passed']}</td><td>{c['passed'] / c['runs']:.0%}</td>"
-                     f"<td>{c['rig']}</td><td>{_fmt(c['median_sup'])}</td>"
+                     f"<td>{c['rig']}</td><td>{c['refused']}</td><td>{_fmt(c['median_sup'])}</td>"
                      f"<td>{_fmt(c['worst_ratio'])}</td></tr>")
     parts.append("</table>")
     parts += _distance_section(table)

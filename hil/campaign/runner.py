@@ -115,6 +115,7 @@ def row_from_summary(spec: RunSpec, summary: dict[str, Any], run_dir: Path) -> d
         "suppression_time_s": m.get("suppression_time_s"),
         "final_envelope_g": m.get("final_envelope_g"),
         "max_surface_deg": m.get("max_surface_deg"),
+        "refused_t_s": m.get("model_refused_t_s"),
     }
     if row["open_loop_peak_g"] and row["closed_loop_peak_g"] is not None:
         row["peak_ratio"] = row["closed_loop_peak_g"] / row["open_loop_peak_g"]

@@ -12,7 +12,9 @@ Columns (COLUMNS, then one `d.<name>` per dispersion in the campaign's order):
 * the closed loop: closed_loop_peak_g, peak_ratio (closed / open peak: above 1 the loop made
   the wing worse), switch_on_t_s, identification_time_s, suppression_time_s,
   final_envelope_g, max_surface_deg, peak_<surface>_deg, ctrl_case (the design case the
-  controller flew at its first switch-on's first sample);
+  controller flew at its first switch-on's first sample), refused_t_s (when the model gate
+  refused the design and the wing flew open loop, latched; empty if it never did, and in a
+  table flown before the column);
 * block 5's result at the first switch-on (summary.json "pick"): pick_source (signature,
   unmatched, prediction; none without a database), pick_case and pick_distance (the design
   flown once the pick settled, and its weighted signature distance), nearest_case and
@@ -48,7 +50,8 @@ COLUMNS = (
     "open_loop_oscillates", "open_loop_peak_g", "open_loop_lco_g",
     "closed_loop_peak_g", "peak_ratio", "switch_on_t_s", "identification_time_s",
     "suppression_time_s", "final_envelope_g", "max_surface_deg",
-    *(f"peak_{s}_deg" for s in SURFACES), "ctrl_case", *PICK_COLUMNS, "run_dir",
+    *(f"peak_{s}_deg" for s in SURFACES), "ctrl_case", "refused_t_s", *PICK_COLUMNS,
+    "run_dir",
 )
 INT_COLUMNS = {"group", "draw", "seed", "attempts"}
 BOOL_COLUMNS = {"case_cached", "open_loop_oscillates"}
