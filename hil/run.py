@@ -269,6 +269,8 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             gcs=GroundStationConfig(port=gcs_port, controller_port=ctrl_port),
             mav_key_file=str(key_path),
             helper_cpus=None if pinning is None else sorted(pinning.rig_cpus),
+            # not in the emulated VM: a guest's polling idle CPU is a host CPU spinning in TCG
+            cpu_latency_zero=not os.environ.get(ENV_IN_VM),
             rig_fd=rig_child.fileno(), rig_timeout_s=30.0 * slow,
             open_loop=open_loop, events=scn.plant_events())
         cfg_path = out / "plant_config.json"
