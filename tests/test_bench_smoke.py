@@ -7,7 +7,10 @@ from __future__ import annotations
 import importlib.util
 import json
 import math
+import os
 import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -156,3 +159,19 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     (pinned,) = doc["lockstep_mavlink_pinned"]
     assert pinned["real_time_factor"] > 1.0 and len(pinned["plant_cpus"]) == 1
     assert doc["plant_loop_mavlink"] == ["c"]
+
+
+def test_the_soak_reads_the_hosts_steal_time_per_cpu() -> None:
+    """bench_soak.StealSampler: one window per interval, a total for every CPU, the summary's
+    counts consistent (a window over 20 ms is also over 10 ms)."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from bench_soak import StealSampler
+
+    with StealSampler(every_s=0.02) as st:
+        time.sleep(0.3)
+    s = st.summary()
+    assert s["windows"] >= 5
+    assert set(s["total_s"]) == {f"cpu{i}" for i in range(os.cpu_count() or 1)}
+    assert all(v >= 0 for v in s["total_s"].values())
+    assert s["windows_over_20ms"] <= s["windows_over_10ms"] <= s["windows"]
+    assert 0 <= s["max_window_s"] < 1.0
