@@ -59,6 +59,8 @@ class ProbationParams(Params):
     prob_law: int = 1         # trial command: 1 the design's linear law u* = -K1 Y - K2 W on its
     # own (unscaled) command history, times the gain; 0 the MMFR command times the gain (whose
     # history W then holds the scaled commands: at low gain that tests -K1 Y alone)
+    prob_keep: bool = False   # after the trial, block 7 stays on its own states (the ramp to 1
+    # and on; at gain 1 they are fed the commands sent): no hand-over to the real W, Yhat
     prob_notch: bool = False  # also judge the tip signal with the critical frequency notched out
     prob_notch_r: float = 0.9  # the notch's pole radius
     prob_notch_margin: float = 0.0  # 1/s: pass needs sigma_notch_trial <= sigma_notch_ol + this
@@ -138,6 +140,7 @@ class ProbationRef(RacReference):
         if prm.prob_skip_quiet and quiet:
             self.pr_state = TRUSTED
             self.pr_gain = 1.0
+            self.pr_W, self.pr_Yhat = self.W.copy(), self.Yhat.copy()
             return
         self.pr_sigma_ol = self._sigma(seg)
         self.pr_state = TRIAL
@@ -233,7 +236,9 @@ class ProbationRef(RacReference):
 
     def mmfr(self):  # type: ignore[no-untyped-def]
         prm = self.prm
-        if prm.prob_on and prm.prob_law == 1 and self.pr_state in (TRIAL, STAGE2):
+        shadow = self.pr_state in (TRIAL, STAGE2) or (prm.prob_keep and self.pr_state in (
+            RAMP, TRUSTED) and self.pr_W.size == self.W.size and self.pr_Yhat.size)
+        if prm.prob_on and prm.prob_law == 1 and shadow:
             # block 7 on its own states (W, Yhat) fed its unscaled command: the loop's gain is
             # the trial gain at the plant's input only (linear_gain.py's loop)
             d = self.d
@@ -245,6 +250,15 @@ class ProbationRef(RacReference):
             if self.pr_W.size:
                 self.pr_W = np.concatenate([law, self.pr_W[:-d.m]])
             self.W, self.Yhat = w_real, yh_real
+            if self.pr_state == RAMP:
+                g0 = prm.prob_gain2 if prm.prob_gain2 > 0 else prm.prob_gain
+                if self.pr_k >= prm.prob_ramp_n:
+                    self.pr_state = TRUSTED
+                    return law
+                self.pr_k += 1
+                return (g0 + (1.0 - g0) * self.pr_k / (prm.prob_ramp_n + 1)) * law
+            if self.pr_state == TRUSTED:
+                return law
             self.pr_k += 1
             return self.pr_gain * law
         u = super().mmfr()
