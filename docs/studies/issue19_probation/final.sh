@@ -1,7 +1,7 @@
 #!/bin/sh
 # the linear probe bound and the report scenarios under the two best variants and the baselines
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-P=/work/main/.venv/bin/python
+P="$(dirname "$0")/../../../.venv/bin/python"   # the repository's venv
 D=$(dirname "$0")
 N="--set select_threshold=1e9 --set prob_on=1"
 : > $D/out/nominal.txt

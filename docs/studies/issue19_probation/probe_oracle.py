@@ -6,48 +6,22 @@ the law-times-path phase at the flutter frequency estimates). Compared with the 
 at full gain and with the flown outcome (worse than open loop beyond 0.05 g / suppressed).
 
     .venv/bin/python docs/studies/issue19_probation/probe_oracle.py"""
-import csv
-import dataclasses
 import json
-import sys
 from collections import Counter
-from pathlib import Path
 
 import numpy as np
+from flown_loop import DT, HERE, FlownLoop, case_keys
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parents[2]
-sys.path.insert(0, str(ROOT))
-from ase_wire.names import DT  # noqa: E402
-from plant_server.case import load_case_ref  # noqa: E402
-from rac import design as dsg  # noqa: E402
-from rac import design_lq  # noqa: E402
-
-cases = json.loads((ROOT / dsg.DESIGN_JSON).read_text())["cases"]
 res = json.loads((HERE / "out/base_nearest.json").read_text())
-keys = {r["run_id"]: r["case_key"] for r in
-        csv.DictReader((ROOT / "docs/campaigns/dispersed_wings/runs.csv").open())}
+keys = case_keys()
 tab: Counter = Counter()
 out = {}
 for rid, v in res.items():
     if not v or v["refused"]:
         continue
-    case = load_case_ref(str(sorted(Path("/work/main/build/case-cache").glob(
-        f"{keys[rid]}*.json"))[0]))
-    d = cases[v["design"]]
-    k = np.hstack([np.array(d["K1"]), np.array(d["K2"])])
-    fcs = not int(case.flight.get("n_rigid", 0))
-    ad, bd, cd = design_lq.design_model(case, DT, 0.0, fcs)
-    lp = design_lq.loop(ad, bd, cd, np.array(d["theta0"]), np.array(d["L0"]), d["p"], d["m"],
-                        d["q"])
-    n = ad.shape[0]
-
-    def roots(g: float) -> np.ndarray:
-        bu = lp.bu.copy()
-        bu[:n] *= g
-        return np.linalg.eigvals(design_lq.closed(dataclasses.replace(lp, bu=bu), k)[0])
-
-    ol = np.linalg.eigvals(ad).astype(complex)
+    loop = FlownLoop(keys[rid], v["design"])
+    roots = loop.roots
+    ol = np.linalg.eigvals(loop.ad).astype(complex)
     s_ol = np.log(ol) / DT
     flex = [z for z in s_ol if z.imag / (2 * np.pi) > 2.0]  # flexible modes above 2 Hz
     crit = max(flex, key=lambda z: z.real)

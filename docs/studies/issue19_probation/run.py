@@ -66,7 +66,7 @@ def main() -> int:
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--rows", default="all", choices=["all", "even", "odd"])
     ap.add_argument("--only", default="")
-    ap.add_argument("--cache", type=Path, default=Path("/work/main/build/case-cache"))
+    ap.add_argument("--cache", type=Path, default=ROOT / "build" / "case-cache")
     ap.add_argument("--runs", type=Path, default=ROOT / "docs/campaigns/dispersed_wings/runs.csv")
     a = ap.parse_args()
     over = oc.parse_set(a.set)

@@ -1,7 +1,7 @@
 #!/bin/sh
 # the first sweep (all 206 wings, one process): nearest pick + the probation's variants
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-P=/work/main/.venv/bin/python
+P="$(dirname "$0")/../../../.venv/bin/python"   # the repository's venv
 R="$P $(dirname "$0")/run.py"
 N="--set select_threshold=1e9 --set prob_on=1"
 $R --label nearest_off --set select_threshold=1e9

@@ -1,7 +1,7 @@
 #!/bin/sh
 # the second sweep (all 206 wings, one process): the trial with block 7 on its own states
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-R="/work/main/.venv/bin/python $(dirname "$0")/run.py"
+R="$(dirname "$0")/../../../.venv/bin/python $(dirname "$0")/run.py"
 N="--set select_threshold=1e9 --set prob_on=1"
 $R --label law_g20_n20 $N
 $R --label law_g20_n20_m15 $N --set prob_margin=1.5

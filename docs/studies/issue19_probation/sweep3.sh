@@ -2,7 +2,7 @@
 # the third sweep: block 7 kept on its own states after the trial (prob_keep), then the linear
 # probe bound and the report scenarios
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-P=/work/main/.venv/bin/python
+P="$(dirname "$0")/../../../.venv/bin/python"   # the repository's venv
 D=$(dirname "$0")
 R="$P $D/run.py"
 N="--set select_threshold=1e9 --set prob_on=1 --set prob_keep=1"
