@@ -209,22 +209,32 @@ static void *feed(void *arg)
     return NULL;
 }
 
-static void test_realtime_steps_on_arrival(void)
+/* Run the loop of `c` on a fake fed by `fd` (its write end a fresh pipe, the fake reading the
+   other end, non-blocking) until the loop's duration ends; the pipe is closed after. */
+static void run_fed(const rt_config *c, fake *f, feeder *fd)
 {
     int p[2];
     CHECK(pipe(p) == 0);
     (void)fcntl(p[0], F_SETFL, O_NONBLOCK);
-    fake f;
-    memset(&f, 0, sizeof f);
-    f.fd = p[0];
-    feeder fd = {p[1], 20, {0}, 0};
+    memset(f, 0, sizeof *f);
+    f->fd = p[0];
+    fd->fd = p[1];
     pthread_t th;
-    const rt_config c = cfg_for(RT_REALTIME, 400 * MS);
-    const rt_hooks h = hooks_for(&f);
+    const rt_hooks h = hooks_for(f);
     rt_stats_init(&st);
-    CHECK(pthread_create(&th, NULL, feed, &fd) == 0);
-    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
+    CHECK(pthread_create(&th, NULL, feed, fd) == 0);
+    CHECK(rt_run(c, &h, &st, NULL) == RT_EXIT_DURATION);
     (void)pthread_join(th, NULL);
+    (void)close(p[0]);
+    (void)close(p[1]);
+}
+
+static void test_realtime_steps_on_arrival(void)
+{
+    fake f;
+    feeder fd = {-1, 20, {0}, 0};
+    const rt_config c = cfg_for(RT_REALTIME, 400 * MS);
+    run_fed(&c, &f, &fd);
     CHECK(f.steps >= 12u && f.steps <= 20u);
     /* latency from write to step: within the window, so well under a period mostly */
     unsigned fast = 0;
@@ -235,8 +245,6 @@ static void test_realtime_steps_on_arrival(void)
         }
     }
     CHECK(fast * 2u >= f.steps); /* at least half stepped within 5 ms of arrival */
-    (void)close(p[0]);
-    (void)close(p[1]);
 }
 
 static void test_phase_due(void)
@@ -261,24 +269,12 @@ static void test_phase_due(void)
    6.5 ms late; locked, the loop is waiting when it comes. */
 static int64_t median_latency_late_half(int64_t lead_ns)
 {
-    int p[2];
-    CHECK(pipe(p) == 0);
-    (void)fcntl(p[0], F_SETFL, O_NONBLOCK);
     fake f;
-    memset(&f, 0, sizeof f);
-    f.fd = p[0];
-    feeder fd = {p[1], 40, {0}, RT_PERIOD_80HZ_NS + 6 * MS};
-    pthread_t th;
+    feeder fd = {-1, 40, {0}, RT_PERIOD_80HZ_NS + 6 * MS};
     rt_config c = cfg_for(RT_REALTIME, 560 * MS);
     c.rx_window_ns = 4 * MS;
     c.rx_lead_ns = lead_ns;
-    const rt_hooks h = hooks_for(&f);
-    rt_stats_init(&st);
-    CHECK(pthread_create(&th, NULL, feed, &fd) == 0);
-    CHECK(rt_run(&c, &h, &st, NULL) == RT_EXIT_DURATION);
-    (void)pthread_join(th, NULL);
-    (void)close(p[0]);
-    (void)close(p[1]);
+    run_fed(&c, &f, &fd);
     /* step i is on sample i (one byte a step); the first 20 are the lock's pull-in */
     int64_t lat[20];
     unsigned n = 0;
