@@ -19,6 +19,20 @@ from ase_wire.mavlink_codec import COMPID_GCS, SYSID_CONTROLLER, SYSID_GCS, MavE
 from ase_wire.names import PICK_FIELDS, STATUS_COUNTERS
 
 
+def _index(cls: Any, *names: str) -> list[int]:
+    """Where the named fields are in a message's values (MavEndpoint.poll_values)."""
+    return [cls.fieldnames.index(n) for n in names]
+
+
+_STATUS_ID = mav.MAVLINK_MSG_ID_ASE_CTRL_STATUS
+_STATUS = mav.MAVLink_ase_ctrl_status_message
+_ST_SAMPLE, _ST_STEP_MAX, _ST_ID_ERROR = _index(_STATUS, "sample", "step_time_max_us", "id_error")
+_ST_COUNTERS = list(zip(STATUS_COUNTERS, _index(_STATUS, *STATUS_COUNTERS), strict=True))
+_ST_PICK = list(zip(PICK_FIELDS, _index(_STATUS, *PICK_FIELDS), strict=True))
+_ACK_COMMAND, _ACK_RESULT = _index(mav.MAVLink_command_ack_message, "command", "result")
+_PV_ID, _PV_VALUE = _index(mav.MAVLink_param_value_message, "param_id", "param_value")
+
+
 class GroundStation:
     """A MAVLink ground station on 127.0.0.1:`port` talking to the controller's port."""
 
@@ -38,36 +52,35 @@ class GroundStation:
         self.heartbeats = 0
         self.statuses = 0
         self.status_waits_missed = 0
-        self._acks: list[Any] = []
+        self._acks: list[tuple[int, int]] = []   # COMMAND_ACK: (command, result)
         self.param_values: list[tuple[str, float]] = []
         """PARAM_VALUEs heard since the last `take_param_values` (name, value)."""
 
-    def _take(self, msgs: list[Any]) -> None:
-        for m in msgs:
-            kind = m.get_type()
-            if kind == "ASE_CTRL_STATUS":
+    def _take(self, msgs: list[tuple[int, list[Any]]]) -> None:
+        for msgid, v in msgs:
+            if msgid == _STATUS_ID:
                 self.statuses += 1
-                self.last_sample = int(m.sample)
-                for n in STATUS_COUNTERS:
-                    self.counters[n] = int(getattr(m, n))
-                self.step_time_max_us = float(m.step_time_max_us)
-                self.id_error = float(m.id_error)
-                self.pick = {n: getattr(m, n) for n in PICK_FIELDS}
-            elif kind == "HEARTBEAT":
+                self.last_sample = int(v[_ST_SAMPLE])
+                for n, i in _ST_COUNTERS:
+                    self.counters[n] = int(v[i])
+                self.step_time_max_us = float(v[_ST_STEP_MAX])
+                self.id_error = float(v[_ST_ID_ERROR])
+                self.pick = {n: v[i] for n, i in _ST_PICK}
+            elif msgid == mav.MAVLINK_MSG_ID_HEARTBEAT:
                 self.heartbeats += 1
-            elif kind == "COMMAND_ACK":
-                self._acks.append(m)
-            elif kind == "PARAM_VALUE":
-                pid = m.param_id
+            elif msgid == mav.MAVLINK_MSG_ID_COMMAND_ACK:
+                self._acks.append((v[_ACK_COMMAND], v[_ACK_RESULT]))
+            elif msgid == mav.MAVLINK_MSG_ID_PARAM_VALUE:
+                pid = v[_PV_ID]
                 name = pid.decode("ascii", "replace") if isinstance(pid, bytes) else str(pid)
-                self.param_values.append((name.rstrip("\0"), float(m.param_value)))
+                self.param_values.append((name.rstrip("\0"), float(v[_PV_VALUE])))
 
     def take_param_values(self) -> list[tuple[str, float]]:
         out, self.param_values = self.param_values, []
         return out
 
     def drain(self, timeout_s: float = 0.0) -> None:
-        self._take(self.ep.poll(timeout_s))
+        self._take(self.ep.poll_values(timeout_s))
 
     def wait_status(self, k: int, timeout_s: float) -> bool:
         """Drain until the status of sample k is in (bounded); True if it came."""
@@ -105,11 +118,11 @@ class GroundStation:
             t_resend = min(deadline, time.monotonic() + 0.5)
             while time.monotonic() < t_resend:
                 self.drain(min(0.05, max(t_resend - time.monotonic(), 0.0)))
-                for a in self._acks:
-                    if a.command == mav.MAV_CMD_ASE_ENGAGE:
-                        if a.result == mav.MAV_RESULT_ACCEPTED:
+                for command, result in self._acks:
+                    if command == mav.MAV_CMD_ASE_ENGAGE:
+                        if result == mav.MAV_RESULT_ACCEPTED:
                             return True, "accepted"
-                        return False, f"refused (result {a.result})"
+                        return False, f"refused (result {result})"
         return False, f"not acknowledged within {timeout_s:g} s"
 
     def close(self) -> None:

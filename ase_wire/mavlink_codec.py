@@ -10,7 +10,13 @@ unsigned MAVLink 2 message of a known id with a good CRC and no array or string 
 gives the same message object the parser would (6 us against 15 a message here); anything
 else (signed, several messages, bad bytes, a parser holding a partial message) goes through
 pymavlink, which counts it as before. `pack_unsigned` packs what `msg.pack` would, byte for
-byte, when nothing is signed. tests/test_mavlink_fastpath.py holds both to pymavlink's.
+byte, when nothing is signed. The plant's loop goes one step further and makes no message
+objects at all: `unpack_datagram` and `pack_values` (under `decode_datagram` and
+`pack_unsigned`) work on a message's field values in the dialect's order, and the endpoint's
+`poll_values` and `send_values` use them (3 messages received and 1 sent a sample; measured
+on the lockstep loop with the plant's other changes of 2026-12-21: 28 to 41x real time,
+median of 5 interleaved runs each). tests/test_mavlink_fastpath.py holds all of them to
+pymavlink's.
 With a signing key (`key`), everything the endpoint sends is signed (MAVLink 2 signing,
 ase_wire/signing.py); what it receives is taken signed or not (the controller does not sign
 what it sends: docs/security.md).
@@ -21,6 +27,7 @@ from __future__ import annotations
 import select
 import socket
 import struct
+from collections.abc import Sequence
 from typing import Any
 
 from ase_wire.generated import ase_hil_mavlink as mav
@@ -43,11 +50,11 @@ _V2_HEADER = struct.Struct("<BBBBBBBHB")
 _V2_OVERHEAD = 12   # 10 header bytes, 2 CRC bytes; unsigned
 
 
-def decode_datagram(link: Any, data: bytes) -> Any | None:
-    """The message of a datagram that is one unsigned MAVLink 2 message of a known, plain id
-    (no array or string field) with a good CRC, decoded as the generated parser would
-    (`link`: the receiving generated MAVLink object, for its signing policy and counters);
-    None for anything else, which the caller gives to the parser."""
+def unpack_datagram(link: Any, data: bytes) -> tuple[int, list[Any]] | None:
+    """(message id, field values in the dialect's order) of a datagram that is one unsigned
+    MAVLink 2 message of a known, plain id (no array or string field) with a good CRC, with
+    the receiving generated MAVLink object's (`link`) signing policy and counters kept as
+    its parser keeps them; None for anything else, which the caller gives to the parser."""
     n = len(data)
     if n < _V2_OVERHEAD or data[0] != mav.PROTOCOL_MARKER_V2 or data[2] != 0 \
             or n != data[1] + _V2_OVERHEAD:
@@ -70,30 +77,54 @@ def decode_datagram(link: Any, data: bytes) -> Any | None:
     if len(payload) < size:               # MAVLink 2 drops a payload's trailing zeros
         payload += bytes(size - len(payload))
     t = cls.unpacker.unpack(payload)
-    m = cls(*[t[o] for o in cls.orders])
+    link.total_bytes_received += n      # the parser's counters, as it keeps them
+    link.total_packets_received += 1
+    return msgid, [t[o] for o in cls.orders]
+
+
+def decode_datagram(link: Any, data: bytes) -> Any | None:
+    """The message object the generated parser would make of the datagram (`unpack_datagram`
+    takes it), or None."""
+    got = unpack_datagram(link, data)
+    if got is None:
+        return None
+    msgid, values = got
+    n = len(data)
+    m = _MAP[msgid](*values)
     m._signed = False
     m._msgbuf = buf = bytearray(data)
     m._payload = buf[6:n - 2]             # sic: the parser's slice, header bytes 6-9 and all
     m._crc = data[n - 2] | data[n - 1] << 8
     m._header = mav.MAVLink_header(msgid, 0, data[3], data[1], data[4], data[5], data[6])
-    link.total_bytes_received += n      # the parser's counters, as it keeps them
-    link.total_packets_received += 1
     return m
 
 
-def pack_unsigned(link: Any, msg: Any) -> bytes:
-    """msg.pack(link), byte for byte, for an unsigning link (the caller checks) and a plain
-    message (no array or string field)."""
-    payload = msg.unpacker.pack(*[getattr(msg, f) for f in msg.ordered_fieldnames])
+# per plain message id: the permutation from the dialect's field order to the wire's
+_WIRE_ORDER = {msgid: [cls.fieldnames.index(f) for f in cls.ordered_fieldnames]
+               for msgid, cls in _MAP.items() if msgid in _PLAIN}
+
+
+def pack_values(link: Any, msgid: int, values: Sequence[Any]) -> bytes:
+    """The datagram `msg.pack(link)` makes of a plain message with these field values (the
+    dialect's order), byte for byte, for an unsigning link (the caller checks); no message
+    object is made."""
+    cls = _MAP[msgid]
+    payload = cls.unpacker.pack(*[values[i] for i in _WIRE_ORDER[msgid]])
     plen = len(payload)
     while plen > 1 and payload[plen - 1] == 0:    # MAVLink 2's trailing-zero truncation
         plen -= 1
-    msgid = msg.get_msgId()      # not msg.id: a field may be called id (AIRSPEED)
     head = _V2_HEADER.pack(mav.PROTOCOL_MARKER_V2, plen, 0, 0, link.seq, link.srcSystem,
                            link.srcComponent, msgid & 0xFFFF, msgid >> 16)
     body = head + payload[:plen]
     crc = mav.x25crc(body[1:] + _CRC_EXTRA[msgid]).crc
     return body + bytes((crc & 0xFF, crc >> 8))
+
+
+def pack_unsigned(link: Any, msg: Any) -> bytes:
+    """msg.pack(link), byte for byte, for an unsigning link (the caller checks) and a plain
+    message (no array or string field)."""
+    # msg.get_msgId(), not msg.id: a field may be called id (AIRSPEED)
+    return pack_values(link, msg.get_msgId(), [getattr(msg, f) for f in msg.fieldnames])
 
 
 class _Sink:
@@ -128,9 +159,6 @@ class MavEndpoint:
         return int(self.sock.getsockname()[1])
 
     def send(self, msg: Any, peer: tuple[str, int] | None = None) -> None:
-        dest = peer or self.peer
-        if dest is None:
-            raise ValueError("no MAVLink peer to send to")
         link = self.mav
         if link.signing.sign_outgoing:
             # never behind the wall clock: a controller started (or restarted) since takes a
@@ -141,6 +169,22 @@ class MavEndpoint:
             buf = pack_unsigned(link, msg)
         else:
             buf = msg.pack(link)
+        self._sendto(buf, peer)
+
+    def send_values(self, msgid: int, values: Sequence[Any],
+                    peer: tuple[str, int] | None = None) -> None:
+        """send() of the message `msgid` with these field values (the dialect's order),
+        without making a message object where nothing is signed."""
+        if self.mav.signing.sign_outgoing or msgid not in _PLAIN:
+            self.send(_MAP[msgid](*values), peer)
+        else:
+            self._sendto(pack_values(self.mav, msgid, values), peer)
+
+    def _sendto(self, buf: bytes, peer: tuple[str, int] | None) -> None:
+        dest = peer or self.peer
+        if dest is None:
+            raise ValueError("no MAVLink peer to send to")
+        link = self.mav
         self.sock.sendto(buf, dest)
         # what the generated MAVLink.send does after a send: the sequence number counts on
         link.seq = (link.seq + 1) % 256
@@ -148,6 +192,17 @@ class MavEndpoint:
         link.total_bytes_sent += len(buf)
 
     def poll(self, timeout_s: float) -> list[Any]:
+        """The messages that came within timeout_s (as soon as one did), as the generated
+        classes' objects."""
+        return self._poll(timeout_s, decode_datagram, lambda m: m)
+
+    def poll_values(self, timeout_s: float) -> list[tuple[int, list[Any]]]:
+        """poll() as (message id, field values in the dialect's order): no message objects
+        on the fast path (the plant's loop)."""
+        return self._poll(timeout_s, unpack_datagram,
+                          lambda m: (m.get_msgId(), [getattr(m, f) for f in m.fieldnames]))
+
+    def _poll(self, timeout_s: float, fast: Any, from_parser: Any) -> list[Any]:
         out: list[Any] = []
         if timeout_s > 0.0:
             ready, _, _ = select.select([self.sock], [], [], timeout_s)
@@ -162,7 +217,7 @@ class MavEndpoint:
                 self.foreign += 1
                 continue
             if self.mav.buf_len() == 0:         # no partial message held by the parser
-                m = decode_datagram(self.mav, data)
+                m = fast(self.mav, data)
                 if m is not None:
                     out.append(m)
                     continue
@@ -175,7 +230,7 @@ class MavEndpoint:
                 if m.get_type() == "BAD_DATA":
                     self.bad_messages += 1
                 else:
-                    out.append(m)
+                    out.append(from_parser(m))
 
     def close(self) -> None:
         self.sock.close()

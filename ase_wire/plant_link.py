@@ -15,11 +15,11 @@ from __future__ import annotations
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from ase_wire import can_codec
+from ase_wire.generated import ase_hil_mavlink as mav
 from ase_wire.mavlink_codec import COMPID_PLANT, SYSID_PLANT, MavEndpoint
 from ase_wire.names import DT, PICK_FIELDS, SENSORS, SENSORS_VALID_ALL
 
@@ -168,6 +168,20 @@ class CanPlantLink(PlantLink):
         self.bus.shutdown()
 
 
+_SENSOR_ID = mav.MAVLINK_MSG_ID_ASE_HIL_SENSOR
+_COMMAND_ID = mav.MAVLINK_MSG_ID_ASE_HIL_COMMAND
+_STATUS_ID = mav.MAVLINK_MSG_ID_ASE_CTRL_STATUS
+# where the loop's fields are in a message's values (the dialect's order: MavEndpoint.poll_values)
+_CMD_FIELDS = mav.MAVLink_ase_hil_command_message.fieldnames
+_CMD_ECHO = _CMD_FIELDS.index("sample_echo")
+_CMD_U = [_CMD_FIELDS.index(n) for n in ("ail", "tef", "ilef", "olef")]
+_ST_FIELDS = mav.MAVLink_ase_ctrl_status_message.fieldnames
+_STATUS_INT = [_ST_FIELDS.index(n) for n in ("mode", "id_state", "case_id", "deadline_misses")]
+_ST_STEP = _ST_FIELDS.index("step_time_us")
+_ST_ID_ERROR = _ST_FIELDS.index("id_error")
+_STATUS_PICK = [(n, _ST_FIELDS.index(n)) for n in PICK_FIELDS]
+
+
 class MavPlantLink(PlantLink):
     echo_modulus = 1 << 32
 
@@ -183,27 +197,24 @@ class MavPlantLink(PlantLink):
     def send_sensors(self, k: int, y: dict[str, float],
                      valid: int = SENSORS_VALID_ALL) -> dict[str, float]:
         vals = self.wire_values(k, y, valid)
-        msg = self.ep.mav.ase_hil_sensor_encode(round(k * DT * 1e6), k, vals["tip_accel_le"],
-                                                vals["tip_accel_te"], vals["fus_roll"],
-                                                vals["fus_yaw"], valid)
-        self.ep.send(msg)
+        self.ep.send_values(_SENSOR_ID, (round(k * DT * 1e6), k, vals["tip_accel_le"],
+                                         vals["tip_accel_te"], vals["fus_roll"],
+                                         vals["fus_yaw"], valid))
         return vals
 
     def _recv_internal(self, timeout_s: float) -> list[RxCommand | RxStatus] | None:
-        msgs: list[Any] = self.ep.poll(timeout_s)
+        msgs = self.ep.poll_values(timeout_s)
         if not msgs:
             return None
         out: list[RxCommand | RxStatus] = []
-        for m in msgs:
-            kind = m.get_type()
-            if kind == "ASE_HIL_COMMAND":
-                out.append(RxCommand(int(m.sample_echo), (m.ail, m.tef, m.ilef, m.olef),
+        for msgid, v in msgs:
+            if msgid == _COMMAND_ID:
+                out.append(RxCommand(int(v[_CMD_ECHO]), tuple(v[i] for i in _CMD_U),
                                      time.monotonic_ns()))
-            elif kind == "ASE_CTRL_STATUS":
-                out.append(RxStatus(int(m.mode), int(m.id_state), int(m.case_id),
-                                    int(m.deadline_misses), float(m.step_time_us),
-                                    float(m.id_error),
-                                    {n: getattr(m, n) for n in PICK_FIELDS}))
+            elif msgid == _STATUS_ID:
+                out.append(RxStatus(*[int(v[i]) for i in _STATUS_INT], float(v[_ST_STEP]),
+                                    float(v[_ST_ID_ERROR]),
+                                    {n: v[i] for n, i in _STATUS_PICK}))
         return out
 
     def counters(self) -> dict[str, int]:

@@ -228,8 +228,12 @@ class TelemetryPublisher:
         self.run_id = check_run_id(run_id)
         self.endpoint = check_endpoint(connect_endpoint)
         self.samples_sent = 0
-        self._key = key
         self._keys = {kind: key_expr(run_id, kind) for kind in KINDS}
+        # message_tag's HMAC with the key and the key expression already absorbed, per
+        # stream: a message's tag is then a copy and its payload (the same digest)
+        self._tag_base = None if key is None else {
+            kind: hmac.new(key, self._keys[kind].encode() + b"\0", hashlib.sha256)
+            for kind in KINDS}
         self._closed = False
         try:
             self._session = zenoh.open(zenoh_config(None, [self.endpoint], mode=mode))
@@ -267,10 +271,12 @@ class TelemetryPublisher:
         if self._closed:
             raise TelemetryError(f"telemetry publisher of run {self.run_id!r} is closed")
         data = encode_payload(payload)
-        if self._key is None:
+        if self._tag_base is None:
             self._pubs[kind].put(data)
         else:
-            self._pubs[kind].put(data, attachment=message_tag(self._key, self._keys[kind], data))
+            mac = self._tag_base[kind].copy()
+            mac.update(data)
+            self._pubs[kind].put(data, attachment=mac.digest())
 
     def sample(self, payload: Mapping[str, Any]) -> None:
         """Publish one plant-step sample (see the module docs for its fields)."""

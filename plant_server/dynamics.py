@@ -132,7 +132,12 @@ class PlantDynamics:
         self._sensor_noise = np.array([s.noise_std for s in case.sensors])
         self._sensor_bias = np.array([s.bias for s in case.sensors])
         self._sensor_q = np.array([s.quantum for s in case.sensors])
+        # sense()'s quantiser, its masks made once (a sample's few numpy calls are its cost)
+        self._q_on = self._sensor_q > 0
+        self._q_all = bool(self._q_on.all())
+        self._q_safe = np.where(self._q_on, self._sensor_q, 1.0)
         self._rate_lo = -self._rate_lim
+        self._pos_lo = -self._pos_lim
         self._pos_slice = slice(self._n, self._n + m)
         self._rate_slice = slice(self._n + m, self._n + 2 * m)
         # friction_force's constants per law: (mode, index of its velocity in z, k, the cap on
@@ -167,9 +172,8 @@ class PlantDynamics:
                     zn = self._substeps_numpy(zn, gu, limits)
                 finally:
                     self._stuck = saved
-                zc = z0.copy()
                 kern.set_stuck(stuck)
-                kern.step(zc, gu, self.n_sub, limits)
+                zc = kern.advance(z0, gu, self.n_sub, limits)     # what step() flies
                 if zc.tobytes() != zn.tobytes():
                     plant_kernel.refuse(f"case {self.case.name}: the C loop differs from numpy "
                                         f"by {float(np.max(np.abs(zc - zn))):.3g}")
@@ -268,15 +272,13 @@ class PlantDynamics:
         # arithmetic in the same order (clip = min(max(x, lo), hi)) as before either way.
         u = np.asarray(u_cmd_deg, dtype=float) * DEG
         if limits:
-            u = np.minimum(np.maximum(u, -self._pos_lim), self._pos_lim)
+            u = np.minimum(np.maximum(u, self._pos_lo), self._pos_lim)
         gu = self._gam_u @ u
         self._gust_held = float(gust_mps) if self.gust_supported else 0.0
         if self._gust_held:
             gu = gu + self._gam_g * self._gust_held
         if self._kernel is not None:
-            z = np.array(self.z, dtype=np.float64)      # a new array each step, as numpy's
-            self._kernel.step(z, gu, self.n_sub, limits)
-            self.z = z
+            self.z = self._kernel.advance(self.z, gu, self.n_sub, limits)  # a new array, as numpy's
         else:
             self.z = self._substeps_numpy(self.z, gu, limits)
 
@@ -317,8 +319,12 @@ class PlantDynamics:
         y = self.outputs_true() + self._sensor_bias
         if self.noise:
             y = y + self.rng.standard_normal(y.shape) * self._sensor_noise
-        q = self._sensor_q
-        return np.where(q > 0, np.round(y / np.where(q > 0, q, 1.0)) * q, y)
+        # np.where(q > 0, np.round(y / q) * q, y), bit for bit (np.round is rint at 0
+        # decimals), in fewer calls: the masks are _prepare's
+        yq = np.rint(y / self._q_safe) * self._sensor_q
+        if self._q_all:
+            return yq
+        return np.where(self._q_on, yq, y)
 
 
 def _case_vector(case: AseCase, attr: str, size: int) -> Array | None:

@@ -132,6 +132,12 @@ class Kernel:
         self._kp = ctypes.addressof(self._k)
         self._step = self._lib.plant_kernel_step
         self._nz = nz
+        # advance()'s own state and input buffers, their addresses taken once (an ndarray's
+        # .ctypes.data costs more than the C loop's 16 sub-steps of a 15-state plant)
+        self._z = np.zeros(nz)
+        self._gu = np.zeros(nz)
+        self._zp = self._z.ctypes.data
+        self._gup = self._gu.ctypes.data
 
     def set_stuck(self, stuck: dict[int, float]) -> None:
         # the numpy loop applies them in the dict's order: independent entries, any order
@@ -140,6 +146,10 @@ class Kernel:
             self._stuck_pos[j] = p
         self._k.n_stuck = len(stuck)
 
-    def step(self, z: np.ndarray, gu: np.ndarray, n_sub: int, limits: bool) -> None:
-        """z (contiguous float64, nz) advanced in place over n_sub sub-steps."""
-        self._step(self._kp, z.ctypes.data, gu.ctypes.data, n_sub, 1 if limits else 0)
+    def advance(self, z: np.ndarray, gu: np.ndarray, n_sub: int, limits: bool) -> np.ndarray:
+        """z (nz) advanced over n_sub sub-steps with the input gu held, as a new array (z
+        is not touched); the C loop runs on the kernel's own buffers."""
+        self._z[:] = z
+        self._gu[:] = gu
+        self._step(self._kp, self._zp, self._gup, n_sub, 1 if limits else 0)
+        return self._z.copy()

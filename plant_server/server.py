@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import cProfile
 import json
+import math
 import os
 import socket
 import sys
@@ -161,6 +162,7 @@ class PlantServer:
     def __init__(self, cfg: PlantConfig) -> None:
         self.cfg = cfg
         self.case = load_case_ref(cfg.case)
+        self._sensor_names = [spec.name for spec in self.case.sensors]
         seed = cfg.seed
         self.dyn = PlantDynamics(self.case, DT, n_sub=cfg.n_sub,
                                  rng=np.random.default_rng(seed), noise=cfg.sensor_noise)
@@ -308,16 +310,16 @@ class PlantServer:
     def _publish(self, k: int, y_wire: dict[str, float], u_cmd: np.ndarray, u_in: np.ndarray,
                  fresh: bool, latency_us: float | None, sent: bool, valid: int,
                  gust: float, stick: float, wake_err_us: float | None = None) -> None:
-        pos = self.dyn.surface_pos_deg
-        rate = self.dyn.surface_rate_deg_s
         counters = self.link.counters()
+        # tolist(): the arrays' floats as Python floats in one call (float() of each entry,
+        # the same values)
         self.tel.sample({
             "k": k, "t": k * DT,
             "y": {n: float(y_wire[n]) for n in SENSORS},
-            "u_cmd": {s: float(u_cmd[i]) for i, s in enumerate(SURFACES)},
-            "u_pos": {s: float(pos[i]) for i, s in enumerate(SURFACES)},
-            "u_rate": {s: float(rate[i]) for i, s in enumerate(SURFACES)},
-            "u_in": {s: float(u_in[i]) for i, s in enumerate(SURFACES)},
+            "u_cmd": dict(zip(SURFACES, u_cmd.tolist(), strict=True)),
+            "u_pos": dict(zip(SURFACES, self.dyn.surface_pos_deg.tolist(), strict=True)),
+            "u_rate": dict(zip(SURFACES, self.dyn.surface_rate_deg_s.tolist(), strict=True)),
+            "u_in": dict(zip(SURFACES, u_in.tolist(), strict=True)),
             "ctrl": dict(self.ctrl),
             "link": {"cmd_fresh": fresh, "cmd_latency_us": latency_us,
                      "wake_err_us": wake_err_us, "sensor_sent": sent,
@@ -332,15 +334,17 @@ class PlantServer:
     # ------------------------------------------------------------------ sensing and wire
 
     def _sense(self) -> dict[str, float]:
-        y = self.dyn.sense()
-        vals = {n: 0.0 for n in SENSORS}
-        for i, spec in enumerate(self.case.sensors):
-            vals[spec.name] = float(y[i])
+        vals = dict.fromkeys(SENSORS, 0.0)
+        vals.update(zip(self._sensor_names, self.dyn.sense().tolist(), strict=True))
         if self.case.n_outputs < len(SENSORS):
-            # This case has no rigid-body states: the fuselage sensors read noise about 0.
-            rng = self.dyn.rng
-            for name in SENSORS[self.case.n_outputs:]:
-                vals[name] = float(np.round(rng.standard_normal() * 0.01 / 0.005) * 0.005)
+            # This case has no rigid-body states: the fuselage sensors read noise about 0,
+            # quantised to 0.005: float(np.round(x) * 0.005) in Python floats (bit for bit,
+            # the sign of a zero kept), one draw per sensor as before
+            draws = self.dyn.rng.standard_normal(len(SENSORS) - self.case.n_outputs).tolist()
+            for name, d in zip(SENSORS[self.case.n_outputs:], draws, strict=True):
+                x = d * 0.01 / 0.005
+                r = round(x)
+                vals[name] = r * 0.005 if r else math.copysign(0.0, x)
         return vals
 
     def _sensor_faults(self, k: int, y: dict[str, float]) -> tuple[dict[str, float], int]:
@@ -422,6 +426,7 @@ class PlantServer:
         elif kind in CASE_SWITCH_KINDS:
             self.dyn.set_case(ev["_case"])
             self.case = ev["_case"]
+            self._sensor_names = [spec.name for spec in self.case.sensors]
             detail = f"plant case -> {self.case.name} (state kept)"
         if kind in INTERVAL_KINDS:
             dur = ev.get("duration_s")

@@ -7,6 +7,7 @@ byte changed or cut) it says None, and the endpoint's parser counts it as before
 from __future__ import annotations
 
 import struct
+import time
 from typing import Any
 
 import pytest
@@ -95,6 +96,62 @@ def test_decode_datagram_is_the_parsers_message(msg: Any, seq: int) -> None:
                                 w.srcSystem, w.srcComponent)
     assert (fast.total_packets_received, fast.total_bytes_received) == \
         (slow.total_packets_received, slow.total_bytes_received)
+
+
+@settings(max_examples=300, deadline=None)
+@given(plain_messages(), st.integers(0, 255), st.integers(1, 255), st.integers(0, 255))
+def test_pack_values_and_unpack_datagram_are_pymavlinks(msg: Any, seq: int, sysid: int,
+                                                         compid: int) -> None:
+    """The object-free pair the plant's loop uses (MavEndpoint.send_values, poll_values):
+    pack_values of a message's values in the dialect's order is msg.pack, and
+    unpack_datagram gives back the parser's message id and values (and counts as it does)."""
+    link = _link(sysid, compid)
+    link.seq = seq
+    values = [getattr(msg, f) for f in msg.fieldnames]
+    data = mc.pack_values(link, msg.get_msgId(), values)
+    assert data == msg.pack(link)
+    fast, slow = _link(), _link()
+    got = mc.unpack_datagram(fast, data)
+    (want,) = slow.parse_buffer(data)
+    assert got == (want.get_msgId(), [getattr(want, f) for f in want.fieldnames])
+    assert (fast.total_packets_received, fast.total_bytes_received) == \
+        (slow.total_packets_received, slow.total_bytes_received)
+
+
+def test_poll_values_is_poll_on_the_fast_path_and_off_it() -> None:
+    """poll_values gives what poll gives, as (id, values): plain messages decoded here,
+    a PARAM_VALUE (a string field) and a signed message through the parser, junk counted."""
+    rx = {"objects": MavEndpoint(("127.0.0.1", 0), None, 2, 200),
+          "values": MavEndpoint(("127.0.0.1", 0), None, 2, 200)}
+    tx = MavEndpoint(("127.0.0.1", 0), None, 1, 1)
+    signer = _link(1, 1)
+    sign_outgoing(signer, bytes(range(32)), 0)
+    try:
+        datagrams = [mav.MAVLink_ase_hil_command_message(9, 1.5, -2.0, 0.25, 0.0).pack(tx.mav),
+                     mav.MAVLink_param_value_message(b"MPE_LAMBDA", 1000.0, 9, 40, 3).pack(
+                         tx.mav),
+                     b"\x00\x01junk",
+                     mav.MAVLink_heartbeat_message(1, 2, 3, 4, 5, 3).pack(signer)]
+        for ep in rx.values():
+            for d in datagrams:
+                tx.sock.sendto(d, ("127.0.0.1", ep.port))
+        got = {}
+        for name, ep in rx.items():
+            poll = ep.poll if name == "objects" else ep.poll_values
+            out: list[Any] = []
+            deadline = time.monotonic() + 5.0
+            while len(out) < 3 and time.monotonic() < deadline:
+                out += poll(0.5)
+            got[name] = out
+        assert [(m.get_msgId(), [getattr(m, f) for f in m.fieldnames])
+                for m in got["objects"]] == got["values"]
+        assert [i for i, _ in got["values"]] == [mav.MAVLINK_MSG_ID_ASE_HIL_COMMAND,
+                                                 mav.MAVLINK_MSG_ID_PARAM_VALUE,
+                                                 mav.MAVLINK_MSG_ID_HEARTBEAT]
+        assert rx["objects"].bad_messages == rx["values"].bad_messages == 1
+    finally:
+        for ep in (*rx.values(), tx):
+            ep.close()
 
 
 @settings(max_examples=500, deadline=None)
