@@ -55,6 +55,10 @@ class PlantConfig(_Strict):
     telemetry_key_file: str | None = None
     """The run's telemetry key (ase_wire.telemetry.write_key_file, mode 0600): every message
     is tagged with it, and the recorder records only tagged ones. None: untagged."""
+    telemetry_batch: int | None = Field(None, ge=1, le=256)
+    """Samples per telemetry message (ase_wire/telemetry.py, Batches). None: 16 in
+    lockstep (a put per sample was a tenth of a lockstep sample's time), 1 in realtime (each
+    sample published as it is taken, for a live view)."""
     link: Annotated[CanLinkConfig | MavlinkLinkConfig, Field(discriminator="kind")]
     initial_modal_m: list[Finite] = []
     """Initial wing-tip LE displacement (m) of each structural mode."""
@@ -92,6 +96,10 @@ class PlantConfig(_Strict):
     """The ground-station link's MAVLink signing key file (ase_wire/signing.py): the plant's
     engage and disengage are signed with it. None: unsigned (a controller run with
     --mav-unsigned)."""
+    parent_pid: int | None = Field(None, ge=1)
+    """The runner's pid (hil run's): the plant ends when that process does (SIGTERM from
+    the kernel, plant_server/lifetime.py), as ase_rac does with --exit-with-parent. None:
+    it flies to its end whatever becomes of the process that started it."""
     rig_fd: int | None = None
     """The rig control channel (a Unix socket the runner passes), for controller events."""
     rig_timeout_s: Positive = 30.0

@@ -4,8 +4,19 @@ the publisher the plant uses (the rig's recorder is hil/recorder.py).
 Wire layout, one Zenoh key per stream of a run::
 
     ase_hil/<run_id>/sample   one JSON object per 80 Hz plant step
+    ase_hil/<run_id>/samples  several of them in one message (below)
     ase_hil/<run_id>/event    discrete events (switch-on, damage, faults, ...)
     ase_hil/<run_id>/end      one final object when the run ends normally
+
+Batches: a lockstep plant publishes its samples in batches (`TelemetryPublisher`'s
+``batch_samples``; the plant's default is 16 in lockstep and 1, unbatched, in realtime): a
+``samples`` message is the samples' own JSON objects, each behind its length (4 bytes, little
+endian; `encode_batch`, `split_batch`), so that the recorder records each one's very bytes
+on ``/sample`` as if it had come alone. One put carries 16 samples instead of one (a put and
+its tag were a tenth of a lockstep sample's time, issue 20). A batch goes out when it is full,
+and before any event or end message (so a stream's order is the plant's) and at close; a
+plant killed mid-batch loses the unsent samples of that batch, which the recorder counts as
+missing against the plant's last counter it saw.
 
 Network rules (hard): multicast and gossip scouting are off, and every endpoint
 is an explicit ``tcp/127.0.0.1:PORT``.  The recorder listens, the publisher
@@ -44,6 +55,11 @@ log = logging.getLogger(__name__)
 
 Kind = Literal["sample", "event", "end"]
 KINDS: tuple[Kind, ...] = ("sample", "event", "end")
+"""The recorded streams (one MCAP channel each)."""
+BATCH = "samples"
+"""The key of sample batches: recorded as their samples, on ``/sample``."""
+BATCH_MAX = 256
+"""Samples in one batch at most (a publisher's ``batch_samples``; a longer batch is refused)."""
 KEY_PREFIX = "ase_hil"
 
 _T_MAX = 1e9  # s; plant time in ns must fit MCAP's uint64 log_time
@@ -110,9 +126,10 @@ def check_run_id(run_id: str) -> str:
     return run_id
 
 
-def key_expr(run_id: str, kind: Kind) -> str:
-    """Key expression of one telemetry stream: ``ase_hil/<run_id>/<kind>``."""
-    if kind not in KINDS:
+def key_expr(run_id: str, kind: str) -> str:
+    """Key expression of one telemetry stream: ``ase_hil/<run_id>/<kind>`` (a kind of
+    KINDS, or BATCH)."""
+    if kind not in KINDS and kind != BATCH:
         raise ValueError(f"unknown telemetry kind {kind!r}")
     return f"{KEY_PREFIX}/{check_run_id(run_id)}/{kind}"
 
@@ -191,6 +208,31 @@ def counter_of(obj: dict[str, Any]) -> int:
     return v
 
 
+def encode_batch(parts: list[bytes]) -> bytes:
+    """A ``samples`` message: each sample's JSON bytes behind its length (4 bytes, LE)."""
+    return b"".join(len(p).to_bytes(4, "little") + p for p in parts)
+
+
+def split_batch(data: bytes) -> list[bytes]:
+    """The samples' JSON bytes of a ``samples`` message; ValueError if it is not one (a
+    length past the end, an empty part, more than BATCH_MAX parts, nothing)."""
+    parts: list[bytes] = []
+    i, n = 0, len(data)
+    while i < n:
+        if n - i < 4:
+            raise ValueError(f"sample batch: {n - i} stray bytes at offset {i}")
+        size = int.from_bytes(data[i:i + 4], "little")
+        if size == 0 or i + 4 + size > n:
+            raise ValueError(f"sample batch: a part of {size} bytes at offset {i} of {n}")
+        parts.append(data[i + 4:i + 4 + size])
+        if len(parts) > BATCH_MAX:
+            raise ValueError(f"sample batch: more than {BATCH_MAX} samples")
+        i += 4 + size
+    if not parts:
+        raise ValueError("sample batch: empty")
+    return parts
+
+
 # --------------------------------------------------------------------------- publisher
 
 
@@ -213,7 +255,8 @@ class TelemetryPublisher:
     reach this session, so the first samples are not published into the void; it raises
     :class:`TelemetryError` if none arrives (``match_timeout_s=0`` skips the wait).
     ``put`` blocks rather than drops when the link is congested. With ``key`` every
-    message is tagged (module docs, Authentication).
+    message is tagged (module docs, Authentication). With ``batch_samples`` > 1 samples go
+    out in batches of that many (module docs, Batches).
     """
 
     def __init__(
@@ -224,16 +267,22 @@ class TelemetryPublisher:
         match_timeout_s: float = 5.0,
         mode: Literal["peer", "client"] = "peer",
         key: bytes | None = None,
+        batch_samples: int = 1,
     ) -> None:
         self.run_id = check_run_id(run_id)
         self.endpoint = check_endpoint(connect_endpoint)
+        if not 1 <= batch_samples <= BATCH_MAX:
+            raise ValueError(f"batch_samples must be in [1, {BATCH_MAX}], got {batch_samples}")
         self.samples_sent = 0
-        self._keys = {kind: key_expr(run_id, kind) for kind in KINDS}
+        self._batch = batch_samples
+        self._pending: list[bytes] = []
+        streams = (*KINDS, BATCH)
+        self._keys = {kind: key_expr(run_id, kind) for kind in streams}
         # message_tag's HMAC with the key and the key expression already absorbed, per
         # stream: a message's tag is then a copy and its payload (the same digest)
         self._tag_base = None if key is None else {
             kind: hmac.new(key, self._keys[kind].encode() + b"\0", hashlib.sha256)
-            for kind in KINDS}
+            for kind in streams}
         self._closed = False
         try:
             self._session = zenoh.open(zenoh_config(None, [self.endpoint], mode=mode))
@@ -243,12 +292,13 @@ class TelemetryPublisher:
             ) from exc
         self._pubs = {
             kind: self._session.declare_publisher(
-                key_expr(run_id, kind),
-                encoding=zenoh.Encoding.APPLICATION_JSON,
+                self._keys[kind],
+                encoding=zenoh.Encoding.APPLICATION_OCTET_STREAM if kind == BATCH
+                else zenoh.Encoding.APPLICATION_JSON,
                 reliability=zenoh.Reliability.RELIABLE,
                 congestion_control=zenoh.CongestionControl.BLOCK,
             )
-            for kind in KINDS
+            for kind in streams if kind != BATCH or batch_samples > 1
         }
         if match_timeout_s > 0 and not self.wait_matched(match_timeout_s):
             self.close()
@@ -267,10 +317,9 @@ class TelemetryPublisher:
                 return False
             time.sleep(0.005)
 
-    def _put(self, kind: Kind, payload: Mapping[str, Any]) -> None:
+    def _put(self, kind: str, data: bytes) -> None:
         if self._closed:
             raise TelemetryError(f"telemetry publisher of run {self.run_id!r} is closed")
-        data = encode_payload(payload)
         if self._tag_base is None:
             self._pubs[kind].put(data)
         else:
@@ -279,24 +328,48 @@ class TelemetryPublisher:
             self._pubs[kind].put(data, attachment=mac.digest())
 
     def sample(self, payload: Mapping[str, Any]) -> None:
-        """Publish one plant-step sample (see the module docs for its fields)."""
-        self._put("sample", payload)
+        """Publish one plant-step sample (see the module docs for its fields), or add it
+        to the batch (published when full)."""
+        data = encode_payload(payload)
+        if self._batch == 1:
+            self._put("sample", data)
+        else:
+            if self._closed:
+                raise TelemetryError(f"telemetry publisher of run {self.run_id!r} is closed")
+            self._pending.append(data)
+            if len(self._pending) >= self._batch:
+                self.flush()
         self.samples_sent += 1
 
+    def flush(self) -> None:
+        """Publish the batch of samples held (if any)."""
+        if self._pending:
+            data = encode_batch(self._pending)
+            self._pending = []
+            self._put(BATCH, data)
+
     def event(self, payload: Mapping[str, Any]) -> None:
-        """Publish one event ``{"k", "t", "kind", "detail"}``."""
-        self._put("event", payload)
+        """Publish one event ``{"k", "t", "kind", "detail"}`` (after the samples held)."""
+        self.flush()
+        self._put("event", encode_payload(payload))
 
     def end(self, payload: Mapping[str, Any]) -> None:
         """Publish the end message; ``samples`` defaults to the number of samples sent."""
+        self.flush()
         body = dict(payload)
         body.setdefault("samples", self.samples_sent)
-        self._put("end", body)
+        self._put("end", encode_payload(body))
 
     def close(self) -> None:
-        """Flush and close the session (idempotent)."""
+        """Publish the samples held, then close the session (idempotent)."""
         if self._closed:
             return
+        held = len(self._pending)
+        try:
+            self.flush()
+        except Exception as exc:      # closing must finish (the session); the loss is logged
+            log.error("telemetry publisher of run %s: %d samples not published at close: %s",
+                      self.run_id, held, exc)
         self._closed = True
         try:
             for p in self._pubs.values():

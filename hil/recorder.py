@@ -2,7 +2,10 @@
 
 The streams, payloads and schemas are the wire's (ase_wire/telemetry.py); this module
 subscribes to a run's streams on a loopback Zenoh endpoint it listens on, validates and
-counts what arrives and writes it to ``recording.mcap``.
+counts what arrives and writes it to ``recording.mcap``. A batch of samples (the ``samples``
+key: a lockstep plant's) is authenticated whole and recorded sample by sample on ``/sample``,
+each with its own bytes, as if it had come alone; a batch whose framing does not hold is
+counted invalid and kept on ``/invalid``.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ from mcap.stream_reader import StreamReader
 from mcap.writer import Writer
 
 from ase_wire.telemetry import (
+    BATCH,
     KEY_PREFIX,
     KINDS,
     SCHEMAS,
@@ -36,6 +40,7 @@ from ase_wire.telemetry import (
     message_tag,
     plant_time_of,
     run_selector,
+    split_batch,
     zenoh_config,
 )
 
@@ -222,6 +227,22 @@ class TelemetryRecorder:
             self._keep_invalid(recv_ns, key, data, "unauthenticated: " + (
                 "no tag" if tag is None else "the tag does not verify"))
             return
+        if kind == BATCH:
+            # the batch's tag covers its samples: each is then recorded as if it came alone
+            try:
+                parts = split_batch(data)
+            except ValueError as exc:
+                with self._lock:
+                    self._invalid += 1
+                self._keep_invalid(recv_ns, key, data, str(exc))
+                return
+            for part in parts:
+                self._record(recv_ns, prefix + "sample", "sample", part)
+            return
+        self._record(recv_ns, key, kind, data)
+
+    def _record(self, recv_ns: int, key: str, kind: str, data: bytes) -> None:
+        """Validate, count and write one authenticated message of stream `kind`."""
         try:
             if kind not in KINDS:
                 raise ValueError(f"unknown telemetry key {key!r}")

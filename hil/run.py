@@ -272,6 +272,7 @@ def fly(scn: Scenario, opts: RunOptions, out: Path, open_loop: bool) -> dict[str
             # not in the emulated VM: a guest's polling idle CPU is a host CPU spinning in TCG
             cpu_latency_zero=not os.environ.get(ENV_IN_VM),
             rig_fd=rig_child.fileno(), rig_timeout_s=30.0 * slow,
+            parent_pid=os.getpid(),       # the plant ends if this runner is killed
             open_loop=open_loop, events=scn.plant_events())
         cfg_path = out / "plant_config.json"
         cfg.write(cfg_path)

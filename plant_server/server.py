@@ -32,7 +32,8 @@ receive error counts) and heartbeats, and sends the timeline's pilot engage/dise
 exact samples. Controller kill/restart are asked of the runner (which owns the process)
 over the rig control channel (a Unix socket passed as `rig_fd`).
 
-Exit codes: 0 normal end, 2 bad configuration, 3 controller lost, 1 internal error.
+Exit codes: 0 normal end, 2 bad configuration, 3 controller lost, 1 internal error, 143
+stopped by SIGTERM (its runner ended: plant_server/lifetime.py; the server closes first).
 """
 
 from __future__ import annotations
@@ -68,9 +69,13 @@ from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
 from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
 from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryError, TelemetryPublisher
-from plant_server import affinity, plant_kernel, realtime
+from plant_server import affinity, lifetime, plant_kernel, realtime
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
+
+TELEMETRY_BATCH_LOCKSTEP = 16
+"""Samples per telemetry message in lockstep unless the configuration says (PlantConfig.
+telemetry_batch): 0.2 s of plant time, a few milliseconds of wall time at the loop's pace."""
 
 
 @dataclass
@@ -196,7 +201,9 @@ class PlantServer:
         self.active: list[Active] = []
         self.tel = TelemetryPublisher(
             cfg.run_id, cfg.zenoh_connect,
-            key=None if cfg.telemetry_key_file is None else load_key(cfg.telemetry_key_file))
+            key=None if cfg.telemetry_key_file is None else load_key(cfg.telemetry_key_file),
+            batch_samples=cfg.telemetry_batch or (
+                TELEMETRY_BATCH_LOCKSTEP if cfg.mode == "lockstep" else 1))
         self.link = _make_link(cfg)
         self.gcs: GroundStation | None = None
         if cfg.gcs is not None:
@@ -684,10 +691,25 @@ def main(argv: list[str] | None = None) -> int:
         print("usage: python -m plant_server.server CONFIG.json", file=sys.stderr)
         return 2
     try:
-        server = PlantServer(PlantConfig.read(Path(args[0])))
+        cfg = PlantConfig.read(Path(args[0]))
     except PlantConfigError as exc:
         print(f"plant_server: bad configuration {exc}", file=sys.stderr)
         return 2
+    except (OSError, ValueError, KeyError) as exc:
+        print(f"plant_server: bad configuration {args[0]}: {exc}", file=sys.stderr)
+        return 2
+    lifetime.stop_on_sigterm()
+    if cfg.parent_pid is not None:
+        try:
+            refused = lifetime.exit_with_parent(cfg.parent_pid)
+        except lifetime.ParentGoneError as exc:
+            print(f"plant_server: {exc}; not flying", file=sys.stderr, flush=True)
+            return lifetime.EXIT_SIGTERM
+        if refused is not None:
+            print(f"plant_server: warning: {refused}; the plant will not end with its runner",
+                  file=sys.stderr, flush=True)
+    try:
+        server = PlantServer(cfg)
     except (OSError, ValueError, KeyError) as exc:
         print(f"plant_server: bad configuration {args[0]}: {exc}", file=sys.stderr)
         return 2

@@ -15,17 +15,23 @@ from typing import Any
 import numpy as np
 import pytest
 import zenoh
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from mcap.reader import make_reader
 
 from ase_wire.telemetry import (
+    BATCH,
+    BATCH_MAX,
     TelemetryError,
     TelemetryPublisher,
     decode_payload,
+    encode_batch,
     encode_payload,
     free_tcp_port,
     key_expr,
     message_tag,
     run_selector,
+    split_batch,
     tcp_endpoint,
     zenoh_config,
 )
@@ -372,3 +378,88 @@ def test_encode_payload_writes_the_values_numpy_and_python_hold() -> None:
     assert got["f"][0] == 0.10000000149011612
     plain = {"k": 3, "t": 0.0375, "y": {"tip": -0.123456789012345}, "ok": False}
     assert decode_payload(encode_payload(plain)) == plain
+
+
+def test_batched_samples_are_recorded_as_if_each_came_alone(tmp_path: Path,
+                                                            endpoint: str) -> None:
+    """A lockstep plant publishes its samples 16 to a message (ase_wire/telemetry.py,
+    Batches): the recording holds each sample's own bytes on /sample, as unbatched, and an
+    event comes after every sample published before it (the batch is sent first)."""
+    key = secrets.token_bytes(32)
+    path = tmp_path / "batched.mcap"
+    with TelemetryRecorder("batched", endpoint, path, key=key) as rec:
+        with TelemetryPublisher("batched", endpoint, key=key, batch_samples=7) as pub:
+            for k in range(100):
+                if k == 40:
+                    pub.event({"k": k, "t": k / 80, "kind": "switch_on", "detail": "at 40"})
+                pub.sample(make_sample(k))
+            pub.end({"k": 99, "t": 99 / 80, "reason": "duration"})   # 99 = 14 x 7 + 1 held
+            end = rec.wait_end(5.0)
+        stats = rec.close()
+    assert end is not None and end["samples"] == 100
+    assert stats.samples == 100 and stats.missing == 0 and stats.invalid == 0
+    assert stats.unauthenticated == 0 and stats.duplicates == 0 and stats.events == 1
+    with path.open("rb") as f:
+        arrived = [(ch.topic, m.data) for _, ch, m in
+                   make_reader(f).iter_messages(log_time_order=False)]
+    recorded = [d for topic, d in arrived if topic == "/sample"]
+    assert recorded == [encode_payload(make_sample(k)) for k in range(100)]
+    topics = [topic for topic, _ in arrived]
+    assert topics.index("/event") == 40 and topics[-1] == "/end"
+
+
+def test_a_batch_is_refused_whole_when_its_tag_or_its_framing_is_wrong(tmp_path: Path,
+                                                                       endpoint: str) -> None:
+    """One tag covers a batch: a forged one is refused with all its samples (one count); a
+    batch whose framing does not hold is invalid, kept on /invalid, and the rest recorded."""
+    key = secrets.token_bytes(32)
+    path = tmp_path / "bad_batch.mcap"
+    with TelemetryRecorder("bb", endpoint, path, key=key) as rec:
+        with TelemetryPublisher("bb", endpoint, key=secrets.token_bytes(32),
+                                batch_samples=4) as guesser:
+            for k in range(4):
+                guesser.sample(make_sample(50 + k))
+        broken = encode_batch([encode_payload(make_sample(60))])[:-3]      # cut short
+        session = zenoh.open(zenoh_config(None, [endpoint]))
+        try:
+            raw = session.declare_publisher(key_expr("bb", BATCH),
+                                            reliability=zenoh.Reliability.RELIABLE)
+            deadline = time.monotonic() + 5
+            while not raw.matching_status.matching and time.monotonic() < deadline:
+                time.sleep(0.005)
+            raw.put(broken, attachment=message_tag(key, key_expr("bb", BATCH), broken))
+        finally:
+            session.close()
+        with TelemetryPublisher("bb", endpoint, key=key, batch_samples=4) as plant:
+            for k in range(10):
+                plant.sample(make_sample(k))
+            plant.end({"k": 9, "t": 9 / 80, "reason": "duration"})
+            assert rec.wait_end(5.0) is not None
+        stats = rec.close()
+    assert stats.unauthenticated == 1 and stats.invalid == 1
+    assert stats.samples == 10 and stats.missing == 0
+    samples, _, _ = read_mcap(path)
+    assert [s["k"] for s in samples] == list(range(10))
+    with path.open("rb") as f:
+        kept = [json.loads(m.data) for _, ch, m in make_reader(f).iter_messages()
+                if ch.topic == "/invalid"]
+    assert sorted(x["error"].split(":")[0] for x in kept) == ["sample batch",
+                                                             "unauthenticated"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.one_of(st.binary(max_size=200),
+                 st.lists(st.binary(min_size=1, max_size=40), min_size=1, max_size=20).map(
+                     encode_batch)))
+def test_split_batch_takes_only_what_encode_batch_makes(data: bytes) -> None:
+    try:
+        parts = split_batch(data)
+    except ValueError:
+        return
+    assert encode_batch(parts) == data and 1 <= len(parts) <= BATCH_MAX and all(parts)
+
+
+def test_a_publisher_refuses_a_batch_size_out_of_range(endpoint: str) -> None:
+    for bad in (0, BATCH_MAX + 1):
+        with pytest.raises(ValueError, match="batch_samples"):
+            TelemetryPublisher("x", endpoint, match_timeout_s=0, batch_samples=bad)
