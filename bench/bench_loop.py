@@ -25,6 +25,11 @@ process, the first waiting in select), nothing else in it (`udp_echo_floor`). Wh
 latency adds to it is the rig's; what the floor itself shows is the host's (a shared VM's
 wake-ups are 0.2 ms and their p99 0.3-9 ms run to run).
 
+Beside each lockstep pair, the ceiling the Python link sets (`python_link_floor`): the plant's
+own link code (MavPlantLink, GroundStation) exchanging with a real ase_rac on one CPU, as the
+loop does, with no dynamics, telemetry or timeline: what the lockstep loop can reach while
+the link is Python's, however fast the rest of the plant gets.
+
 Budgets (DESIGN section 6 and issue 20): lockstep at least 100x real time; realtime p99
 latency at most 1 ms. Writes bench/results/loop.md and .json (bench/write_results.py).
 """
@@ -127,6 +132,99 @@ def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, flo
             "max": rtt[-1], "n": float(len(rtt))}
 
 
+def python_link_floor(duration_s: float) -> dict[str, float]:
+    """`_python_link_floor` in a child process holding the CPU latency at 0, as the plant
+    does (plant_server/realtime.py: the hold lasts as long as its process)."""
+    from plant_server.realtime import hold_cpu_latency
+
+    rfd, wfd = os.pipe()
+    child = os.fork()
+    if child == 0:
+        try:
+            os.close(rfd)
+            hold_cpu_latency()
+            out: dict[str, Any] = {}
+            try:
+                out = _python_link_floor(duration_s)
+            except Exception as exc:        # reported by the parent
+                out = {"error": f"{type(exc).__name__}: {exc}"}
+            with os.fdopen(wfd, "w") as fh:
+                json.dump(out, fh)
+        finally:
+            os._exit(0)
+    os.close(wfd)
+    with os.fdopen(rfd) as fh:
+        text = fh.read()
+    os.waitpid(child, 0)
+    got = json.loads(text) if text else {"error": "the child wrote nothing"}
+    if "error" in got:
+        raise RuntimeError(f"python_link_floor: {got['error']}")
+    return got
+
+
+def _python_link_floor(duration_s: float) -> dict[str, float]:
+    """The lockstep exchange with nothing else in it: the plant's own link code in Python
+    (MavPlantLink, GroundStation: a sensor frame sent, the command echoing it and the
+    controller's status on both links waited for, as the plant's loop does), against the real
+    C controller (ase_rac, lockstep over MAVLink, engaged), both on one CPU as `hil run
+    --pin-loop` places them; no plant dynamics, no telemetry, no timeline. Its real-time
+    factor bounds the lockstep loop's from above for as long as the link is done in Python:
+    what the loop flies below it is the plant's own work."""
+    import subprocess
+    import time
+
+    from ase_wire.ground_station import GroundStation
+    from ase_wire.mavlink_codec import free_udp_port
+    from ase_wire.plant_link import MavPlantLink
+    from ase_wire.signing import LINK_ID_PLANT, load_key, new_key_file
+    from hil.controller_process import engage_controller
+    from hil.cpu_pinning import split
+    from hil.run import CONTROLLER_BIN
+
+    saved = os.sched_getaffinity(0)
+    parts = split(saved)
+    with tempfile.TemporaryDirectory() as td:
+        key_path = new_key_file(Path(td) / "mav_key.hex")
+        key = load_key(key_path)
+        ctrl_port, plant_port, gcs_port = free_udp_port(), free_udp_port(), free_udp_port()
+        if parts is not None:
+            os.sched_setaffinity(0, parts[0])          # the loop's CPU: ase_rac inherits it
+        ctrl = subprocess.Popen(
+            [str(CONTROLLER_BIN), "--case", "lco_case2", "--link", "mavlink", "--mode",
+             "lockstep", "--mav-bind", f"127.0.0.1:{ctrl_port}", "--gcs-peer",
+             f"127.0.0.1:{gcs_port}", "--plant-peer", f"127.0.0.1:{plant_port}",
+             "--idle-timeout-s", "0", "--mav-key", str(key_path)],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        link = gcs = None
+        try:
+            engage_controller(gcs_port, ctrl_port, True, 10.0, key=key)
+            link = MavPlantLink(("127.0.0.1", plant_port), ("127.0.0.1", ctrl_port))
+            gcs = GroundStation(gcs_port, ctrl_port, key=key, link_id=LINK_ID_PLANT)
+            y = {"tip_accel_le": 0.0, "tip_accel_te": 0.0, "fus_roll": 0.0, "fus_yaw": 0.0}
+            n = max(1, round(duration_s * 80.0))
+            t0 = time.perf_counter()
+            for k in range(n):
+                y["tip_accel_le"] = 0.5 if k % 2 else -0.5     # a signal, not a constant
+                link.send_sensors(k, y)
+                got = False
+                while not got:
+                    cmds, _ = link.poll(2.0)
+                    if not cmds and not got:
+                        raise RuntimeError(f"python_link_floor: no command for sample {k}")
+                    got = any(c.echo == k for c in cmds)
+                link.poll(0.0)
+                gcs.wait_status(k, 0.05)
+            wall = time.perf_counter() - t0
+        finally:
+            ctrl.terminate()
+            ctrl.wait(10.0)
+            for ep in (link, gcs):
+                if ep is not None:
+                    ep.close()
+            os.sched_setaffinity(0, saved)
+    return {"real_time_factor": n / 80.0 / wall, "us_per_sample": wall / n * 1e6}
+
+
 def _scenario(tmp: Path, duration_s: float) -> Path:
     text = SCENARIO.read_text().replace("duration_s = 8.0", f"duration_s = {duration_s:g}")
     p = tmp / "lco_case2_bench.toml"
@@ -210,10 +308,13 @@ def main() -> int:
             # on the other) and not, interleaved so that both see the same machine; the
             # budget (a run alone on an idle machine) is judged on the pinned loop
             flown: dict[bool, list[dict[str, Any]]] = {True: [], False: []}
+            link_floor: list[dict[str, float]] = []
             for i in range(ns.repeats):
                 for pin in (True, False):
                     flown[pin].append(_run(scn, tmp / f"{link}-{pin}-{i}", link, "lockstep",
                                            pin=pin))
+                if link == "mavlink":           # beside each pair, on the same machine
+                    link_floor.append(python_link_floor(ns.duration))
             for pin in (True, False):
                 runs = flown[pin]
                 rtf = _stats([r["real_time_factor"] for r in runs])
@@ -230,6 +331,11 @@ def main() -> int:
                 if pin and rtf[1] < LOCKSTEP_RTF_MIN:
                     misses.append(f"lockstep over {link} (--pin-loop): {rtf[1]:.1f}x real "
                                   f"time (median), budget >= {LOCKSTEP_RTF_MIN:g}x")
+            if link_floor:
+                data["python_link_floor"] = link_floor
+                lf = _stats([f["real_time_factor"] for f in link_floor])
+                rows.append(f"| floor: the plant's link alone, in Python, against ase_rac "
+                            f"(one CPU) | {lf[0]:.1f} / {lf[1]:.1f} / {lf[2]:.1f} | | | | | |")
             loops = {r.get("plant_loop") for r in flown[True] + flown[False]}
             data[f"plant_loop_{link}"] = sorted(str(x) for x in loops)
         vm_note = ""

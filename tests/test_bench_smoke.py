@@ -158,6 +158,11 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     assert "| lockstep, mavlink, --pin-loop |" in md and "| lockstep, mavlink, not pinned |" in md
     (pinned,) = doc["lockstep_mavlink_pinned"]
     assert pinned["real_time_factor"] > 1.0 and len(pinned["plant_cpus"]) == 1
+    # the plant's link alone (the same exchange with ase_rac, nothing else) is the loop's
+    # ceiling: it does a strict part of the loop's work, so it runs faster (2-3x here)
+    (link_floor,) = doc["python_link_floor"]
+    assert link_floor["real_time_factor"] > pinned["real_time_factor"]
+    assert "| floor: the plant's link alone, in Python, against ase_rac (one CPU) |" in md
     assert doc["plant_loop_mavlink"] == ["c"]
 
 

@@ -89,7 +89,9 @@ def test_spoofed_commands_and_parameter_writes_are_refused(tmp_path: Path) -> No
     its own (a forged signature), and the four surface-limit PARAM_SETs of the finding,
     unsigned and forged. None of it acts; each is counted; the run passes as without it."""
     out = tmp_path / "run"
-    proc, port = _start(out)
+    # realtime: the flight lasts its 8 s of wall time, so both bursts meet a flying
+    # controller (a lockstep flight ended before the second, once the loop got fast)
+    proc, port = _start(out, "--mode", "realtime")
     forged_key = secrets.token_bytes(32)
     sent = {"unsigned": 0, "bad_signature": 0}
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
@@ -108,7 +110,9 @@ def test_spoofed_commands_and_parameter_writes_are_refused(tmp_path: Path) -> No
                 sent["unsigned"] += 1
                 s.sendto(_param_set(_link(66, forged_key, 3), name, 0.001), ("127.0.0.1", port))
                 sent["bad_signature"] += 1
-            assert proc.poll() is None, "the run ended before the attack was over"
+            # the controller still flies (its stop line is not written): it got the burst
+            assert "ase_rac: stop" not in (out / "controller.log").read_text(), \
+                "the flight ended before the attack was over"
     summary = _finish(proc, out)
     assert summary["passed"], summary.get("error")
     link = summary["controller_link"]

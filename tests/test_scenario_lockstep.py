@@ -82,7 +82,8 @@ def test_same_seed_same_timeseries(closed_run: Path, tmp_path: Path) -> None:
 def test_killing_the_controller_neutralises_surfaces_and_exits_2(tmp_path: Path) -> None:
     """Kill ase_rac mid-run: neutral command within one sample, exit 2 naming it."""
     long_run = tmp_path / "long.toml"     # long enough in plant time to kill it mid-run
-    long_run.write_text(SCENARIO.read_text().replace("duration_s = 8.0", "duration_s = 200.0"))
+    # the longest a scenario may be (2.5 s of wall time is about 100 s of plant time at 40x)
+    long_run.write_text(SCENARIO.read_text().replace("duration_s = 8.0", "duration_s = 600.0"))
     run_dir = tmp_path / "o"              # its own folder: --out refuses one holding files
     proc = subprocess.Popen([str(ROOT / ".venv" / "bin" / "hil"), "run", str(long_run),
                              "--link", "mavlink", "--out", str(run_dir), "--no-reference"],
