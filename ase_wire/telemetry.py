@@ -14,9 +14,11 @@ Batches: a lockstep plant publishes its samples in batches (`TelemetryPublisher`
 endian; `encode_batch`, `split_batch`), so that the recorder records each one's very bytes
 on ``/sample`` as if it had come alone. One put carries 16 samples instead of one (a put and
 its tag were a tenth of a lockstep sample's time, issue 20). A batch goes out when it is full,
-and before any event or end message (so a stream's order is the plant's) and at close; a
-plant killed mid-batch loses the unsent samples of that batch, which the recorder counts as
-missing against the plant's last counter it saw.
+and before any event or end message (so a stream's order is the plant's) and at close (the
+plant closes on SIGTERM too: plant_server/lifetime.py). A plant killed outright (SIGKILL, a
+crash of the interpreter) loses the samples of its unsent batch, at most 15: its recording
+ends that much earlier, as it would have ended at the kill (there is no end message to count
+them missing against).
 
 Network rules (hard): multicast and gossip scouting are off, and every endpoint
 is an explicit ``tcp/127.0.0.1:PORT``.  The recorder listens, the publisher
@@ -105,6 +107,11 @@ def zenoh_config(
     cfg.insert_json5("scouting/gossip/enabled", "false")
     cfg.insert_json5("listen/endpoints", json.dumps(listen_eps))
     cfg.insert_json5("connect/endpoints", json.dumps(connect_eps))
+    # no shared memory: the telemetry is TCP on loopback and never allocates in SHM, and
+    # with it on a session starts its SHM watchdog threads and another runtime worker when
+    # the first large message (a sample batch) goes out, after the plant has placed its
+    # threads (hil run --pin-loop: they then ran on the loop's CPU; test_cpu_pinning)
+    cfg.insert_json5("transport/shared_memory/enabled", "false")
     return cfg
 
 

@@ -70,6 +70,8 @@ def test_config_is_loopback_only_without_scouting() -> None:
     assert json.loads(cfg.get_json("mode")) == "client"
     assert json.loads(cfg.get_json("scouting/multicast/enabled")) is False
     assert json.loads(cfg.get_json("scouting/gossip/enabled")) is False
+    # no SHM: its watchdog threads would start mid-run, after --pin-loop placed the threads
+    assert json.loads(cfg.get_json("transport/shared_memory/enabled")) is False
     assert json.loads(cfg.get_json("listen/endpoints")) == ["tcp/127.0.0.1:7000"]
     assert json.loads(cfg.get_json("connect/endpoints")) == ["tcp/127.0.0.1:7001"]
     # not told to listen -> listens nowhere (Zenoh's default would be all interfaces)
