@@ -15,22 +15,23 @@ import time
 from typing import Any
 
 from ase_wire.generated import ase_hil_mavlink as mav
-from ase_wire.mavlink_codec import COMPID_GCS, SYSID_CONTROLLER, SYSID_GCS, MavEndpoint
+from ase_wire.mavlink_codec import (
+    COMPID_GCS,
+    SYSID_CONTROLLER,
+    SYSID_GCS,
+    MavEndpoint,
+    field_index,
+)
 from ase_wire.names import PICK_FIELDS, STATUS_COUNTERS
-
-
-def _index(cls: Any, *names: str) -> list[int]:
-    """Where the named fields are in a message's values (MavEndpoint.poll_values)."""
-    return [cls.fieldnames.index(n) for n in names]
-
 
 _STATUS_ID = mav.MAVLINK_MSG_ID_ASE_CTRL_STATUS
 _STATUS = mav.MAVLink_ase_ctrl_status_message
-_ST_SAMPLE, _ST_STEP_MAX, _ST_ID_ERROR = _index(_STATUS, "sample", "step_time_max_us", "id_error")
-_ST_COUNTERS = list(zip(STATUS_COUNTERS, _index(_STATUS, *STATUS_COUNTERS), strict=True))
-_ST_PICK = list(zip(PICK_FIELDS, _index(_STATUS, *PICK_FIELDS), strict=True))
-_ACK_COMMAND, _ACK_RESULT = _index(mav.MAVLink_command_ack_message, "command", "result")
-_PV_ID, _PV_VALUE = _index(mav.MAVLink_param_value_message, "param_id", "param_value")
+_ST_SAMPLE, _ST_STEP_MAX, _ST_ID_ERROR = field_index(_STATUS, "sample", "step_time_max_us",
+                                                     "id_error")
+_ST_COUNTERS = list(zip(STATUS_COUNTERS, field_index(_STATUS, *STATUS_COUNTERS), strict=True))
+_ST_PICK = list(zip(PICK_FIELDS, field_index(_STATUS, *PICK_FIELDS), strict=True))
+_ACK_COMMAND, _ACK_RESULT = field_index(mav.MAVLink_command_ack_message, "command", "result")
+_PV_ID, _PV_VALUE = field_index(mav.MAVLink_param_value_message, "param_id", "param_value")
 
 
 class GroundStation:

@@ -50,6 +50,12 @@ _V2_HEADER = struct.Struct("<BBBBBBBHB")
 _V2_OVERHEAD = 12   # 10 header bytes, 2 CRC bytes; unsigned
 
 
+def field_index(cls: Any, *names: str) -> list[int]:
+    """Where the named fields of message class `cls` are in its values (the dialect's order:
+    unpack_datagram, MavEndpoint.poll_values)."""
+    return [cls.fieldnames.index(n) for n in names]
+
+
 def unpack_datagram(link: Any, data: bytes) -> tuple[int, list[Any]] | None:
     """(message id, field values in the dialect's order) of a datagram that is one unsigned
     MAVLink 2 message of a known, plain id (no array or string field) with a good CRC, with

@@ -20,7 +20,7 @@ import numpy as np
 
 from ase_wire import can_codec
 from ase_wire.generated import ase_hil_mavlink as mav
-from ase_wire.mavlink_codec import COMPID_PLANT, SYSID_PLANT, MavEndpoint
+from ase_wire.mavlink_codec import COMPID_PLANT, SYSID_PLANT, MavEndpoint, field_index
 from ase_wire.names import DT, PICK_FIELDS, SENSORS, SENSORS_VALID_ALL
 
 CAN_ERR_INJECTED = 0x088
@@ -172,15 +172,13 @@ _SENSOR_ID = mav.MAVLINK_MSG_ID_ASE_HIL_SENSOR
 _COMMAND_ID = mav.MAVLINK_MSG_ID_ASE_HIL_COMMAND
 _STATUS_ID = mav.MAVLINK_MSG_ID_ASE_CTRL_STATUS
 # where the loop's fields are in a message's values (the dialect's order: MavEndpoint.poll_values)
-_CMD_FIELDS = mav.MAVLink_ase_hil_command_message.fieldnames
-_CMD_ECHO = _CMD_FIELDS.index("sample_echo")
-_CMD_U = [_CMD_FIELDS.index(n) for n in ("ail", "tef", "ilef", "olef")]
-_ST_FIELDS = mav.MAVLink_ase_ctrl_status_message.fieldnames
-_STATUS_INT = [_ST_FIELDS.index(n) for n in ("mode", "id_state", "case_id", "deadline_misses")]
-_ST_STEP = _ST_FIELDS.index("step_time_us")
-_ST_ID_ERROR = _ST_FIELDS.index("id_error")
-_STATUS_PICK = [(n, _ST_FIELDS.index(n)) for n in PICK_FIELDS]
-
+_CMD = mav.MAVLink_ase_hil_command_message
+(_CMD_ECHO,) = field_index(_CMD, "sample_echo")
+_CMD_U = field_index(_CMD, "ail", "tef", "ilef", "olef")
+_ST = mav.MAVLink_ase_ctrl_status_message
+_STATUS_INT = field_index(_ST, "mode", "id_state", "case_id", "deadline_misses")
+_ST_STEP, _ST_ID_ERROR = field_index(_ST, "step_time_us", "id_error")
+_STATUS_PICK = list(zip(PICK_FIELDS, field_index(_ST, *PICK_FIELDS), strict=True))
 
 class MavPlantLink(PlantLink):
     echo_modulus = 1 << 32

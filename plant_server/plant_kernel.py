@@ -131,7 +131,6 @@ class Kernel:
                           ctypes.addressof(self._stuck_pos), 0, self._scratch.ctypes.data)
         self._kp = ctypes.addressof(self._k)
         self._step = self._lib.plant_kernel_step
-        self._nz = nz
         # advance()'s own state and input buffers, their addresses taken once (an ndarray's
         # .ctypes.data costs more than the C loop's 16 sub-steps of a 15-state plant)
         self._z = np.zeros(nz)
