@@ -120,16 +120,23 @@ $(PLANT_KERNEL): plant_server/kernel/plant_step.c
 	$(call step,C build: the plant's sub-step loop ($@))
 	@mkdir -p $(@D)
 	@gcc $(PLANT_KERNEL_CFLAGS) -o $@ $< -lm
-plant-kernel: $(PLANT_KERNEL)
+# A sample's MAVLink exchange in C (plant_server/plant_exchange.py), with mavgen's C codec
+# of the dialect (its headers are generated code: -isystem, our warnings are for our code)
+PLANT_EXCHANGE := build/plant_kernel/libase_plant_exchange.so
+$(PLANT_EXCHANGE): plant_server/kernel/plant_exchange.c $(wildcard firmware_c/generated/mavlink/ase_hil/*.h)
+	$(call step,C build: the plant's MAVLink exchange ($@))
+	@mkdir -p $(@D)
+	@gcc $(PLANT_KERNEL_CFLAGS) -isystem firmware_c/generated/mavlink -o $@ $<
+plant-kernel: $(PLANT_KERNEL) $(PLANT_EXCHANGE)
 
 # Every C target (the test lanes'), or only the controller the demo flies (ase_rac).
 CMAKE_CONFIGURE := cmake -S firmware_c -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-build: setup $(PLANT_KERNEL)
+build: setup $(PLANT_KERNEL) $(PLANT_EXCHANGE)
 	$(call step,C build: every target ($(BUILD)))
 	$(CMAKE_CONFIGURE)
 	cmake --build $(BUILD) -j$(NPROC)
 
-build-controller: deps $(PLANT_KERNEL)
+build-controller: deps $(PLANT_KERNEL) $(PLANT_EXCHANGE)
 	$(call step,C build: the controller ase_rac ($(BUILD)))
 	@$(CMAKE_CONFIGURE)
 	@cmake --build $(BUILD) --target ase_rac -j$(NPROC) -- --no-print-directory

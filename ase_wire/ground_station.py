@@ -57,7 +57,9 @@ class GroundStation:
         self.param_values: list[tuple[str, float]] = []
         """PARAM_VALUEs heard since the last `take_param_values` (name, value)."""
 
-    def _take(self, msgs: list[tuple[int, list[Any]]]) -> None:
+    def take(self, msgs: list[tuple[int, list[Any]]]) -> None:
+        """Absorb messages from the controller ((msgid, field values), as poll_values gives
+        them): here from drain, and from the plant's C exchange (plant_exchange.py)."""
         for msgid, v in msgs:
             if msgid == _STATUS_ID:
                 self.statuses += 1
@@ -81,7 +83,7 @@ class GroundStation:
         return out
 
     def drain(self, timeout_s: float = 0.0) -> None:
-        self._take(self.ep.poll_values(timeout_s))
+        self.take(self.ep.poll_values(timeout_s))
 
     def wait_status(self, k: int, timeout_s: float) -> bool:
         """Drain until the status of sample k is in (bounded); True if it came."""

@@ -77,15 +77,24 @@ def unpack_datagram(link: Any, data: bytes) -> tuple[int, list[Any]] | None:
                 or not signing.allow_unsigned_callback(link, msgid):
             return None                   # refused: the parser counts the rejection
         signing.unsigned_count += 1
+    if n - _V2_OVERHEAD > _MAP[msgid].unpacker.size:
+        return None     # longer than this dialect's message (a newer one's extensions)
+    values = payload_values(msgid, data[10:n - 2])
+    link.total_bytes_received += n      # the parser's counters, as it keeps them
+    link.total_packets_received += 1
+    return msgid, values
+
+
+def payload_values(msgid: int, payload: bytes) -> list[Any]:
+    """The field values, in the dialect's order, of a plain message's payload as it came on
+    the wire (MAVLink 2 drops trailing zeros: zero-extended here) or zero-extended already
+    (at least the message's size: the rest is ignored)."""
     cls = _MAP[msgid]
-    payload = data[10:n - 2]
     size = cls.unpacker.size
     if len(payload) < size:               # MAVLink 2 drops a payload's trailing zeros
         payload += bytes(size - len(payload))
-    t = cls.unpacker.unpack(payload)
-    link.total_bytes_received += n      # the parser's counters, as it keeps them
-    link.total_packets_received += 1
-    return msgid, [t[o] for o in cls.orders]
+    t = cls.unpacker.unpack_from(payload)
+    return [t[o] for o in cls.orders]
 
 
 def decode_datagram(link: Any, data: bytes) -> Any | None:
@@ -157,6 +166,8 @@ class MavEndpoint:
         """Take datagrams from `peer`'s address and port only (the others are counted in
         `foreign` and dropped): on loopback nobody else can send from that port."""
         self.foreign = 0
+        self.pending: list[bytes] = []
+        """Datagrams from the peer handed back unread (push_back): read before the socket."""
         if key is not None:
             sign_outgoing(self.mav, key, link_id)
 
@@ -208,20 +219,35 @@ class MavEndpoint:
         return self._poll(timeout_s, unpack_datagram,
                           lambda m: (m.get_msgId(), [getattr(m, f) for f in m.fieldnames]))
 
+    def push_back(self, data: bytes) -> None:
+        """A datagram from the peer that someone else read (plant_server/plant_exchange.py's
+        C exchange, which takes only its fast path's messages): the next poll takes it
+        first, as if it were still in the socket."""
+        self.pending.append(bytes(data))
+
+    def takes_unsigned_plain(self) -> bool:
+        """Whether this endpoint takes every unsigned message as unpack_datagram does
+        without asking anyone: no key, or sign_outgoing's accept-all policy."""
+        signing = self.mav.signing
+        return signing.secret_key is None or signing.allow_unsigned_callback is _accept_unsigned
+
     def _poll(self, timeout_s: float, fast: Any, from_parser: Any) -> list[Any]:
         out: list[Any] = []
-        if timeout_s > 0.0:
+        if timeout_s > 0.0 and not self.pending:
             ready, _, _ = select.select([self.sock], [], [], timeout_s)
             if not ready:
                 return out
         while True:     # the socket is non-blocking: read until it is empty
-            try:
-                data, addr = self.sock.recvfrom(4096)
-            except BlockingIOError:
-                return out
-            if self.only_peer and (addr[0], addr[1]) != self.peer:
-                self.foreign += 1
-                continue
+            if self.pending:
+                data = self.pending.pop(0)
+            else:
+                try:
+                    data, addr = self.sock.recvfrom(4096)
+                except BlockingIOError:
+                    return out
+                if self.only_peer and (addr[0], addr[1]) != self.peer:
+                    self.foreign += 1
+                    continue
             if self.mav.buf_len() == 0:         # no partial message held by the parser
                 m = fast(self.mav, data)
                 if m is not None:
@@ -251,7 +277,12 @@ def sign_outgoing(link: Any, key: bytes, link_id: int) -> None:
     link.signing.link_id = link_id
     link.signing.sign_outgoing = True
     link.signing.timestamp = sign_timestamp_now()
-    link.signing.allow_unsigned_callback = lambda _mav, _msgid: True
+    link.signing.allow_unsigned_callback = _accept_unsigned
+
+
+def _accept_unsigned(_link: Any, _msgid: int) -> bool:
+    """sign_outgoing's policy for what arrives: unsigned is taken (docs/security.md)."""
+    return True
 
 
 def free_udp_port() -> int:

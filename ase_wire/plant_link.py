@@ -15,6 +15,7 @@ from __future__ import annotations
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -207,13 +208,21 @@ class MavPlantLink(PlantLink):
         out: list[RxCommand | RxStatus] = []
         for msgid, v in msgs:
             if msgid == _COMMAND_ID:
-                out.append(RxCommand(int(v[_CMD_ECHO]), tuple(v[i] for i in _CMD_U),
-                                     time.monotonic_ns()))
+                out.append(self.command_from_values(v, time.monotonic_ns()))
             elif msgid == _STATUS_ID:
-                out.append(RxStatus(*[int(v[i]) for i in _STATUS_INT], float(v[_ST_STEP]),
-                                    float(v[_ST_ID_ERROR]),
-                                    {n: v[i] for n, i in _STATUS_PICK}))
+                out.append(self.status_from_values(v))
         return out
+
+    @staticmethod
+    def command_from_values(v: list[Any], rx_ns: int) -> RxCommand:
+        """An ASE_HIL_COMMAND's field values (the dialect's order), received at rx_ns."""
+        return RxCommand(int(v[_CMD_ECHO]), tuple(v[i] for i in _CMD_U), rx_ns)
+
+    @staticmethod
+    def status_from_values(v: list[Any]) -> RxStatus:
+        """An ASE_CTRL_STATUS's field values (the dialect's order)."""
+        return RxStatus(*[int(v[i]) for i in _STATUS_INT], float(v[_ST_STEP]),
+                        float(v[_ST_ID_ERROR]), {n: v[i] for n, i in _STATUS_PICK})
 
     def counters(self) -> dict[str, int]:
         return {"bad_messages": self.ep.bad_messages, "foreign_datagrams": self.ep.foreign}

@@ -66,10 +66,10 @@ from ase_wire.names import (
     sample_of,
 )
 from ase_wire.plant_config import CanLinkConfig, PlantConfig, PlantConfigError
-from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink
+from ase_wire.plant_link import CanPlantLink, MavPlantLink, PlantLink, RxCommand
 from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryError, TelemetryPublisher
-from plant_server import affinity, lifetime, plant_kernel, realtime
+from plant_server import affinity, lifetime, plant_exchange, plant_kernel, realtime
 from plant_server.case import load_case_ref
 from plant_server.dynamics import DrydenGust, PlantDynamics
 
@@ -92,6 +92,7 @@ class LoopStats:
     controller_returns: int = 0     # realtime: the controller answered again after being lost
     lost_samples_max: int = 0       # ... the longest such silence (samples without a command)
     wake_err_us: list[float] = field(default_factory=list)   # realtime: tick wake-up lateness
+    exchanges_c: int = 0            # samples whose exchange went through C (plant_exchange)
 
 
 def _percentiles(name: str, values: list[float]) -> dict[str, float | None]:
@@ -212,6 +213,10 @@ class PlantServer:
             self.gcs = GroundStation(cfg.gcs.port, cfg.gcs.controller_port,
                                      256 * 256 if self.link_kind == "can" else 1 << 32,
                                      key=key, link_id=LINK_ID_PLANT)
+        # the sample's MAVLink exchange in C where it was built (plant_exchange.py)
+        self.xchg: plant_exchange.Exchange | None = None
+        if isinstance(self.link, MavPlantLink) and plant_exchange.status() == "c":
+            self.xchg = plant_exchange.Exchange(self.link, self.gcs)
         self.rig: RigControl | None = None
         if cfg.rig_fd is not None:
             self.rig = RigControl(cfg.rig_fd, cfg.rig_timeout_s)
@@ -376,6 +381,72 @@ class PlantServer:
         if send:
             return self.link.send_sensors(k, y, valid)
         return self.link.wire_values(k, y, valid)
+
+    def _exchange(self, k: int, y: dict[str, float], valid: int, timeout: float,
+                  tick_start: float, status_wait: float
+                  ) -> tuple[dict[str, float], RxCommand | None, int]:
+        """Send sample k, wait for the command echoing it (absorbing the statuses that come
+        with it) and for the ground station's status of k: (the values as sent, the command
+        or None, when it was sent). In C where it can (plant_exchange.py), else in Python;
+        the C call stops where it meets what only Python takes, and Python goes on from
+        there, so both end in the same state."""
+        lockstep = self.mode == "lockstep"
+        gcs = self.gcs
+        gcs_wait = gcs is not None and lockstep and gcs.status_waits_missed < 3
+        got = None
+        phase = 0
+        xchg = self.xchg
+        if xchg is not None and xchg.ready():
+            y_wire = self.link.wire_values(k, y, valid)
+            r = xchg.sample(k, y_wire, valid, timeout if lockstep else None, tick_start + DT,
+                            plant_exchange.GCS_NONE if gcs is None else
+                            plant_exchange.GCS_WAIT if gcs_wait else plant_exchange.GCS_DRAIN,
+                            status_wait)
+            self.stats.exchanges_c += 1
+            phase, got, sent_ns, deadline = r.phase, r.got, r.sent_ns, r.deadline_s
+            for statuses in r.status_groups:
+                self._absorb_status(k, statuses)
+            if gcs is not None and r.gcs_msgs:
+                gcs.take(r.gcs_msgs)
+            if r.status_missed:
+                gcs.status_waits_missed += 1        # type: ignore[union-attr]
+        else:
+            sent_ns = time.monotonic_ns()
+            y_wire = self.link.send_sensors(k, y, valid)
+            deadline = time.monotonic() + timeout if lockstep else tick_start + DT
+        if phase < plant_exchange.COMMAND:
+            if got is not None:
+                # the C call took the command and stopped within the same read: what that
+                # poll would still have read
+                cmds, stats = self.link.poll(0.0)
+                self._absorb_status(k, stats)
+                for c in cmds:
+                    if _echo_matches(c.echo, k, self.link.echo_modulus):
+                        got = c
+            while got is None:
+                remaining = deadline - time.monotonic()
+                if remaining <= 0:
+                    break
+                cmds, stats = self.link.poll(remaining)
+                self._absorb_status(k, stats)
+                for c in cmds:
+                    if _echo_matches(c.echo, k, self.link.echo_modulus):
+                        got = c
+        if got is None:
+            return y_wire, None, sent_ns
+        if phase < plant_exchange.DRAINED:
+            # drain the status that the controller sends with the command
+            _, stats = self.link.poll(0.0)
+            self._absorb_status(k, stats)
+        if gcs is not None and phase < plant_exchange.DONE:
+            if phase == plant_exchange.DRAINED and gcs_wait:
+                # the C call stopped while it waited for the status of k: the rest of its wait
+                gcs.wait_status(k, max(deadline - time.monotonic(), 0.0))
+            elif gcs_wait:
+                gcs.wait_status(k, status_wait)
+            else:
+                gcs.drain(0.0)
+        return y_wire, got, sent_ns
 
     def _error_frames(self, k: int, n: int) -> None:
         failed, why = self.link.send_error_frames(n)
@@ -559,33 +630,16 @@ class PlantServer:
                 self.stats.wake_err_us.append(wake_err_us)
             if err_frames:
                 self._error_frames(k, err_frames)
-            sent_ns = time.monotonic_ns()
-            y_wire = self._wire(k, y, valid, send=not silent)
             expect = not silent and not self.controller_down
             got = None
             if expect and (lost_at is None or self.mode == "realtime"):
-                deadline = (time.monotonic() + timeout if self.mode == "lockstep"
-                            else tick_start + DT)
-                while got is None:
-                    remaining = deadline - time.monotonic()
-                    if remaining <= 0:
-                        break
-                    cmds, stats = self.link.poll(remaining)
-                    self._absorb_status(k, stats)
-                    for c in cmds:
-                        if _echo_matches(c.echo, k, self.link.echo_modulus):
-                            got = c
-                # drain the status that the controller sends with the command
-                if got is not None:
-                    _, stats = self.link.poll(0.0)
-                    self._absorb_status(k, stats)
-                    if self.gcs is not None:
-                        if self.mode == "lockstep" and self.gcs.status_waits_missed < 3:
-                            self.gcs.wait_status(k, status_wait)
-                        else:
-                            self.gcs.drain(0.0)
-            elif self.gcs is not None:
-                self.gcs.drain(0.0)
+                y_wire, got, sent_ns = self._exchange(k, y, valid, timeout, tick_start,
+                                                      status_wait)
+            else:
+                sent_ns = time.monotonic_ns()
+                y_wire = self._wire(k, y, valid, send=not silent)
+                if self.gcs is not None:
+                    self.gcs.drain(0.0)
             self._absorb_gcs()
             self._param_events(k)
             latency = None
@@ -664,6 +718,11 @@ class PlantServer:
             "lost_at_k": lost_at,
             # the sub-step loop's implementation: "c" or "numpy: <why>" (plant_kernel.py)
             "plant_loop": plant_kernel.status(),
+            # the MAVLink exchange's: "c" or "python: <why>" (plant_exchange.py), and how
+            # many samples went through C
+            "plant_exchange": "python: the can link" if self.link_kind == "can" else
+            plant_exchange.status(),
+            "plant_exchanges_c": self.stats.exchanges_c,
             "plant_rt": self.plant_rt,   # realtime: SCHED_FIFO and mlockall, or why not
             "plant_cpu_latency": self.plant_cpu_latency,   # the PM QoS hold, or why not
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing

@@ -201,6 +201,16 @@ def test_what_the_fast_path_does_not_take() -> None:
     cb = _link()
     cb.set_callback(lambda _m: None)
     assert decode_datagram(cb, one) is None                      # the parser calls callbacks
+    # a payload longer than this dialect's message (a newer dialect's extension fields) with
+    # a good CRC: the parser's, which takes the fields it knows (this raised struct.error
+    # out of the endpoint's poll before 2026-12-21: a crash of the plant's loop)
+    payload = one[10:-2].ljust(20, b"\0") + b"\x01\x02"
+    body = bytes((one[0], len(payload))) + one[2:10] + payload
+    crc = mav.x25crc(body[1:] + bytes((mav.MAVLink_ase_hil_command_message.crc_extra,))).crc
+    longer = body + bytes((crc & 0xFF, crc >> 8))
+    assert decode_datagram(_link(), longer) is None
+    [parsed] = _link().parse_buffer(longer)
+    assert parsed.sample_echo == 7 and parsed.olef == 4.0
 
 
 def test_the_endpoint_counts_bad_datagrams_and_keeps_a_partial_message_to_the_parser() -> None:
