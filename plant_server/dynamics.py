@@ -22,6 +22,7 @@ ends at the sample (the same instant as the state the sample is taken from).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,6 +101,8 @@ class PlantDynamics:
         self.dt = dt
         self.n_sub = n_sub
         self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.noise_draws = NormalStream(self.rng)
+        """The sensors' noise, drawn from rng in blocks and taken in order."""
         self.noise = noise
         self.case = case
         self._stuck: dict[int, float] = {}
@@ -156,7 +159,11 @@ class PlantDynamics:
         if plant_kernel.status() != "c":
             return None
         kern = plant_kernel.Kernel(self._phi, self._gam_f, self._n, self._m, self._pos_lim,
-                                   self._rate_lim, self._friction)
+                                   self._rate_lim, self._friction, gam_u=self._gam_u,
+                                   gam_g=self._gam_g if self.gust_supported else None,
+                                   c=self.lin.c, d_gust=self._d_gust, bias=self._sensor_bias,
+                                   noise_std=self._sensor_noise, quantum=self._sensor_q,
+                                   noise=self.noise)
         rng = np.random.default_rng(20)
         nz = self._phi.shape[0]
         scale = np.concatenate([np.full(self._n, 0.05), 1.5 * self._pos_lim,
@@ -173,10 +180,29 @@ class PlantDynamics:
                 finally:
                     self._stuck = saved
                 kern.set_stuck(stuck)
-                zc = kern.advance(z0, gu, self.n_sub, limits)     # what step() flies
+                zc = kern.advance(z0, gu, self.n_sub, limits)
                 if zc.tobytes() != zn.tobytes():
                     plant_kernel.refuse(f"case {self.case.name}: the C loop differs from numpy "
                                         f"by {float(np.max(np.abs(zc - zn))):.3g}")
+                    return None
+                # what step() and sense_sensors() fly: from the commands in degrees, a gust
+                u = rng.standard_normal(self._m) * 2.0 * self._pos_lim / DEG
+                gust = float(rng.standard_normal()) * 3.0 if trial >= 2 else 0.0
+                held = gust if self.gust_supported else 0.0
+                saved, self._stuck = self._stuck, stuck
+                try:
+                    zn = self._substeps_numpy(z0.copy(), self._input_numpy(u, limits, held),
+                                              limits)
+                finally:
+                    self._stuck = saved
+                zc = kern.sample(z0, u, DEG, held, self.n_sub, limits)
+                draws = rng.standard_normal(self.lin.c.shape[0] + 4)
+                yn = self._sensors_numpy(z0, held, draws, 4 - trial)
+                yc = kern.sense(z0, held, draws.ctypes.data, 4 - trial)
+                if zc.tobytes() != zn.tobytes() or np.array(yc).tobytes() != \
+                        np.array(yn).tobytes():
+                    plant_kernel.refuse(f"case {self.case.name}: the C sample or sensors differ "
+                                        f"from numpy")
                     return None
         kern.set_stuck(self._stuck)
         return kern
@@ -217,6 +243,11 @@ class PlantDynamics:
     @property
     def surface_rate_deg_s(self) -> Array:
         return self.z[self._n + self._m:] / DEG
+
+    def surface_state_deg(self) -> tuple[list[float], list[float]]:
+        """(surface_pos_deg, surface_rate_deg_s) as Python floats, in one division."""
+        both = (self.z[self._n:] / DEG).tolist()
+        return both[:self._m], both[self._m:]
 
     def friction_force(self, z: Array) -> Array:
         """Modal friction forces over the next sub-step (see `Friction` for the law).
@@ -270,17 +301,24 @@ class PlantDynamics:
         # in C where plant_kernel checked it bit for bit against numpy, else numpy's ufuncs
         # and ndarray methods called directly (no np.clip/np.any wrappers), the same
         # arithmetic in the same order (clip = min(max(x, lo), hi)) as before either way.
+        self._gust_held = float(gust_mps) if self.gust_supported else 0.0
+        if self._kernel is not None:       # the whole sample in C; a new array, as numpy's
+            self.z = self._kernel.sample(self.z, u_cmd_deg, DEG, self._gust_held, self.n_sub,
+                                         limits)
+        else:
+            self.z = self._substeps_numpy(
+                self.z, self._input_numpy(u_cmd_deg, limits, self._gust_held), limits)
+
+    def _input_numpy(self, u_cmd_deg: Array, limits: bool, gust_held: float) -> Array:
+        """The sample's input term gu of the sub-steps (the C kernel's plant_kernel_sample
+        is checked against it)."""
         u = np.asarray(u_cmd_deg, dtype=float) * DEG
         if limits:
             u = np.minimum(np.maximum(u, self._pos_lo), self._pos_lim)
         gu = self._gam_u @ u
-        self._gust_held = float(gust_mps) if self.gust_supported else 0.0
-        if self._gust_held:
-            gu = gu + self._gam_g * self._gust_held
-        if self._kernel is not None:
-            self.z = self._kernel.advance(self.z, gu, self.n_sub, limits)  # a new array, as numpy's
-        else:
-            self.z = self._substeps_numpy(self.z, gu, limits)
+        if gust_held:
+            gu = gu + self._gam_g * gust_held
+        return gu
 
     def _substeps_numpy(self, z: Array, gu: Array, limits: bool) -> Array:
         """The sub-step loop in numpy: the reference the C loop is checked against."""
@@ -309,22 +347,89 @@ class PlantDynamics:
         return z
 
     def outputs_true(self) -> Array:
-        y = self.lin.c @ self.z
-        if self._d_gust is not None and self._gust_held:
-            y = y + self._d_gust * self._gust_held
+        return self._outputs(self.z, self._gust_held)
+
+    def _outputs(self, z: Array, gust_held: float) -> Array:
+        y = self.lin.c @ z
+        if self._d_gust is not None and gust_held:
+            y = y + self._d_gust * gust_held
         return y
 
     def sense(self) -> Array:
         """Sensor readings now: true outputs + bias + white noise, quantised."""
-        y = self.outputs_true() + self._sensor_bias
-        if self.noise:
-            y = y + self.rng.standard_normal(y.shape) * self._sensor_noise
+        return self._sense_numpy(self.z, self._gust_held,
+                                 self.noise_draws.take(self.lin.c.shape[0])
+                                 if self.noise else None)
+
+    def sense_sensors(self, n_total: int) -> list[float]:
+        """sense() as Python floats, then, up to n_total, the fuselage sensors of a case
+        without rigid-body states: they read noise about 0 (std 0.01), quantised to 0.005 as
+        float(round(x) * 0.005) (bit for bit, the sign of a zero kept). The draws are taken
+        in that order: the case's sensors' (if noise is on), then the fuselage's."""
+        n_fus = max(0, n_total - self.lin.c.shape[0])
+        count = (self.lin.c.shape[0] if self.noise else 0) + n_fus
+        if self._kernel is not None:
+            return self._kernel.sense(self.z, self._gust_held,
+                                      self.noise_draws.take_address(count), n_fus)
+        return self._sensors_numpy(self.z, self._gust_held, self.noise_draws.take(count),
+                                   n_fus)
+
+    def _sensors_numpy(self, z: Array, gust_held: float, draws: Array, n_fus: int
+                       ) -> list[float]:
+        """sense_sensors() in numpy and Python (the C kernel is checked against it)."""
+        n_out = self.lin.c.shape[0]
+        vals = self._sense_numpy(z, gust_held,
+                                 draws[:n_out] if self.noise else None).tolist()
+        for d in draws[n_out if self.noise else 0:][:n_fus].tolist():
+            x = d * 0.01 / 0.005
+            r = round(x)
+            vals.append(r * 0.005 if r else math.copysign(0.0, x))
+        return vals
+
+    def _sense_numpy(self, z: Array, gust_held: float, draws: Array | None) -> Array:
+        y = self._outputs(z, gust_held) + self._sensor_bias
+        if draws is not None:
+            y = y + draws * self._sensor_noise
         # np.where(q > 0, np.round(y / q) * q, y), bit for bit (np.round is rint at 0
         # decimals), in fewer calls: the masks are _prepare's
         yq = np.rint(y / self._q_safe) * self._sensor_q
         if self._q_all:
             return yq
         return np.where(self._q_on, yq, y)
+
+
+class NormalStream:
+    """A generator's standard normal draws, drawn in blocks and taken in order: the same
+    values as one draw call per sample (the generator fills an array one normal at a time),
+    at one numpy call per block instead of per sample."""
+
+    BLOCK = 4096
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self._buf = np.empty(0)
+        self._pos = 0
+
+    def _ensure(self, n: int) -> None:
+        if self._pos + n > self._buf.size:
+            rest = self._buf[self._pos:]
+            self._buf = np.concatenate([rest, self.rng.standard_normal(max(self.BLOCK, n))])
+            self._pos = 0
+            self._addr = self._buf.ctypes.data
+
+    def take(self, n: int) -> Array:
+        """The next n draws (a view: read it before the next take)."""
+        self._ensure(n)
+        out = self._buf[self._pos:self._pos + n]
+        self._pos += n
+        return out
+
+    def take_address(self, n: int) -> int:
+        """take(n) as the address of its first float64 (for the C kernel)."""
+        self._ensure(n)
+        addr = self._addr + 8 * self._pos
+        self._pos += n
+        return addr
 
 
 def _case_vector(case: AseCase, attr: str, size: int) -> Array | None:

@@ -28,14 +28,12 @@ import ctypes
 import logging
 import os
 import struct
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from ase_wire.generated import ase_hil_mavlink as mav
 from ase_wire.ground_station import GroundStation
-from ase_wire.mavlink_codec import payload_values
-from ase_wire.names import DT
+from ase_wire.names import DT, SENSORS
 from ase_wire.plant_link import MavPlantLink, RxCommand, RxStatus
 
 log = logging.getLogger(__name__)
@@ -73,7 +71,7 @@ _IN_FIELDS = ("k", "seq", "valid", "gcs_mode", "gcs_last_sample")
 _IN_DOUBLES = ("y0", "y1", "y2", "y3", "timeout_s", "deadline_s", "status_wait_s")
 _OUT_FIELDS = ("phase", "got", "seq_out", "sent_ns", "sent_bytes", "send_errno",
                "status_missed", "deadline_ns", "pushback_ep", "pushback_len", "n_items",
-               "loop_foreign", "loop_packets", "loop_bytes",
+               "done_ns", "loop_foreign", "loop_packets", "loop_bytes",
                "gcs_foreign", "gcs_packets", "gcs_bytes")
 
 
@@ -84,13 +82,13 @@ class _Exchange(ctypes.Structure):
                 ("sysid", _I64), ("compid", _I64), ("echo_modulus_m1", _I64),
                 *[(n, _I64) for n in _IN_FIELDS],
                 *[(n, ctypes.c_double) for n in _IN_DOUBLES],
-                *[(n, _I64) for n in _OUT_FIELDS],
+                *[(n, _I64) for n in _OUT_FIELDS], ("y_wire", ctypes.c_double * 4),
                 ("items", _Item * MAX_ITEMS), ("pushback", ctypes.c_char * DGRAM)]
 
 
 _IN = struct.Struct(f"<{len(_IN_FIELDS)}q{len(_IN_DOUBLES)}d")
 _IN_AT = getattr(_Exchange, _IN_FIELDS[0]).offset
-_OUT = struct.Struct(f"<{len(_OUT_FIELDS)}q")
+_OUT = struct.Struct(f"<{len(_OUT_FIELDS)}q4d")
 _OUT_AT = getattr(_Exchange, _OUT_FIELDS[0]).offset
 
 
@@ -140,16 +138,16 @@ def _endpoint_fields(ep: Any) -> tuple[int, int, int]:
     return ep.sock.fileno(), addr, socket.htons(port)
 
 
-@dataclass
-class Exchanged:
+class Exchanged(NamedTuple):
     """What one call did, decoded: the Python path goes on from `phase`."""
     phase: int
     got: RxCommand | None
     sent_ns: int
     deadline_s: float          # the deadline of the part where the call stopped
-    status_groups: list[list[RxStatus]] = field(default_factory=list)  # wait, then drain
-    gcs_msgs: list[tuple[int, list[Any]]] = field(default_factory=list)
-    status_missed: bool = False
+    y_wire: dict[str, float]   # the values as sent (MavPlantLink.wire_values)
+    status_groups: list[list[RxStatus]]   # the loop's statuses, as its polls grouped them
+    gcs_msgs: list[tuple[int, list[Any]]]  # the ground station's (msgid, values)
+    status_missed: bool
 
 
 # an item's header (struct xchg_item): ep, in, msgid, len, group, pad, rx_ns
@@ -158,6 +156,13 @@ _ITEMS_AT = _Exchange.items.offset
 _ITEM_SIZE = ctypes.sizeof(_Item)
 _PAYLOAD_AT = _Item.payload.offset
 _PUSHBACK_AT = _Exchange.pushback.offset
+# the messages the C call takes: their payload's struct (zero-extended by C to PAYLOAD bytes,
+# at least every message's size) and the permutation to the dialect's field order
+_DECODE = {msgid: (mav.mavlink_map[msgid].unpacker.unpack_from, mav.mavlink_map[msgid].orders)
+           for msgid in (mav.MAVLINK_MSG_ID_ASE_HIL_COMMAND, mav.MAVLINK_MSG_ID_ASE_CTRL_STATUS,
+                         mav.MAVLINK_MSG_ID_HEARTBEAT)}
+assert all(mav.mavlink_map[i].unpacker.size <= PAYLOAD for i in _DECODE)
+assert SENSORS == ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")   # y, y_wire
 
 
 class Exchange:
@@ -182,6 +187,8 @@ class Exchange:
         x.echo_modulus_m1 = link.echo_modulus - 1
         x.dt = DT
         self._xp = ctypes.addressof(x)
+        self.done_ns = 0
+        """When the last call's C part returned (CLOCK_MONOTONIC ns)."""
         # the struct's bytes, read without ctypes' per-field cost (and c_char's NUL cut)
         self._mem = memoryview((ctypes.c_char * ctypes.sizeof(x)).from_address(self._xp)).cast("B")
 
@@ -201,23 +208,23 @@ class Exchange:
                 return False
         return True
 
-    def sample(self, k: int, y_wire: dict[str, float], valid: int, timeout_s: float | None,
+    def sample(self, k: int, y: dict[str, float], valid: int, timeout_s: float | None,
                deadline_s: float, gcs_mode: int, status_wait_s: float) -> Exchanged:
-        """Send sample k (values as on the wire) and do what the Python path does until its
-        command (and the ground station's status) is in; see the C file for the parts."""
+        """Send sample k (the sensor values, rounded to float32 on the way) and do what the
+        Python path does until its command (and the ground station's status) is in; see the
+        C file for the parts."""
         lep = self.link.ep
         link = lep.mav
         gcs = self.gcs
         mem = self._mem
         _IN.pack_into(mem, _IN_AT, k, link.seq, valid, gcs_mode,
                       -1 if gcs is None or gcs.last_sample is None else gcs.last_sample,
-                      y_wire["tip_accel_le"], y_wire["tip_accel_te"], y_wire["fus_roll"],
-                      y_wire["fus_yaw"], 0.0 if timeout_s is None else timeout_s, deadline_s,
-                      status_wait_s)
+                      y["tip_accel_le"], y["tip_accel_te"], y["fus_roll"], y["fus_yaw"],
+                      0.0 if timeout_s is None else timeout_s, deadline_s, status_wait_s)
         self._call(self._xp)
         (phase, got_index, seq, sent_ns, sent_bytes, err, missed, deadline_ns, pb_ep, pb_len,
-         n, l_foreign, l_packets, l_bytes, g_foreign, g_packets, g_bytes) = \
-            _OUT.unpack_from(mem, _OUT_AT)
+         n, self.done_ns, l_foreign, l_packets, l_bytes, g_foreign, g_packets, g_bytes,
+         w0, w1, w2, w3) = _OUT.unpack_from(mem, _OUT_AT)
         if err:
             raise OSError(err, os.strerror(err))
         # what MavEndpoint._sendto keeps after a send, and the parser's counters after a read
@@ -236,34 +243,31 @@ class Exchange:
             if g.mav.signing.secret_key is not None:
                 # unpack_datagram's count of the unsigned messages a key holder takes
                 g.mav.signing.unsigned_count += g_packets
-        out = Exchanged(phase, None, sent_ns, deadline_ns / 1e9, status_missed=bool(missed))
-        if n:
-            out.got = self._decode(out, n, got_index)
-        if pb_len:
-            ep = lep if pb_ep == EP_LOOP else gcs.ep   # type: ignore[union-attr]
-            ep.push_back(bytes(mem[_PUSHBACK_AT:_PUSHBACK_AT + pb_len]))
-        return out
-
-    def _decode(self, out: Exchanged, n: int, got_index: int) -> RxCommand | None:
-        """The items as the Python path's objects: the command of k, the loop's statuses
-        grouped as its polls would have returned them, the ground station's messages."""
         got = None
-        mem = self._mem
-        groups = out.status_groups
+        groups: list[list[RxStatus]] = []
+        gcs_msgs: list[tuple[int, list[Any]]] = []
         last_group = None
         for i in range(n):
             at = _ITEMS_AT + i * _ITEM_SIZE
             ep, part, msgid, _len, group, _pad, rx_ns = _ITEM_HEAD.unpack_from(mem, at)
-            values = payload_values(msgid, mem[at + _PAYLOAD_AT:at + _PAYLOAD_AT + PAYLOAD])
+            unpack, orders = _DECODE[msgid]
+            t = unpack(mem, at + _PAYLOAD_AT)
+            values = [t[o] for o in orders]
             if ep == EP_GCS:
-                out.gcs_msgs.append((msgid, values))
+                gcs_msgs.append((msgid, values))
             elif msgid == _COMMAND_ID:
                 if i == got_index:
                     got = self.link.command_from_values(values, rx_ns)
             else:
-                g = group if part == IN_WAIT else -1
-                if g != last_group:
+                g_id = group if part == IN_WAIT else -1
+                if g_id != last_group:
                     groups.append([])
-                    last_group = g
+                    last_group = g_id
                 groups[-1].append(self.link.status_from_values(values))
-        return got
+        if pb_len:
+            pb = lep if pb_ep == EP_LOOP else gcs.ep   # type: ignore[union-attr]
+            pb.push_back(bytes(mem[_PUSHBACK_AT:_PUSHBACK_AT + pb_len]))
+        return Exchanged(phase, got, sent_ns, deadline_ns / 1e9,
+                         {"tip_accel_le": w0, "tip_accel_te": w1, "fus_roll": w2,
+                          "fus_yaw": w3},
+                         groups, gcs_msgs, bool(missed))

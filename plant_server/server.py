@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import cProfile
 import json
-import math
 import os
 import socket
 import sys
@@ -111,6 +110,12 @@ def _make_link(cfg: PlantConfig) -> PlantLink:
     return MavPlantLink(("127.0.0.1", lk.plant_port), ("127.0.0.1", lk.controller_port))
 
 
+def _sensed_names(case: Any) -> list[str]:
+    """The names of PlantDynamics.sense_sensors' values: the case's sensors, then the
+    fuselage sensors a case without rigid-body states reads as noise."""
+    return [spec.name for spec in case.sensors] + list(SENSORS[case.n_outputs:])
+
+
 def _echo_matches(echo: int, k: int, modulus: int) -> bool:
     return echo == k % modulus
 
@@ -168,7 +173,7 @@ class PlantServer:
     def __init__(self, cfg: PlantConfig) -> None:
         self.cfg = cfg
         self.case = load_case_ref(cfg.case)
-        self._sensor_names = [spec.name for spec in self.case.sensors]
+        self._sensor_names = _sensed_names(self.case)
         seed = cfg.seed
         self.dyn = PlantDynamics(self.case, DT, n_sub=cfg.n_sub,
                                  rng=np.random.default_rng(seed), noise=cfg.sensor_noise)
@@ -297,7 +302,7 @@ class PlantServer:
     def _param_events(self, k: int) -> None:
         """A PARAM_VALUE the controller sent the ground station: someone set (or tried to
         set) a parameter, or a held change came into force. Recorded when the value is new."""
-        if self.gcs is None:
+        if self.gcs is None or not self.gcs.param_values:
             return
         for name, value in self.gcs.take_param_values():
             if self.param_seen.get(name) == value:
@@ -324,20 +329,23 @@ class PlantServer:
                  gust: float, stick: float, wake_err_us: float | None = None) -> None:
         counters = self.link.counters()
         # tolist(): the arrays' floats as Python floats in one call (float() of each entry,
-        # the same values)
+        # the same values); the payload is encoded at once (tel.sample), so the dicts it
+        # holds (ctrl; u_cmd as u_in when nothing acted on the surfaces) are not copied
+        cmd = dict(zip(SURFACES, u_cmd.tolist(), strict=True))
+        pos, rate = self.dyn.surface_state_deg()
         self.tel.sample({
             "k": k, "t": k * DT,
             "y": {n: float(y_wire[n]) for n in SENSORS},
-            "u_cmd": dict(zip(SURFACES, u_cmd.tolist(), strict=True)),
-            "u_pos": dict(zip(SURFACES, self.dyn.surface_pos_deg.tolist(), strict=True)),
-            "u_rate": dict(zip(SURFACES, self.dyn.surface_rate_deg_s.tolist(), strict=True)),
-            "u_in": dict(zip(SURFACES, u_in.tolist(), strict=True)),
-            "ctrl": dict(self.ctrl),
+            "u_cmd": cmd,
+            "u_pos": dict(zip(SURFACES, pos, strict=True)),
+            "u_rate": dict(zip(SURFACES, rate, strict=True)),
+            "u_in": cmd if u_in is u_cmd else dict(zip(SURFACES, u_in.tolist(), strict=True)),
+            "ctrl": self.ctrl,
             "link": {"cmd_fresh": fresh, "cmd_latency_us": latency_us,
                      "wake_err_us": wake_err_us, "sensor_sent": sent,
                      "sensor_valid": valid, "rx_errors": int(sum(counters.values())),
                      **counters},
-            "fault": {"active": sum(1 for a in self.active if a.on(k)),
+            "fault": {"active": sum(1 for a in self.active if a.on(k)) if self.active else 0,
                       "controller_down": self.controller_down, "gust_mps": gust},
             "pilot": {"stick_in": stick},
             "ev": self.events_now,
@@ -347,16 +355,7 @@ class PlantServer:
 
     def _sense(self) -> dict[str, float]:
         vals = dict.fromkeys(SENSORS, 0.0)
-        vals.update(zip(self._sensor_names, self.dyn.sense().tolist(), strict=True))
-        if self.case.n_outputs < len(SENSORS):
-            # This case has no rigid-body states: the fuselage sensors read noise about 0,
-            # quantised to 0.005: float(np.round(x) * 0.005) in Python floats (bit for bit,
-            # the sign of a zero kept), one draw per sensor as before
-            draws = self.dyn.rng.standard_normal(len(SENSORS) - self.case.n_outputs).tolist()
-            for name, d in zip(SENSORS[self.case.n_outputs:], draws, strict=True):
-                x = d * 0.01 / 0.005
-                r = round(x)
-                vals[name] = r * 0.005 if r else math.copysign(0.0, x)
+        vals.update(zip(self._sensor_names, self.dyn.sense_sensors(len(SENSORS)), strict=True))
         return vals
 
     def _sensor_faults(self, k: int, y: dict[str, float]) -> tuple[dict[str, float], int]:
@@ -397,13 +396,13 @@ class PlantServer:
         phase = 0
         xchg = self.xchg
         if xchg is not None and xchg.ready():
-            y_wire = self.link.wire_values(k, y, valid)
-            r = xchg.sample(k, y_wire, valid, timeout if lockstep else None, tick_start + DT,
+            r = xchg.sample(k, y, valid, timeout if lockstep else None, tick_start + DT,
                             plant_exchange.GCS_NONE if gcs is None else
                             plant_exchange.GCS_WAIT if gcs_wait else plant_exchange.GCS_DRAIN,
                             status_wait)
             self.stats.exchanges_c += 1
-            phase, got, sent_ns, deadline = r.phase, r.got, r.sent_ns, r.deadline_s
+            phase, got, sent_ns, deadline, y_wire = r.phase, r.got, r.sent_ns, r.deadline_s, \
+                r.y_wire
             for statuses in r.status_groups:
                 self._absorb_status(k, statuses)
             if gcs is not None and r.gcs_msgs:
@@ -504,7 +503,7 @@ class PlantServer:
         elif kind in CASE_SWITCH_KINDS:
             self.dyn.set_case(ev["_case"])
             self.case = ev["_case"]
-            self._sensor_names = [spec.name for spec in self.case.sensors]
+            self._sensor_names = _sensed_names(self.case)
             detail = f"plant case -> {self.case.name} (state kept)"
         if kind in INTERVAL_KINDS:
             dur = ev.get("duration_s")
@@ -540,14 +539,17 @@ class PlantServer:
 
     def _advance_timeline(self, k: int) -> None:
         self.events_now = 0
-        for act in self.active:
-            if act.k1 == k:
-                self._end(k, act)
-        self.active = [a for a in self.active if a.k1 is None or a.k1 > k]
+        if self.active:
+            for act in self.active:
+                if act.k1 == k:
+                    self._end(k, act)
+            self.active = [a for a in self.active if a.k1 is None or a.k1 > k]
         while self.pending and self.pending[0]["_k"] <= k:
             self._start(k, self.pending.pop(0))
 
     def _actuator_input(self, k: int, u: np.ndarray) -> tuple[np.ndarray, float, float]:
+        if not self.active and self.gust is None:
+            return u, 0.0, 0.0          # nothing acts on the surfaces (u is never changed)
         u_in = np.array(u, dtype=float)
         stick = 0.0
         for a in self.active:
@@ -572,6 +574,8 @@ class PlantServer:
         return u_in, gust, stick
 
     def _bus(self, k: int) -> tuple[bool, int]:
+        if not self.active:
+            return False, 0
         silent = any(a.on(k) and a.ev["kind"] == "bus_silence" for a in self.active)
         frames = sum(int(a.ev.get("per_sample", 1)) for a in self.active
                      if a.on(k) and a.ev["kind"] == "can_error_frames")

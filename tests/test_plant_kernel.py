@@ -5,6 +5,7 @@ database case, and a seeded lockstep run records the same bytes with it and with
 
 from __future__ import annotations
 
+import ctypes
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +14,7 @@ import pytest
 from ase_wire.names import DT
 from plant_server import plant_kernel
 from plant_server.case import load_case
-from plant_server.dynamics import PlantDynamics
+from plant_server.dynamics import NormalStream, PlantDynamics
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = sorted(p.stem for p in (ROOT / "plant_server" / "data" / "models").glob("*.json"))
@@ -50,6 +51,10 @@ def test_the_c_loop_is_the_numpy_loop_bit_for_bit(name: str) -> None:
         for p in (fast, ref):
             p.step(u, limits=limits, gust_mps=gust)
         assert fast.z.tobytes() == ref.z.tobytes(), (name, k, np.abs(fast.z - ref.z).max())
+        # the sensors (and the fuselage's noise of a case without rigid-body states), from
+        # the same noise stream: C against numpy and Python
+        ys = [np.array(p.sense_sensors(4)).tobytes() for p in (fast, ref)]
+        assert ys[0] == ys[1], (name, k)
         hits += int(np.any(np.abs(fast.surface_pos_deg) >= 0.999 * fast._pos_lim / (np.pi / 180)))
     assert hits > 0, "the trajectory never reached a position limit: the test tests less"
     assert fast.sense().tobytes() == ref.sense().tobytes()
@@ -68,3 +73,17 @@ def test_a_seeded_lockstep_run_records_the_same_bytes_with_and_without_the_kerne
         assert loop == "c" if kernel == "c" else loop.startswith("numpy"), loop
     assert len(runs["c"]) > 10_000
     assert runs["c"] == runs["off"]
+
+
+def test_the_noise_stream_is_the_generators_own_sequence() -> None:
+    # sensor noise drawn in blocks must be the very draws one call per sample gives (the
+    # recorded noise of a seed does not change): numpy's Generator fills one at a time
+    a, b = np.random.default_rng(11), NormalStream(np.random.default_rng(11))
+    b.BLOCK = 7                              # blocks that end inside a sample's draws
+    for n in [2, 4, 0, 3, 1, 4] * 50:
+        want = a.standard_normal(n)
+        assert b.take(n).tobytes() == want.tobytes()
+    addr_draws = np.random.default_rng(12).standard_normal(40)
+    c = NormalStream(np.random.default_rng(12))
+    got = [ctypes.c_double.from_address(c.take_address(1)).value for _ in range(40)]
+    assert np.array(got).tobytes() == addr_draws.tobytes()

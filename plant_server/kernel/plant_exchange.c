@@ -103,7 +103,7 @@ struct plant_exchange {
     int64_t valid;             /* ASE_HIL_SENSOR.valid */
     int64_t gcs_mode;          /* XCHG_GCS_* */
     int64_t gcs_last_sample;   /* GroundStation.last_sample (-1: none) */
-    double y[4];               /* the sensor values as they go on the wire (float32 exact) */
+    double y[4];               /* the sensor values (rounded to float32 here: y_wire) */
     double timeout_s;          /* > 0: the command's deadline is this after the send ... */
     double deadline_s;         /* ... else this, CLOCK_MONOTONIC seconds (realtime) */
     double status_wait_s;      /* XCHG_GCS_WAIT: how long to wait for the status of k */
@@ -119,7 +119,9 @@ struct plant_exchange {
     int64_t pushback_ep;       /* -1, or the endpoint whose datagram is handed back */
     int64_t pushback_len;
     int64_t n_items;
+    int64_t done_ns;           /* CLOCK_MONOTONIC when the call returned */
     struct xchg_counts loop_counts, gcs_counts;
+    double y_wire[4];          /* y as sent: rounded to float32 (MavPlantLink.wire_values) */
     struct xchg_item items[XCHG_MAX_ITEMS];
     uint8_t pushback[XCHG_DGRAM];
 };
@@ -256,12 +258,16 @@ static void send_sensors(struct plant_exchange *x)
     memset(&st, 0, sizeof st);
     st.current_tx_seq = (uint8_t)x->seq;
     mavlink_message_t msg;
+    float f[4];
+    for (int i = 0; i < 4; ++i) {        /* IEEE round to nearest, as np.float32(y) */
+        f[i] = (float)x->y[i];
+        x->y_wire[i] = (double)f[i];
+    }
     /* (k * DT) * 1e6 rounded half to even: Python's round(k * DT * 1e6) */
     const double t_us = (double)x->k * x->dt * 1e6;
     (void)mavlink_msg_ase_hil_sensor_pack_status(
         (uint8_t)x->sysid, (uint8_t)x->compid, &st, &msg, (uint64_t)llrint(t_us),
-        (uint32_t)((uint64_t)x->k & 0xFFFFFFFFu), (float)x->y[0], (float)x->y[1],
-        (float)x->y[2], (float)x->y[3], (uint8_t)x->valid);
+        (uint32_t)((uint64_t)x->k & 0xFFFFFFFFu), f[0], f[1], f[2], f[3], (uint8_t)x->valid);
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
     const uint16_t n = mavlink_msg_to_send_buffer(buf, &msg);
     struct sockaddr_in to;
@@ -279,9 +285,7 @@ static void send_sensors(struct plant_exchange *x)
     x->seq_out = r < 0 ? x->seq : (int64_t)((x->seq + 1) & 0xFF);
 }
 
-/* The exchange of sample x->k (see the top of the file); x->phase says how far it went. */
-void plant_exchange_sample(struct plant_exchange *x);
-void plant_exchange_sample(struct plant_exchange *x)
+static void exchange(struct plant_exchange *x)
 {
     x->phase = 0;
     x->got = -1;
@@ -352,4 +356,12 @@ void plant_exchange_sample(struct plant_exchange *x)
         }
     }
     x->phase = XCHG_DONE;
+}
+
+/* The exchange of sample x->k (see the top of the file); x->phase says how far it went. */
+void plant_exchange_sample(struct plant_exchange *x);
+void plant_exchange_sample(struct plant_exchange *x)
+{
+    exchange(x);
+    x->done_ns = now_ns();
 }

@@ -18,6 +18,7 @@
  * too.  Complexity per call: n_sub * (nz^2 + nz*nm + nz) multiply-adds.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 
 /* cblas_dgemv of an ILP64 OpenBLAS (numpy's scipy_openblas64_): 64-bit integer arguments */
@@ -49,16 +50,40 @@ struct plant_kernel {
     const double *stuck_pos;
     int64_t n_stuck;
     double *scratch;               /* nz + nz + nm doubles */
+    /* ABI 2: the sample's input (plant_kernel_sample) and the sensors (plant_kernel_sense) */
+    const double *gam_u;           /* nz x m, row stride gam_u_ld (a view of ZOH's gamma) */
+    int64_t gam_u_ld;
+    const double *gam_g;           /* nz, stride gam_g_inc; NULL: the case has no gust input */
+    int64_t gam_g_inc;
+    const double *pos_lo;          /* m: -position limit (rad) */
+    const double *c;               /* n_out x nz, C order: the sensor outputs of z */
+    int64_t n_out;
+    const double *d_gust;          /* n_out, or NULL: the gust's direct feedthrough */
+    const double *bias;            /* n_out */
+    const double *noise_std;       /* n_out */
+    const double *q_safe;          /* n_out: the quantum, 1 where there is none */
+    const double *q;               /* n_out: the quantum, 0 where there is none */
+    const int64_t *q_on;           /* n_out: 1 where the sensor is quantised */
+    int64_t noise;                 /* 1: sensor noise on */
+    double *u_scratch;             /* m */
+    double *gu_scratch;            /* nz */
 };
 
 int plant_kernel_abi(void);
-int plant_kernel_abi(void) { return 1; }
+int plant_kernel_abi(void) { return 2; }
 
 /* numpy's A @ x for C-contiguous A (rows x cols) and contiguous x: y = A x */
 static void matvec(const struct plant_kernel *k, const double *a, int64_t rows, int64_t cols,
                    const double *x, double *y)
 {
     k->dgemv(CBLAS_ROW_MAJOR, CBLAS_NO_TRANS, rows, cols, 1.0, a, cols, x, 1, 0.0, y, 1);
+}
+
+/* the same for a row-strided view (numpy passes its row stride as lda) */
+static void matvec_ld(const struct plant_kernel *k, const double *a, int64_t rows,
+                      int64_t cols, int64_t ld, const double *x, double *y)
+{
+    k->dgemv(CBLAS_ROW_MAJOR, CBLAS_NO_TRANS, rows, cols, 1.0, a, ld, x, 1, 0.0, y, 1);
 }
 
 static double np_maximum(double a, double b) { return (isnan(a) || a >= b) ? a : b; }
@@ -106,5 +131,64 @@ void plant_kernel_step(const struct plant_kernel *k, double *z, const double *gu
             z[n + k->stuck_index[j]] = k->stuck_pos[j];
             z[n + m + k->stuck_index[j]] = 0.0;
         }
+    }
+}
+
+/* One sample of PlantDynamics.step (plant_server/dynamics.py), from the surface commands in
+ * degrees: u = u_deg * DEG, clipped to the position limits (limits), gu = gam_u @ u, plus
+ * gam_g * gust where the held gust is not 0, then the sub-steps.  Complexity: nz*m, then
+ * plant_kernel_step's. */
+void plant_kernel_sample(const struct plant_kernel *k, double *z, const double *u_deg,
+                         double deg, double gust_held, int64_t n_sub, int limits);
+void plant_kernel_sample(const struct plant_kernel *k, double *z, const double *u_deg,
+                         double deg, double gust_held, int64_t n_sub, int limits)
+{
+    double *u = k->u_scratch, *gu = k->gu_scratch;
+    for (int64_t i = 0; i < k->m; ++i) {
+        u[i] = u_deg[i] * deg;
+        if (limits)                      /* np.minimum(np.maximum(u, -lim), lim) */
+            u[i] = np_minimum(np_maximum(u[i], k->pos_lo[i]), k->pos_lim[i]);
+    }
+    matvec_ld(k, k->gam_u, k->nz, k->m, k->gam_u_ld, u, gu);
+    if (gust_held != 0.0 && k->gam_g != NULL) {   /* Python's `if gust_held:` (NaN is true) */
+        for (int64_t i = 0; i < k->nz; ++i)
+            gu[i] = gu[i] + k->gam_g[i * k->gam_g_inc] * gust_held;
+    }
+    plant_kernel_step(k, z, gu, n_sub, limits);
+}
+
+/* PlantDynamics.sense, then the fuselage sensors a case without rigid-body states does not
+ * have (plant_server/server.py): out[0 .. n_out) the case's sensors, y = c z (+ d_gust *
+ * gust where held) + bias (+ noise * std), rint(y / q_safe) * q where quantised;
+ * out[n_out .. n_out + n_fus) the fuselage noise: x = d * 0.01 / 0.005, rint(x) * 0.005,
+ * or 0 with the sign of x (Python's round(x), an int, times 0.005).  `noise` holds the
+ * sample's normal draws in the order the Python path takes them: the case's sensors' (if
+ * noise is on), then the fuselage's. */
+void plant_kernel_sense(const struct plant_kernel *k, const double *z, double gust_held,
+                        const double *noise, int64_t n_fus, double *out);
+void plant_kernel_sense(const struct plant_kernel *k, const double *z, double gust_held,
+                        const double *noise, int64_t n_fus, double *out)
+{
+    const int64_t n_out = k->n_out;
+    matvec(k, k->c, n_out, k->nz, z, out);
+    if (k->d_gust != NULL && gust_held != 0.0) {
+        for (int64_t i = 0; i < n_out; ++i)
+            out[i] = out[i] + k->d_gust[i] * gust_held;
+    }
+    for (int64_t i = 0; i < n_out; ++i)
+        out[i] = out[i] + k->bias[i];
+    if (k->noise) {
+        for (int64_t i = 0; i < n_out; ++i)
+            out[i] = out[i] + noise[i] * k->noise_std[i];
+        noise += n_out;
+    }
+    for (int64_t i = 0; i < n_out; ++i) {
+        if (k->q_on[i])
+            out[i] = rint(out[i] / k->q_safe[i]) * k->q[i];
+    }
+    for (int64_t j = 0; j < n_fus; ++j) {
+        const double x = noise[j] * 0.01 / 0.005;
+        const double r = rint(x);
+        out[n_out + j] = (r != 0.0) ? r * 0.005 : copysign(0.0, x);
     }
 }
