@@ -78,6 +78,22 @@ class GroundStation:
                 name = pid.decode("ascii", "replace") if isinstance(pid, bytes) else str(pid)
                 self.param_values.append((name.rstrip("\0"), float(v[_PV_VALUE])))
 
+    def take_status(self, statuses: int, heartbeats: int,
+                    last: tuple[Any, ...] | None) -> None:
+        """What `take` leaves of `statuses` statuses and `heartbeats` heartbeats, the last
+        status's values given (`last`, plant_exchange.GCS_STATUS_KEYS' order: the sample,
+        STATUS_COUNTERS, step_time_max_us, id_error, PICK_FIELDS): from the plant's C
+        exchange, which decoded them."""
+        self.heartbeats += heartbeats
+        if statuses and last is not None:
+            self.statuses += statuses
+            self.last_sample = last[0]
+            n = len(STATUS_COUNTERS)
+            self.counters.update(zip(STATUS_COUNTERS, last[1:1 + n], strict=True))
+            self.step_time_max_us = last[1 + n]
+            self.id_error = last[2 + n]
+            self.pick = dict(zip(PICK_FIELDS, last[3 + n:], strict=True))
+
     def take_param_values(self) -> list[tuple[str, float]]:
         out, self.param_values = self.param_values, []
         return out

@@ -1,23 +1,26 @@
-"""A sample's MAVLink exchange in C (plant_server/kernel/plant_exchange.c), the Python path's
-semantics message by message.
+"""A sample's MAVLink exchange in C (plant_server/kernel/plant_exchange.c), with the Python
+path's semantics message by message.
 
 In a lockstep run the plant sends sample k, waits for the command echoing it (reading the
 status sent with it) and then for the status of k at the ground station. In Python that was
-about 140 us of a 240 us sample (issue 20); the C call does the sending, waiting, reading,
-framing and CRC checking, and hands every message it took back in arrival order, as msgid
-and payload: the Python side decodes them with the dialect's own structs
-(`mavlink_codec.payload_values`), so the values are the ones `poll_values` gives, and feeds
-them to the same code that absorbs them today (MavPlantLink's commands and statuses, the
-ground station's `take`). It is an accelerator, never a second protocol:
+about 140 us of a 240 us sample (issue 20). The C call does the sending, waiting, reading,
+framing, CRC checking and decoding (mavgen's C codec of the dialect XML), and hands back what
+the Python path would have absorbed: the command of k, per group of statuses the run loop
+absorbs together the last one (absorbing a status overwrites every field it carries, then
+compares the mode), and at the ground station how many statuses and heartbeats came and the
+last status. The run loop and the ground station absorb those with the same code as what
+the Python path decodes (PlantServer._absorb_status_record, GroundStation.take_status). It
+is an accelerator, never a second protocol:
 
 * used only where its library was built (`make build`: build/plant_kernel/
   libase_plant_exchange.so), for the MAVLink link only, and for a sample only when neither
-  endpoint's pymavlink parser holds a partial message and nobody has a message callback;
-* it takes only what the Python fast path takes (one unsigned MAVLink 2 message of a
-  datagram, with a good CRC, of the few ids a sample brings, from the peer's address and
-  port); anything else from the peer stops the call and is handed back whole
-  (MavEndpoint.push_back), and the Python path goes on from there: pymavlink parses and
-  counts it as before;
+  endpoint's pymavlink parser holds a partial message or a handed-back datagram, nobody has
+  a message callback and nothing on the loop link is signed;
+* it takes only what the Python fast path takes of the messages a sample brings (one
+  unsigned MAVLink 2 message a datagram, a good CRC, a payload no longer than the message's,
+  from the peer's address and port); anything else from the peer stops the call and is
+  handed back whole (MavEndpoint.push_back), and the Python path goes on from there:
+  pymavlink parses and counts it as before;
 * ASE_HIL_PLANT_EXCHANGE=off forces the Python path (tests/test_plant_exchange.py flies
   both and compares what they record).
 """
@@ -27,40 +30,53 @@ from __future__ import annotations
 import ctypes
 import logging
 import os
+import socket
 import struct
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from ase_wire.generated import ase_hil_mavlink as mav
 from ase_wire.ground_station import GroundStation
-from ase_wire.names import DT, SENSORS
-from ase_wire.plant_link import MavPlantLink, RxCommand, RxStatus
+from ase_wire.names import DT, PICK_FIELDS, SENSORS, STATUS_COUNTERS
+from ase_wire.plant_link import MavPlantLink, RxCommand
 
 log = logging.getLogger(__name__)
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY = ROOT / "build" / "plant_kernel" / "libase_plant_exchange.so"
 ENV = "ASE_HIL_PLANT_EXCHANGE"
-ABI = 1
+ABI = 2
 
-MAX_ITEMS = 32
-PAYLOAD = 64
+MAX_GROUPS = 4
 DGRAM = 2048
+BATCH = 8
 
 # where a call stopped (plant_exchange.c)
 SENT, COMMAND, DRAINED, DONE = 1, 2, 3, 4
 GCS_NONE, GCS_DRAIN, GCS_WAIT = 0, 1, 2
 EP_LOOP, EP_GCS = 0, 1
-IN_WAIT, IN_DRAIN, IN_GCS = 0, 1, 2
-_COMMAND_ID = mav.MAVLINK_MSG_ID_ASE_HIL_COMMAND
 
 _I64 = ctypes.c_int64
+_F64 = ctypes.c_double
+
+STATUS_KEYS = ("mode", "id_state", "case_id", "deadline_misses", "step_time_us", "id_error",
+               *PICK_FIELDS)
+"""struct xchg_status: ASE_CTRL_STATUS as the run loop absorbs it (its `ctrl` keys)."""
+GCS_STATUS_KEYS = ("sample", *STATUS_COUNTERS, "step_time_max_us", "id_error", *PICK_FIELDS)
+"""struct xchg_gcs_status: ASE_CTRL_STATUS as the ground station keeps it."""
+_FLOATS = frozenset(("step_time_us", "id_error", "step_time_max_us", "pick_distance",
+                     "nearest_distance", "runner_up_distance"))
 
 
-class _Item(ctypes.Structure):
-    _fields_ = [("ep", ctypes.c_int32), ("in_", ctypes.c_int32), ("msgid", ctypes.c_uint32),
-                ("len", ctypes.c_int32), ("group", ctypes.c_int32), ("pad_", ctypes.c_int32),
-                ("rx_ns", _I64), ("payload", ctypes.c_char * PAYLOAD)]
+def _record(name: str, keys: tuple[str, ...]) -> tuple[type[ctypes.Structure], struct.Struct]:
+    """A C record of int64 and double fields (the dialect's float fields as double) and the
+    struct that reads it: ints come back as int and floats as float, as pymavlink's."""
+    fields = [(n, _F64 if n in _FLOATS else _I64) for n in keys]
+    rec = type(name, (ctypes.Structure,), {"_fields_": fields})
+    return rec, struct.Struct("<" + "".join("d" if n in _FLOATS else "q" for n in keys))
+
+
+_Status, _STATUS = _record("_Status", STATUS_KEYS)
+_GcsStatus, _GCS_STATUS = _record("_GcsStatus", GCS_STATUS_KEYS)
 
 
 class _Endpoint(ctypes.Structure):
@@ -70,26 +86,36 @@ class _Endpoint(ctypes.Structure):
 _IN_FIELDS = ("k", "seq", "valid", "gcs_mode", "gcs_last_sample")
 _IN_DOUBLES = ("y0", "y1", "y2", "y3", "timeout_s", "deadline_s", "status_wait_s")
 _OUT_FIELDS = ("phase", "got", "seq_out", "sent_ns", "sent_bytes", "send_errno",
-               "status_missed", "deadline_ns", "pushback_ep", "pushback_len", "n_items",
-               "done_ns", "loop_foreign", "loop_packets", "loop_bytes",
-               "gcs_foreign", "gcs_packets", "gcs_bytes")
+               "status_missed", "deadline_ns", "pushback_ep", "pushback_n", "done_ns",
+               "loop_foreign", "loop_packets", "loop_bytes",
+               "gcs_foreign", "gcs_packets", "gcs_bytes",
+               "cmd_echo", "cmd_rx_ns", "n_groups", "gcs_statuses", "gcs_heartbeats", "waits")
+_OUT_DOUBLES = ("w0", "w1", "w2", "w3", "u0", "u1", "u2", "u3")
 
 
 class _Exchange(ctypes.Structure):
     """struct plant_exchange: set once, then the in and out blocks (read and written each
     with one struct call: ctypes' per-field access cost more than the C exchange)."""
-    _fields_ = [("loop", _Endpoint), ("gcs", _Endpoint), ("dt", ctypes.c_double),
+    _fields_ = [("loop", _Endpoint), ("gcs", _Endpoint), ("dt", _F64),
                 ("sysid", _I64), ("compid", _I64), ("echo_modulus_m1", _I64),
                 *[(n, _I64) for n in _IN_FIELDS],
-                *[(n, ctypes.c_double) for n in _IN_DOUBLES],
-                *[(n, _I64) for n in _OUT_FIELDS], ("y_wire", ctypes.c_double * 4),
-                ("items", _Item * MAX_ITEMS), ("pushback", ctypes.c_char * DGRAM)]
+                *[(n, _F64) for n in _IN_DOUBLES],
+                *[(n, _I64) for n in _OUT_FIELDS],
+                *[(n, _F64) for n in _OUT_DOUBLES],
+                ("groups", _Status * MAX_GROUPS), ("gcs_last", _GcsStatus),
+                ("pushback_len", _I64 * BATCH), ("pushback", ctypes.c_char * (BATCH * DGRAM))]
 
 
 _IN = struct.Struct(f"<{len(_IN_FIELDS)}q{len(_IN_DOUBLES)}d")
 _IN_AT = getattr(_Exchange, _IN_FIELDS[0]).offset
-_OUT = struct.Struct(f"<{len(_OUT_FIELDS)}q4d")
+_OUT = struct.Struct(f"<{len(_OUT_FIELDS)}q{len(_OUT_DOUBLES)}d")
 _OUT_AT = getattr(_Exchange, _OUT_FIELDS[0]).offset
+_GROUPS_AT = _Exchange.groups.offset
+_GCS_AT = _Exchange.gcs_last.offset
+_PUSHBACK_AT = _Exchange.pushback.offset
+_PUSHBACK_LEN = struct.Struct(f"<{BATCH}q")
+_PUSHBACK_LEN_AT = _Exchange.pushback_len.offset
+assert SENSORS == ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")   # y, y_wire
 
 
 _loaded: Any | None = None
@@ -131,11 +157,9 @@ def status() -> str:
 def _endpoint_fields(ep: Any) -> tuple[int, int, int]:
     """(fd, peer address, peer port) of a MavEndpoint, the address and port as sockaddr_in
     holds them (network byte order)."""
-    import socket
-
     host, port = ep.peer
-    addr = int.from_bytes(socket.inet_aton(host), "little")
-    return ep.sock.fileno(), addr, socket.htons(port)
+    return ep.sock.fileno(), int.from_bytes(socket.inet_aton(host), "little"), \
+        socket.htons(port)
 
 
 class Exchanged(NamedTuple):
@@ -145,24 +169,13 @@ class Exchanged(NamedTuple):
     sent_ns: int
     deadline_s: float          # the deadline of the part where the call stopped
     y_wire: dict[str, float]   # the values as sent (MavPlantLink.wire_values)
-    status_groups: list[list[RxStatus]]   # the loop's statuses, as its polls grouped them
-    gcs_msgs: list[tuple[int, list[Any]]]  # the ground station's (msgid, values)
-    status_missed: bool
-
-
-# an item's header (struct xchg_item): ep, in, msgid, len, group, pad, rx_ns
-_ITEM_HEAD = struct.Struct("<iiIiiiq")
-_ITEMS_AT = _Exchange.items.offset
-_ITEM_SIZE = ctypes.sizeof(_Item)
-_PAYLOAD_AT = _Item.payload.offset
-_PUSHBACK_AT = _Exchange.pushback.offset
-# the messages the C call takes: their payload's struct (zero-extended by C to PAYLOAD bytes,
-# at least every message's size) and the permutation to the dialect's field order
-_DECODE = {msgid: (mav.mavlink_map[msgid].unpacker.unpack_from, mav.mavlink_map[msgid].orders)
-           for msgid in (mav.MAVLINK_MSG_ID_ASE_HIL_COMMAND, mav.MAVLINK_MSG_ID_ASE_CTRL_STATUS,
-                         mav.MAVLINK_MSG_ID_HEARTBEAT)}
-assert all(mav.mavlink_map[i].unpacker.size <= PAYLOAD for i in _DECODE)
-assert SENSORS == ("tip_accel_le", "tip_accel_te", "fus_roll", "fus_yaw")   # y, y_wire
+    status_groups: list[tuple[Any, ...]]
+    """Per group of the loop's statuses the run loop absorbs together, the last status
+    (STATUS_KEYS' values)."""
+    gcs_statuses: int          # the ground station: how many statuses and heartbeats came
+    gcs_heartbeats: int
+    gcs_last: tuple[Any, ...] | None   # ... and the last status (GCS_STATUS_KEYS' values)
+    status_missed: bool        # GCS_WAIT: the status of k did not come in time
 
 
 class Exchange:
@@ -187,10 +200,15 @@ class Exchange:
         x.echo_modulus_m1 = link.echo_modulus - 1
         x.dt = DT
         self._xp = ctypes.addressof(x)
+        # the struct's bytes, read and written with struct (ctypes' per-field access costs
+        # about as much as the exchange, and c_char arrays stop at a NUL)
+        self._mem = memoryview((ctypes.c_char * ctypes.sizeof(x)).from_address(self._xp)
+                               ).cast("B")
         self.done_ns = 0
-        """When the last call's C part returned (CLOCK_MONOTONIC ns)."""
-        # the struct's bytes, read without ctypes' per-field cost (and c_char's NUL cut)
-        self._mem = memoryview((ctypes.c_char * ctypes.sizeof(x)).from_address(self._xp)).cast("B")
+        """When the last call's C part returned (CLOCK_MONOTONIC ns): the bench's split."""
+        self.waits = 0
+        """How often the calls blocked for what they waited for (about one a sample when
+        the controller's status and command come together, more when each wakes the plant)."""
 
     def ready(self) -> bool:
         """Whether this sample may go through C: nothing is signed on the loop link, no
@@ -212,7 +230,8 @@ class Exchange:
                deadline_s: float, gcs_mode: int, status_wait_s: float) -> Exchanged:
         """Send sample k (the sensor values, rounded to float32 on the way) and do what the
         Python path does until its command (and the ground station's status) is in; see the
-        C file for the parts."""
+        C file for the parts. timeout_s (lockstep): the command's deadline after the send;
+        None (realtime): deadline_s, CLOCK_MONOTONIC seconds."""
         lep = self.link.ep
         link = lep.mav
         gcs = self.gcs
@@ -222,11 +241,13 @@ class Exchange:
                       y["tip_accel_le"], y["tip_accel_te"], y["fus_roll"], y["fus_yaw"],
                       0.0 if timeout_s is None else timeout_s, deadline_s, status_wait_s)
         self._call(self._xp)
-        (phase, got_index, seq, sent_ns, sent_bytes, err, missed, deadline_ns, pb_ep, pb_len,
-         n, self.done_ns, l_foreign, l_packets, l_bytes, g_foreign, g_packets, g_bytes,
-         w0, w1, w2, w3) = _OUT.unpack_from(mem, _OUT_AT)
+        (phase, got, seq, sent_ns, sent_bytes, err, missed, deadline_ns, pb_ep, pb_n,
+         self.done_ns, l_foreign, l_packets, l_bytes, g_foreign, g_packets, g_bytes,
+         cmd_echo, cmd_rx_ns, n_groups, gcs_statuses, gcs_heartbeats, waits,
+         w0, w1, w2, w3, u0, u1, u2, u3) = _OUT.unpack_from(mem, _OUT_AT)
         if err:
             raise OSError(err, os.strerror(err))
+        self.waits += waits
         # what MavEndpoint._sendto keeps after a send, and the parser's counters after a read
         link.seq = seq
         link.total_packets_sent += 1
@@ -243,31 +264,16 @@ class Exchange:
             if g.mav.signing.secret_key is not None:
                 # unpack_datagram's count of the unsigned messages a key holder takes
                 g.mav.signing.unsigned_count += g_packets
-        got = None
-        groups: list[list[RxStatus]] = []
-        gcs_msgs: list[tuple[int, list[Any]]] = []
-        last_group = None
-        for i in range(n):
-            at = _ITEMS_AT + i * _ITEM_SIZE
-            ep, part, msgid, _len, group, _pad, rx_ns = _ITEM_HEAD.unpack_from(mem, at)
-            unpack, orders = _DECODE[msgid]
-            t = unpack(mem, at + _PAYLOAD_AT)
-            values = [t[o] for o in orders]
-            if ep == EP_GCS:
-                gcs_msgs.append((msgid, values))
-            elif msgid == _COMMAND_ID:
-                if i == got_index:
-                    got = self.link.command_from_values(values, rx_ns)
-            else:
-                g_id = group if part == IN_WAIT else -1
-                if g_id != last_group:
-                    groups.append([])
-                    last_group = g_id
-                groups[-1].append(self.link.status_from_values(values))
-        if pb_len:
-            pb = lep if pb_ep == EP_LOOP else gcs.ep   # type: ignore[union-attr]
-            pb.push_back(bytes(mem[_PUSHBACK_AT:_PUSHBACK_AT + pb_len]))
-        return Exchanged(phase, got, sent_ns, deadline_ns / 1e9,
-                         {"tip_accel_le": w0, "tip_accel_te": w1, "fus_roll": w2,
-                          "fus_yaw": w3},
-                         groups, gcs_msgs, bool(missed))
+        if pb_n:
+            pb = lep if pb_ep == EP_LOOP else gcs.ep         # type: ignore[union-attr]
+            lens = _PUSHBACK_LEN.unpack_from(mem, _PUSHBACK_LEN_AT)
+            for i in range(pb_n):
+                at = _PUSHBACK_AT + i * DGRAM
+                pb.push_back(bytes(mem[at:at + lens[i]]))
+        return Exchanged(
+            phase, RxCommand(cmd_echo, (u0, u1, u2, u3), cmd_rx_ns) if got else None,
+            sent_ns, deadline_ns / 1e9,
+            {"tip_accel_le": w0, "tip_accel_te": w1, "fus_roll": w2, "fus_yaw": w3},
+            [_STATUS.unpack_from(mem, _GROUPS_AT + i * _STATUS.size) for i in range(n_groups)],
+            gcs_statuses, gcs_heartbeats,
+            _GCS_STATUS.unpack_from(mem, _GCS_AT) if gcs_statuses else None, bool(missed))

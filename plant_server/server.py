@@ -287,6 +287,17 @@ class PlantServer:
                 self.ctrl["id_error"] = s.id_error
             if s.pick is not None:
                 self.ctrl.update(s.pick)
+        self._mode_event(k)
+
+    def _absorb_status_record(self, k: int, rec: tuple[Any, ...]) -> None:
+        """_absorb_status of a group of MAVLink statuses, given its last one's values (the
+        C exchange's, plant_exchange.STATUS_KEYS): every field of each status overwrites
+        the one before, so the last is what the group leaves."""
+        self.ctrl.update(zip(plant_exchange.STATUS_KEYS, rec, strict=True))
+        self._mode_event(k)
+
+    def _mode_event(self, k: int) -> None:
+        """An event when the controller's mode differs from the last one recorded."""
         if self.ctrl["mode"] is None:
             return
         mode = int(self.ctrl["mode"])
@@ -403,10 +414,10 @@ class PlantServer:
             self.stats.exchanges_c += 1
             phase, got, sent_ns, deadline, y_wire = r.phase, r.got, r.sent_ns, r.deadline_s, \
                 r.y_wire
-            for statuses in r.status_groups:
-                self._absorb_status(k, statuses)
-            if gcs is not None and r.gcs_msgs:
-                gcs.take(r.gcs_msgs)
+            for rec in r.status_groups:
+                self._absorb_status_record(k, rec)
+            if gcs is not None and (r.gcs_statuses or r.gcs_heartbeats):
+                gcs.take_status(r.gcs_statuses, r.gcs_heartbeats, r.gcs_last)
             if r.status_missed:
                 gcs.status_waits_missed += 1        # type: ignore[union-attr]
         else:
@@ -727,6 +738,7 @@ class PlantServer:
             "plant_exchange": "python: the can link" if self.link_kind == "can" else
             plant_exchange.status(),
             "plant_exchanges_c": self.stats.exchanges_c,
+            "plant_exchange_waits": 0 if self.xchg is None else self.xchg.waits,
             "plant_rt": self.plant_rt,   # realtime: SCHED_FIFO and mlockall, or why not
             "plant_cpu_latency": self.plant_cpu_latency,   # the PM QoS hold, or why not
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing

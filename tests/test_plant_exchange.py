@@ -86,8 +86,7 @@ class Rig:
         y = {"tip_accel_le": 0.5, "tip_accel_te": -0.25, "fus_roll": 0.0, "fus_yaw": 1.0}
         assert self.xchg.ready()
         r = self.xchg.sample(k, y, 0b1101, timeout_s, 0.0, gcs_mode, wait_s)
-        if r.gcs_msgs:
-            self.gcs.take(r.gcs_msgs)
+        self.gcs.take_status(r.gcs_statuses, r.gcs_heartbeats, r.gcs_last)
         return r
 
     def close(self) -> None:
@@ -129,12 +128,12 @@ def test_what_it_takes_decodes_as_the_python_path_decodes_it(rig: Rig) -> None:
     assert r.phase == px.DONE and r.got is not None and not r.status_missed
     assert r.got.echo == k and r.got.u_deg == (1.5, -2.25, 0.5, 0.0)
     assert r.got.rx_ns >= r.sent_ns
-    [[st]] = r.status_groups
+    [st] = r.status_groups                   # one group: the status before the command
     assert rig.link.ep.foreign == 1
     assert rig.gcs.heartbeats == 1 and rig.gcs.statuses == 2 and rig.gcs.last_sample == k
     c_state = (st, dict(rig.gcs.counters), rig.gcs.pick, rig.gcs.id_error,
                rig.gcs.step_time_max_us)
-    # the same bytes through the Python path
+    # the same bytes through the Python path: the same values, of the same types
     py = Rig()
     try:
         py.to_plant(py.status(k), py.command(k - 1), py.command(k))
@@ -144,8 +143,16 @@ def test_what_it_takes_decodes_as_the_python_path_decodes_it(rig: Rig) -> None:
         py.gcs.drain(0.0)
         assert [c.echo for c in cmds] == [k - 1, k]
         assert cmds[-1].u_deg == r.got.u_deg
-        assert (stats[0], dict(py.gcs.counters), py.gcs.pick, py.gcs.id_error,
-                py.gcs.step_time_max_us) == c_state
+        s0 = stats[0]
+        py_status = (s0.mode, s0.id_state, s0.case_id, s0.deadline_misses, s0.step_time_us,
+                     s0.id_error, *s0.pick.values())
+        assert tuple(s0.pick) == px.STATUS_KEYS[6:]
+        py_state = (py_status, dict(py.gcs.counters), py.gcs.pick, py.gcs.id_error,
+                    py.gcs.step_time_max_us)
+        assert py_state == c_state
+        assert [type(v) for v in py_status] == [type(v) for v in st]
+        assert [type(v) for v in py.gcs.pick.values()] == \
+            [type(v) for v in rig.gcs.pick.values()]
         assert py.link.ep.mav.total_packets_received == rig.link.ep.mav.total_packets_received
         assert py.gcs.ep.mav.total_bytes_received == rig.gcs.ep.mav.total_bytes_received
     finally:
@@ -160,7 +167,7 @@ def test_a_stale_command_is_waited_past_and_the_deadline_holds(rig: Rig) -> None
     waited = time.monotonic() - t0
     assert r.phase == px.COMMAND and r.got is None
     assert 0.05 <= waited < 0.5
-    assert r.gcs_msgs == []                 # no command, no ground-station part
+    assert r.gcs_statuses == 0 and r.gcs_heartbeats == 0   # no command, no ground station
 
 
 def test_a_missing_ground_station_status_is_reported(rig: Rig) -> None:
@@ -194,12 +201,16 @@ def test_what_it_does_not_take_goes_back_whole_to_pymavlinks_parser(rig: Rig,
     else:
         odd = rig.mav.heartbeat_encode(0, 0, 0, 0, 0).pack(rig.mav)
     rig.to_plant(odd)
+    rig.to_plant(b"stranger", sock=rig.stranger)     # read with it, after it: still foreign
     if what != "two messages":
         rig.to_plant(good)
     rig.settle()
     r = rig.sample(k)
     assert r.phase == px.SENT and r.got is None      # stopped at the odd datagram
     assert rig.link.ep.pending and not rig.xchg.ready()
+    # handed back: the odd datagram and the peer's after it (read in the same batch), in order
+    assert rig.link.ep.pending == [odd] + ([] if what == "two messages" else [good])
+    assert rig.link.ep.foreign == 1
     cmds, _ = rig.link.poll(0.5)                      # the Python path goes on
     assert not rig.link.ep.pending
     assert [c.echo for c in cmds] == ([k] if what == "bad crc" else [k, k]

@@ -18,9 +18,12 @@
  *    empty once more (the run loop's drain of the status sent with the command);
  * 3. on the ground-station socket: reads it empty, or waits until the status of sample k is
  *    in (GroundStation.wait_status), or nothing.
- * Every message it takes is handed back in arrival order (msgid and payload, zero-extended
- * as MAVLink 2 truncates it), for the Python side to decode with the dialect's own struct;
- * C only frames, checks and routes.
+ * What it takes is handed back as the Python path would absorb it, decoded by mavgen's C
+ * codec into typed records: the command echoing k; for each group of statuses the Python
+ * path absorbs together (the loop's poll returns once a command is among what it read; the
+ * drain after it is one more), the last status of the group, which is all that absorbing it
+ * leaves behind (every field is overwritten, then the mode compared); at the ground
+ * station, how many statuses and heartbeats came and the last status.
  *
  * What it takes: a datagram from the endpoint's peer (address and port) that is exactly one
  * unsigned MAVLink 2 message with no incompatibility flag, a payload no longer than its
@@ -32,22 +35,26 @@
  * from exactly there, so it is parsed and counted as it always was.
  *
  * No allocation; the caller owns every buffer (struct plant_exchange). Complexity per call:
- * one send, and per datagram read one recvfrom and a CRC over at most 280 bytes; at most
- * XCHG_MAX_ITEMS messages are taken per call (then it stops and Python goes on).
+ * one send, a recvmmsg per XCHG_BATCH datagrams read and a CRC over each (at most 280
+ * bytes); at most
+ * XCHG_MAX_GROUPS groups of loop statuses are taken per call (then it stops and Python goes
+ * on).
  */
 #define _GNU_SOURCE
+#include <assert.h>
 #include <errno.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <stdint.h>
 #include <string.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <time.h>
 
 #include "ase_hil/mavlink.h"
 
-enum { XCHG_ABI = 1 };
-enum { XCHG_MAX_ITEMS = 32, XCHG_PAYLOAD = 64, XCHG_DGRAM = 2048 };
+enum { XCHG_ABI = 2 };
+enum { XCHG_MAX_GROUPS = 4, XCHG_DGRAM = 2048, XCHG_BATCH = 8 };
 
 /* where the call stopped (struct plant_exchange.phase): the Python path goes on from there */
 enum {
@@ -60,20 +67,31 @@ enum {
 /* ground-station part (struct plant_exchange.gcs_mode) */
 enum { XCHG_GCS_NONE = 0, XCHG_GCS_DRAIN = 1, XCHG_GCS_WAIT = 2 };
 
-/* items' endpoint and phase */
 enum { XCHG_EP_LOOP = 0, XCHG_EP_GCS = 1 };
-enum { XCHG_IN_WAIT = 0, XCHG_IN_DRAIN = 1, XCHG_IN_GCS = 2 };
 
-struct xchg_item {
-    int32_t ep;          /* XCHG_EP_LOOP or XCHG_EP_GCS */
-    int32_t in;          /* XCHG_IN_*: which part of the exchange read it */
-    uint32_t msgid;
-    int32_t len;         /* payload bytes on the wire (before zero extension) */
-    int32_t group;       /* XCHG_IN_WAIT: the items one MavPlantLink.poll would have returned
-                            together (it returns once a command is among them) */
-    int32_t pad_;
-    int64_t rx_ns;       /* CLOCK_MONOTONIC when it was taken */
-    uint8_t payload[XCHG_PAYLOAD];
+/* ASE_CTRL_STATUS as the plant's loop absorbs it (plant_server/server.py _absorb_status):
+ * ints as int64, floats as double, in the binding's order */
+struct xchg_status {
+    int64_t mode, id_state, case_id, deadline_misses;
+    double step_time_us, id_error;
+    int64_t pick_source;
+    double pick_distance;
+    int64_t nearest_case_id;
+    double nearest_distance;
+    int64_t runner_up_case_id;
+    double runner_up_distance;
+};
+
+/* ASE_CTRL_STATUS as the ground station keeps it (ase_wire/ground_station.py take) */
+struct xchg_gcs_status {
+    int64_t sample, crc_errors, counter_errors, rx_errors, sensor_timeouts;
+    double step_time_max_us, id_error;
+    int64_t pick_source;
+    double pick_distance;
+    int64_t nearest_case_id;
+    double nearest_distance;
+    int64_t runner_up_case_id;
+    double runner_up_distance;
 };
 
 struct xchg_endpoint {
@@ -89,8 +107,8 @@ struct xchg_counts {
     int64_t bytes;         /* their bytes (total_bytes_received) */
 };
 
-/* Laid out in three blocks of 8-byte fields, so that the binding reads and writes each
- * block with one struct call (plant_exchange.py) */
+/* Laid out in blocks of 8-byte fields, so that the binding reads and writes each block with
+ * one struct call (plant_exchange.py) */
 struct plant_exchange {
     /* set once */
     struct xchg_endpoint loop, gcs;
@@ -109,21 +127,27 @@ struct plant_exchange {
     double status_wait_s;      /* XCHG_GCS_WAIT: how long to wait for the status of k */
     /* out, per call */
     int64_t phase;             /* XCHG_* reached */
-    int64_t got;               /* the index in items of the command echoing k, or -1 */
+    int64_t got;               /* 1: the command echoing k is in (cmd_*) */
     int64_t seq_out;           /* the sequence number after the send */
     int64_t sent_ns;           /* CLOCK_MONOTONIC just before the send */
     int64_t sent_bytes;        /* the sensor datagram's length, 0 if the send failed */
     int64_t send_errno;        /* 0, or why sendto failed */
     int64_t status_missed;     /* XCHG_GCS_WAIT: 1 if the status of k did not come */
     int64_t deadline_ns;       /* the deadline of the part where the call stopped */
-    int64_t pushback_ep;       /* -1, or the endpoint whose datagram is handed back */
-    int64_t pushback_len;
-    int64_t n_items;
+    int64_t pushback_ep;       /* -1, or the endpoint whose datagrams are handed back */
+    int64_t pushback_n;        /* how many (in pushback, each XCHG_DGRAM bytes apart) */
     int64_t done_ns;           /* CLOCK_MONOTONIC when the call returned */
     struct xchg_counts loop_counts, gcs_counts;
+    int64_t cmd_echo, cmd_rx_ns;
+    int64_t n_groups;          /* loop status groups (each's last status in groups[]) */
+    int64_t gcs_statuses, gcs_heartbeats;
+    int64_t waits;             /* times the call blocked (ppoll) before what it waited for */
     double y_wire[4];          /* y as sent: rounded to float32 (MavPlantLink.wire_values) */
-    struct xchg_item items[XCHG_MAX_ITEMS];
-    uint8_t pushback[XCHG_DGRAM];
+    double cmd_u[4];           /* the command's surfaces (deg), float32 as double */
+    struct xchg_status groups[XCHG_MAX_GROUPS];
+    struct xchg_gcs_status gcs_last;
+    int64_t pushback_len[XCHG_BATCH];
+    uint8_t pushback[XCHG_BATCH][XCHG_DGRAM];
 };
 
 int plant_exchange_abi(void);
@@ -160,75 +184,183 @@ static int taken(int ep, uint32_t msgid, uint8_t *size, uint8_t *crc_extra)
     return 0;
 }
 
-static uint32_t le32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
-}
+/* the loop's read: which group a status belongs to (the wait's polls 0, 1, ...; the drain) */
+enum { GROUP_DRAIN = -1 };
 
 /* outcome of reading one endpoint */
 enum { RD_EMPTY = 0, RD_STOP = 1 };
 
-/* Read `ep` until its socket is empty, taking each message as an item (phase `in`); RD_STOP
- * if a datagram is handed back or the items are full. */
-static int read_empty(struct plant_exchange *x, int ep_index, int32_t in, int32_t group)
+struct read_state {
+    int32_t group;             /* the loop: the group statuses go to */
+    int32_t last_group;        /* the group of groups[n_groups - 1] */
+    int commands;              /* the loop: commands read in this read */
+    int64_t gcs_last;          /* the ground station: the last status's sample */
+};
+
+static void take_status(struct plant_exchange *x, struct read_state *rs,
+                        const mavlink_message_t *msg, int ep_index)
+{
+    mavlink_ase_ctrl_status_t st;
+    mavlink_msg_ase_ctrl_status_decode(msg, &st);
+    if (ep_index == XCHG_EP_GCS) {
+        struct xchg_gcs_status *g = &x->gcs_last;
+        x->gcs_statuses += 1;
+        g->sample = st.sample;
+        g->crc_errors = st.crc_errors;
+        g->counter_errors = st.counter_errors;
+        g->rx_errors = st.rx_errors;
+        g->sensor_timeouts = st.sensor_timeouts;
+        g->step_time_max_us = (double)st.step_time_max_us;
+        g->id_error = (double)st.id_error;
+        g->pick_source = st.pick_source;
+        g->pick_distance = (double)st.pick_distance;
+        g->nearest_case_id = st.nearest_case_id;
+        g->nearest_distance = (double)st.nearest_distance;
+        g->runner_up_case_id = st.runner_up_case_id;
+        g->runner_up_distance = (double)st.runner_up_distance;
+        rs->gcs_last = (int64_t)st.sample;
+        return;
+    }
+    if (x->n_groups == 0 || rs->last_group != rs->group) {
+        x->n_groups += 1;                    /* the caller made room */
+        rs->last_group = rs->group;
+    }
+    struct xchg_status *s = &x->groups[x->n_groups - 1];
+    s->mode = st.mode;
+    s->id_state = st.id_state;
+    s->case_id = st.case_id;
+    s->deadline_misses = st.deadline_misses;
+    s->step_time_us = (double)st.step_time_us;
+    s->id_error = (double)st.id_error;
+    s->pick_source = st.pick_source;
+    s->pick_distance = (double)st.pick_distance;
+    s->nearest_case_id = st.nearest_case_id;
+    s->nearest_distance = (double)st.nearest_distance;
+    s->runner_up_case_id = st.runner_up_case_id;
+    s->runner_up_distance = (double)st.runner_up_distance;
+}
+
+static void take_command(struct plant_exchange *x, struct read_state *rs,
+                         const mavlink_message_t *msg, int in_wait)
+{
+    rs->commands += 1;
+    if (!in_wait)
+        return;                  /* the run loop ignores commands of the drain after it */
+    mavlink_ase_hil_command_t c;
+    mavlink_msg_ase_hil_command_decode(msg, &c);
+    if ((int64_t)c.sample_echo != (x->k & x->echo_modulus_m1))
+        return;                  /* stale: waited past */
+    x->got = 1;
+    x->cmd_echo = c.sample_echo;
+    x->cmd_rx_ns = now_ns();
+    x->cmd_u[0] = (double)c.ail;
+    x->cmd_u[1] = (double)c.tef;
+    x->cmd_u[2] = (double)c.ilef;
+    x->cmd_u[3] = (double)c.olef;
+}
+
+/* Take one datagram from the peer: 1, or 0 if it is not one the call takes (then the
+ * caller hands it back). */
+static int take_datagram(struct plant_exchange *x, int ep_index, struct read_state *rs,
+                         const uint8_t *buf, size_t len)
+{
+    struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->loop_counts : &x->gcs_counts;
+    uint8_t size = 0, crc_extra = 0;
+    const uint32_t msgid = len >= MAVLINK_NUM_NON_PAYLOAD_BYTES
+        ? ((uint32_t)buf[7] | (uint32_t)buf[8] << 8 | (uint32_t)buf[9] << 16) : 0u;
+    int ok = len >= MAVLINK_NUM_NON_PAYLOAD_BYTES && buf[0] == MAVLINK_STX
+        && buf[2] == 0 && len == (size_t)buf[1] + MAVLINK_NUM_NON_PAYLOAD_BYTES
+        && taken(ep_index, msgid, &size, &crc_extra) && buf[1] <= size;
+    if (ok) {
+        uint16_t crc = crc_calculate(buf + 1, (uint16_t)(len - 3));
+        crc_accumulate(crc_extra, &crc);
+        ok = crc == (uint16_t)(buf[len - 2] | buf[len - 1] << 8);
+    }
+    /* a status that would open a group with none left: Python takes it and the rest */
+    if (!ok || (ep_index == XCHG_EP_LOOP && msgid == MAVLINK_MSG_ID_ASE_CTRL_STATUS
+                && x->n_groups == XCHG_MAX_GROUPS && rs->last_group != rs->group))
+        return 0;
+    mavlink_message_t msg;
+    memset(&msg, 0, sizeof msg);       /* the decoders read len and the payload only */
+    msg.len = buf[1];
+    memcpy(_MAV_PAYLOAD_NON_CONST(&msg), buf + 10, buf[1]);
+    if (msgid == MAVLINK_MSG_ID_ASE_CTRL_STATUS)
+        take_status(x, rs, &msg, ep_index);
+    else if (msgid == MAVLINK_MSG_ID_ASE_HIL_COMMAND)
+        take_command(x, rs, &msg, rs->group != GROUP_DRAIN);
+    else
+        x->gcs_heartbeats += 1;
+    cnt->packets += 1;
+    cnt->bytes += (int64_t)len;
+    return 1;
+}
+
+static int from_peer(const struct xchg_endpoint *ep, const struct sockaddr_in *from,
+                     socklen_t flen)
+{
+    return flen >= (socklen_t)sizeof *from && from->sin_family == AF_INET
+        && from->sin_addr.s_addr == ep->peer_addr && (uint32_t)from->sin_port == ep->peer_port;
+}
+
+/* Read `ep` until its socket is empty, taking each message (recvmmsg: up to XCHG_BATCH
+ * datagrams a system call; one that returns fewer found the socket empty, as a read that
+ * would block does); RD_STOP if datagrams are handed back: the first one the call does not
+ * take and the peer's datagrams read after it, in order (anyone else's are counted and
+ * dropped, as the Python path would). */
+static int read_empty(struct plant_exchange *x, int ep_index, struct read_state *rs)
 {
     const struct xchg_endpoint *ep = ep_index == XCHG_EP_LOOP ? &x->loop : &x->gcs;
     struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->loop_counts : &x->gcs_counts;
-    uint8_t buf[XCHG_DGRAM];
+    static_assert(XCHG_BATCH * XCHG_DGRAM <= 65536, "the batch's buffers live on the stack");
+    uint8_t bufs[XCHG_BATCH][XCHG_DGRAM];
+    struct sockaddr_in from[XCHG_BATCH];
+    struct iovec iov[XCHG_BATCH];
+    struct mmsghdr hdr[XCHG_BATCH];
     for (;;) {
-        if (x->n_items >= XCHG_MAX_ITEMS)
-            return RD_STOP;
-        struct sockaddr_in from;
-        socklen_t flen = sizeof from;
-        const ssize_t n = recvfrom((int)ep->fd, buf, sizeof buf, MSG_DONTWAIT,
-                                   (struct sockaddr *)&from, &flen);
+        memset(hdr, 0, sizeof hdr);
+        for (int i = 0; i < XCHG_BATCH; ++i) {
+            iov[i].iov_base = bufs[i];
+            iov[i].iov_len = XCHG_DGRAM;
+            hdr[i].msg_hdr.msg_iov = &iov[i];
+            hdr[i].msg_hdr.msg_iovlen = 1;
+            hdr[i].msg_hdr.msg_name = &from[i];
+            hdr[i].msg_hdr.msg_namelen = sizeof from[i];
+        }
+        const int n = recvmmsg((int)ep->fd, hdr, XCHG_BATCH, MSG_DONTWAIT, NULL);
         if (n < 0) {
             if (errno == EINTR)
                 continue;
             return RD_EMPTY;     /* EAGAIN (or an error Python's next read will meet) */
         }
-        if (flen < (socklen_t)sizeof from || from.sin_family != AF_INET
-                || from.sin_addr.s_addr != ep->peer_addr
-                || (uint32_t)from.sin_port != ep->peer_port) {
-            cnt->foreign += 1;
-            continue;
+        int stopped = 0;
+        for (int i = 0; i < n; ++i) {
+            if (!from_peer(ep, &from[i], hdr[i].msg_hdr.msg_namelen)) {
+                cnt->foreign += 1;
+                continue;
+            }
+            const size_t len = hdr[i].msg_len;
+            if (!stopped && take_datagram(x, ep_index, rs, bufs[i], len))
+                continue;
+            if (!stopped) {
+                stopped = 1;
+                x->pushback_ep = ep_index;
+            }
+            memcpy(x->pushback[x->pushback_n], bufs[i], len);
+            x->pushback_len[x->pushback_n] = (int64_t)len;
+            x->pushback_n += 1;
         }
-        const size_t len = (size_t)n;
-        uint8_t size = 0, crc_extra = 0;
-        const uint32_t msgid = len >= MAVLINK_NUM_NON_PAYLOAD_BYTES
-            ? ((uint32_t)buf[7] | (uint32_t)buf[8] << 8 | (uint32_t)buf[9] << 16) : 0u;
-        int ok = len >= MAVLINK_NUM_NON_PAYLOAD_BYTES && buf[0] == MAVLINK_STX
-            && buf[2] == 0 && len == (size_t)buf[1] + MAVLINK_NUM_NON_PAYLOAD_BYTES
-            && taken(ep_index, msgid, &size, &crc_extra) && buf[1] <= size;
-        if (ok) {
-            uint16_t crc = crc_calculate(buf + 1, (uint16_t)(len - 3));
-            crc_accumulate(crc_extra, &crc);
-            ok = crc == (uint16_t)(buf[len - 2] | buf[len - 1] << 8);
-        }
-        if (!ok) {
-            x->pushback_ep = ep_index;
-            x->pushback_len = (int64_t)len;
-            memcpy(x->pushback, buf, len);
+        if (stopped)
             return RD_STOP;
-        }
-        struct xchg_item *it = &x->items[x->n_items++];
-        it->ep = ep_index;
-        it->in = in;
-        it->group = group;
-        it->pad_ = 0;
-        it->msgid = msgid;
-        it->len = buf[1];
-        it->rx_ns = now_ns();
-        memset(it->payload, 0, sizeof it->payload);
-        memcpy(it->payload, buf + 10, buf[1]);
-        cnt->packets += 1;
-        cnt->bytes += (int64_t)len;
+        if (n < XCHG_BATCH)
+            return RD_EMPTY;
     }
 }
 
-/* Wait until `ep`'s socket is readable or `deadline_ns` (0 for no wait); 1 if readable. */
-static int wait_readable(const struct xchg_endpoint *ep, int64_t deadline_ns)
+/* Wait until `ep`'s socket is readable or `deadline_ns`; 1 if readable. */
+static int wait_readable(struct plant_exchange *x, const struct xchg_endpoint *ep,
+                         int64_t deadline_ns)
 {
+    x->waits += 1;
     for (;;) {
         const int64_t left = deadline_ns - now_ns();
         if (left <= 0)
@@ -244,12 +376,6 @@ static int wait_readable(const struct xchg_endpoint *ep, int64_t deadline_ns)
         if (errno != EINTR)
             return 1;            /* let the read meet the error, as select's caller would */
     }
-}
-
-static int is_command_for_k(const struct plant_exchange *x, const struct xchg_item *it)
-{
-    return it->ep == XCHG_EP_LOOP && it->msgid == MAVLINK_MSG_ID_ASE_HIL_COMMAND
-        && (int64_t)le32(it->payload) == (x->k & x->echo_modulus_m1);
 }
 
 static void send_sensors(struct plant_exchange *x)
@@ -288,14 +414,19 @@ static void send_sensors(struct plant_exchange *x)
 static void exchange(struct plant_exchange *x)
 {
     x->phase = 0;
-    x->got = -1;
+    x->got = 0;
     x->status_missed = 0;
     x->pushback_ep = -1;
-    x->pushback_len = 0;
-    x->n_items = 0;
+    x->pushback_n = 0;
     x->deadline_ns = 0;
+    x->n_groups = 0;
+    x->gcs_statuses = 0;
+    x->gcs_heartbeats = 0;
+    x->waits = 0;
     memset(&x->loop_counts, 0, sizeof x->loop_counts);
     memset(&x->gcs_counts, 0, sizeof x->gcs_counts);
+    struct read_state rs = {.group = 0, .last_group = GROUP_DRAIN - 1, .commands = 0,
+                            .gcs_last = x->gcs_last_sample};
     send_sensors(x);
     if (x->send_errno != 0)
         return;                  /* Python's send raises it, as before */
@@ -303,56 +434,41 @@ static void exchange(struct plant_exchange *x)
     const int64_t deadline = x->timeout_s > 0.0
         ? now_ns() + (int64_t)(x->timeout_s * 1e9) : (int64_t)(x->deadline_s * 1e9);
     x->deadline_ns = deadline;
-    /* 2. the command: wake, read everything there, until the command of k is among it */
-    int32_t group = 0;
-    while (x->got < 0) {
-        if (!wait_readable(&x->loop, deadline))
+    /* 2. the command: wake, read everything there, until the command of k is among it; a
+     * read that brought a command ends one poll of the Python path (one group) */
+    while (!x->got) {
+        if (!wait_readable(x, &x->loop, deadline))
             break;
-        const int64_t first = x->n_items;
-        const int stop = read_empty(x, XCHG_EP_LOOP, XCHG_IN_WAIT, group);
-        int commands = 0;
-        for (int64_t i = first; i < x->n_items; ++i) {
-            const struct xchg_item *it = &x->items[i];
-            commands |= it->msgid == MAVLINK_MSG_ID_ASE_HIL_COMMAND;
-            if (is_command_for_k(x, it))
-                x->got = i;
-        }
-        if (stop == RD_STOP)
+        rs.commands = 0;
+        if (read_empty(x, XCHG_EP_LOOP, &rs) == RD_STOP)
             return;
-        group += commands;
+        if (rs.commands)
+            rs.group += 1;
     }
     x->phase = XCHG_COMMAND;
-    if (x->got < 0)
+    if (!x->got)
         return;                  /* no command by the deadline: the run loop decides */
-    if (read_empty(x, XCHG_EP_LOOP, XCHG_IN_DRAIN, 0) == RD_STOP)
+    rs.group = GROUP_DRAIN;
+    if (read_empty(x, XCHG_EP_LOOP, &rs) == RD_STOP)
         return;
     x->phase = XCHG_DRAINED;
     /* 3. the ground station */
     if (x->gcs_mode == XCHG_GCS_DRAIN) {
-        if (read_empty(x, XCHG_EP_GCS, XCHG_IN_GCS, 0) == RD_STOP)
+        if (read_empty(x, XCHG_EP_GCS, &rs) == RD_STOP)
             return;
     } else if (x->gcs_mode == XCHG_GCS_WAIT) {
         const int64_t want = x->k & x->echo_modulus_m1;
         const int64_t until = now_ns() + (int64_t)(x->status_wait_s * 1e9);
         x->deadline_ns = until;
-        int64_t last = x->gcs_last_sample;
-        int64_t seen = x->n_items;
-        int stop = read_empty(x, XCHG_EP_GCS, XCHG_IN_GCS, 0);
-        for (;;) {
-            for (; seen < x->n_items; ++seen) {
-                const struct xchg_item *it = &x->items[seen];
-                if (it->msgid == MAVLINK_MSG_ID_ASE_CTRL_STATUS)
-                    last = (int64_t)le32(it->payload);
-            }
-            if (stop == RD_STOP)
-                return;
-            if (last == want)
-                break;
-            if (!wait_readable(&x->gcs, until)) {
+        if (read_empty(x, XCHG_EP_GCS, &rs) == RD_STOP)
+            return;
+        while (rs.gcs_last != want) {
+            if (!wait_readable(x, &x->gcs, until)) {
                 x->status_missed = 1;
                 break;
             }
-            stop = read_empty(x, XCHG_EP_GCS, XCHG_IN_GCS, 0);
+            if (read_empty(x, XCHG_EP_GCS, &rs) == RD_STOP)
+                return;
         }
     }
     x->phase = XCHG_DONE;
