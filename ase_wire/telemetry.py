@@ -47,7 +47,7 @@ import math
 import re
 import socket
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any, Literal
 
 import orjson
@@ -282,7 +282,10 @@ class TelemetryPublisher:
             raise ValueError(f"batch_samples must be in [1, {BATCH_MAX}], got {batch_samples}")
         self.samples_sent = 0
         self._batch = batch_samples
-        self._pending: list[bytes] = []
+        # the batch held: a sample's encoded bytes (sample), or how to make its payload
+        # (sample_later: made and encoded when the batch goes out)
+        self._pending: list[bytes | tuple[Callable[..., Mapping[str, Any]], tuple[Any, ...]]] \
+            = []
         streams = (*KINDS, BATCH)
         self._keys = {kind: key_expr(run_id, kind) for kind in streams}
         # message_tag's HMAC with the key and the key expression already absorbed, per
@@ -348,12 +351,29 @@ class TelemetryPublisher:
                 self.flush()
         self.samples_sent += 1
 
+    def sample_later(self, make: Callable[..., Mapping[str, Any]], args: tuple[Any, ...]
+                     ) -> None:
+        """sample(make(*args)), with the payload made when the batch goes out (at once when
+        unbatched): a lockstep loop builds and encodes its batch's samples together, with
+        warm caches, instead of one each between the controller's turns (issue 20). `args`
+        must not change until then (the caller passes copies of what it will change)."""
+        if self._batch == 1:
+            self.sample(make(*args))
+            return
+        if self._closed:
+            raise TelemetryError(f"telemetry publisher of run {self.run_id!r} is closed")
+        self._pending.append((make, args))
+        if len(self._pending) >= self._batch:
+            self.flush()
+        self.samples_sent += 1
+
     def flush(self) -> None:
         """Publish the batch of samples held (if any)."""
         if self._pending:
-            data = encode_batch(self._pending)
+            parts = [p if isinstance(p, bytes) else encode_payload(p[0](*p[1]))
+                     for p in self._pending]
             self._pending = []
-            self._put(BATCH, data)
+            self._put(BATCH, encode_batch(parts))
 
     def event(self, payload: Mapping[str, Any]) -> None:
         """Publish one event ``{"k", "t", "kind", "detail"}`` (after the samples held)."""

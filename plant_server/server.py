@@ -110,6 +110,33 @@ def _make_link(cfg: PlantConfig) -> PlantLink:
     return MavPlantLink(("127.0.0.1", lk.plant_port), ("127.0.0.1", lk.controller_port))
 
 
+def _sample_payload(k: int, y_wire: dict[str, float], cmd: list[float], u_in: list[float],
+                    pos: list[float], rate: list[float], ctrl: dict[str, Any],
+                    counters: dict[str, int], fresh: bool, latency_us: float | None,
+                    wake_err_us: float | None, sent: bool, valid: int, active: int,
+                    controller_down: bool, gust: float, stick: float, events: int
+                    ) -> dict[str, Any]:
+    """The telemetry sample of PlantServer._publish's values (ase_wire/telemetry.py has its
+    fields): the arrays' floats as Python floats (tolist: float() of each entry)."""
+    u_cmd = dict(zip(SURFACES, cmd, strict=True))
+    return {
+        "k": k, "t": k * DT,
+        "y": {n: float(y_wire[n]) for n in SENSORS},
+        "u_cmd": u_cmd,
+        "u_pos": dict(zip(SURFACES, pos, strict=True)),
+        "u_rate": dict(zip(SURFACES, rate, strict=True)),
+        "u_in": u_cmd if u_in is cmd else dict(zip(SURFACES, u_in, strict=True)),
+        "ctrl": ctrl,
+        "link": {"cmd_fresh": fresh, "cmd_latency_us": latency_us,
+                 "wake_err_us": wake_err_us, "sensor_sent": sent,
+                 "sensor_valid": valid, "rx_errors": int(sum(counters.values())),
+                 **counters},
+        "fault": {"active": active, "controller_down": controller_down, "gust_mps": gust},
+        "pilot": {"stick_in": stick},
+        "ev": events,
+    }
+
+
 def _sensed_names(case: Any) -> list[str]:
     """The names of PlantDynamics.sense_sensors' values: the case's sensors, then the
     fuselage sensors a case without rigid-body states reads as noise."""
@@ -338,29 +365,15 @@ class PlantServer:
     def _publish(self, k: int, y_wire: dict[str, float], u_cmd: np.ndarray, u_in: np.ndarray,
                  fresh: bool, latency_us: float | None, sent: bool, valid: int,
                  gust: float, stick: float, wake_err_us: float | None = None) -> None:
-        counters = self.link.counters()
-        # tolist(): the arrays' floats as Python floats in one call (float() of each entry,
-        # the same values); the payload is encoded at once (tel.sample), so the dicts it
-        # holds (ctrl; u_cmd as u_in when nothing acted on the surfaces) are not copied
-        cmd = dict(zip(SURFACES, u_cmd.tolist(), strict=True))
+        # what sample k records, taken now (copies of what changes: ctrl is updated in
+        # place); the payload is made from it when its batch goes out (_sample_payload)
+        cmd = u_cmd.tolist()
         pos, rate = self.dyn.surface_state_deg()
-        self.tel.sample({
-            "k": k, "t": k * DT,
-            "y": {n: float(y_wire[n]) for n in SENSORS},
-            "u_cmd": cmd,
-            "u_pos": dict(zip(SURFACES, pos, strict=True)),
-            "u_rate": dict(zip(SURFACES, rate, strict=True)),
-            "u_in": cmd if u_in is u_cmd else dict(zip(SURFACES, u_in.tolist(), strict=True)),
-            "ctrl": self.ctrl,
-            "link": {"cmd_fresh": fresh, "cmd_latency_us": latency_us,
-                     "wake_err_us": wake_err_us, "sensor_sent": sent,
-                     "sensor_valid": valid, "rx_errors": int(sum(counters.values())),
-                     **counters},
-            "fault": {"active": sum(1 for a in self.active if a.on(k)) if self.active else 0,
-                      "controller_down": self.controller_down, "gust_mps": gust},
-            "pilot": {"stick_in": stick},
-            "ev": self.events_now,
-        })
+        self.tel.sample_later(_sample_payload, (
+            k, y_wire, cmd, cmd if u_in is u_cmd else u_in.tolist(), pos, rate,
+            dict(self.ctrl), self.link.counters(), fresh, latency_us, wake_err_us, sent, valid,
+            sum(1 for a in self.active if a.on(k)) if self.active else 0,
+            self.controller_down, gust, stick, self.events_now))
 
     # ------------------------------------------------------------------ sensing and wire
 
