@@ -11,10 +11,12 @@ echoes it; the controller's step time and wake-up error come from its own stop l
 median / max over the repeats. Each lockstep repeat flies twice, with `--pin-loop` (the plant
 and the controller on one CPU, the rig on the others: hil/cpu_pinning.py) and without, one
 after the other; the budget is judged on the pinned loop, a run alone on the machine. The
-breakdown is one more lockstep run (pinned) with the plant under
-cProfile (ASE_HIL_PLANT_PROFILE, plant_server/server.py): its loop's self time by what the
-functions do, as fractions of the loop (a profiled run is slower; its split, not its total,
-is the figure). The can lane is budgeted only where vcan is native; on a host without it
+breakdown: the pinned run at the median by the C calls' own clocks (the plant's exchange and
+kernel time their parts: plant_server/plant_exchange.py), the plant's Python the rest of its
+wall time; then one more lockstep run (pinned) with the plant under cProfile
+(ASE_HIL_PLANT_PROFILE, plant_server/server.py) for the Python side's split, as fractions of
+the loop (a profiled run is slower; its split, not its total, is the figure). The can lane
+is budgeted only where vcan is native; on a host without it
 (this one) one can lockstep run goes through the VM lane (`hil run --link can` re-executes in
 a virtme-ng guest under TCG, where Python runs about 30x slower): reported, not budgeted
 (`--no-vm` skips it).
@@ -25,10 +27,11 @@ process, the first waiting in select), nothing else in it (`udp_echo_floor`). Wh
 latency adds to it is the rig's; what the floor itself shows is the host's (a shared VM's
 wake-ups are 0.2 ms and their p99 0.3-9 ms run to run).
 
-Beside each lockstep pair, the ceiling the Python link sets (`python_link_floor`): the plant's
-own link code (MavPlantLink, GroundStation) exchanging with a real ase_rac on one CPU, as the
-loop does, with no dynamics, telemetry or timeline: what the lockstep loop can reach while
-the link is Python's, however fast the rest of the plant gets.
+Beside each lockstep pair, the ceiling the Python path's link sets (`python_link_floor`):
+the plant's own Python link code (MavPlantLink, GroundStation) exchanging with a real ase_rac
+on one CPU, as the loop did before the exchange went to C (plant_exchange.py; it still does
+with ASE_HIL_PLANT_EXCHANGE=off), with no dynamics, telemetry or timeline: what a loop can
+reach while its link is Python's, however fast the rest of the plant gets.
 
 Budgets (DESIGN section 6 and issue 20): lockstep at least 100x real time; realtime p99
 latency at most 1 ms. Writes bench/results/loop.md and .json (bench/write_results.py).
@@ -56,13 +59,16 @@ SCENARIO = ROOT / "scenarios" / "lco_case2.toml"
 LOCKSTEP_RTF_MIN = 100.0
 REALTIME_P99_US_MAX = 1000.0
 
-# A sample's time on the plant side, by the loop's callees' cumulative time (they do not
-# nest in each other); what waits for the controller is select()'s own time inside them.
-STEP_PARTS = (("dynamics.py", "step"), ("server.py", "_sense"), ("dynamics.py", "fcs_step"))
-PUBLISH_PARTS = (("server.py", "_publish"),)
-SEND_PARTS = (("server.py", "_wire"),)
-RECEIVE_PARTS = (("plant_link.py", "poll"), ("ground_station.py", "wait_status"),
-                 ("ground_station.py", "drain"))
+# The Python side of a lockstep sample under cProfile, by the loop's callees (they do not
+# nest in each other but where cum_outer counts a part once); the C calls' own time is
+# their caller's self time (ctypes calls are not profiled apart).
+TELEMETRY_PARTS = (("server.py", "_publish"), ("telemetry.py", "flush"),
+                   ("telemetry.py", "event"))
+C_CALL_PARTS = (("plant_exchange.py", "block"), ("plant_exchange.py", "sample"),
+                ("plant_kernel.py", "sample"), ("plant_kernel.py", "sense"))
+ABSORB_PARTS = (("plant_exchange.py", "_decoded"), ("server.py", "_take_exchanged"),
+                ("server.py", "_absorb_gcs"), ("server.py", "_absorb_status"),
+                ("server.py", "_param_events"))
 
 
 def udp_echo_floor(duration_s: float, period_s: float = 0.0125) -> dict[str, float]:
@@ -248,39 +254,54 @@ def _stats(values: list[float]) -> tuple[float, float, float]:
 
 
 def breakdown(prof: Path) -> tuple[dict[str, float], float]:
-    """Fractions of the plant loop's time (the profile holds the loop only: plant_server.server
-    runs PlantServer.run under cProfile) by what it does, and the loop's total (s)."""
+    """Fractions of the plant loop's time under cProfile (the profile holds the loop only:
+    plant_server.server runs PlantServer.run under cProfile) by what its Python does, and
+    the loop's total (s)."""
     raw: dict[tuple[str, int, str], tuple[Any, ...]] = pstats.Stats(str(prof)).stats  # type: ignore[attr-defined]
-
-    def cum(parts: tuple[tuple[str, str], ...]) -> float:
-        return sum(v[3] for (f, _l, fn), v in raw.items()
-                   if any(f.endswith(suffix) and fn == name for suffix, name in parts))
 
     def match(key: tuple[str, int, str], parts: tuple[tuple[str, str], ...]) -> bool:
         return any(key[0].endswith(suffix) and key[2] == name for suffix, name in parts)
 
     def cum_outer(parts: tuple[tuple[str, str], ...]) -> float:
-        """Cumulative time of the parts' calls from outside the parts (wait_status calls
-        drain: counted once)."""
+        """Cumulative time of the parts' calls from outside the parts (flush inside
+        _publish: counted once)."""
         return sum(ct for key, v in raw.items() if match(key, parts)
                    for caller, (_nc, _cc, _tt, ct) in v[4].items() if not match(caller, parts))
 
-    loop = cum((("server.py", "run"),))
-    receive = cum_outer(RECEIVE_PARTS)
-    # select()'s own time, at most what the receiving functions took: a select outside
-    # them (none today, but the profile cannot tell callers' subtrees apart) stays in "the
-    # rest", so no share goes negative
-    wait = min(receive, sum(v[2] for (f, _l, fn), v in raw.items()
-                            if f == "~" and "select.select" in fn))
+    def self_time(parts: tuple[tuple[str, str], ...]) -> float:
+        return sum(v[2] for key, v in raw.items() if match(key, parts))
+
+    loop = sum(v[3] for key, v in raw.items() if match(key, (("server.py", "run"),)))
     split = {
-        "plant step (dynamics, friction, actuators, sensors)": cum(STEP_PARTS),
-        "telemetry publish (JSON, HMAC tag, Zenoh put)": cum(PUBLISH_PARTS),
-        "sensor frame encode and send": cum(SEND_PARTS),
-        "waiting for the controller's answer (select)": wait,
-        "command and status receive and decode": receive - wait,
+        "the C calls (block, exchange, kernel: their own time)": self_time(C_CALL_PARTS),
+        "telemetry (the payloads, JSON, HMAC tag, Zenoh put)": cum_outer(TELEMETRY_PARTS),
+        "absorbing what came (statuses, ground station, counters)": cum_outer(ABSORB_PARTS),
     }
     split["the rest of the loop (timeline, faults, bookkeeping)"] = loop - sum(split.values())
     return {k: v / loop for k, v in split.items()}, loop
+
+
+def c_split(run: dict[str, Any], samples: int) -> dict[str, float]:
+    """Where one unprofiled lockstep run's samples went, in us per sample: the C calls' own
+    clocks (plant_exchange.Exchange.time_ns: CLOCK_MONOTONIC around each part), the rest the
+    plant's Python (its wall time less those)."""
+    t = run.get("plant_exchange_time_ns") or {}
+    if not t or samples <= 0:
+        return {}
+    ctrl = (run.get("controller") or {}).get("step_us_p50")
+    per = {
+        "sensors and step, in C (the kernel, in blocks)":
+            (t["block_sense"] + t["block_step"]) / 1e3 / samples,
+        "sensor frame encode, in C": t["encode"] / 1e3 / samples,
+        "send to command: the controller's turn (its step p50 "
+        + (f"{ctrl:.1f}" if ctrl is not None else "?") + " us), system calls, hand-overs":
+            t["controller"] / 1e3 / samples,
+        "after the command: drain, the ground station's status, in C":
+            t["receive"] / 1e3 / samples,
+    }
+    per["the plant's Python (absorbing, telemetry, bookkeeping, C call overheads)"] = \
+        run["wall_time_s"] * 1e6 / samples - sum(per.values())
+    return per
 
 
 def main() -> int:
@@ -335,9 +356,19 @@ def main() -> int:
                 data["python_link_floor"] = link_floor
                 lf = _stats([f["real_time_factor"] for f in link_floor])
                 rows.append(f"| floor: the plant's link alone, in Python, against ase_rac "
-                            f"(one CPU) | {lf[0]:.1f} / {lf[1]:.1f} / {lf[2]:.1f} | | | | | |")
+                            f"(one CPU) | {lf[0]:.1f} / {lf[1]:.1f} / {lf[2]:.1f} | | | | | "
+                            "the Python path's ceiling |")
             loops = {r.get("plant_loop") for r in flown[True] + flown[False]}
             data[f"plant_loop_{link}"] = sorted(str(x) for x in loops)
+            if link == "mavlink":
+                # the pinned run at the median real-time factor, by its own clocks
+                mid = sorted(flown[True], key=lambda r: r["real_time_factor"])[
+                    len(flown[True]) // 2]
+                n_samples = round(ns.duration / 0.0125)
+                data["c_split_us"] = c_split(mid, n_samples)
+                data["c_split_run"] = {k: mid.get(k) for k in (
+                    "real_time_factor", "plant_exchange", "plant_exchanges_c",
+                    "plant_samples_in_blocks", "plant_exchange_waits")}
         vm_note = ""
         if "can" not in links and not ns.no_vm:
             try:
@@ -407,14 +438,24 @@ def main() -> int:
                + "; the CPU latency (PM QoS) while the plant runs, in both modes: "
                + "; ".join(sorted({str(r.get("plant_cpu_latency"))
                                    for r in rt + data.get("lockstep_mavlink", [])})) + "."]
-    md += ["", f"Where a lockstep sample's time goes on the plant side (one profiled run, its "
-           f"loop {loop_s:.2f} s under cProfile; fractions of the loop's self time, "
-           "start-up and imports not in it):", "", "| what | share |", "|---|---|",
+    cs = data.get("c_split_us") or {}
+    if cs:
+        run = data["c_split_run"]
+        md += ["", "Where a lockstep sample's time goes (the pinned run at the median, "
+               f"{run['real_time_factor']:.1f}x: the C calls' own clocks, us per sample; "
+               f"{run['plant_samples_in_blocks']} of {round(ns.duration / 0.0125)} samples "
+               "flown in blocks of quiet samples, plant_server/plant_exchange.py; "
+               f"{run['plant_exchange_waits']} waits for the controller):", "",
+               "| what | us per sample |", "|---|---|",
+               *(f"| {k} | {v:.1f} |" for k, v in cs.items()),
+               f"| the whole sample | {sum(cs.values()):.1f} |"]
+    md += ["", f"The plant's Python under cProfile (one more pinned run, its loop "
+           f"{loop_s:.2f} s; its own cost inflates the Python parts, so the shares, not the "
+           "total, are the figure):", "", "| what | share of the loop |", "|---|---|",
            *(f"| {k} | {v * 100:.0f} % |" for k, v in sorted(split.items(),
                                                             key=lambda kv: -kv[1])),
-           "", "The plant is one Python process; waiting is the controller's step, its "
-           "sockets and the scheduler's hand-overs between the two processes and the "
-           "recorder's thread."]
+           "", "The plant is one Python process beside the controller on one CPU; the "
+           "controller's turn is its step, its sockets and the scheduler's hand-overs."]
     text = "\n".join(md)
     write_section("loop", "The loop: lockstep speed, latency, and where a sample's time goes",
                   text, data, misses, ns.results_dir)

@@ -347,7 +347,8 @@ def _timing(raw: dict[str, Any], ts: dict[str, np.ndarray]) -> dict[str, Any]:
             "commands_fresh", "commands_stale", "commands_missing",
             "plant_overruns", "samples_silent", "samples_controller_down", "error_frames_sent",
             "controller_returns", "lost_samples_max", "plant_loop", "plant_exchange",
-            "plant_exchanges_c", "plant_exchange_waits", "plant_rt",
+            "plant_exchanges_c", "plant_exchange_waits", "plant_samples_in_blocks",
+            "plant_exchange_time_ns", "plant_rt",
             "plant_cpu_latency", "plant_cpus", "plant_helper_cpus")
     out: dict[str, Any] = {k: end.get(k) for k in keys}
     out["recorder"] = raw["recorder"]

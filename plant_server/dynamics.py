@@ -244,6 +244,24 @@ class PlantDynamics:
     def surface_rate_deg_s(self) -> Array:
         return self.z[self._n + self._m:] / DEG
 
+    @property
+    def kernel(self) -> plant_kernel.Kernel | None:
+        """The C kernel of this case's matrices, or None (the numpy loop)."""
+        return self._kernel
+
+    @property
+    def gust_held(self) -> float:
+        """The gust (m/s) held over the last sample period (sense() reads its feedthrough)."""
+        return self._gust_held
+
+    def adopt_kernel_state(self) -> None:
+        """Take the state the C kernel's buffer holds after it flew samples itself, each
+        with no gust (plant_exchange's block of samples)."""
+        if self._kernel is None:
+            raise RuntimeError("no C kernel")
+        self.z = self._kernel.z_buffer.copy()
+        self._gust_held = 0.0
+
     def surface_state_deg(self) -> tuple[list[float], list[float]]:
         """(surface_pos_deg, surface_rate_deg_s) as Python floats, in one division."""
         both = (self.z[self._n:] / DEG).tolist()
@@ -423,6 +441,12 @@ class NormalStream:
         out = self._buf[self._pos:self._pos + n]
         self._pos += n
         return out
+
+    def give_back(self, n: int) -> None:
+        """Untake the last n draws taken (a block of samples that stopped early)."""
+        if not 0 <= n <= self._pos:
+            raise ValueError(f"cannot give back {n} draws of {self._pos} taken")
+        self._pos -= n
 
     def take_address(self, n: int) -> int:
         """take(n) as the address of its first float64 (for the C kernel)."""

@@ -89,8 +89,15 @@ _OUT_FIELDS = ("phase", "got", "seq_out", "sent_ns", "sent_bytes", "send_errno",
                "status_missed", "deadline_ns", "pushback_ep", "pushback_n", "done_ns",
                "loop_foreign", "loop_packets", "loop_bytes",
                "gcs_foreign", "gcs_packets", "gcs_bytes",
-               "cmd_echo", "cmd_rx_ns", "n_groups", "gcs_statuses", "gcs_heartbeats", "waits")
+               "cmd_echo", "cmd_rx_ns", "n_groups", "gcs_statuses", "gcs_heartbeats", "waits",
+               "enter_ns")
 _OUT_DOUBLES = ("w0", "w1", "w2", "w3", "u0", "u1", "u2", "u3")
+
+
+class _Out(ctypes.Structure):
+    """struct xchg_out: what a call did (one per sample of a block)."""
+    _fields_ = [*[(n, _I64) for n in _OUT_FIELDS], *[(n, _F64) for n in _OUT_DOUBLES],
+                ("groups", _Status * MAX_GROUPS), ("gcs_last", _GcsStatus)]
 
 
 class _Exchange(ctypes.Structure):
@@ -100,18 +107,42 @@ class _Exchange(ctypes.Structure):
                 ("sysid", _I64), ("compid", _I64), ("echo_modulus_m1", _I64),
                 *[(n, _I64) for n in _IN_FIELDS],
                 *[(n, _F64) for n in _IN_DOUBLES],
-                *[(n, _I64) for n in _OUT_FIELDS],
-                *[(n, _F64) for n in _OUT_DOUBLES],
-                ("groups", _Status * MAX_GROUPS), ("gcs_last", _GcsStatus),
+                ("o", _Out),
                 ("pushback_len", _I64 * BATCH), ("pushback", ctypes.c_char * (BATCH * DGRAM))]
+
+
+BLOCK_MAX = 16
+
+
+class _BlockRec(ctypes.Structure):
+    _fields_ = [("o", _Out), ("surf", _F64 * 8)]
+
+
+class _Block(ctypes.Structure):
+    """struct plant_block: a block of quiet lockstep samples (plant_exchange_block)."""
+    _fields_ = [("sense", ctypes.c_void_p), ("sample", ctypes.c_void_p),
+                ("kernel", ctypes.c_void_p), ("z", ctypes.c_void_p),
+                ("n_sub", _I64), ("n_fus", _I64), ("draws", _I64), ("m", _I64),
+                ("n_state", _I64), ("perm", _I64 * 4), ("deg", _F64),
+                ("k0", _I64), ("n", _I64), ("noise", ctypes.c_void_p), ("gust_held", _F64),
+                ("last_mode", _I64), ("valid", _I64), ("waits_missed", _I64),
+                ("plus_zero", _I64),
+                ("timeout_s", _F64), ("status_wait_s", _F64),
+                ("n_done", _I64), ("stopped", _I64), ("draws_used", _I64),
+                ("sense_ns", _I64), ("step_ns", _I64),
+                ("rec", _BlockRec * BLOCK_MAX)]
 
 
 _IN = struct.Struct(f"<{len(_IN_FIELDS)}q{len(_IN_DOUBLES)}d")
 _IN_AT = getattr(_Exchange, _IN_FIELDS[0]).offset
 _OUT = struct.Struct(f"<{len(_OUT_FIELDS)}q{len(_OUT_DOUBLES)}d")
-_OUT_AT = getattr(_Exchange, _OUT_FIELDS[0]).offset
-_GROUPS_AT = _Exchange.groups.offset
-_GCS_AT = _Exchange.gcs_last.offset
+_OUT_AT = _Exchange.o.offset
+_GROUPS_IN_OUT = _Out.groups.offset
+_GCS_IN_OUT = _Out.gcs_last.offset
+_REC_AT = _Block.rec.offset
+_REC_SIZE = ctypes.sizeof(_BlockRec)
+_SURF_IN_REC = _BlockRec.surf.offset
+_SURF = struct.Struct("<8d")
 _PUSHBACK_AT = _Exchange.pushback.offset
 _PUSHBACK_LEN = struct.Struct(f"<{BATCH}q")
 _PUSHBACK_LEN_AT = _Exchange.pushback_len.offset
@@ -143,7 +174,14 @@ def _load() -> Any | None:
             else:
                 lib.plant_exchange_sample.restype = None
                 lib.plant_exchange_sample.argtypes = [ctypes.c_void_p]
-                _loaded = lib
+                lib.plant_block_size.restype = ctypes.c_size_t
+                lib.plant_exchange_block.restype = None
+                lib.plant_exchange_block.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+                if lib.plant_block_size() != ctypes.sizeof(_Block):
+                    _refused = (f"{LIBRARY}: block struct of {lib.plant_block_size()} bytes, "
+                                f"this binding's is {ctypes.sizeof(_Block)} (rebuild)")
+                else:
+                    _loaded = lib
     if _refused is not None:
         log.info("plant exchange: the Python path (%s)", _refused)
     return _loaded
@@ -206,6 +244,14 @@ class Exchange:
                                ).cast("B")
         self.done_ns = 0
         """When the last call's C part returned (CLOCK_MONOTONIC ns): the bench's split."""
+        self._block: _Block | None = None
+        self.time_ns = dict.fromkeys(("encode", "controller", "receive", "exchanges",
+                                      "block_sense", "block_step", "block_samples"), 0)
+        """Where the C calls' time went (ns; and how many exchanges with a command, how
+        many samples in blocks): the sensor frame's encoding to its send, the send to the
+        command's arrival (the controller's turn, the system calls and wake-ups), the
+        command to the call's end (the drain, the ground station's status); in blocks, the
+        kernel's sensors and steps. bench/bench_loop.py's breakdown."""
         self.waits = 0
         """How often the calls blocked for what they waited for (about one a sample when
         the controller's status and command come together, more when each wakes the plant)."""
@@ -241,13 +287,28 @@ class Exchange:
                       y["tip_accel_le"], y["tip_accel_te"], y["fus_roll"], y["fus_yaw"],
                       0.0 if timeout_s is None else timeout_s, deadline_s, status_wait_s)
         self._call(self._xp)
+        return self._decoded(mem, _OUT_AT)
+
+    def _decoded(self, mem: memoryview, at: int) -> Exchanged:
+        """The call's out block at `at` (the exchange's, or a block's record) decoded, and
+        what the Python path keeps of it applied to the endpoints (sequence number,
+        counters, datagrams handed back)."""
+        lep = self.link.ep
+        link = lep.mav
+        gcs = self.gcs
         (phase, got, seq, sent_ns, sent_bytes, err, missed, deadline_ns, pb_ep, pb_n,
          self.done_ns, l_foreign, l_packets, l_bytes, g_foreign, g_packets, g_bytes,
-         cmd_echo, cmd_rx_ns, n_groups, gcs_statuses, gcs_heartbeats, waits,
-         w0, w1, w2, w3, u0, u1, u2, u3) = _OUT.unpack_from(mem, _OUT_AT)
+         cmd_echo, cmd_rx_ns, n_groups, gcs_statuses, gcs_heartbeats, waits, enter_ns,
+         w0, w1, w2, w3, u0, u1, u2, u3) = _OUT.unpack_from(mem, at)
         if err:
             raise OSError(err, os.strerror(err))
         self.waits += waits
+        if got:
+            t = self.time_ns
+            t["encode"] += sent_ns - enter_ns
+            t["controller"] += cmd_rx_ns - sent_ns
+            t["receive"] += self.done_ns - cmd_rx_ns
+            t["exchanges"] += 1
         # what MavEndpoint._sendto keeps after a send, and the parser's counters after a read
         link.seq = seq
         link.total_packets_sent += 1
@@ -265,15 +326,63 @@ class Exchange:
                 # unpack_datagram's count of the unsigned messages a key holder takes
                 g.mav.signing.unsigned_count += g_packets
         if pb_n:
+            xm = self._mem
             pb = lep if pb_ep == EP_LOOP else gcs.ep         # type: ignore[union-attr]
-            lens = _PUSHBACK_LEN.unpack_from(mem, _PUSHBACK_LEN_AT)
+            lens = _PUSHBACK_LEN.unpack_from(xm, _PUSHBACK_LEN_AT)
             for i in range(pb_n):
-                at = _PUSHBACK_AT + i * DGRAM
-                pb.push_back(bytes(mem[at:at + lens[i]]))
+                p = _PUSHBACK_AT + i * DGRAM
+                pb.push_back(bytes(xm[p:p + lens[i]]))
+        groups_at = at + _GROUPS_IN_OUT
         return Exchanged(
             phase, RxCommand(cmd_echo, (u0, u1, u2, u3), cmd_rx_ns) if got else None,
             sent_ns, deadline_ns / 1e9,
             {"tip_accel_le": w0, "tip_accel_te": w1, "fus_roll": w2, "fus_yaw": w3},
-            [_STATUS.unpack_from(mem, _GROUPS_AT + i * _STATUS.size) for i in range(n_groups)],
+            [_STATUS.unpack_from(mem, groups_at + i * _STATUS.size) for i in range(n_groups)],
             gcs_statuses, gcs_heartbeats,
-            _GCS_STATUS.unpack_from(mem, _GCS_AT) if gcs_statuses else None, bool(missed))
+            _GCS_STATUS.unpack_from(mem, at + _GCS_IN_OUT) if gcs_statuses else None,
+            bool(missed))
+
+    def block(self, kernel: Any, k0: int, n: int, perm: list[int], n_fus: int, draws: int,
+              noise_addr: int, gust_held: float, last_mode: int, valid: int, timeout_s: float,
+              status_wait_s: float, n_sub: int, deg: float, plus_zero: bool
+              ) -> tuple[list[tuple[Exchanged, tuple[float, ...]]], Exchanged | None, int]:
+        """Fly samples k0 .. k0 + n - 1 (at most BLOCK_MAX) as a block (plant_exchange.c):
+        ([(exchange, the surfaces' positions and rates before the step)] of the samples
+        done, the stopping sample's exchange or None, the noise draws used). The kernel's
+        state buffer is flown: the caller puts the state in before and takes it after."""
+        lib = _load()
+        b = self._block
+        if b is None:
+            b = self._block = _Block()
+            b.sense = kernel.sense_address
+            b.sample = kernel.sample_address
+            self._bmem = memoryview((ctypes.c_char * ctypes.sizeof(b)).from_address(
+                ctypes.addressof(b))).cast("B")
+            self._bp = ctypes.addressof(b)
+        b.kernel = kernel.address
+        b.z = kernel.z_address
+        b.n_sub, b.n_fus, b.draws, b.m = n_sub, n_fus, draws, 4
+        b.n_state = kernel.n_state
+        b.perm[:] = perm
+        b.deg = deg
+        b.k0, b.n, b.noise, b.gust_held, b.last_mode, b.valid = \
+            k0, n, noise_addr, gust_held, last_mode, valid
+        gcs = self.gcs
+        b.waits_missed = gcs.status_waits_missed                # type: ignore[union-attr]
+        b.plus_zero = 1 if plus_zero else 0
+        b.timeout_s, b.status_wait_s = timeout_s, status_wait_s
+        x = self._x
+        x.seq = self.link.ep.mav.seq
+        x.gcs_last_sample = -1 if gcs.last_sample is None else gcs.last_sample  # type: ignore
+        lib.plant_exchange_block(self._xp, self._bp)
+        t = self.time_ns
+        t["block_sense"] += b.sense_ns
+        t["block_step"] += b.step_ns
+        t["block_samples"] += b.n_done
+        mem = self._bmem
+        done = []
+        for j in range(b.n_done):
+            at = _REC_AT + j * _REC_SIZE
+            done.append((self._decoded(mem, at), _SURF.unpack_from(mem, at + _SURF_IN_REC)))
+        stop = self._decoded(mem, _REC_AT + b.n_done * _REC_SIZE) if b.stopped else None
+        return done, stop, b.draws_used

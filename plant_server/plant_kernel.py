@@ -1,4 +1,6 @@
-"""The plant's sub-step loop in C (plant_server/kernel/plant_step.c), bit for bit numpy's.
+"""The plant's sample in C (plant_server/kernel/plant_step.c), bit for bit numpy's: the
+sub-step loop (`Kernel.advance`), the sample from the commands in degrees (`Kernel.sample`:
+PlantDynamics.step) and the sensors (`Kernel.sense`: PlantDynamics.sense_sensors).
 
 PlantDynamics.step is 16 sub-steps of a 15-state system a sample; in numpy that is about 160
 calls of a microsecond each, most of a lockstep sample's plant time (issue 20). The C loop
@@ -8,9 +10,9 @@ series does not change by a bit. It is an accelerator, never a second model:
 
 * it is used only if its shared library was built (`make build`, `make build-controller`:
   build/plant_kernel/libase_plant_step.so) and numpy's OpenBLAS is found;
-* `Kernel.check` steps the case's own matrices both ways from a few states (limits, friction
-  and a stuck surface included) and the kernel is refused, for the whole process, if one bit
-  differs (a numpy built on another BLAS, another CPU's kernel choice): PlantDynamics then
+* PlantDynamics._checked_kernel steps the case's own matrices both ways from a few states
+  (limits, friction, a gust and a stuck surface included), senses them both ways, and the
+  kernel is refused, for the whole process, if one bit differs (a numpy built on another BLAS, another CPU's kernel choice): PlantDynamics then
   runs its numpy loop, which stays the reference;
 * ASE_HIL_PLANT_KERNEL=off forces the numpy loop (tests/test_plant_kernel.py flies both).
 """
@@ -190,6 +192,13 @@ class Kernel:
         self._up = self._u.ctypes.data
         self._outp = self._out.ctypes.data
         self.n_out = n_out
+        # what plant_exchange's block of samples flies with (its pointers to this kernel)
+        self.address = self._kp
+        self.z_address = self._zp
+        self.z_buffer = self._z
+        self.n_state = n
+        self.sense_address = ctypes.cast(self._sense, ctypes.c_void_p).value
+        self.sample_address = ctypes.cast(self._sample, ctypes.c_void_p).value
 
     def set_stuck(self, stuck: dict[int, float]) -> None:
         # the numpy loop applies them in the dict's order: independent entries, any order

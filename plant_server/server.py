@@ -70,7 +70,7 @@ from ase_wire.signing import LINK_ID_PLANT, load_key
 from ase_wire.telemetry import TelemetryError, TelemetryPublisher
 from plant_server import affinity, lifetime, plant_exchange, plant_kernel, realtime
 from plant_server.case import load_case_ref
-from plant_server.dynamics import DrydenGust, PlantDynamics
+from plant_server.dynamics import DEG, DrydenGust, PlantDynamics
 
 TELEMETRY_BATCH_LOCKSTEP = 16
 """Samples per telemetry message in lockstep unless the configuration says (PlantConfig.
@@ -92,6 +92,7 @@ class LoopStats:
     lost_samples_max: int = 0       # ... the longest such silence (samples without a command)
     wake_err_us: list[float] = field(default_factory=list)   # realtime: tick wake-up lateness
     exchanges_c: int = 0            # samples whose exchange went through C (plant_exchange)
+    samples_in_blocks: int = 0      # ... of which flown in blocks of quiet samples
 
 
 def _percentiles(name: str, values: list[float]) -> dict[str, float | None]:
@@ -364,11 +365,16 @@ class PlantServer:
 
     def _publish(self, k: int, y_wire: dict[str, float], u_cmd: np.ndarray, u_in: np.ndarray,
                  fresh: bool, latency_us: float | None, sent: bool, valid: int,
-                 gust: float, stick: float, wake_err_us: float | None = None) -> None:
+                 gust: float, stick: float, wake_err_us: float | None = None,
+                 surfaces: tuple[float, ...] | None = None) -> None:
         # what sample k records, taken now (copies of what changes: ctrl is updated in
-        # place); the payload is made from it when its batch goes out (_sample_payload)
+        # place); the payload is made from it when its batch goes out (_sample_payload).
+        # `surfaces`: the positions, then the rates, before the step (a block's record)
         cmd = u_cmd.tolist()
-        pos, rate = self.dyn.surface_state_deg()
+        if surfaces is None:
+            pos, rate = self.dyn.surface_state_deg()
+        else:
+            pos, rate = list(surfaces[:4]), list(surfaces[4:])
         self.tel.sample_later(_sample_payload, (
             k, y_wire, cmd, cmd if u_in is u_cmd else u_in.tolist(), pos, rate,
             dict(self.ctrl), self.link.counters(), fresh, latency_us, wake_err_us, sent, valid,
@@ -416,27 +422,38 @@ class PlantServer:
         lockstep = self.mode == "lockstep"
         gcs = self.gcs
         gcs_wait = gcs is not None and lockstep and gcs.status_waits_missed < 3
-        got = None
-        phase = 0
         xchg = self.xchg
         if xchg is not None and xchg.ready():
             r = xchg.sample(k, y, valid, timeout if lockstep else None, tick_start + DT,
                             plant_exchange.GCS_NONE if gcs is None else
                             plant_exchange.GCS_WAIT if gcs_wait else plant_exchange.GCS_DRAIN,
                             status_wait)
-            self.stats.exchanges_c += 1
-            phase, got, sent_ns, deadline, y_wire = r.phase, r.got, r.sent_ns, r.deadline_s, \
-                r.y_wire
-            for rec in r.status_groups:
-                self._absorb_status_record(k, rec)
-            if gcs is not None and (r.gcs_statuses or r.gcs_heartbeats):
+            self._take_exchanged(k, r)
+            return self._exchange_rest(k, r.phase, r.got, r.sent_ns, r.deadline_s, r.y_wire,
+                                       gcs_wait, status_wait)
+        sent_ns = time.monotonic_ns()
+        y_wire = self.link.send_sensors(k, y, valid)
+        deadline = time.monotonic() + timeout if lockstep else tick_start + DT
+        return self._exchange_rest(k, 0, None, sent_ns, deadline, y_wire, gcs_wait, status_wait)
+
+    def _take_exchanged(self, k: int, r: plant_exchange.Exchanged) -> None:
+        """Absorb what the C exchange of sample k took, as the Python path absorbs it."""
+        self.stats.exchanges_c += 1
+        for rec in r.status_groups:
+            self._absorb_status_record(k, rec)
+        gcs = self.gcs
+        if gcs is not None:
+            if r.gcs_statuses or r.gcs_heartbeats:
                 gcs.take_status(r.gcs_statuses, r.gcs_heartbeats, r.gcs_last)
             if r.status_missed:
-                gcs.status_waits_missed += 1        # type: ignore[union-attr]
-        else:
-            sent_ns = time.monotonic_ns()
-            y_wire = self.link.send_sensors(k, y, valid)
-            deadline = time.monotonic() + timeout if lockstep else tick_start + DT
+                gcs.status_waits_missed += 1
+
+    def _exchange_rest(self, k: int, phase: int, got: RxCommand | None, sent_ns: int,
+                       deadline: float, y_wire: dict[str, float], gcs_wait: bool,
+                       status_wait: float) -> tuple[dict[str, float], RxCommand | None, int]:
+        """The exchange of sample k in Python from `phase` on (0: sent, nothing read; else
+        where a C call stopped)."""
+        gcs = self.gcs
         if phase < plant_exchange.COMMAND:
             if got is not None:
                 # the C call took the command and stopped within the same read: what that
@@ -470,6 +487,63 @@ class PlantServer:
             else:
                 gcs.drain(0.0)
         return y_wire, got, sent_ns
+
+    def _quiet_samples(self, k: int, lost_at: int | None) -> int:
+        """How many samples from k may fly as a block (plant_exchange.Exchange.block): in
+        lockstep, over the C exchange and kernel, with nothing acting (no event due, no
+        fault, gust or baseline FCS law) and the controller up; 0: one at a time."""
+        xchg = self.xchg
+        if (xchg is None or self.mode != "lockstep" or self.gcs is None or self.active
+                or self.gust is not None or self.controller_down
+                or (self.fcs and self.case.fcs_k is not None and self.case.fcs_stick is not None)
+                or lost_at is not None or self.dyn.kernel is None
+                or len(self._sensor_names) != len(SENSORS) or not xchg.ready()):
+            return 0
+        n = min(plant_exchange.BLOCK_MAX, self.n_samples - k)
+        if self.pending:
+            n = min(n, self.pending[0]["_k"] - k)
+        return max(n, 0)
+
+    def _run_block(self, k: int, n: int, timeout: float, status_wait: float
+                   ) -> tuple[int, np.ndarray | None, plant_exchange.Exchanged | None]:
+        """Fly samples k .. k + n - 1 as a block in C (sense, exchange, step each), then
+        absorb and publish each as a sample flown alone is: (how many were done, the last
+        command, the exchange of the sample it stopped at: sensed and exchanged so far, not
+        stepped, or None)."""
+        dyn = self.dyn
+        kern = dyn.kernel
+        assert kern is not None and self.xchg is not None
+        kern.z_buffer[:] = dyn.z
+        n_out = self.case.n_outputs
+        n_fus = len(SENSORS) - n_out
+        draws = (n_out if dyn.noise else 0) + n_fus
+        noise = dyn.noise_draws.take_address(n * draws)
+        done, stop, used = self.xchg.block(
+            kern, k, n, [SENSORS.index(name) for name in self._sensor_names], n_fus, draws,
+            noise, dyn.gust_held, self.last_mode, SENSORS_VALID_ALL, timeout, status_wait,
+            dyn.n_sub, DEG, bool(self.fcs))
+        dyn.noise_draws.give_back(n * draws - used)
+        u = None
+        for j, (r, surfaces) in enumerate(done):
+            kj = k + j
+            self.events_now = 0              # _advance_timeline: nothing due
+            self._take_exchanged(kj, r)
+            self._absorb_gcs()
+            self._param_events(kj)
+            got = r.got
+            assert got is not None
+            u = np.array(got.u_deg, dtype=float)
+            latency = (got.rx_ns - r.sent_ns) / 1e3
+            self.stats.latency_us.append(latency)
+            self.stats.commands_fresh += 1
+            # the run loop's u_in: the command, plus the FCS's zeros when [plant] fcs is on
+            # (fcs_step of a case without an FCS law)
+            self._publish(kj, r.y_wire, u, u + np.zeros(4) if self.fcs else u, True, latency,
+                          True, SENSORS_VALID_ALL, 0.0, 0.0, None, surfaces)
+        if done:
+            dyn.adopt_kernel_state()
+        self.stats.samples_in_blocks += len(done)
+        return len(done), u, stop
 
     def _error_frames(self, k: int, n: int) -> None:
         failed, why = self.link.send_error_frames(n)
@@ -641,33 +715,58 @@ class PlantServer:
         neutral_after = self.cfg.neutral_after_missed
         t0 = time.monotonic()
         k = 0
-        for k in range(self.n_samples):
-            self._advance_timeline(k)
-            y, valid = self._sensor_faults(k, self._sense())
-            silent, err_frames = self._bus(k)
-            tick_start = t0 + k * DT
-            wake_err_us = None
-            if self.mode == "realtime":
-                now = time.monotonic()
-                if now < tick_start:
-                    time.sleep(tick_start - now)
-                    now = time.monotonic()
-                elif now - tick_start > DT:
-                    self.stats.overruns += 1          # the tick began a period late or more
-                wake_err_us = (now - tick_start) * 1e6
-                self.stats.wake_err_us.append(wake_err_us)
-            if err_frames:
-                self._error_frames(k, err_frames)
-            expect = not silent and not self.controller_down
-            got = None
-            if expect and (lost_at is None or self.mode == "realtime"):
-                y_wire, got, sent_ns = self._exchange(k, y, valid, timeout, tick_start,
-                                                      status_wait)
+        k_last = 0
+        stopped: plant_exchange.Exchanged | None = None
+        while k < self.n_samples:
+            k_last = k
+            n_quiet = self._quiet_samples(k, lost_at)
+            if n_quiet:
+                n_done, u_last, stopped = self._run_block(k, n_quiet, timeout, status_wait)
+                if n_done:
+                    u = u_last                  # type: ignore[assignment]
+                    missed_run = 0
+                    k += n_done
+                    k_last = k - 1
+                    if stopped is None:
+                        continue
+                    k_last = k
+            if stopped is not None:
+                # sample k was sensed and its exchange begun in a block: go on from there
+                r, stopped = stopped, None
+                self.events_now = 0
+                valid, silent, wake_err_us = SENSORS_VALID_ALL, False, None
+                gcs_wait = self.gcs is not None and self.gcs.status_waits_missed < 3
+                self._take_exchanged(k, r)
+                y_wire, got, sent_ns = self._exchange_rest(
+                    k, r.phase, r.got, r.sent_ns, r.deadline_s, r.y_wire, gcs_wait,
+                    status_wait)
             else:
-                sent_ns = time.monotonic_ns()
-                y_wire = self._wire(k, y, valid, send=not silent)
-                if self.gcs is not None:
-                    self.gcs.drain(0.0)
+                self._advance_timeline(k)
+                y, valid = self._sensor_faults(k, self._sense())
+                silent, err_frames = self._bus(k)
+                tick_start = t0 + k * DT
+                wake_err_us = None
+                if self.mode == "realtime":
+                    now = time.monotonic()
+                    if now < tick_start:
+                        time.sleep(tick_start - now)
+                        now = time.monotonic()
+                    elif now - tick_start > DT:
+                        self.stats.overruns += 1          # the tick began a period late or more
+                    wake_err_us = (now - tick_start) * 1e6
+                    self.stats.wake_err_us.append(wake_err_us)
+                if err_frames:
+                    self._error_frames(k, err_frames)
+                expect = not silent and not self.controller_down
+                got = None
+                if expect and (lost_at is None or self.mode == "realtime"):
+                    y_wire, got, sent_ns = self._exchange(k, y, valid, timeout, tick_start,
+                                                          status_wait)
+                else:
+                    sent_ns = time.monotonic_ns()
+                    y_wire = self._wire(k, y, valid, send=not silent)
+                    if self.gcs is not None:
+                        self.gcs.drain(0.0)
             self._absorb_gcs()
             self._param_events(k)
             latency = None
@@ -719,6 +818,8 @@ class PlantServer:
                             f"a command for sample {k} after {silence} samples "
                             f"({silence * DT:.3f} s) without one")
                 lost_at = None
+            k += 1
+        k = k_last
         wall = time.monotonic() - t0
         lat = np.array(self.stats.latency_us or [np.nan])
         self.tel.end({
@@ -752,6 +853,8 @@ class PlantServer:
             plant_exchange.status(),
             "plant_exchanges_c": self.stats.exchanges_c,
             "plant_exchange_waits": 0 if self.xchg is None else self.xchg.waits,
+            "plant_samples_in_blocks": self.stats.samples_in_blocks,
+            "plant_exchange_time_ns": None if self.xchg is None else dict(self.xchg.time_ns),
             "plant_rt": self.plant_rt,   # realtime: SCHED_FIFO and mlockall, or why not
             "plant_cpu_latency": self.plant_cpu_latency,   # the PM QoS hold, or why not
             "plant_cpus": sorted(os.sched_getaffinity(0)),   # hil run --pin-loop's doing

@@ -150,7 +150,9 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     split = doc["breakdown"]
     assert all(-0.01 <= v <= 1.0 for v in split.values()), split
     assert abs(sum(split.values()) - 1.0) < 1e-9
-    assert split["plant step (dynamics, friction, actuators, sensors)"] > 0.02
+    # the C calls' own time holds the controller's turn: the largest part of a sample
+    assert split["the C calls (block, exchange, kernel: their own time)"] > 0.1, split
+    assert split["telemetry (the payloads, JSON, HMAC tag, Zenoh put)"] > 0.0, split
     # the budgets it checks are either met or listed as missed, never silently skipped
     assert isinstance(doc["misses"], list)
     md = (tmp_path / "loop.md").read_text()
@@ -158,12 +160,18 @@ def test_the_loop_benchmark_runs_and_accounts_for_the_loop(tmp_path: Path) -> No
     assert "| lockstep, mavlink, --pin-loop |" in md and "| lockstep, mavlink, not pinned |" in md
     (pinned,) = doc["lockstep_mavlink_pinned"]
     assert pinned["real_time_factor"] > 1.0 and len(pinned["plant_cpus"]) == 1
-    # the plant's link alone (the same exchange with ase_rac, nothing else) is the loop's
-    # ceiling: it does a strict part of the loop's work, so it runs faster (2-3x here)
+    # the Python path's link alone (the same exchange with ase_rac, nothing else): the
+    # ceiling of a loop without the C exchange, kept beside it
     (link_floor,) = doc["python_link_floor"]
-    assert link_floor["real_time_factor"] > pinned["real_time_factor"]
+    assert link_floor["real_time_factor"] > 1.0
     assert "| floor: the plant's link alone, in Python, against ase_rac (one CPU) |" in md
     assert doc["plant_loop_mavlink"] == ["c"]
+    # the pinned run's samples by the C calls' own clocks: flown in blocks, every part
+    # positive (the Python part is the run's wall time less the C parts)
+    assert pinned["plant_exchange"] == "c" and pinned["plant_samples_in_blocks"] > 100
+    cs = doc["c_split_us"]
+    assert len(cs) == 5 and all(v > 0 for v in cs.values()), cs
+    assert "| the whole sample |" in md
 
 
 def test_the_soak_reads_the_hosts_steal_time_per_cpu() -> None:

@@ -2,7 +2,8 @@
 is an accelerator of the Python path, never a second protocol: the datagram it sends is the
 one pymavlink's packer makes, what it takes decodes to what MavPlantLink and the ground
 station decode, anything else it hands back whole to pymavlink's parser, and a seeded
-lockstep run records the same bytes with it and without it (issue 20)."""
+lockstep run records the same bytes with it (and its blocks of quiet samples) and without
+it (issue 20)."""
 
 from __future__ import annotations
 
@@ -233,5 +234,11 @@ def test_a_seeded_lockstep_run_records_the_same_bytes_with_and_without_it(
             timing["plant_exchange"].startswith("python"), timing["plant_exchange"]
         assert timing["plant_exchanges_c"] == (timing["commands_fresh"] if path == "c" else 0)
         assert timing["commands_fresh"] > 400
+        # most samples in blocks of quiet samples, not all: the pilot's disengage and
+        # engage and the controller's mode changes are flown one at a time (a block ends
+        # before an event and stops at a status with another mode)
+        blocks = timing["plant_samples_in_blocks"]
+        assert (0.5 * timing["commands_fresh"] < blocks < timing["commands_fresh"] - 4
+                if path == "c" else blocks == 0), blocks
     assert len(runs["c"]) > 10_000
     assert runs["c"] == runs["off"]

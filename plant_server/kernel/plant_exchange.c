@@ -107,6 +107,31 @@ struct xchg_counts {
     int64_t bytes;         /* their bytes (total_bytes_received) */
 };
 
+/* What a call did (the out block; a block of samples keeps one per sample) */
+struct xchg_out {
+    int64_t phase;             /* XCHG_* reached */
+    int64_t got;               /* 1: the command echoing k is in (cmd_*) */
+    int64_t seq_out;           /* the sequence number after the send */
+    int64_t sent_ns;           /* CLOCK_MONOTONIC just before the send */
+    int64_t sent_bytes;        /* the sensor datagram's length, 0 if the send failed */
+    int64_t send_errno;        /* 0, or why sendto failed */
+    int64_t status_missed;     /* XCHG_GCS_WAIT: 1 if the status of k did not come */
+    int64_t deadline_ns;       /* the deadline of the part where the call stopped */
+    int64_t pushback_ep;       /* -1, or the endpoint whose datagrams are handed back */
+    int64_t pushback_n;        /* how many (in pushback, each XCHG_DGRAM bytes apart) */
+    int64_t done_ns;           /* CLOCK_MONOTONIC when the call returned */
+    struct xchg_counts loop_counts, gcs_counts;
+    int64_t cmd_echo, cmd_rx_ns;
+    int64_t n_groups;          /* loop status groups (each's last status in groups[]) */
+    int64_t gcs_statuses, gcs_heartbeats;
+    int64_t waits;             /* times the call blocked (ppoll) before what it waited for */
+    int64_t enter_ns;          /* CLOCK_MONOTONIC when the call began (encode: to sent_ns) */
+    double y_wire[4];          /* y as sent: rounded to float32 (MavPlantLink.wire_values) */
+    double cmd_u[4];           /* the command's surfaces (deg), float32 as double */
+    struct xchg_status groups[XCHG_MAX_GROUPS];
+    struct xchg_gcs_status gcs_last;
+};
+
 /* Laid out in blocks of 8-byte fields, so that the binding reads and writes each block with
  * one struct call (plant_exchange.py) */
 struct plant_exchange {
@@ -126,26 +151,7 @@ struct plant_exchange {
     double deadline_s;         /* ... else this, CLOCK_MONOTONIC seconds (realtime) */
     double status_wait_s;      /* XCHG_GCS_WAIT: how long to wait for the status of k */
     /* out, per call */
-    int64_t phase;             /* XCHG_* reached */
-    int64_t got;               /* 1: the command echoing k is in (cmd_*) */
-    int64_t seq_out;           /* the sequence number after the send */
-    int64_t sent_ns;           /* CLOCK_MONOTONIC just before the send */
-    int64_t sent_bytes;        /* the sensor datagram's length, 0 if the send failed */
-    int64_t send_errno;        /* 0, or why sendto failed */
-    int64_t status_missed;     /* XCHG_GCS_WAIT: 1 if the status of k did not come */
-    int64_t deadline_ns;       /* the deadline of the part where the call stopped */
-    int64_t pushback_ep;       /* -1, or the endpoint whose datagrams are handed back */
-    int64_t pushback_n;        /* how many (in pushback, each XCHG_DGRAM bytes apart) */
-    int64_t done_ns;           /* CLOCK_MONOTONIC when the call returned */
-    struct xchg_counts loop_counts, gcs_counts;
-    int64_t cmd_echo, cmd_rx_ns;
-    int64_t n_groups;          /* loop status groups (each's last status in groups[]) */
-    int64_t gcs_statuses, gcs_heartbeats;
-    int64_t waits;             /* times the call blocked (ppoll) before what it waited for */
-    double y_wire[4];          /* y as sent: rounded to float32 (MavPlantLink.wire_values) */
-    double cmd_u[4];           /* the command's surfaces (deg), float32 as double */
-    struct xchg_status groups[XCHG_MAX_GROUPS];
-    struct xchg_gcs_status gcs_last;
+    struct xchg_out o;
     int64_t pushback_len[XCHG_BATCH];
     uint8_t pushback[XCHG_BATCH][XCHG_DGRAM];
 };
@@ -203,8 +209,8 @@ static void take_status(struct plant_exchange *x, struct read_state *rs,
     mavlink_ase_ctrl_status_t st;
     mavlink_msg_ase_ctrl_status_decode(msg, &st);
     if (ep_index == XCHG_EP_GCS) {
-        struct xchg_gcs_status *g = &x->gcs_last;
-        x->gcs_statuses += 1;
+        struct xchg_gcs_status *g = &x->o.gcs_last;
+        x->o.gcs_statuses += 1;
         g->sample = st.sample;
         g->crc_errors = st.crc_errors;
         g->counter_errors = st.counter_errors;
@@ -221,11 +227,11 @@ static void take_status(struct plant_exchange *x, struct read_state *rs,
         rs->gcs_last = (int64_t)st.sample;
         return;
     }
-    if (x->n_groups == 0 || rs->last_group != rs->group) {
-        x->n_groups += 1;                    /* the caller made room */
+    if (x->o.n_groups == 0 || rs->last_group != rs->group) {
+        x->o.n_groups += 1;                    /* the caller made room */
         rs->last_group = rs->group;
     }
-    struct xchg_status *s = &x->groups[x->n_groups - 1];
+    struct xchg_status *s = &x->o.groups[x->o.n_groups - 1];
     s->mode = st.mode;
     s->id_state = st.id_state;
     s->case_id = st.case_id;
@@ -250,13 +256,13 @@ static void take_command(struct plant_exchange *x, struct read_state *rs,
     mavlink_msg_ase_hil_command_decode(msg, &c);
     if ((int64_t)c.sample_echo != (x->k & x->echo_modulus_m1))
         return;                  /* stale: waited past */
-    x->got = 1;
-    x->cmd_echo = c.sample_echo;
-    x->cmd_rx_ns = now_ns();
-    x->cmd_u[0] = (double)c.ail;
-    x->cmd_u[1] = (double)c.tef;
-    x->cmd_u[2] = (double)c.ilef;
-    x->cmd_u[3] = (double)c.olef;
+    x->o.got = 1;
+    x->o.cmd_echo = c.sample_echo;
+    x->o.cmd_rx_ns = now_ns();
+    x->o.cmd_u[0] = (double)c.ail;
+    x->o.cmd_u[1] = (double)c.tef;
+    x->o.cmd_u[2] = (double)c.ilef;
+    x->o.cmd_u[3] = (double)c.olef;
 }
 
 /* Take one datagram from the peer: 1, or 0 if it is not one the call takes (then the
@@ -264,7 +270,7 @@ static void take_command(struct plant_exchange *x, struct read_state *rs,
 static int take_datagram(struct plant_exchange *x, int ep_index, struct read_state *rs,
                          const uint8_t *buf, size_t len)
 {
-    struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->loop_counts : &x->gcs_counts;
+    struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->o.loop_counts : &x->o.gcs_counts;
     uint8_t size = 0, crc_extra = 0;
     const uint32_t msgid = len >= MAVLINK_NUM_NON_PAYLOAD_BYTES
         ? ((uint32_t)buf[7] | (uint32_t)buf[8] << 8 | (uint32_t)buf[9] << 16) : 0u;
@@ -278,7 +284,7 @@ static int take_datagram(struct plant_exchange *x, int ep_index, struct read_sta
     }
     /* a status that would open a group with none left: Python takes it and the rest */
     if (!ok || (ep_index == XCHG_EP_LOOP && msgid == MAVLINK_MSG_ID_ASE_CTRL_STATUS
-                && x->n_groups == XCHG_MAX_GROUPS && rs->last_group != rs->group))
+                && x->o.n_groups == XCHG_MAX_GROUPS && rs->last_group != rs->group))
         return 0;
     mavlink_message_t msg;
     memset(&msg, 0, sizeof msg);       /* the decoders read len and the payload only */
@@ -289,7 +295,7 @@ static int take_datagram(struct plant_exchange *x, int ep_index, struct read_sta
     else if (msgid == MAVLINK_MSG_ID_ASE_HIL_COMMAND)
         take_command(x, rs, &msg, rs->group != GROUP_DRAIN);
     else
-        x->gcs_heartbeats += 1;
+        x->o.gcs_heartbeats += 1;
     cnt->packets += 1;
     cnt->bytes += (int64_t)len;
     return 1;
@@ -310,7 +316,7 @@ static int from_peer(const struct xchg_endpoint *ep, const struct sockaddr_in *f
 static int read_empty(struct plant_exchange *x, int ep_index, struct read_state *rs)
 {
     const struct xchg_endpoint *ep = ep_index == XCHG_EP_LOOP ? &x->loop : &x->gcs;
-    struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->loop_counts : &x->gcs_counts;
+    struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->o.loop_counts : &x->o.gcs_counts;
     static_assert(XCHG_BATCH * XCHG_DGRAM <= 65536, "the batch's buffers live on the stack");
     uint8_t bufs[XCHG_BATCH][XCHG_DGRAM];
     struct sockaddr_in from[XCHG_BATCH];
@@ -343,11 +349,11 @@ static int read_empty(struct plant_exchange *x, int ep_index, struct read_state 
                 continue;
             if (!stopped) {
                 stopped = 1;
-                x->pushback_ep = ep_index;
+                x->o.pushback_ep = ep_index;
             }
-            memcpy(x->pushback[x->pushback_n], bufs[i], len);
-            x->pushback_len[x->pushback_n] = (int64_t)len;
-            x->pushback_n += 1;
+            memcpy(x->pushback[x->o.pushback_n], bufs[i], len);
+            x->pushback_len[x->o.pushback_n] = (int64_t)len;
+            x->o.pushback_n += 1;
         }
         if (stopped)
             return RD_STOP;
@@ -360,7 +366,7 @@ static int read_empty(struct plant_exchange *x, int ep_index, struct read_state 
 static int wait_readable(struct plant_exchange *x, const struct xchg_endpoint *ep,
                          int64_t deadline_ns)
 {
-    x->waits += 1;
+    x->o.waits += 1;
     for (;;) {
         const int64_t left = deadline_ns - now_ns();
         if (left <= 0)
@@ -387,7 +393,7 @@ static void send_sensors(struct plant_exchange *x)
     float f[4];
     for (int i = 0; i < 4; ++i) {        /* IEEE round to nearest, as np.float32(y) */
         f[i] = (float)x->y[i];
-        x->y_wire[i] = (double)f[i];
+        x->o.y_wire[i] = (double)f[i];
     }
     /* (k * DT) * 1e6 rounded half to even: Python's round(k * DT * 1e6) */
     const double t_us = (double)x->k * x->dt * 1e6;
@@ -401,42 +407,43 @@ static void send_sensors(struct plant_exchange *x)
     to.sin_family = AF_INET;
     to.sin_addr.s_addr = x->loop.peer_addr;
     to.sin_port = (in_port_t)x->loop.peer_port;
-    x->sent_ns = now_ns();
+    x->o.sent_ns = now_ns();
     ssize_t r;
     do {
         r = sendto((int)x->loop.fd, buf, n, 0, (const struct sockaddr *)&to, sizeof to);
     } while (r < 0 && errno == EINTR);
-    x->send_errno = r < 0 ? errno : 0;
-    x->sent_bytes = r < 0 ? 0 : (int64_t)n;
-    x->seq_out = r < 0 ? x->seq : (int64_t)((x->seq + 1) & 0xFF);
+    x->o.send_errno = r < 0 ? errno : 0;
+    x->o.sent_bytes = r < 0 ? 0 : (int64_t)n;
+    x->o.seq_out = r < 0 ? x->seq : (int64_t)((x->seq + 1) & 0xFF);
 }
 
 static void exchange(struct plant_exchange *x)
 {
-    x->phase = 0;
-    x->got = 0;
-    x->status_missed = 0;
-    x->pushback_ep = -1;
-    x->pushback_n = 0;
-    x->deadline_ns = 0;
-    x->n_groups = 0;
-    x->gcs_statuses = 0;
-    x->gcs_heartbeats = 0;
-    x->waits = 0;
-    memset(&x->loop_counts, 0, sizeof x->loop_counts);
-    memset(&x->gcs_counts, 0, sizeof x->gcs_counts);
+    x->o.enter_ns = now_ns();
+    x->o.phase = 0;
+    x->o.got = 0;
+    x->o.status_missed = 0;
+    x->o.pushback_ep = -1;
+    x->o.pushback_n = 0;
+    x->o.deadline_ns = 0;
+    x->o.n_groups = 0;
+    x->o.gcs_statuses = 0;
+    x->o.gcs_heartbeats = 0;
+    x->o.waits = 0;
+    memset(&x->o.loop_counts, 0, sizeof x->o.loop_counts);
+    memset(&x->o.gcs_counts, 0, sizeof x->o.gcs_counts);
     struct read_state rs = {.group = 0, .last_group = GROUP_DRAIN - 1, .commands = 0,
                             .gcs_last = x->gcs_last_sample};
     send_sensors(x);
-    if (x->send_errno != 0)
+    if (x->o.send_errno != 0)
         return;                  /* Python's send raises it, as before */
-    x->phase = XCHG_SENT;
+    x->o.phase = XCHG_SENT;
     const int64_t deadline = x->timeout_s > 0.0
         ? now_ns() + (int64_t)(x->timeout_s * 1e9) : (int64_t)(x->deadline_s * 1e9);
-    x->deadline_ns = deadline;
+    x->o.deadline_ns = deadline;
     /* 2. the command: wake, read everything there, until the command of k is among it; a
      * read that brought a command ends one poll of the Python path (one group) */
-    while (!x->got) {
+    while (!x->o.got) {
         if (!wait_readable(x, &x->loop, deadline))
             break;
         rs.commands = 0;
@@ -445,13 +452,13 @@ static void exchange(struct plant_exchange *x)
         if (rs.commands)
             rs.group += 1;
     }
-    x->phase = XCHG_COMMAND;
-    if (!x->got)
+    x->o.phase = XCHG_COMMAND;
+    if (!x->o.got)
         return;                  /* no command by the deadline: the run loop decides */
     rs.group = GROUP_DRAIN;
     if (read_empty(x, XCHG_EP_LOOP, &rs) == RD_STOP)
         return;
-    x->phase = XCHG_DRAINED;
+    x->o.phase = XCHG_DRAINED;
     /* 3. the ground station */
     if (x->gcs_mode == XCHG_GCS_DRAIN) {
         if (read_empty(x, XCHG_EP_GCS, &rs) == RD_STOP)
@@ -459,25 +466,137 @@ static void exchange(struct plant_exchange *x)
     } else if (x->gcs_mode == XCHG_GCS_WAIT) {
         const int64_t want = x->k & x->echo_modulus_m1;
         const int64_t until = now_ns() + (int64_t)(x->status_wait_s * 1e9);
-        x->deadline_ns = until;
+        x->o.deadline_ns = until;
         if (read_empty(x, XCHG_EP_GCS, &rs) == RD_STOP)
             return;
         while (rs.gcs_last != want) {
             if (!wait_readable(x, &x->gcs, until)) {
-                x->status_missed = 1;
+                x->o.status_missed = 1;
                 break;
             }
             if (read_empty(x, XCHG_EP_GCS, &rs) == RD_STOP)
                 return;
         }
     }
-    x->phase = XCHG_DONE;
+    x->o.phase = XCHG_DONE;
 }
 
-/* The exchange of sample x->k (see the top of the file); x->phase says how far it went. */
+/* The exchange of sample x->k (see the top of the file); x->o.phase says how far it went. */
 void plant_exchange_sample(struct plant_exchange *x);
 void plant_exchange_sample(struct plant_exchange *x)
 {
     exchange(x);
-    x->done_ns = now_ns();
+    x->o.done_ns = now_ns();
+}
+
+/* ---- a block of quiet lockstep samples (plant_server/server.py PlantServer._run_block) ----
+ *
+ * A lockstep sample where nothing acts (no event, fault, gust, FCS; the controller up; its
+ * command and status as expected) is sense, exchange, step. Between the controller's turns,
+ * a sample's Python (the calls into C, absorbing, the telemetry) cost about twice what it
+ * costs run together (the caches and predictors the controller's turn took), so a block of
+ * such samples runs here at once: per sample the plant kernel's sensors (plant_kernel_sense,
+ * through the pointers the binding passes), the exchange, the surfaces' state before the
+ * step, and the step with the command (plant_kernel_sample); what each recorded is kept in
+ * the block's records, for the run loop to absorb and publish afterwards in order, with the
+ * code it uses for a sample flown one at a time.
+ *
+ * The block stops at the first sample that is not quiet after its exchange (the exchange
+ * stopped early, no command, a status whose mode differs from the last one recorded: a mode
+ * event), before its step: that sample's record is the exchange so far, and the run loop
+ * goes on with it as after a single call. Complexity: n times a sample's. */
+
+enum { XCHG_BLOCK_MAX = 16 };
+
+typedef void (*kernel_sense_fn)(const void *kernel, const double *z, double gust_held,
+                                const double *noise, int64_t n_fus, double *out);
+typedef void (*kernel_sample_fn)(const void *kernel, double *z, const double *u_deg,
+                                 double deg, double gust_held, int64_t n_sub, int limits);
+
+struct xchg_block_rec {
+    struct xchg_out o;         /* the sample's exchange */
+    double surf[8];            /* the surfaces' positions (deg), then rates (deg/s), before
+                                  the step: z[n_state ..] / deg, as numpy's division */
+};
+
+struct plant_block {
+    /* set once per case (the kernel is the case's) */
+    kernel_sense_fn sense;
+    kernel_sample_fn sample;
+    const void *kernel;
+    double *z;                 /* the kernel's state buffer: the block flies it */
+    int64_t n_sub, n_fus, draws, m, n_state;
+    int64_t perm[4];           /* SENSORS index of the sensors' value i */
+    double deg;
+    /* in, per call */
+    int64_t k0, n;             /* the samples k0 .. k0 + n - 1 (n <= XCHG_BLOCK_MAX) */
+    const double *noise;       /* n * draws normal draws, in the order the samples take them */
+    double gust_held;          /* the gust held over the step before k0 (0 after any step) */
+    int64_t last_mode;         /* the controller mode last recorded */
+    int64_t valid;             /* ASE_HIL_SENSOR.valid (all sensors) */
+    int64_t waits_missed;      /* GroundStation.status_waits_missed: at 3 it only drains */
+    int64_t plus_zero;         /* 1: the surfaces' input is the command + 0.0 (the run loop
+                                  adds a case's baseline FCS, zeros where it has none) */
+    double timeout_s, status_wait_s;
+    /* out */
+    int64_t n_done;            /* samples sensed, exchanged and stepped */
+    int64_t stopped;           /* 1: sample k0 + n_done was sensed and exchanged, not stepped */
+    int64_t draws_used;
+    int64_t sense_ns, step_ns;  /* the kernel's time in the samples' sensors and steps */
+    struct xchg_block_rec rec[XCHG_BLOCK_MAX];
+};
+
+size_t plant_block_size(void);
+size_t plant_block_size(void) { return sizeof(struct plant_block); }
+
+void plant_exchange_block(struct plant_exchange *x, struct plant_block *b);
+void plant_exchange_block(struct plant_exchange *x, struct plant_block *b)
+{
+    const int64_t n = b->n < XCHG_BLOCK_MAX ? b->n : XCHG_BLOCK_MAX;
+    double gust = b->gust_held;
+    b->n_done = 0;
+    b->stopped = 0;
+    b->draws_used = 0;
+    b->sense_ns = 0;
+    b->step_ns = 0;
+    x->valid = b->valid;
+    x->timeout_s = b->timeout_s;
+    x->status_wait_s = b->status_wait_s;
+    for (int64_t j = 0; j < n; ++j) {
+        double out[8];
+        const int64_t t0 = now_ns();
+        b->sense(b->kernel, b->z, gust, b->noise + j * b->draws, b->n_fus, out);
+        b->sense_ns += now_ns() - t0;
+        b->draws_used += b->draws;
+        for (int i = 0; i < 4; ++i)
+            x->y[b->perm[i]] = out[i];
+        x->k = b->k0 + j;
+        x->gcs_mode = b->waits_missed < 3 ? XCHG_GCS_WAIT : XCHG_GCS_DRAIN;
+        exchange(x);
+        x->o.done_ns = now_ns();
+        struct xchg_block_rec *r = &b->rec[j];
+        r->o = x->o;
+        if (x->o.send_errno == 0)
+            x->seq = x->o.seq_out;
+        if (x->o.gcs_statuses > 0)
+            x->gcs_last_sample = x->o.gcs_last.sample;
+        b->waits_missed += x->o.status_missed;
+        int quiet = x->o.phase == XCHG_DONE && x->o.got;
+        for (int64_t g = 0; g < x->o.n_groups; ++g)
+            quiet = quiet && x->o.groups[g].mode == b->last_mode;
+        if (!quiet) {
+            b->stopped = 1;
+            return;
+        }
+        for (int64_t i = 0; i < 2 * b->m; ++i)
+            r->surf[i] = b->z[b->n_state + i] / b->deg;
+        double u_in[4];
+        for (int i = 0; i < 4; ++i)      /* + 0.0 is not nothing: -0.0 + 0.0 is +0.0 */
+            u_in[i] = b->plus_zero ? x->o.cmd_u[i] + 0.0 : x->o.cmd_u[i];
+        const int64_t t1 = now_ns();
+        b->sample(b->kernel, b->z, u_in, b->deg, 0.0, b->n_sub, 1);
+        b->step_ns += now_ns() - t1;
+        gust = 0.0;
+        b->n_done = j + 1;
+    }
 }

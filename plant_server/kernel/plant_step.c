@@ -1,8 +1,11 @@
-/* One plant sample in C: PlantDynamics.step's sub-step loop (plant_server/dynamics.py), the
- * same arithmetic in the same order, so that a seeded run's time series is bit for bit the
- * numpy path's.  Why C: the loop is 16 sub-steps of a 15-state system, about 10 numpy calls
- * each, and numpy's per-call overhead (about 1 us) was most of a lockstep sample's plant time
- * (issue 20); the arithmetic itself is a few hundred nanoseconds.
+/* One plant sample in C: PlantDynamics.step's sub-step loop (plant_server/dynamics.py), and
+ * (ABI 2) the sample's input from the commands in degrees (plant_kernel_sample) and the
+ * sensors (plant_kernel_sense), the same arithmetic in the same order, so that a seeded
+ * run's time series is bit for bit the numpy path's.  Why C: the loop is 16 sub-steps of a
+ * 15-state system, about 10 numpy calls each, and numpy's per-call overhead (about 1 us) was
+ * most of a lockstep sample's plant time (issue 20); the arithmetic itself is a few hundred
+ * nanoseconds.  plant_server/kernel/plant_exchange.c's blocks of samples call the sample and
+ * the sensors through pointers to them.
  *
  * Bit for bit, because:
  * - the two matrix-vector products are numpy's own: the caller passes the cblas_dgemv numpy's
