@@ -12,8 +12,9 @@ series does not change by a bit. It is an accelerator, never a second model:
   build/plant_kernel/libase_plant_step.so) and numpy's OpenBLAS is found;
 * PlantDynamics._checked_kernel steps the case's own matrices both ways from a few states
   (limits, friction, a gust and a stuck surface included), senses them both ways, and the
-  kernel is refused, for the whole process, if one bit differs (a numpy built on another BLAS, another CPU's kernel choice): PlantDynamics then
-  runs its numpy loop, which stays the reference;
+  kernel is refused, for the whole process, if one bit differs (a numpy built on another
+  BLAS, another CPU's kernel choice): PlantDynamics then runs its numpy path, which stays
+  the reference;
 * ASE_HIL_PLANT_KERNEL=off forces the numpy loop (tests/test_plant_kernel.py flies both).
 """
 
