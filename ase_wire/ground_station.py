@@ -32,6 +32,7 @@ _ST_COUNTERS = list(zip(STATUS_COUNTERS, field_index(_STATUS, *STATUS_COUNTERS),
 _ST_PICK = list(zip(PICK_FIELDS, field_index(_STATUS, *PICK_FIELDS), strict=True))
 _ACK_COMMAND, _ACK_RESULT = field_index(mav.MAVLink_command_ack_message, "command", "result")
 _PV_ID, _PV_VALUE = field_index(mav.MAVLink_param_value_message, "param_id", "param_value")
+_N_COUNTERS = len(STATUS_COUNTERS)
 
 
 class GroundStation:
@@ -88,11 +89,10 @@ class GroundStation:
         if statuses and last is not None:
             self.statuses += statuses
             self.last_sample = last[0]
-            n = len(STATUS_COUNTERS)
-            self.counters.update(zip(STATUS_COUNTERS, last[1:1 + n], strict=True))
-            self.step_time_max_us = last[1 + n]
-            self.id_error = last[2 + n]
-            self.pick = dict(zip(PICK_FIELDS, last[3 + n:], strict=True))
+            self.counters.update(zip(STATUS_COUNTERS, last[1:_N_COUNTERS + 1], strict=True))
+            self.step_time_max_us = last[_N_COUNTERS + 1]
+            self.id_error = last[_N_COUNTERS + 2]
+            self.pick = dict(zip(PICK_FIELDS, last[_N_COUNTERS + 3:], strict=True))
 
     def take_param_values(self) -> list[tuple[str, float]]:
         out, self.param_values = self.param_values, []

@@ -122,7 +122,7 @@ def _sample_payload(k: int, y_wire: dict[str, float], cmd: list[float], u_in: li
     u_cmd = dict(zip(SURFACES, cmd, strict=True))
     return {
         "k": k, "t": k * DT,
-        "y": {n: float(y_wire[n]) for n in SENSORS},
+        "y": y_wire,        # every link's wire values: floats, in SENSORS' order, fresh
         "u_cmd": u_cmd,
         "u_pos": dict(zip(SURFACES, pos, strict=True)),
         "u_rate": dict(zip(SURFACES, rate, strict=True)),
@@ -436,11 +436,17 @@ class PlantServer:
         deadline = time.monotonic() + timeout if lockstep else tick_start + DT
         return self._exchange_rest(k, 0, None, sent_ns, deadline, y_wire, gcs_wait, status_wait)
 
-    def _take_exchanged(self, k: int, r: plant_exchange.Exchanged) -> None:
-        """Absorb what the C exchange of sample k took, as the Python path absorbs it."""
+    def _take_exchanged(self, k: int, r: plant_exchange.Exchanged,
+                        mode_unchanged: bool = False) -> None:
+        """Absorb what the C exchange of sample k took, as the Python path absorbs it
+        (`mode_unchanged`: a block's sample, whose statuses all have the mode last recorded:
+        no mode event to look for)."""
         self.stats.exchanges_c += 1
         for rec in r.status_groups:
-            self._absorb_status_record(k, rec)
+            if mode_unchanged:
+                self.ctrl.update(zip(plant_exchange.STATUS_KEYS, rec, strict=True))
+            else:
+                self._absorb_status_record(k, rec)
         gcs = self.gcs
         if gcs is not None:
             if r.gcs_statuses or r.gcs_heartbeats:
@@ -527,7 +533,7 @@ class PlantServer:
         for j, (r, surfaces) in enumerate(done):
             kj = k + j
             self.events_now = 0              # _advance_timeline: nothing due
-            self._take_exchanged(kj, r)
+            self._take_exchanged(kj, r, mode_unchanged=True)
             self._absorb_gcs()
             self._param_events(kj)
             got = r.got
