@@ -62,8 +62,7 @@ REALTIME_P99_US_MAX = 1000.0
 # The Python side of a lockstep sample under cProfile, by the loop's callees (they do not
 # nest in each other but where cum_outer counts a part once); the C calls' own time is
 # their caller's self time (ctypes calls are not profiled apart).
-TELEMETRY_PARTS = (("server.py", "_publish"), ("telemetry.py", "flush"),
-                   ("telemetry.py", "event"))
+TELEMETRY_PARTS = (("server.py", "_publish"), ("telemetry.py", "event"))   # flush inside them
 C_CALL_PARTS = (("plant_exchange.py", "block"), ("plant_exchange.py", "sample"),
                 ("plant_kernel.py", "sample"), ("plant_kernel.py", "sense"))
 ABSORB_PARTS = (("plant_exchange.py", "_decoded"), ("server.py", "_take_exchanged"),
