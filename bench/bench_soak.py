@@ -129,7 +129,10 @@ def main() -> int:
         "(DESIGN section 6).", "",
         "| figure | value |", "|---|---|",
         *(f"| {k} | {v} |" for k, v in rows)])
-    write_section("soak", f"Real time for {ns.duration:g} s: deadlines and wake-ups", md,
+    # the 10-minute soak (make bench-soak) and make bench's short one are two sections: one
+    # does not overwrite the other's figures
+    write_section("soak" if ns.duration >= 600 else "soak_short",
+                  f"Real time for {ns.duration:g} s: deadlines and wake-ups", md,
                   {"duration_s": ns.duration, "timing": t, "load_avg_end": load, "steal": st,
                    "machine": machine_info(("plant_server/", "firmware_c/", "hil/"))},
                   misses, ns.results_dir)

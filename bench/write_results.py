@@ -31,7 +31,7 @@ RESULTS_DIR = ROOT / "bench" / "results"
 RESULTS_MD = ROOT / "bench" / "results.md"
 SECTION_FORMAT = "ase-hil-bench-section/1"
 # Known sections, in this order (issue 20's deliverables); others follow by name.
-SECTION_ORDER = ("core", "loop", "soak", "campaign")
+SECTION_ORDER = ("core", "loop", "soak", "soak_short", "campaign")
 
 
 def _run(cmd: list[str]) -> str:
