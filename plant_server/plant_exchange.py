@@ -47,7 +47,7 @@ ENV = "ASE_HIL_PLANT_EXCHANGE"
 ABI = 2
 
 MAX_GROUPS = 4
-DGRAM = 2048
+DGRAM = 4096      # as MavEndpoint reads a datagram (recvfrom(4096))
 BATCH = 8
 
 # where a call stopped (plant_exchange.c)

@@ -54,7 +54,10 @@
 #include "ase_hil/mavlink.h"
 
 enum { XCHG_ABI = 2 };
-enum { XCHG_MAX_GROUPS = 4, XCHG_DGRAM = 2048, XCHG_BATCH = 8 };
+enum { XCHG_MAX_GROUPS = 4, XCHG_BATCH = 8 };
+/* a datagram read at most, as MavEndpoint reads one (recvfrom(4096)): a longer one is cut
+ * where the Python path would cut it */
+enum { XCHG_DGRAM = 4096 };
 
 /* where the call stopped (struct plant_exchange.phase): the Python path goes on from there */
 enum {
@@ -317,7 +320,7 @@ static int read_empty(struct plant_exchange *x, int ep_index, struct read_state 
 {
     const struct xchg_endpoint *ep = ep_index == XCHG_EP_LOOP ? &x->loop : &x->gcs;
     struct xchg_counts *cnt = ep_index == XCHG_EP_LOOP ? &x->o.loop_counts : &x->o.gcs_counts;
-    static_assert(XCHG_BATCH * XCHG_DGRAM <= 65536, "the batch's buffers live on the stack");
+    static_assert(XCHG_BATCH * XCHG_DGRAM <= 32768, "the batch's buffers live on the stack");
     uint8_t bufs[XCHG_BATCH][XCHG_DGRAM];
     struct sockaddr_in from[XCHG_BATCH];
     struct iovec iov[XCHG_BATCH];
