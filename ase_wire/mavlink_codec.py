@@ -48,6 +48,8 @@ _PLAIN = frozenset(msgid for msgid, cls in _MAP.items()
                    and not any(t.startswith("char") for t in cls.fieldtypes))
 _V2_HEADER = struct.Struct("<BBBBBBBHB")
 _V2_OVERHEAD = 12   # 10 header bytes, 2 CRC bytes; unsigned
+DATAGRAM_MAX = 4096
+"""The most of a datagram an endpoint reads (a longer one is cut there)."""
 
 
 def field_index(cls: Any, *names: str) -> list[int]:
@@ -242,7 +244,7 @@ class MavEndpoint:
                 data = self.pending.pop(0)
             else:
                 try:
-                    data, addr = self.sock.recvfrom(4096)
+                    data, addr = self.sock.recvfrom(DATAGRAM_MAX)
                 except BlockingIOError:
                     return out
                 if self.only_peer and (addr[0], addr[1]) != self.peer:

@@ -36,8 +36,10 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 from ase_wire.ground_station import GroundStation
+from ase_wire.mavlink_codec import DATAGRAM_MAX
 from ase_wire.names import DT, PICK_FIELDS, SENSORS, STATUS_COUNTERS
 from ase_wire.plant_link import MavPlantLink, RxCommand
+from plant_server import native
 
 log = logging.getLogger(__name__)
 
@@ -47,7 +49,7 @@ ENV = "ASE_HIL_PLANT_EXCHANGE"
 ABI = 2
 
 MAX_GROUPS = 4
-DGRAM = 4096      # as MavEndpoint reads a datagram (recvfrom(4096))
+DGRAM = DATAGRAM_MAX   # as MavEndpoint reads a datagram (XCHG_DGRAM in the C file)
 BATCH = 8
 
 # where a call stopped (plant_exchange.c)
@@ -158,30 +160,22 @@ def _load() -> Any | None:
     global _loaded, _refused
     if _loaded is not None or _refused is not None:
         return _loaded
-    if os.environ.get(ENV, "").lower() in ("off", "0", "no", "python"):
-        _refused = f"{ENV}={os.environ[ENV]}"
-    elif not LIBRARY.exists():
-        _refused = f"{LIBRARY} not built (make build)"
-    else:
-        lib = ctypes.CDLL(str(LIBRARY))
-        if lib.plant_exchange_abi() != ABI:
-            _refused = f"{LIBRARY}: ABI {lib.plant_exchange_abi()}, expected {ABI} (rebuild)"
+    lib, _refused = native.open_library(LIBRARY, ENV, "plant_exchange_abi", ABI)
+    if lib is not None:
+        lib.plant_exchange_size.restype = ctypes.c_size_t
+        lib.plant_block_size.restype = ctypes.c_size_t
+        sizes = ((lib.plant_exchange_size(), ctypes.sizeof(_Exchange), "struct"),
+                 (lib.plant_block_size(), ctypes.sizeof(_Block), "block struct"))
+        wrong = [f"{what} of {c} bytes, this binding's is {py}" for c, py, what in sizes
+                 if c != py]
+        if wrong:
+            _refused = f"{LIBRARY}: {'; '.join(wrong)} (rebuild)"
         else:
-            lib.plant_exchange_size.restype = ctypes.c_size_t
-            if lib.plant_exchange_size() != ctypes.sizeof(_Exchange):
-                _refused = (f"{LIBRARY}: struct of {lib.plant_exchange_size()} bytes, "
-                            f"this binding's is {ctypes.sizeof(_Exchange)} (rebuild)")
-            else:
-                lib.plant_exchange_sample.restype = None
-                lib.plant_exchange_sample.argtypes = [ctypes.c_void_p]
-                lib.plant_block_size.restype = ctypes.c_size_t
-                lib.plant_exchange_block.restype = None
-                lib.plant_exchange_block.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-                if lib.plant_block_size() != ctypes.sizeof(_Block):
-                    _refused = (f"{LIBRARY}: block struct of {lib.plant_block_size()} bytes, "
-                                f"this binding's is {ctypes.sizeof(_Block)} (rebuild)")
-                else:
-                    _loaded = lib
+            lib.plant_exchange_sample.restype = None
+            lib.plant_exchange_sample.argtypes = [ctypes.c_void_p]
+            lib.plant_exchange_block.restype = None
+            lib.plant_exchange_block.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+            _loaded = lib
     if _refused is not None:
         log.info("plant exchange: the Python path (%s)", _refused)
     return _loaded

@@ -22,11 +22,12 @@ from __future__ import annotations
 
 import ctypes
 import logging
-import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from plant_server import native
 
 log = logging.getLogger(__name__)
 
@@ -93,27 +94,20 @@ def _load() -> tuple[Any, Any] | None:
     global _loaded, _refused
     if _loaded is not None or _refused is not None:
         return _loaded
-    if os.environ.get(ENV, "").lower() in ("off", "0", "no", "numpy"):
-        _refused = f"{ENV}={os.environ[ENV]}"
-    elif not LIBRARY.exists():
-        _refused = f"{LIBRARY} not built (make build)"
-    else:
+    lib, _refused = native.open_library(LIBRARY, ENV, "plant_kernel_abi", ABI)
+    if lib is not None:
         dgemv = _numpy_dgemv()
         if dgemv is None:
             _refused = "numpy's OpenBLAS (numpy.libs/libscipy_openblas64_*.so) not found"
         else:
-            lib = ctypes.CDLL(str(LIBRARY))
-            if lib.plant_kernel_abi() != ABI:
-                _refused = f"{LIBRARY}: ABI {lib.plant_kernel_abi()}, expected {ABI} (rebuild)"
-            else:
-                lib.plant_kernel_step.restype = None
-                lib.plant_kernel_step.argtypes = [_P, _P, _P, _I, ctypes.c_int]
-                _D = ctypes.c_double
-                lib.plant_kernel_sample.restype = None
-                lib.plant_kernel_sample.argtypes = [_P, _P, _P, _D, _D, _I, ctypes.c_int]
-                lib.plant_kernel_sense.restype = None
-                lib.plant_kernel_sense.argtypes = [_P, _P, _D, _P, _I, _P]
-                _loaded = (lib, dgemv)
+            lib.plant_kernel_step.restype = None
+            lib.plant_kernel_step.argtypes = [_P, _P, _P, _I, ctypes.c_int]
+            _D = ctypes.c_double
+            lib.plant_kernel_sample.restype = None
+            lib.plant_kernel_sample.argtypes = [_P, _P, _P, _D, _D, _I, ctypes.c_int]
+            lib.plant_kernel_sense.restype = None
+            lib.plant_kernel_sense.argtypes = [_P, _P, _D, _P, _I, _P]
+            _loaded = (lib, dgemv)
     if _refused is not None:
         log.info("plant kernel: the numpy loop (%s)", _refused)
     return _loaded

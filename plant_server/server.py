@@ -138,12 +138,6 @@ def _sample_payload(k: int, y_wire: dict[str, float], cmd: list[float], u_in: li
     }
 
 
-def _sensed_names(case: Any) -> list[str]:
-    """The names of PlantDynamics.sense_sensors' values: the case's sensors, then the
-    fuselage sensors a case without rigid-body states reads as noise."""
-    return [spec.name for spec in case.sensors] + list(SENSORS[case.n_outputs:])
-
-
 def _echo_matches(echo: int, k: int, modulus: int) -> bool:
     return echo == k % modulus
 
@@ -201,7 +195,7 @@ class PlantServer:
     def __init__(self, cfg: PlantConfig) -> None:
         self.cfg = cfg
         self.case = load_case_ref(cfg.case)
-        self._sensor_names = _sensed_names(self.case)
+        self._sense_case(self.case)
         seed = cfg.seed
         self.dyn = PlantDynamics(self.case, DT, n_sub=cfg.n_sub,
                                  rng=np.random.default_rng(seed), noise=cfg.sensor_noise)
@@ -383,6 +377,14 @@ class PlantServer:
 
     # ------------------------------------------------------------------ sensing and wire
 
+    def _sense_case(self, case: Any) -> None:
+        """The names of PlantDynamics.sense_sensors' values for `case` (its sensors, then
+        the fuselage sensors a case without rigid-body states reads as noise) and where each
+        stands in SENSORS (a block of samples puts them there in C)."""
+        self._sensor_names = [spec.name for spec in case.sensors] + \
+            list(SENSORS[case.n_outputs:])
+        self._sensor_perm = [SENSORS.index(name) for name in self._sensor_names]
+
     def _sense(self) -> dict[str, float]:
         vals = dict.fromkeys(SENSORS, 0.0)
         vals.update(zip(self._sensor_names, self.dyn.sense_sensors(len(SENSORS)), strict=True))
@@ -525,7 +527,7 @@ class PlantServer:
         draws = (n_out if dyn.noise else 0) + n_fus
         noise = dyn.noise_draws.take_address(n * draws)
         done, stop, used = self.xchg.block(
-            kern, k, n, [SENSORS.index(name) for name in self._sensor_names], n_fus, draws,
+            kern, k, n, self._sensor_perm, n_fus, draws,
             noise, dyn.gust_held, self.last_mode, SENSORS_VALID_ALL, timeout, status_wait,
             dyn.n_sub, DEG, bool(self.fcs))
         dyn.noise_draws.give_back(n * draws - used)
@@ -607,7 +609,7 @@ class PlantServer:
         elif kind in CASE_SWITCH_KINDS:
             self.dyn.set_case(ev["_case"])
             self.case = ev["_case"]
-            self._sensor_names = _sensed_names(self.case)
+            self._sense_case(self.case)
             detail = f"plant case -> {self.case.name} (state kept)"
         if kind in INTERVAL_KINDS:
             dur = ev.get("duration_s")

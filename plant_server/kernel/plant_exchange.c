@@ -74,9 +74,8 @@ enum { XCHG_EP_LOOP = 0, XCHG_EP_GCS = 1 };
 
 /* ASE_CTRL_STATUS as the plant's loop absorbs it (plant_server/server.py _absorb_status):
  * ints as int64, floats as double, in the binding's order */
-struct xchg_status {
-    int64_t mode, id_state, case_id, deadline_misses;
-    double step_time_us, id_error;
+/* block 5's pick (PICK_FIELDS), the tail of both records below */
+struct xchg_pick {
     int64_t pick_source;
     double pick_distance;
     int64_t nearest_case_id;
@@ -85,16 +84,17 @@ struct xchg_status {
     double runner_up_distance;
 };
 
+struct xchg_status {
+    int64_t mode, id_state, case_id, deadline_misses;
+    double step_time_us, id_error;
+    struct xchg_pick pick;
+};
+
 /* ASE_CTRL_STATUS as the ground station keeps it (ase_wire/ground_station.py take) */
 struct xchg_gcs_status {
     int64_t sample, crc_errors, counter_errors, rx_errors, sensor_timeouts;
     double step_time_max_us, id_error;
-    int64_t pick_source;
-    double pick_distance;
-    int64_t nearest_case_id;
-    double nearest_distance;
-    int64_t runner_up_case_id;
-    double runner_up_distance;
+    struct xchg_pick pick;
 };
 
 struct xchg_endpoint {
@@ -206,6 +206,16 @@ struct read_state {
     int64_t gcs_last;          /* the ground station: the last status's sample */
 };
 
+static void take_pick(struct xchg_pick *p, const mavlink_ase_ctrl_status_t *st)
+{
+    p->pick_source = st->pick_source;
+    p->pick_distance = (double)st->pick_distance;
+    p->nearest_case_id = st->nearest_case_id;
+    p->nearest_distance = (double)st->nearest_distance;
+    p->runner_up_case_id = st->runner_up_case_id;
+    p->runner_up_distance = (double)st->runner_up_distance;
+}
+
 static void take_status(struct plant_exchange *x, struct read_state *rs,
                         const mavlink_message_t *msg, int ep_index)
 {
@@ -221,17 +231,12 @@ static void take_status(struct plant_exchange *x, struct read_state *rs,
         g->sensor_timeouts = st.sensor_timeouts;
         g->step_time_max_us = (double)st.step_time_max_us;
         g->id_error = (double)st.id_error;
-        g->pick_source = st.pick_source;
-        g->pick_distance = (double)st.pick_distance;
-        g->nearest_case_id = st.nearest_case_id;
-        g->nearest_distance = (double)st.nearest_distance;
-        g->runner_up_case_id = st.runner_up_case_id;
-        g->runner_up_distance = (double)st.runner_up_distance;
+        take_pick(&g->pick, &st);
         rs->gcs_last = (int64_t)st.sample;
         return;
     }
     if (x->o.n_groups == 0 || rs->last_group != rs->group) {
-        x->o.n_groups += 1;                    /* the caller made room */
+        x->o.n_groups += 1;                  /* the caller made room */
         rs->last_group = rs->group;
     }
     struct xchg_status *s = &x->o.groups[x->o.n_groups - 1];
@@ -241,12 +246,7 @@ static void take_status(struct plant_exchange *x, struct read_state *rs,
     s->deadline_misses = st.deadline_misses;
     s->step_time_us = (double)st.step_time_us;
     s->id_error = (double)st.id_error;
-    s->pick_source = st.pick_source;
-    s->pick_distance = (double)st.pick_distance;
-    s->nearest_case_id = st.nearest_case_id;
-    s->nearest_distance = (double)st.nearest_distance;
-    s->runner_up_case_id = st.runner_up_case_id;
-    s->runner_up_distance = (double)st.runner_up_distance;
+    take_pick(&s->pick, &st);
 }
 
 static void take_command(struct plant_exchange *x, struct read_state *rs,
